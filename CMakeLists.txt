@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.22)
+project(cautery VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(CAUTERY_WERROR "Treat warnings as errors" OFF)
+option(CAUTERY_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(CAUTERY_FUZZ "Build libFuzzer targets (clang only)" OFF)
+option(CAUTERY_BENCH "Build Google Benchmark targets" ON)
+option(CAUTERY_TESTS "Build tests" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(CAUTERY_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(CAUTERY_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Where the shipped data lives (reference meshes, the liver surface), for tests and tools.
+set(CAUTERY_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+if(CAUTERY_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+endif()
+
+# Layers: core depends on nothing; everything else depends on core.
+foreach(dir core io geom gen sim app tests props fuzz bench)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,0 +1,15 @@
+# core: the mesh, its surface, the paper's algorithm, the independent validators.
+# Standard library only.
+file(GLOB CAUTERY_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+list(FILTER CAUTERY_CORE_SOURCES EXCLUDE REGEX "_test\\.cc$")
+add_library(cautery_core ${CAUTERY_CORE_SOURCES})
+add_library(cautery::core ALIAS cautery_core)
+target_include_directories(cautery_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(cautery_core PUBLIC cxx_std_20)
+set_target_properties(cautery_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
+
+install(TARGETS cautery_core EXPORT cauteryTargets ARCHIVE DESTINATION lib)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION include/core FILES_MATCHING PATTERN "*.h")
+install(EXPORT cauteryTargets NAMESPACE cautery:: DESTINATION lib/cmake/cautery)

@@ -1,0 +1,42 @@
+// The independent, brute-force manifold check (definition 2.2 of the paper). Deliberately
+// slow and obvious, and sharing no code with the fast path (TetMesh, removability, solver):
+// tests trust it to judge that code.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/mesh_data.h"
+
+namespace cautery {
+
+struct VertexProblem {
+    std::uint32_t vertex;
+    std::string why;  //!< e.g. "link has 2 components", "link vertex 17 is pinched"
+};
+struct EdgeProblem {
+    std::uint32_t a, b;  //!< a < b
+    std::string why;     //!< e.g. "fan of 4 tets falls into 2 pieces"
+};
+
+struct ManifoldReport {
+    std::vector<VertexProblem> vertices;
+    std::vector<EdgeProblem> edges;
+    [[nodiscard]] bool ok() const { return vertices.empty() && edges.empty(); }
+    //! One line per problem, for people.
+    [[nodiscard]] std::string summary() const;
+};
+
+//! \brief Checks the alive tets of `data` (those with removed_at < 0, or all when removed_at is
+//! empty): every vertex link is a 2-sphere or a 2-disk (connected, no pinched link vertex, every
+//! link edge in one or two link triangles, Euler characteristic 2 or 1) and every edge's tets
+//! form one connected fan. Vertices used by no alive tet are ignored.
+[[nodiscard]] ManifoldReport check_manifold(const MeshData& data);
+
+//! \brief The same check restricted to the given vertices and to the edges incident to them
+//! (the "touched region" after a removal).
+[[nodiscard]] ManifoldReport check_manifold_around(const MeshData& data,
+                                                   const std::vector<std::uint32_t>& vertices);
+
+}  // namespace cautery
