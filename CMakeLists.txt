@@ -28,6 +28,7 @@ set(CAUTERY_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 if(CAUTERY_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
+  include(GoogleTest)
 endif()
 
 # Layers: core depends on nothing; everything else depends on core.

@@ -13,3 +13,13 @@ set_target_properties(cautery_core PROPERTIES EXPORT_NAME core POSITION_INDEPEND
 install(TARGETS cautery_core EXPORT cauteryTargets ARCHIVE DESTINATION lib)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION include/core FILES_MATCHING PATTERN "*.h")
 install(EXPORT cauteryTargets NAMESPACE cautery:: DESTINATION lib/cmake/cautery)
+
+if(CAUTERY_TESTS)
+  file(GLOB CAUTERY_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+  if(CAUTERY_CORE_TESTS)
+    add_executable(core_tests ${CAUTERY_CORE_TESTS})
+    target_link_libraries(core_tests PRIVATE cautery::core GTest::gtest_main)
+    target_compile_definitions(core_tests PRIVATE CAUTERY_DATA_DIR="${CAUTERY_DATA_DIR}")
+    gtest_discover_tests(core_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+  endif()
+endif()
