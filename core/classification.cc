@@ -1,0 +1,54 @@
+#include "core/classification.h"
+
+#include "core/removability.h"
+
+namespace cautery {
+
+const char* to_string(SingularityKind k) {
+    switch (k) {
+        case SingularityKind::none: return "removable";
+        case SingularityKind::vertex: return "vertex singularity";
+        case SingularityKind::edge: return "edge singularity";
+        case SingularityKind::multiple: return "multiple singularities";
+    }
+    return "?";
+}
+
+Classification classify(const TetMesh& mesh, TetId t) {
+    CAUTERY_ASSERT(mesh.alive(t), "classify() of a dead tet");
+    Classification c;
+    int faces[4];
+    for (int f = 0; f < 4; ++f)
+        if (mesh.is_surface_face(t, f)) faces[c.surface_faces++] = f;
+    if (is_removable(mesh, t)) return c;
+    switch (c.surface_faces) {
+        case 1:
+            c.kind = SingularityKind::vertex;
+            c.vertex = mesh.vertex(t, faces[0]);
+            return c;
+        case 2:
+            c.kind = SingularityKind::edge;
+            c.edge = Edge(mesh.vertex(t, faces[0]), mesh.vertex(t, faces[1]));
+            return c;
+        default:
+            break;
+    }
+    // No surface face, yet some corner is on the surface (else 3.3.1 would allow removal).
+    const auto v = mesh.vertices(t);
+    for (int i = 0; i < 4; ++i)
+        if (mesh.is_surface_vertex(v[i])) c.surface_vertices.push_back(v[i]);
+    for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j)
+            if (mesh.is_surface_vertex(v[i]) && mesh.is_surface_vertex(v[j]) &&
+                mesh.is_surface_edge(Edge(v[i], v[j])))
+                c.surface_edges.emplace_back(v[i], v[j]);
+    if (c.surface_vertices.size() == 1) {
+        c.kind = SingularityKind::vertex;
+        c.vertex = c.surface_vertices.front();
+    } else {
+        c.kind = SingularityKind::multiple;
+    }
+    return c;
+}
+
+}  // namespace cautery

@@ -1,0 +1,61 @@
+// A small set of tets kept as a sorted vector: the candidate sets of the solver hold a handful
+// of tets, where a sorted vector beats any hash set.
+#pragma once
+
+#include <algorithm>
+#include <span>
+#include <vector>
+
+#include "core/ids.h"
+#include "core/tet_mesh.h"
+
+namespace cautery {
+
+class TetSet {
+   public:
+    TetSet() = default;
+    explicit TetSet(std::span<const TetId> tets) : tets_(tets.begin(), tets.end()) { normalize(); }
+    explicit TetSet(std::vector<TetId> tets) : tets_(std::move(tets)) { normalize(); }
+
+    [[nodiscard]] bool contains(TetId t) const {
+        return std::binary_search(tets_.begin(), tets_.end(), t);
+    }
+    //! Inserts t; returns false if it was already there.
+    bool insert(TetId t) {
+        auto it = std::lower_bound(tets_.begin(), tets_.end(), t);
+        if (it != tets_.end() && *it == t) return false;
+        tets_.insert(it, t);
+        return true;
+    }
+    void insert_all(std::span<const TetId> ts) {
+        for (TetId t : ts) insert(t);
+    }
+    [[nodiscard]] std::size_t size() const { return tets_.size(); }
+    [[nodiscard]] bool empty() const { return tets_.empty(); }
+    [[nodiscard]] const std::vector<TetId>& tets() const { return tets_; }
+    [[nodiscard]] auto begin() const { return tets_.begin(); }
+    [[nodiscard]] auto end() const { return tets_.end(); }
+
+    friend bool operator==(const TetSet&, const TetSet&) = default;
+    friend auto operator<=>(const TetSet&, const TetSet&) = default;
+
+   private:
+    void normalize() {
+        std::sort(tets_.begin(), tets_.end());
+        tets_.erase(std::unique(tets_.begin(), tets_.end()), tets_.end());
+    }
+    std::vector<TetId> tets_;
+};
+
+//! Sum of the absolute volumes of the tets (the paper's alternative criterion).
+inline double set_volume(const TetMesh& mesh, const TetSet& set) {
+    double v = 0;
+    for (TetId t : set) {
+        const auto c = mesh.vertices(t);
+        v += std::abs(signed_volume(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2]),
+                                    mesh.point(c[3])));
+    }
+    return v;
+}
+
+}  // namespace cautery

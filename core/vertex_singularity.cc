@@ -1,0 +1,118 @@
+#include "core/vertex_singularity.h"
+
+#include <algorithm>
+#include <deque>
+
+namespace cautery {
+
+namespace {
+
+// Does t have a surface face containing v (its triangle in v's link touches the link's
+// boundary along an edge)?
+bool touches_surface_at(const TetMesh& mesh, TetId t, VertexId v) {
+    const int iv = mesh.local_index(t, v);
+    for (int f = 0; f < 4; ++f)
+        if (f != iv && mesh.is_surface_face(t, f)) return true;
+    return false;
+}
+
+// The connected components of star(u) minus `removed`, connected through faces containing u.
+std::vector<std::vector<TetId>> star_components(const TetMesh& mesh, VertexId u,
+                                                const TetSet& removed) {
+    std::vector<TetId> star;
+    for (TetId t : mesh.incident_tets(u))
+        if (mesh.alive(t) && !removed.contains(t)) star.push_back(t);
+    std::vector<std::vector<TetId>> components;
+    std::vector<char> seen(star.size(), 0);
+    auto index_of = [&](TetId t) -> std::ptrdiff_t {
+        const auto it = std::find(star.begin(), star.end(), t);
+        return it == star.end() ? -1 : it - star.begin();
+    };
+    for (std::size_t s = 0; s < star.size(); ++s) {
+        if (seen[s]) continue;
+        std::vector<TetId> comp;
+        std::vector<std::size_t> stack{s};
+        seen[s] = 1;
+        while (!stack.empty()) {
+            const TetId t = star[stack.back()];
+            stack.pop_back();
+            comp.push_back(t);
+            const int iu = mesh.local_index(t, u);
+            for (int f = 0; f < 4; ++f) {
+                if (f == iu) continue;
+                const TetId n = mesh.neighbor(t, f);
+                if (!n.valid()) continue;
+                const auto idx = index_of(n);
+                if (idx >= 0 && !seen[static_cast<std::size_t>(idx)]) {
+                    seen[static_cast<std::size_t>(idx)] = 1;
+                    stack.push_back(static_cast<std::size_t>(idx));
+                }
+            }
+        }
+        components.push_back(std::move(comp));
+    }
+    return components;
+}
+
+// 3.4.2's additional heuristic: the path may split the star of one of the vertices it touches
+// into components; try the path extended with each component.
+void offer_extended_paths(const TetMesh& mesh, TetId target, const TetSet& path,
+                          const SolverOptions& options, BestCandidate& best) {
+    std::vector<VertexId> verts;
+    for (VertexId v : mesh.vertices(target)) verts.push_back(v);  // the target's first
+    for (TetId t : path)
+        for (VertexId v : mesh.vertices(t))
+            if (std::find(verts.begin(), verts.end(), v) == verts.end()) verts.push_back(v);
+    for (VertexId u : verts) {
+        const auto comps = star_components(mesh, u, path);
+        if (comps.size() < 2) continue;
+        for (const auto& comp : comps) {
+            TetSet extended = path;
+            extended.insert_all(comp);
+            if (options.restrict_to_target_vertices && !is_local(mesh, target, extended)) continue;
+            best.offer(std::move(extended), Strategy::extended_path);
+        }
+    }
+}
+
+}  // namespace
+
+void solve_vertex_singularity(const TetMesh& mesh, TetId target, VertexId v,
+                              const SolverOptions& options, BestCandidate& best) {
+    // Breadth-first search in the star of v, through faces that contain v. Each tet that has a
+    // surface face at v ends a candidate path (the tree path back to the target).
+    struct Node {
+        TetId tet;
+        std::size_t parent;  // index into nodes, or npos for the root
+        int depth;           // tets on the path from the target, this one included
+    };
+    constexpr std::size_t npos = static_cast<std::size_t>(-1);
+    std::vector<Node> nodes{{target, npos, 1}};
+    std::vector<TetId> visited{target};
+    std::size_t head = 0;
+    while (head < nodes.size()) {
+        const Node node = nodes[head];
+        const std::size_t self = head++;
+        if (node.tet != target && touches_surface_at(mesh, node.tet, v)) {
+            TetSet path;
+            for (std::size_t i = self; i != npos; i = nodes[i].parent) path.insert(nodes[i].tet);
+            // Paths come in non-decreasing size; extended ones are larger than their path.
+            if (best.settled_below(path.size())) return;
+            if (!best.offer(path, Strategy::simple_path) && options.extended_paths)
+                offer_extended_paths(mesh, target, path, options, best);
+            continue;  // a path leaves the star here; do not search beyond the surface
+        }
+        if (node.depth >= options.max_path_depth) continue;
+        const int iv = mesh.local_index(node.tet, v);
+        for (int f = 0; f < 4; ++f) {
+            if (f == iv) continue;
+            const TetId n = mesh.neighbor(node.tet, f);
+            if (!n.valid() || std::find(visited.begin(), visited.end(), n) != visited.end())
+                continue;
+            visited.push_back(n);
+            nodes.push_back({n, self, node.depth + 1});
+        }
+    }
+}
+
+}  // namespace cautery

@@ -1,0 +1,51 @@
+// Hand-built test meshes: a box of nx*ny*nz unit cells, each split into the six Kuhn
+// tetrahedra around the cell's main diagonal, which conforms across cells. Used by the unit
+// and property tests to build the paper's situations by hand.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+
+#include "core/mesh_data.h"
+
+namespace cautery::testkit {
+
+inline std::uint32_t grid_vertex(int nx, int ny, int x, int y, int z) {
+    return static_cast<std::uint32_t>(x + (nx + 1) * (y + (ny + 1) * z));
+}
+
+//! \brief The tets of cell (x, y, z) are at indices 6 * cell .. 6 * cell + 5, where
+//! cell = x + nx * (y + ny * z).
+inline MeshData grid_mesh(int nx, int ny, int nz) {
+    MeshData m;
+    for (int z = 0; z <= nz; ++z)
+        for (int y = 0; y <= ny; ++y)
+            for (int x = 0; x <= nx; ++x) m.points.push_back({double(x), double(y), double(z)});
+    std::array<int, 3> perm{0, 1, 2};
+    std::array<std::array<int, 3>, 6> perms{};
+    for (int p = 0; p < 6; ++p) {
+        perms[p] = perm;
+        std::next_permutation(perm.begin(), perm.end());
+    }
+    for (int z = 0; z < nz; ++z)
+        for (int y = 0; y < ny; ++y)
+            for (int x = 0; x < nx; ++x)
+                for (const auto& p : perms) {
+                    std::array<int, 3> c{x, y, z};
+                    std::array<std::uint32_t, 4> t{};
+                    t[0] = grid_vertex(nx, ny, c[0], c[1], c[2]);
+                    for (int k = 0; k < 3; ++k) {
+                        ++c[p[k]];
+                        t[k + 1] = grid_vertex(nx, ny, c[0], c[1], c[2]);
+                    }
+                    m.tets.push_back(t);
+                }
+    return m;
+}
+
+inline std::uint32_t grid_cell_first_tet(int nx, int ny, int x, int y, int z) {
+    return static_cast<std::uint32_t>(6 * (x + nx * (y + ny * z)));
+}
+
+}  // namespace cautery::testkit
