@@ -34,6 +34,28 @@ struct ManifoldReport {
 //! form one connected fan. Vertices used by no alive tet are ignored.
 [[nodiscard]] ManifoldReport check_manifold(const MeshData& data);
 
+//! What a vertex link turned out to be.
+enum class LinkKind {
+    empty,   //!< the vertex is used by no alive tet
+    sphere,  //!< inner vertex: closed, connected, unpinched, Euler characteristic 2
+    disk,    //!< surface vertex: one boundary cycle, connected, unpinched, Euler characteristic 1
+    other,   //!< anything else (the vertex is a singularity)
+};
+
+//! \brief The combinatorics of one vertex link, as computed by the checker (for tests/tools).
+//! Counts are of distinct link simplices; `components` counts pieces connected through shared
+//! link edges.
+struct LinkSummary {
+    LinkKind kind = LinkKind::empty;
+    int vertices = 0, edges = 0, triangles = 0;
+    int boundary_edges = 0;  //!< link edges in exactly one link triangle
+    int components = 0;      //!< edge-connected components of the link triangles
+    [[nodiscard]] int euler() const { return vertices - edges + triangles; }
+};
+
+//! \brief Builds and classifies the link of `vertex` in the alive tets of `data`.
+[[nodiscard]] LinkSummary describe_link(const MeshData& data, std::uint32_t vertex);
+
 //! \brief The same check restricted to the given vertices and to the edges incident to them
 //! (the "touched region" after a removal).
 [[nodiscard]] ManifoldReport check_manifold_around(const MeshData& data,
