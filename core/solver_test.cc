@@ -1,0 +1,248 @@
+// The solver (3.4) on hand-built situations and on carved grids, judged by the independent
+// validator and by the exact solver.
+#include "core/solver.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+
+#include "core/exact_solver.h"
+#include "core/manifold_validator.h"
+#include "core/removability.h"
+#include "testkit/grid_mesh.h"
+
+namespace cautery {
+namespace {
+
+using testkit::grid_mesh;
+using testkit::grid_vertex;
+
+// The Kuhn tet of cell c for axis order p: corners c, c+e_p0, c+e_p0+e_p1, c+(1,1,1).
+TetId kuhn_tet(const TetMesh& m, int nx, int ny, std::array<int, 3> c, std::array<int, 3> p) {
+    std::array<VertexId, 4> want{};
+    want[0] = VertexId(grid_vertex(nx, ny, c[0], c[1], c[2]));
+    for (int k = 0; k < 3; ++k) {
+        ++c[p[k]];
+        want[k + 1] = VertexId(grid_vertex(nx, ny, c[0], c[1], c[2]));
+    }
+    for (TetId t : m.incident_tets(want[0])) {
+        int hits = 0;
+        for (VertexId v : want) hits += m.contains(t, v) ? 1 : 0;
+        if (hits == 4) return t;
+    }
+    return kNoTet;
+}
+
+ManifoldReport validate_after(const TetMesh& m, std::span<const TetId> removed) {
+    MeshData d = m.to_data();
+    for (TetId t : removed) d.removed_at[t.value()] = 0;
+    return check_manifold(d);
+}
+
+void expect_valid_plan(const TetMesh& m, const Plan& p) {
+    ASSERT_TRUE(p.resolved());
+    EXPECT_TRUE(std::find(p.tets.begin(), p.tets.end(), p.target) != p.tets.end());
+    const auto tv = m.vertices(p.target);
+    for (TetId t : p.tets) {
+        bool local = false;
+        for (VertexId v : tv) local = local || m.contains(t, v);
+        EXPECT_TRUE(local) << "tet " << t.value() << " touches no vertex of the target";
+    }
+    const ManifoldReport r = validate_after(m, p.tets);
+    EXPECT_TRUE(r.ok()) << r.summary();
+}
+
+TEST(Solver, RemovableTetIsASinglePlan) {
+    const TetMesh m = TetMesh::build(grid_mesh(3, 3, 3));
+    const TetId t = kuhn_tet(m, 3, 3, {1, 1, 1}, {0, 1, 2});  // all corners inside
+    ASSERT_TRUE(t.valid());
+    const Plan p = solve(m, t);
+    EXPECT_EQ(p.strategy, Strategy::single);
+    EXPECT_EQ(p.tets, std::vector<TetId>{t});
+    EXPECT_EQ(p.classification.kind, SingularityKind::none);
+    EXPECT_EQ(p.classification.surface_faces, 0);
+}
+
+// Figure 2, right: a tet with one face on the top of a 2x2x1 slab whose opposite corner is the
+// centre of the bottom. Removing it alone would pierce the link of that corner.
+TEST(Solver, VertexSingularityFigure2) {
+    const TetMesh m = TetMesh::build(grid_mesh(2, 2, 1));
+    const TetId t = kuhn_tet(m, 2, 2, {1, 1, 0}, {2, 0, 1});
+    ASSERT_TRUE(t.valid());
+    const VertexId bottom_centre(grid_vertex(2, 2, 1, 1, 0));
+    const Classification c = classify(m, t);
+    EXPECT_EQ(c.surface_faces, 1);
+    ASSERT_EQ(c.kind, SingularityKind::vertex);
+    EXPECT_EQ(c.vertex, bottom_centre);
+    const TetId one[] = {t};
+    const ManifoldReport naive = validate_after(m, one);
+    ASSERT_FALSE(naive.ok());
+    bool names_vertex = false;
+    for (const auto& vp : naive.vertices) names_vertex = names_vertex || vp.vertex == bottom_centre.value();
+    EXPECT_TRUE(names_vertex) << naive.summary();
+
+    for (SolverMode mode : {SolverMode::paper, SolverMode::full}) {
+        SolverOptions o;
+        o.mode = mode;
+        const Plan p = solve(m, t, o);
+        expect_valid_plan(m, p);
+        EXPECT_TRUE(p.strategy == Strategy::simple_path || p.strategy == Strategy::extended_path)
+            << to_string(p.strategy);
+        // Every planned tet is in the star of the singular vertex for a simple path.
+        if (p.strategy == Strategy::simple_path)
+            for (TetId x : p.tets) EXPECT_TRUE(m.contains(x, bottom_centre));
+        const ExactResult ex = solve_exact(m, t);
+        ASSERT_TRUE(ex.found && ex.complete);
+        EXPECT_GE(p.tets.size(), ex.tets.size());
+    }
+}
+
+// Figure 2, left: the six Kuhn tets of one cube share its diagonal. Remove one: the diagonal
+// becomes a surface edge, and the tet opposite in the fan can no longer go alone.
+TEST(Solver, EdgeSingularityFigure2) {
+    TetMesh m = TetMesh::build(grid_mesh(1, 1, 1));
+    // Around the diagonal: (012) (021) (201) (210) (120) (102), cyclically.
+    const std::array<std::array<int, 3>, 6> ring = {
+        {{0, 1, 2}, {0, 2, 1}, {2, 0, 1}, {2, 1, 0}, {1, 2, 0}, {1, 0, 2}}};
+    std::array<TetId, 6> fan{};
+    for (int i = 0; i < 6; ++i) fan[i] = kuhn_tet(m, 1, 1, {0, 0, 0}, ring[i]);
+    const Edge diagonal(VertexId(grid_vertex(1, 1, 0, 0, 0)), VertexId(grid_vertex(1, 1, 1, 1, 1)));
+    EXPECT_TRUE(is_removable(m, fan[0]));
+    m.remove(fan[0], 0);
+    EXPECT_TRUE(m.is_surface_edge(diagonal));
+
+    const TetId middle = fan[3];
+    const Classification c = classify(m, middle);
+    EXPECT_EQ(c.surface_faces, 2);
+    ASSERT_EQ(c.kind, SingularityKind::edge);
+    EXPECT_EQ(c.edge, diagonal);
+    const TetId one[] = {middle};
+    const ManifoldReport naive = validate_after(m, one);
+    ASSERT_FALSE(naive.ok());
+    bool names_edge = false;
+    for (const auto& ep : naive.edges)
+        names_edge = names_edge || (ep.a == diagonal.a.value() && ep.b == diagonal.b.value());
+    EXPECT_TRUE(names_edge) << naive.summary();
+
+    const Plan p = solve(m, middle);
+    expect_valid_plan(m, p);
+    EXPECT_EQ(p.strategy, Strategy::half_adjacency);
+    // Either side of the split fan: {1, 2, 3} or {3, 4, 5}.
+    std::vector<TetId> side_a{fan[1], fan[2], fan[3]}, side_b{fan[3], fan[4], fan[5]};
+    std::sort(side_a.begin(), side_a.end());
+    std::sort(side_b.begin(), side_b.end());
+    EXPECT_TRUE(p.tets == side_a || p.tets == side_b);
+
+    // Next to the end of the fan the sides are 2 and 4 tets: the smaller one is taken.
+    const Plan q = solve(m, fan[2]);
+    expect_valid_plan(m, q);
+    EXPECT_EQ(q.tets.size(), 2u);
+}
+
+// Beyond the paper: no surface face, yet corners on the surface.
+TEST(Solver, ZeroSurfaceFaceCases) {
+    const TetMesh m = TetMesh::build(grid_mesh(3, 3, 3));
+    // One corner on the x = 0 side: the same vertex singularity as 3.4.2.
+    const TetId one_vertex = kuhn_tet(m, 3, 3, {0, 1, 1}, {0, 1, 2});
+    const Classification c1 = classify(m, one_vertex);
+    EXPECT_EQ(c1.surface_faces, 0);
+    ASSERT_EQ(c1.kind, SingularityKind::vertex);
+    EXPECT_EQ(c1.vertex, VertexId(grid_vertex(3, 3, 0, 1, 1)));
+    expect_valid_plan(m, solve(m, one_vertex));
+
+    // An edge on the x = 0 side: several singularities at once.
+    const TetId along_edge = kuhn_tet(m, 3, 3, {0, 1, 1}, {1, 0, 2});
+    const Classification c2 = classify(m, along_edge);
+    EXPECT_EQ(c2.surface_faces, 0);
+    ASSERT_EQ(c2.kind, SingularityKind::multiple);
+    EXPECT_EQ(c2.surface_vertices.size(), 2u);
+    ASSERT_EQ(c2.surface_edges.size(), 1u);
+    EXPECT_EQ(c2.surface_edges[0], Edge(VertexId(grid_vertex(3, 3, 0, 1, 1)),
+                                        VertexId(grid_vertex(3, 3, 0, 2, 1))));
+    SolverOptions paper;
+    paper.mode = SolverMode::paper;
+    EXPECT_FALSE(solve(m, along_edge, paper).resolved());
+    expect_valid_plan(m, solve(m, along_edge));
+}
+
+TEST(Solver, ApplyIsAllOrNothing) {
+    TetMesh m = TetMesh::build(grid_mesh(2, 2, 1));
+    const TetMesh before = m;
+    const TetId t = kuhn_tet(m, 2, 2, {1, 1, 0}, {2, 0, 1});
+    Plan p = solve(m, t);
+    ASSERT_TRUE(p.resolved());
+    ASSERT_GE(p.tets.size(), 2u);
+    // Stale: one tet of the plan died meanwhile. Nothing else may change.
+    TetMesh stale = m;
+    stale.remove(p.tets.back(), 0);
+    const TetMesh stale_before = stale;
+    EXPECT_FALSE(apply_plan(stale, p, 1));
+    EXPECT_TRUE(stale == stale_before);
+    // Duplicates and unresolved plans are refused too.
+    Plan dup = p;
+    dup.tets.push_back(dup.tets.front());
+    EXPECT_FALSE(apply_plan(m, dup, 1));
+    Plan none = p;
+    none.strategy = Strategy::unresolved;
+    EXPECT_FALSE(apply_plan(m, none, 1));
+    EXPECT_TRUE(m == before);
+    // A good plan applies whole, and undoes exactly.
+    EXPECT_TRUE(apply_plan(m, p, 4));
+    for (TetId x : p.tets) EXPECT_EQ(m.removed_at(x), 4);
+    undo_plan(m, p);
+    EXPECT_TRUE(m == before);
+}
+
+struct CarveStats {
+    std::map<Strategy, int> strategies;
+    int steps = 0, unresolved = 0, gap_checked = 0;
+};
+
+void carve_and_check(TetMesh& m, unsigned seed, int steps, SolverMode mode, CarveStats& stats) {
+    std::mt19937 rng(seed);
+    SolverOptions o;
+    o.mode = mode;
+    for (int s = 0; s < steps && m.num_alive_tets() > 0; ++s) {
+        const TetId t(static_cast<std::uint32_t>(rng() % m.num_tets()));
+        if (!m.alive(t)) continue;
+        const Plan p = solve(m, t, o);
+        ++stats.steps;
+        ++stats.strategies[p.strategy];
+        if (!p.resolved()) {
+            ++stats.unresolved;
+            const TetMesh before = m;
+            EXPECT_FALSE(apply_plan(m, p, s));
+            EXPECT_TRUE(m == before);
+            continue;
+        }
+        if (p.strategy != Strategy::single) {
+            const ExactResult ex = solve_exact(m, t);
+            if (ex.complete) {
+                ++stats.gap_checked;
+                // A complete search proves there is no removable set within its bound (6).
+                if (p.tets.size() <= 6) {
+                    ASSERT_TRUE(ex.found) << "heuristic found a set the exact search missed";
+                }
+                if (ex.found) EXPECT_GE(p.tets.size(), ex.tets.size());
+            }
+        }
+        expect_valid_plan(m, p);
+        ASSERT_TRUE(apply_plan(m, p, s));
+    }
+}
+
+TEST(Solver, CarvingGridsStaysManifold) {
+    CarveStats stats;
+    for (unsigned seed = 1; seed <= 8; ++seed) {
+        TetMesh m = TetMesh::build(grid_mesh(3 + static_cast<int>(seed % 2), 3, 2));
+        carve_and_check(m, seed, 60, seed % 3 == 0 ? SolverMode::paper : SolverMode::full, stats);
+    }
+    EXPECT_GT(stats.strategies[Strategy::single], 0);
+    EXPECT_GT(stats.strategies[Strategy::simple_path], 0);
+    EXPECT_GT(stats.strategies[Strategy::half_adjacency] + stats.strategies[Strategy::whole_adjacency], 0);
+    EXPECT_GT(stats.gap_checked, 0);
+}
+
+}  // namespace
+}  // namespace cautery
