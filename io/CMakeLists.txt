@@ -1,0 +1,25 @@
+# io: mesh file readers and writers (Gmsh, VTK legacy, VTK XML .vtu, TetGen, MEDIT).
+# Standard library only; every reader works on an in-memory buffer so fuzzers can drive it.
+file(GLOB CAUTERY_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+list(FILTER CAUTERY_IO_SOURCES EXCLUDE REGEX "_test\\.cc$")
+add_library(cautery_io ${CAUTERY_IO_SOURCES})
+add_library(cautery::io ALIAS cautery_io)
+target_link_libraries(cautery_io PUBLIC cautery::core)
+target_include_directories(cautery_io PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(cautery_io PUBLIC cxx_std_20)
+set_target_properties(cautery_io PROPERTIES EXPORT_NAME io POSITION_INDEPENDENT_CODE ON)
+
+install(TARGETS cautery_io EXPORT cauteryTargets ARCHIVE DESTINATION lib)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION include/io FILES_MATCHING PATTERN "*.h")
+
+if(CAUTERY_TESTS)
+  file(GLOB CAUTERY_IO_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+  if(CAUTERY_IO_TESTS)
+    add_executable(io_tests ${CAUTERY_IO_TESTS})
+    target_link_libraries(io_tests PRIVATE cautery::io GTest::gtest_main)
+    target_compile_definitions(io_tests PRIVATE CAUTERY_DATA_DIR="${CAUTERY_DATA_DIR}")
+    gtest_discover_tests(io_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+  endif()
+endif()
