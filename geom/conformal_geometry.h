@@ -1,0 +1,52 @@
+// The geometric half of conformality (definition 2.1 of the paper), judged with exact
+// predicates: every alive tet has a non-empty interior, and every inner face separates its two
+// tets. Together with core's check_conformal_combinatorial this is the full conformality check.
+// CGAL is an implementation detail: nothing here exposes it.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/conformal_validator.h"
+#include "core/geometry.h"
+#include "core/mesh_data.h"
+
+namespace cautery {
+
+//! \brief Exact sign of the orientation determinant det[b-a, c-a, d-a]: +1 when d lies on the
+//! positive side of the plane through a, b, c (the same sign convention as signed_volume()),
+//! -1 on the negative side, 0 when the four points are exactly coplanar. The coordinates are
+//! taken as the exact values of their doubles. Precondition: all coordinates are finite.
+[[nodiscard]] int orientation_sign(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
+
+struct GeometryReport {
+    std::vector<ConformalProblem> problems;  //!< tets involved and the reason
+    [[nodiscard]] bool ok() const { return problems.empty(); }
+    //! One line per problem, for people.
+    [[nodiscard]] std::string summary() const;
+};
+
+//! \brief Checks the alive tets of `data` (removed_at < 0, or all when removed_at is empty):
+//!  * every tet has non-zero volume (its four points are not exactly coplanar);
+//!  * for every inner face (a face shared by exactly two alive tets) the two opposite vertices
+//!    lie strictly on opposite sides of the face's plane.
+//! Tets with a point whose coordinates are not finite are reported and skipped. Tets with an
+//! out-of-range vertex index are skipped silently, and faces in more than two tets are not
+//! judged: both are check_conformal_combinatorial's to report. Tets repeating a vertex are
+//! reported as flat. A flat tet takes no part in the face test (it is reported already).
+//! This is the local half of "two tets meet only in a common face, edge or vertex": it does
+//! not look for overlaps between tets that share no face (a mesh folded back onto itself far
+//! away), which would need a global intersection search.
+[[nodiscard]] GeometryReport check_geometry(const MeshData& data);
+
+//! \brief check_conformal_combinatorial followed by check_geometry, in one report.
+[[nodiscard]] ConformalReport check_conformal(const MeshData& data);
+
+//! \brief Whether `data` is conformal: combinatorially and geometrically.
+[[nodiscard]] bool is_conformal(const MeshData& data);
+
+//! \brief check_conformal(data).summary(): empty when conformal, else one line per problem.
+[[nodiscard]] std::string conformal_summary(const MeshData& data);
+
+}  // namespace cautery
