@@ -246,3 +246,53 @@ TEST(Solver, CarvingGridsStaysManifold) {
 
 }  // namespace
 }  // namespace cautery
+
+namespace cautery {
+namespace {
+
+// Figure 3: a target with no local solution. This carved 2x3x2 grid (the removed tets are
+// data, found once by a seeded search) leaves tet 70 with an edge singularity that no set of
+// tets within the stars of its vertices can mend. Brute force over every such set, judged by
+// the independent validator, proves it; the solver must then return an unresolved plan.
+TEST(Solver, NoLocalSolutionFigure3) {
+    MeshData d = testkit::grid_mesh(2, 3, 2);
+    d.removed_at.assign(d.tets.size(), -1);
+    for (int t : {0,  1,  2,  4,  5,  6,  8,  9,  11, 12, 13, 14, 15, 17, 18, 19, 20,
+                  21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 34, 36, 37, 38, 39,
+                  40, 41, 43, 46, 49, 50, 51, 52, 53, 54, 55, 56, 61, 64, 66, 67})
+        d.removed_at[static_cast<std::size_t>(t)] = 0;
+    ASSERT_TRUE(check_manifold(d).ok());
+    const TetMesh m = TetMesh::build(d);
+    const TetId target(70);
+    ASSERT_TRUE(m.alive(target));
+    EXPECT_FALSE(is_removable(m, target));
+
+    std::vector<TetId> local;  // alive tets sharing a vertex with the target, target excluded
+    for (std::uint32_t i = 0; i < m.num_tets(); ++i) {
+        const TetId t(i);
+        if (t == target || !m.alive(t)) continue;
+        bool touches = false;
+        for (VertexId v : m.vertices(target)) touches = touches || m.contains(t, v);
+        if (touches) local.push_back(t);
+    }
+    ASSERT_LE(local.size(), 12u);
+    int removable_sets = 0;
+    for (std::uint32_t mask = 0; mask < (1u << local.size()); ++mask) {
+        MeshData trial = d;
+        trial.removed_at[target.value()] = 1;
+        for (std::size_t b = 0; b < local.size(); ++b)
+            if (mask & (1u << b)) trial.removed_at[local[b].value()] = 1;
+        removable_sets += check_manifold(trial).ok() ? 1 : 0;
+    }
+    EXPECT_EQ(removable_sets, 0);
+
+    const Plan p = solve(m, target);
+    EXPECT_FALSE(p.resolved());
+    EXPECT_TRUE(p.tets.empty());
+    TetMesh copy = m;
+    EXPECT_FALSE(apply_plan(copy, p, 1));
+    EXPECT_TRUE(copy == m);
+}
+
+}  // namespace
+}  // namespace cautery

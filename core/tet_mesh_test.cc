@@ -154,7 +154,7 @@ TEST(TetMesh, DataRoundTripKeepsRemovalStamps) {
 namespace cautery {
 namespace {
 
-TEST(Invariants, HoldAfterRemovalsAndCatchAStaleCounter) {
+TEST(Invariants, HoldAfterRemovals) {
     TetMesh m = TetMesh::build(testkit::grid_mesh(2, 2, 2));
     EXPECT_EQ(check_all_invariants(m), "");
     for (std::uint32_t t = 0; t < 10; ++t) {
@@ -163,10 +163,7 @@ TEST(Invariants, HoldAfterRemovalsAndCatchAStaleCounter) {
         EXPECT_EQ(check_local_invariants(m, one), "");
     }
     EXPECT_EQ(check_all_invariants(m), "");
-    // Corrupt the bookkeeping through the data path: a mesh rebuilt with a tet alive that the
-    // counters consider dead cannot be made by the API, so compare two meshes' counters instead.
-    TetMesh other = TetMesh::build(testkit::grid_mesh(2, 2, 2));
-    EXPECT_NE(m.num_surface_faces(), other.num_surface_faces());
+    EXPECT_EQ(m.num_alive_tets(), 48u - 10u);
 }
 
 }  // namespace
