@@ -1,0 +1,564 @@
+// .vtu reader (ascii, inline base64, appended raw/base64; uncompressed) and writer.
+#include "io/vtu.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+#include <vector>
+
+#include "io/base64.h"
+#include "io/binary_codec.h"
+#include "io/number_format.h"
+#include "io/text_scanner.h"
+#include "io/vtk_types.h"
+#include "io/xml_tokenizer.h"
+
+namespace cautery {
+
+namespace {
+
+using io_detail::checked_mul;
+using io_detail::quote;
+using io_detail::Scanner;
+using io_detail::VtkScalarType;
+using io_detail::XmlEvent;
+
+constexpr std::uint64_t kMaxPoints = std::numeric_limits<std::uint32_t>::max();
+constexpr std::int64_t kVtkTetra = 10;
+
+struct TextPiece {
+    std::string_view text;
+    std::size_t line;
+};
+
+struct ArrayInfo {
+    bool present = false;
+    std::string name, type, format;
+    std::uint64_t components = 1;
+    std::uint64_t offset = 0;
+    bool has_offset = false;
+    std::size_t line = 0;
+    std::vector<TextPiece> text;
+
+    [[nodiscard]] std::string label() const { return "DataArray " + quote(name); }
+};
+
+struct PieceInfo {
+    std::uint64_t num_points = 0, num_cells = 0;
+    std::size_t line = 0;
+    ArrayInfo points, connectivity, offsets, types, removed_at;
+};
+
+class VtuReader {
+   public:
+    VtuReader(std::string_view text, const std::string& name) : x_(text, name) {}
+
+    ReadResult run() {
+        parse();
+        if (!saw_grid_) x_.fail(x_.line(), "missing <UnstructuredGrid>");
+        if (pieces_.empty()) x_.fail(x_.line(), "no <Piece> in <UnstructuredGrid>");
+        for (const PieceInfo& p : pieces_) assemble(p);
+        if (any_removed_)
+            r_.mesh.removed_at = std::move(removed_);
+        r_.format = any_binary_ ? "vtu-binary" : "vtu-ascii";
+        return std::move(r_);
+    }
+
+   private:
+    // --- the XML walk -----------------------------------------------------------------
+
+    void parse() {
+        for (;;) {
+            XmlEvent ev = x_.next();
+            switch (ev.kind) {
+                case XmlEvent::Kind::kEof:
+                    if (!stack_.empty())
+                        x_.fail(ev.line, "unexpected end of file inside <" +
+                                             std::string(stack_.back()) + ">");
+                    if (!root_done_) x_.fail(ev.line, "not a VTK XML file (no <VTKFile>)");
+                    return;
+                case XmlEvent::Kind::kText:
+                    if (current_ != nullptr) current_->text.push_back({ev.text, ev.line});
+                    break;
+                case XmlEvent::Kind::kStart:
+                    start(ev);
+                    if (have_appended_) return;  // the rest is data, not XML
+                    if (ev.self_closing)
+                        end_of(ev.name);
+                    else
+                        stack_.push_back(ev.name);
+                    break;
+                case XmlEvent::Kind::kEnd:
+                    if (stack_.empty())
+                        x_.fail(ev.line, "unexpected </" + std::string(ev.name) + ">");
+                    if (stack_.back() != ev.name)
+                        x_.fail(ev.line, "mismatched </" + std::string(ev.name) +
+                                             ">, expected </" + std::string(stack_.back()) +
+                                             ">");
+                    end_of(ev.name);
+                    stack_.pop_back();
+                    if (stack_.empty()) root_done_ = true;
+                    break;
+            }
+        }
+    }
+
+    void end_of(std::string_view name) {
+        if (name == "DataArray") current_ = nullptr;
+    }
+
+    std::uint64_t count_attribute(const XmlEvent& ev, std::string_view key, bool required,
+                                  std::uint64_t fallback) {
+        const std::string* v = ev.attribute(key);
+        if (v == nullptr) {
+            if (required)
+                x_.fail(ev.line, "<" + std::string(ev.name) + "> lacks attribute " +
+                                     std::string(key));
+            return fallback;
+        }
+        std::uint64_t out = 0;
+        const auto [ptr, ec] = std::from_chars(v->data(), v->data() + v->size(), out);
+        if (ec != std::errc() || ptr != v->data() + v->size() || v->empty())
+            x_.fail(ev.line, "bad " + std::string(key) + " " + quote(*v));
+        return out;
+    }
+
+    void start(const XmlEvent& ev) {
+        if (current_ != nullptr)
+            x_.fail(ev.line, "unexpected <" + std::string(ev.name) + "> inside <DataArray>");
+        if (stack_.empty()) {
+            if (root_done_) x_.fail(ev.line, "content after the root element");
+            if (ev.name != "VTKFile")
+                x_.fail(ev.line, "not a VTK XML file (root element <" + std::string(ev.name) +
+                                     ">)");
+            vtk_file(ev);
+            return;
+        }
+        const std::string_view parent = stack_.back();
+        const std::string_view grandparent =
+            stack_.size() >= 2 ? stack_[stack_.size() - 2] : std::string_view{};
+        if (ev.name == "UnstructuredGrid" && parent == "VTKFile") {
+            saw_grid_ = true;
+        } else if (ev.name == "Piece" && parent == "UnstructuredGrid") {
+            PieceInfo p;
+            p.line = ev.line;
+            p.num_points = count_attribute(ev, "NumberOfPoints", true, 0);
+            p.num_cells = count_attribute(ev, "NumberOfCells", true, 0);
+            pieces_.push_back(std::move(p));
+        } else if (ev.name == "DataArray" && grandparent == "Piece") {
+            data_array(ev, parent);
+        } else if (ev.name == "AppendedData" && parent == "VTKFile") {
+            appended(ev);
+        }
+    }
+
+    void vtk_file(const XmlEvent& ev) {
+        const std::string* type = ev.attribute("type");
+        if (type == nullptr) x_.fail(ev.line, "<VTKFile> lacks attribute type");
+        if (*type != "UnstructuredGrid")
+            x_.fail(ev.line, "unsupported VTK XML type " + quote(*type) +
+                                 " (only UnstructuredGrid)");
+        if (const std::string* c = ev.attribute("compressor"); c != nullptr && !c->empty())
+            x_.fail(ev.line, "compressed .vtu not supported (compressor " + quote(*c) + ")");
+        if (const std::string* bo = ev.attribute("byte_order")) {
+            if (*bo == "BigEndian")
+                big_endian_ = true;
+            else if (*bo != "LittleEndian")
+                x_.fail(ev.line, "bad byte_order " + quote(*bo));
+        }
+        if (const std::string* ht = ev.attribute("header_type")) {
+            if (*ht == "UInt64")
+                header_size_ = 8;
+            else if (*ht != "UInt32")
+                x_.fail(ev.line, "unsupported header_type " + quote(*ht));
+        }
+    }
+
+    void data_array(const XmlEvent& ev, std::string_view parent) {
+        PieceInfo& p = pieces_.back();
+        const std::string* name_attr = ev.attribute("Name");
+        const std::string name = name_attr ? *name_attr : std::string();
+        ArrayInfo* slot = nullptr;
+        if (parent == "Points") {
+            slot = &p.points;
+            if (slot->present) return;  // one coordinate array per <Points>; ignore others
+        } else if (parent == "Cells") {
+            if (name == "connectivity") slot = &p.connectivity;
+            if (name == "offsets") slot = &p.offsets;
+            if (name == "types") slot = &p.types;
+        } else if (parent == "CellData" && name == "removed_at") {
+            slot = &p.removed_at;
+        }
+        if (slot == nullptr) return;
+        if (slot->present) x_.fail(ev.line, "second DataArray " + quote(name) + " in <Piece>");
+        ArrayInfo& a = *slot;
+        a.present = true;
+        a.line = ev.line;
+        a.name = parent == "Points" && name.empty() ? "Points" : name;
+        const std::string* type = ev.attribute("type");
+        if (type == nullptr) x_.fail(ev.line, a.label() + " lacks attribute type");
+        a.type = *type;
+        const std::string* format = ev.attribute("format");
+        a.format = format ? *format : "ascii";
+        a.components = count_attribute(ev, "NumberOfComponents", false, 1);
+        a.has_offset = ev.attribute("offset") != nullptr;
+        a.offset = count_attribute(ev, "offset", false, 0);
+        current_ = ev.self_closing ? nullptr : &a;
+    }
+
+    void appended(const XmlEvent& ev) {
+        const std::string* enc = ev.attribute("encoding");
+        if (enc == nullptr || *enc == "raw")
+            appended_base64_ = false;
+        else if (*enc == "base64")
+            appended_base64_ = true;
+        else
+            x_.fail(ev.line, "unsupported AppendedData encoding " + quote(*enc));
+        const std::string_view text = x_.text();
+        const std::size_t mark = text.find('_', x_.position());
+        if (mark == std::string_view::npos)
+            x_.fail(ev.line, "<AppendedData> without its '_' marker");
+        appended_ = text.substr(mark + 1);
+        appended_line_ = ev.line;
+        have_appended_ = true;
+    }
+
+    // --- array payloads ---------------------------------------------------------------
+
+    VtkScalarType type_of(const ArrayInfo& a) {
+        const auto t = io_detail::xml_vtk_type(a.type);
+        if (!t) x_.fail(a.line, a.label() + " has unsupported type " + quote(a.type));
+        return *t;
+    }
+
+    // Exactly `count` values of `t` in binary form, from inline base64 or appended data.
+    std::string_view payload(const ArrayInfo& a, const VtkScalarType& t, std::uint64_t count) {
+        const auto want = checked_mul(count, t.size);
+        if (!want) x_.fail(a.line, a.label() + " is too large");
+        std::string_view header_and_data;
+        if (a.format == "binary") {
+            buffer_.clear();
+            io_detail::Base64Decoder dec;
+            for (const TextPiece& piece : a.text) {
+                bool bad = false;
+                const std::size_t at = dec.feed(piece.text, buffer_, bad);
+                if (bad) {
+                    const std::string_view before = piece.text.substr(0, at);
+                    const std::size_t line =
+                        piece.line + static_cast<std::size_t>(
+                                         std::count(before.begin(), before.end(), '\n'));
+                    x_.fail(line, "invalid base64 character " + quote(piece.text.substr(at, 1)) +
+                                      " in " + a.label());
+                }
+            }
+            if (!dec.finish(buffer_)) x_.fail(a.line, "truncated base64 data in " + a.label());
+            header_and_data = buffer_;
+        } else {
+            if (!have_appended_)
+                x_.fail(a.line, a.label() + " refers to appended data, but there is no "
+                                            "<AppendedData>");
+            if (!a.has_offset) x_.fail(a.line, a.label() + " lacks attribute offset");
+            if (a.offset > appended_.size())
+                x_.fail(a.line, a.label() + " offset " + std::to_string(a.offset) +
+                                    " is beyond the appended data");
+            const std::string_view from = appended_.substr(static_cast<std::size_t>(a.offset));
+            if (appended_base64_) {
+                buffer_.clear();
+                io_detail::Base64Decoder dec;
+                bool bad = false;
+                std::size_t used = dec.feed(from, buffer_, bad, header_size_);
+                if (!bad && buffer_.size() >= header_size_) {
+                    const std::uint64_t n =
+                        io_detail::load_uint(buffer_.data(), header_size_, big_endian_);
+                    if (n <= from.size())  // base64 never holds more bytes than characters
+                        dec.feed(from.substr(used), buffer_, bad,
+                                 header_size_ + static_cast<std::size_t>(n));
+                }
+                if (bad) x_.fail(appended_line_, "invalid base64 in appended data of " + a.label());
+                dec.finish(buffer_);
+                header_and_data = buffer_;
+            } else {
+                header_and_data = from;
+            }
+        }
+        if (header_and_data.size() < header_size_)
+            x_.fail(a.line, a.label() + " is shorter than its " +
+                                std::to_string(header_size_) + "-byte header");
+        const std::uint64_t n =
+            io_detail::load_uint(header_and_data.data(), header_size_, big_endian_);
+        const std::string_view data = header_and_data.substr(header_size_);
+        const bool inline_data = a.format == "binary";
+        if (n > data.size() || (inline_data && n < data.size()))
+            x_.fail(a.line, a.label() + " header announces " + std::to_string(n) +
+                                " bytes, but " + std::to_string(data.size()) + " follow");
+        if (n != *want)
+            x_.fail(a.line, a.label() + " holds " + std::to_string(n) + " bytes, expected " +
+                                std::to_string(count) + " values of " + std::to_string(t.size) +
+                                " bytes");
+        return data.substr(0, static_cast<std::size_t>(n));
+    }
+
+    // Calls f(index, value, line) for the `count` values of `a`; T is int64 or double.
+    template <class T, class F>
+    void values(const ArrayInfo& a, std::uint64_t count, F f) {
+        constexpr bool kInt = std::is_same_v<T, std::int64_t>;
+        const VtkScalarType t = type_of(a);
+        if (kInt && t.is_float)
+            x_.fail(a.line, a.label() + " must have an integer type, not " + a.type);
+        if (a.format == "ascii") {
+            std::uint64_t i = 0;
+            for (const TextPiece& piece : a.text) {
+                Scanner sc(piece.text, x_.name(), false, piece.line);
+                while (const auto tok = sc.try_token()) {
+                    if (i >= count)
+                        sc.fail_here(a.label() + " has more than " + std::to_string(count) +
+                                     " values");
+                    if constexpr (kInt)
+                        f(i, sc.parse_int(*tok, "value"), sc.token_line());
+                    else
+                        f(i, sc.parse_double(*tok, "value"), sc.token_line());
+                    ++i;
+                }
+            }
+            if (i != count)
+                x_.fail(a.line, a.label() + " has " + std::to_string(i) + " values, expected " +
+                                    std::to_string(count));
+            return;
+        }
+        if (a.format != "binary" && a.format != "appended")
+            x_.fail(a.line, a.label() + " has unknown format " + quote(a.format));
+        any_binary_ = true;
+        const std::string_view data = payload(a, t, count);
+        for (std::uint64_t i = 0; i < count; ++i) {
+            const char* p = data.data() + i * t.size;
+            std::int64_t iv = 0;
+            if (t.is_float) {
+                const double d = io_detail::load_float(p, t.size, big_endian_);
+                if (!std::isfinite(d)) x_.fail(a.line, "non-finite value in " + a.label());
+                if constexpr (!kInt) f(i, d, a.line);
+                continue;
+            }
+            if (!io_detail::load_int(p, t, big_endian_, iv))
+                x_.fail(a.line, "value out of range in " + a.label());
+            f(i, static_cast<T>(iv), a.line);
+        }
+    }
+
+    std::size_t reserve_cap(const ArrayInfo& a, std::uint64_t count) const {
+        std::uint64_t bytes = 0;
+        for (const TextPiece& piece : a.text) bytes += piece.text.size();
+        if (a.format == "appended") bytes = appended_.size();
+        return static_cast<std::size_t>(std::min(count, bytes / 2 + 1));
+    }
+
+    // --- assembly ---------------------------------------------------------------------
+
+    void assemble(const PieceInfo& p) {
+        auto& mesh = r_.mesh;
+        const std::uint64_t base = mesh.points.size();
+        const std::uint64_t np = p.num_points, nc = p.num_cells;
+        if (np > kMaxPoints - base)
+            x_.fail(p.line, "too many points (" + std::to_string(np) + ")");
+        if (np > 0 && !p.points.present)
+            x_.fail(p.line, "<Piece> with " + std::to_string(np) + " points has no <Points>");
+        if (p.points.present) {
+            if (p.points.components != 3)
+                x_.fail(p.points.line, "Points must have 3 components, not " +
+                                           std::to_string(p.points.components));
+            mesh.points.reserve(mesh.points.size() + reserve_cap(p.points, np));
+            Point3 q;
+            values<double>(p.points, 3 * np, [&](std::uint64_t i, double v, std::size_t) {
+                (i % 3 == 0 ? q.x : i % 3 == 1 ? q.y : q.z) = v;
+                if (i % 3 == 2) mesh.points.push_back(q);
+            });
+        }
+        if (nc == 0) return;
+        for (const ArrayInfo* a : {&p.connectivity, &p.offsets, &p.types})
+            if (!a->present)
+                x_.fail(p.line, "<Cells> lacks the DataArray " +
+                                    std::string(a == &p.offsets        ? "'offsets'"
+                                                : a == &p.connectivity ? "'connectivity'"
+                                                                       : "'types'"));
+        std::vector<std::uint64_t> off;
+        off.reserve(reserve_cap(p.offsets, nc));
+        values<std::int64_t>(p.offsets, nc, [&](std::uint64_t, std::int64_t v, std::size_t line) {
+            const std::int64_t prev = off.empty() ? 0 : static_cast<std::int64_t>(off.back());
+            if (v < prev)
+                x_.fail(line, "offset " + std::to_string(v) + " is smaller than the one before");
+            off.push_back(static_cast<std::uint64_t>(v));
+        });
+        std::vector<std::uint32_t> conn;
+        conn.reserve(reserve_cap(p.connectivity, off.back()));
+        values<std::int64_t>(p.connectivity, off.back(),
+                             [&](std::uint64_t, std::int64_t v, std::size_t line) {
+                                 if (v < 0 || static_cast<std::uint64_t>(v) >= np)
+                                     x_.fail(line, "connectivity refers to point " +
+                                                       std::to_string(v) + ", but the piece has " +
+                                                       std::to_string(np) + " points");
+                                 conn.push_back(static_cast<std::uint32_t>(v + base));
+                             });
+        std::vector<std::uint64_t> tet_cells;
+        values<std::int64_t>(p.types, nc, [&](std::uint64_t i, std::int64_t v, std::size_t line) {
+            if (v != kVtkTetra) {
+                ++r_.skipped_elements;
+                return;
+            }
+            const std::uint64_t begin = i == 0 ? 0 : off[i - 1];
+            const std::uint64_t size = off[i] - begin;
+            if (size != 4)
+                x_.fail(line, "cell " + std::to_string(i) + " has type 10 (tetra) but " +
+                                  std::to_string(size) + " points");
+            mesh.tets.push_back({conn[begin], conn[begin + 1], conn[begin + 2], conn[begin + 3]});
+            tet_cells.push_back(i);
+        });
+        if (!p.removed_at.present) {
+            removed_.insert(removed_.end(), tet_cells.size(), -1);
+            return;
+        }
+        any_removed_ = true;
+        if (p.removed_at.components != 1)
+            x_.fail(p.removed_at.line, "removed_at must have 1 component");
+        std::vector<std::int32_t> per_cell;
+        per_cell.reserve(reserve_cap(p.removed_at, nc));
+        values<std::int64_t>(p.removed_at, nc,
+                             [&](std::uint64_t i, std::int64_t v, std::size_t line) {
+                                 if (v < std::numeric_limits<std::int32_t>::min() ||
+                                     v > std::numeric_limits<std::int32_t>::max())
+                                     x_.fail(line, "removed_at value " + std::to_string(v) +
+                                                       " of cell " + std::to_string(i) +
+                                                       " does not fit in 32 bits");
+                                 per_cell.push_back(static_cast<std::int32_t>(v));
+                             });
+        for (const std::uint64_t c : tet_cells) removed_.push_back(per_cell[c]);
+    }
+
+    io_detail::XmlTokenizer x_;
+    ReadResult r_;
+    std::vector<std::string_view> stack_;
+    std::vector<PieceInfo> pieces_;
+    ArrayInfo* current_ = nullptr;  // the DataArray whose text is being collected
+    bool root_done_ = false, saw_grid_ = false;
+    bool big_endian_ = false;
+    std::size_t header_size_ = 4;
+    bool have_appended_ = false, appended_base64_ = false;
+    std::string_view appended_;
+    std::size_t appended_line_ = 0;
+    bool any_binary_ = false, any_removed_ = false;
+    std::vector<std::int32_t> removed_;  // per tet, across pieces
+    std::string buffer_;                 // decoded base64
+};
+
+// --- writer ---------------------------------------------------------------------------
+
+class VtuWriter {
+   public:
+    VtuWriter(std::string& out, bool binary) : out_(out), binary_(binary) {}
+
+    void begin_array(std::string_view type, std::string_view name, int components) {
+        out_ += "        <DataArray type=\"";
+        out_ += type;
+        out_ += "\" Name=\"";
+        out_ += name;
+        out_ += '"';
+        if (components != 1) {
+            out_ += " NumberOfComponents=\"";
+            io_detail::append_int(out_, components);
+            out_ += '"';
+        }
+        out_ += binary_ ? " format=\"binary\">\n" : " format=\"ascii\">\n";
+        bytes_.clear();
+        in_line_ = 0;
+    }
+
+    // One value; `per_line` values make a line of ascii text.
+    void value(double d, int per_line) {
+        if (binary_) return io_detail::store_double(bytes_, d, false);
+        separator(per_line);
+        io_detail::append_double(out_, d);
+    }
+    void value(std::int64_t v, std::size_t size, int per_line) {
+        if (binary_) return io_detail::store_uint(bytes_, static_cast<std::uint64_t>(v), size, false);
+        separator(per_line);
+        io_detail::append_int(out_, v);
+    }
+
+    void end_array() {
+        if (binary_) {
+            std::string payload;
+            io_detail::store_uint(payload, bytes_.size(), 8, false);
+            payload += bytes_;
+            out_ += "          ";
+            io_detail::base64_encode(payload, out_);
+        }
+        out_ += "\n        </DataArray>\n";
+    }
+
+   private:
+    void separator(int per_line) {
+        if (in_line_ == 0) {
+            out_ += "          ";
+        } else if (in_line_ % per_line == 0) {
+            out_ += "\n          ";
+        } else {
+            out_ += ' ';
+        }
+        ++in_line_;
+    }
+
+    std::string& out_;
+    bool binary_;
+    std::string bytes_;
+    long long in_line_ = 0;
+};
+
+}  // namespace
+
+ReadResult read_vtu(std::string_view text, const std::string& name) {
+    return VtuReader(text, name).run();
+}
+
+std::string to_vtu(const MeshData& mesh, bool binary) {
+    io_detail::check_writable(mesh);
+    std::string out;
+    out.reserve(512 + mesh.points.size() * 64 + mesh.tets.size() * 64);
+    out += "<?xml version=\"1.0\"?>\n";
+    out += "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\"";
+    out += " header_type=\"UInt64\">\n  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"";
+    io_detail::append_int(out, static_cast<std::int64_t>(mesh.points.size()));
+    out += "\" NumberOfCells=\"";
+    io_detail::append_int(out, static_cast<std::int64_t>(mesh.tets.size()));
+    out += "\">\n      <Points>\n";
+    VtuWriter w(out, binary);
+    w.begin_array("Float64", "Points", 3);
+    for (const Point3& p : mesh.points)
+        for (const double c : {p.x, p.y, p.z}) w.value(c, 3);
+    w.end_array();
+    out += "      </Points>\n      <Cells>\n";
+    w.begin_array("Int64", "connectivity", 1);
+    for (const auto& tet : mesh.tets)
+        for (const std::uint32_t v : tet) w.value(static_cast<std::int64_t>(v), 8, 4);
+    w.end_array();
+    w.begin_array("Int64", "offsets", 1);
+    for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+        w.value(static_cast<std::int64_t>(4 * (t + 1)), 8, 10);
+    w.end_array();
+    w.begin_array("UInt8", "types", 1);
+    for (std::size_t t = 0; t < mesh.tets.size(); ++t) w.value(std::int64_t{10}, 1, 20);
+    w.end_array();
+    out += "      </Cells>\n";
+    if (!mesh.removed_at.empty()) {
+        out += "      <CellData Scalars=\"removed_at\">\n";
+        w.begin_array("Int32", "removed_at", 1);
+        for (const std::int32_t r : mesh.removed_at) w.value(std::int64_t{r}, 4, 10);
+        w.end_array();
+        out += "      </CellData>\n";
+    }
+    out += "    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+    return out;
+}
+
+}  // namespace cautery
