@@ -1,0 +1,212 @@
+// Every writer, read back by its reader, gives the same MeshData: points bit for bit
+// (awkward doubles included), tets, and removed_at where the format carries it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <stdexcept>
+
+#include <unistd.h>
+
+#include "io/mesh_io.h"
+#include "io/test_helpers.h"
+
+namespace cautery {
+namespace {
+
+using testing::data_path;
+using testing::same_mesh;
+
+MeshData awkward_mesh() {
+    MeshData m;
+    m.points = {
+        {1e-300, -0.0, 0.1},
+        {1.0 / 3.0, -2.0 / 3.0, 5e-324},  // 5e-324: the smallest subnormal
+        {std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(), 0.0},
+        {123456789.123456789, -1e21, 2.2250738585072014e-308},
+        {0.30000000000000004, 1e16, -7.0},
+        {std::nextafter(1.0, 2.0), std::nextafter(1.0, 0.0), -1e-5},
+    };
+    m.tets = {{0, 1, 2, 3}, {5, 4, 3, 2}, {1, 3, 5, 0}};
+    m.removed_at = {-1, 0, 2147483647};
+    return m;
+}
+
+MeshData without_removed(MeshData m) {
+    m.removed_at.clear();
+    return m;
+}
+
+TEST(RoundTrip, VtkAscii) {
+    const MeshData m = awkward_mesh();
+    const ReadResult r = read_vtk(to_vtk(m), "t.vtk");
+    EXPECT_EQ(r.format, "vtk-ascii");
+    EXPECT_TRUE(same_mesh(r.mesh, m));
+}
+
+TEST(RoundTrip, VtkBinary) {
+    const MeshData m = awkward_mesh();
+    const ReadResult r = read_vtk(to_vtk(m, true), "t.vtk");
+    EXPECT_EQ(r.format, "vtk-binary");
+    EXPECT_TRUE(same_mesh(r.mesh, m));
+}
+
+TEST(RoundTrip, VtuAscii) {
+    const MeshData m = awkward_mesh();
+    const ReadResult r = read_vtu(to_vtu(m), "t.vtu");
+    EXPECT_EQ(r.format, "vtu-ascii");
+    EXPECT_TRUE(same_mesh(r.mesh, m));
+}
+
+TEST(RoundTrip, VtuBinary) {
+    const MeshData m = awkward_mesh();
+    const std::string text = to_vtu(m, true);
+    EXPECT_NE(text.find("format=\"binary\""), std::string::npos);
+    const ReadResult r = read_vtu(text, "t.vtu");
+    EXPECT_EQ(r.format, "vtu-binary");
+    EXPECT_TRUE(same_mesh(r.mesh, m));
+}
+
+TEST(RoundTrip, GmshDropsRemovedAt) {
+    const MeshData m = awkward_mesh();
+    const ReadResult r = read_gmsh(to_gmsh(m), "t.msh");
+    EXPECT_EQ(r.format, "gmsh-2.2");
+    EXPECT_EQ(r.skipped_elements, 0u);
+    EXPECT_TRUE(same_mesh(r.mesh, without_removed(m)));
+}
+
+TEST(RoundTrip, TetgenDropsRemovedAt) {
+    const MeshData m = awkward_mesh();
+    const TetgenText t = to_tetgen(m);
+    const ReadResult r = read_tetgen(t.node, t.ele, "t.node", "t.ele");
+    EXPECT_EQ(r.format, "tetgen");
+    EXPECT_TRUE(same_mesh(r.mesh, without_removed(m)));
+}
+
+TEST(RoundTrip, MeditDropsRemovedAt) {
+    const MeshData m = awkward_mesh();
+    const ReadResult r = read_medit(to_medit(m), "t.mesh");
+    EXPECT_EQ(r.format, "medit");
+    EXPECT_TRUE(same_mesh(r.mesh, without_removed(m)));
+}
+
+TEST(RoundTrip, WithoutRemovedAtStaysEmpty) {
+    const MeshData m = without_removed(awkward_mesh());
+    EXPECT_EQ(to_vtk(m).find("removed_at"), std::string::npos);
+    EXPECT_EQ(to_vtu(m).find("removed_at"), std::string::npos);
+    EXPECT_TRUE(same_mesh(read_vtk(to_vtk(m), "t.vtk").mesh, m));
+    EXPECT_TRUE(same_mesh(read_vtk(to_vtk(m, true), "t.vtk").mesh, m));
+    EXPECT_TRUE(same_mesh(read_vtu(to_vtu(m), "t.vtu").mesh, m));
+    EXPECT_TRUE(same_mesh(read_vtu(to_vtu(m, true), "t.vtu").mesh, m));
+}
+
+TEST(RoundTrip, EmptyMeshInEveryFormat) {
+    const MeshData empty;
+    EXPECT_TRUE(same_mesh(read_vtk(to_vtk(empty), "e.vtk").mesh, empty));
+    EXPECT_TRUE(same_mesh(read_vtk(to_vtk(empty, true), "e.vtk").mesh, empty));
+    EXPECT_TRUE(same_mesh(read_vtu(to_vtu(empty), "e.vtu").mesh, empty));
+    EXPECT_TRUE(same_mesh(read_vtu(to_vtu(empty, true), "e.vtu").mesh, empty));
+    EXPECT_TRUE(same_mesh(read_gmsh(to_gmsh(empty), "e.msh").mesh, empty));
+    EXPECT_TRUE(same_mesh(read_medit(to_medit(empty), "e.mesh").mesh, empty));
+    const TetgenText t = to_tetgen(empty);
+    EXPECT_TRUE(same_mesh(read_tetgen(t.node, t.ele, "e.node", "e.ele").mesh, empty));
+}
+
+TEST(RoundTrip, LiverThroughEveryWriter) {
+    MeshData liver = read_mesh(data_path("meshes/liver.msh")).mesh;
+    ASSERT_EQ(liver.tets.size(), 596u);
+    liver.removed_at.assign(liver.tets.size(), -1);
+    for (std::size_t t = 0; t < liver.tets.size(); t += 7) liver.removed_at[t] = static_cast<int>(t);
+    EXPECT_TRUE(same_mesh(read_vtk(to_vtk(liver, true), "l.vtk").mesh, liver));
+    EXPECT_TRUE(same_mesh(read_vtu(to_vtu(liver, true), "l.vtu").mesh, liver));
+    EXPECT_TRUE(same_mesh(read_vtu(to_vtu(liver), "l.vtu").mesh, liver));
+    const MeshData plain = without_removed(liver);
+    EXPECT_TRUE(same_mesh(read_gmsh(to_gmsh(liver), "l.msh").mesh, plain));
+    EXPECT_TRUE(same_mesh(read_medit(to_medit(liver), "l.mesh").mesh, plain));
+}
+
+class FileRoundTrip : public ::testing::Test {
+   protected:
+    void SetUp() override {
+        dir_ = std::filesystem::temp_directory_path() /
+               ("cautery_io_test_" + std::to_string(::getpid()));
+        std::filesystem::create_directories(dir_);
+    }
+    void TearDown() override { std::filesystem::remove_all(dir_); }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+    std::filesystem::path dir_;
+};
+
+TEST_F(FileRoundTrip, WriteMeshAndReadMeshByExtension) {
+    const MeshData m = awkward_mesh();
+    const MeshData plain = without_removed(m);
+    struct Case {
+        const char* name;
+        const MeshData* expected;
+        const char* format;
+    };
+    const Case cases[] = {{"a.vtk", &m, "vtk-ascii"},     {"a.vtu", &m, "vtu-ascii"},
+                          {"a.msh", &plain, "gmsh-2.2"},  {"a.mesh", &plain, "medit"},
+                          {"a.node", &plain, "tetgen"}, {"b.ELE", &plain, "tetgen"}};
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        write_mesh(path(c.name), m);
+        const ReadResult r = read_mesh(path(c.name));
+        EXPECT_EQ(r.format, c.format);
+        EXPECT_TRUE(same_mesh(r.mesh, *c.expected));
+    }
+    // ".node" wrote both files of the pair; either name reads them.
+    EXPECT_TRUE(std::filesystem::exists(path("a.ele")));
+    EXPECT_TRUE(same_mesh(read_mesh(path("a.ele")).mesh, plain));
+}
+
+TEST_F(FileRoundTrip, BinaryFileWriters) {
+    const MeshData m = awkward_mesh();
+    write_vtu(path("b.vtu"), m, true);
+    write_vtk(path("b.vtk"), m, true);
+    EXPECT_EQ(read_mesh(path("b.vtu")).format, "vtu-binary");
+    EXPECT_EQ(read_mesh(path("b.vtk")).format, "vtk-binary");
+    EXPECT_TRUE(same_mesh(read_mesh(path("b.vtu")).mesh, m));
+    EXPECT_TRUE(same_mesh(read_mesh(path("b.vtk")).mesh, m));
+}
+
+TEST_F(FileRoundTrip, WriteErrors) {
+    EXPECT_THROW(write_mesh(path("a.obj"), awkward_mesh()), std::invalid_argument);
+    EXPECT_THROW(write_mesh(path("no/such/dir/a.vtk"), awkward_mesh()), std::runtime_error);
+}
+
+TEST(Writers, RefuseInconsistentMeshes) {
+    MeshData bad_index = awkward_mesh();
+    bad_index.tets[1][2] = 6;
+    MeshData bad_point = awkward_mesh();
+    bad_point.points[2].y = std::nan("");
+    MeshData bad_removed = awkward_mesh();
+    bad_removed.removed_at.pop_back();
+    for (const MeshData* m : {&bad_index, &bad_point, &bad_removed}) {
+        EXPECT_THROW(to_vtk(*m), std::invalid_argument);
+        EXPECT_THROW(to_vtk(*m, true), std::invalid_argument);
+        EXPECT_THROW(to_vtu(*m), std::invalid_argument);
+        EXPECT_THROW(to_vtu(*m, true), std::invalid_argument);
+        EXPECT_THROW(to_gmsh(*m), std::invalid_argument);
+        EXPECT_THROW(to_medit(*m), std::invalid_argument);
+        EXPECT_THROW(to_tetgen(*m), std::invalid_argument);
+    }
+}
+
+TEST(Writers, VtkAsciiLayout) {
+    MeshData m;
+    m.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    m.tets = {{0, 1, 2, 3}};
+    m.removed_at = {-1};
+    EXPECT_EQ(to_vtk(m),
+              "# vtk DataFile Version 3.0\ncautery tetrahedral mesh\nASCII\n"
+              "DATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+              "CELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n10\n"
+              "CELL_DATA 1\nSCALARS removed_at int 1\nLOOKUP_TABLE default\n-1\n");
+}
+
+}  // namespace
+}  // namespace cautery
