@@ -1,0 +1,267 @@
+// `cautery remove MESH --tet ID... [-o OUT] [--json]`: refuses a mesh that is not conformal and
+// manifold; otherwise solves and applies each target in turn (3.4), prints each plan, checks the
+// carved region with the independent validator and writes the result.
+#include <algorithm>
+#include <cstdint>
+#include <iostream>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "app/exit_codes.h"
+#include "app/mesh_input.h"
+#include "app/plan_report.h"
+#include "app/text.h"
+#include "app/validity.h"
+#include "core/manifold_validator.h"
+#include "core/solver.h"
+#include "core/tet_mesh.h"
+
+namespace cautery::app {
+
+namespace {
+
+struct RemoveOptions {
+    std::string mesh;
+    std::vector<std::int64_t> targets;
+    std::string output;
+    bool json = false;
+    std::string solver = "full";
+    std::string criterion = "cardinality";
+    int max_path_depth = SolverOptions{}.max_path_depth;
+    int exact_bound = SolverOptions{}.exact_bound;
+    bool any_vertex = false;
+    bool no_verify = false;
+    std::size_t max_lines = 20;
+};
+
+enum class Outcome { removed, already_removed, unresolved };
+
+struct TargetResult {
+    std::int64_t target;
+    std::int32_t step;
+    Outcome outcome;
+    Plan plan;                      // when solved (removed or unresolved)
+    std::int32_t removed_at = -1;   // already_removed: the step stamp found on the target
+    bool removed_in_input = false;  // already_removed: dead in the file itself
+};
+
+std::string tets_list(const std::vector<TetId>& tets) {
+    return join(tets, ", ", [](TetId t) { return t.value(); });
+}
+
+void print_text(const TargetResult& r, std::int32_t base) {
+    std::cout << "target " << r.target << " (step " << r.step << "): ";
+    switch (r.outcome) {
+        case Outcome::already_removed:
+            if (r.removed_in_input)
+                std::cout << "already removed in the input (removed_at " << r.removed_at << ")\n";
+            else
+                std::cout << "already removed by the plan of step " << r.removed_at << " (target index "
+                          << r.removed_at - base << ")\n";
+            return;
+        case Outcome::removed:
+            std::cout << "removed " << r.plan.tets.size() << (r.plan.tets.size() == 1 ? " tet" : " tets")
+                      << " [" << tets_list(r.plan.tets) << "]\n";
+            break;
+        case Outcome::unresolved: std::cout << "UNRESOLVED: no removable set found, nothing removed\n"; break;
+    }
+    std::cout << "  classification: " << describe(r.plan.classification) << '\n'
+              << "  strategy: " << to_string(r.plan.strategy) << " (" << r.plan.candidates_tested
+              << " candidates tested)\n";
+}
+
+nlohmann::json result_json(const TargetResult& r) {
+    nlohmann::json j;
+    if (r.outcome == Outcome::already_removed) {
+        j = {{"target", r.target}, {"removed_at", r.removed_at}, {"removed_in_input", r.removed_in_input}};
+    } else {
+        j = to_json(r.plan);
+    }
+    j["step"] = r.step;
+    j["status"] = r.outcome == Outcome::removed           ? "removed"
+                  : r.outcome == Outcome::already_removed ? "already_removed"
+                                                          : "unresolved";
+    return j;
+}
+
+void run_remove(const RemoveOptions& o) {
+    if (!o.output.empty() && !writable_extension(o.output)) {
+        std::cerr << "cautery remove: " << o.output << ": unknown output format (use .vtk, .vtu, .msh, .mesh or .node/.ele)\n";
+        exit_with(kExitBadInput);
+    }
+    ReadResult read = load_mesh(o.mesh, o.json);
+    MeshData& data = read.mesh;
+
+    // Every id is checked before anything is solved, so a bad one leaves nothing written.
+    for (std::int64_t id : o.targets)
+        if (id < 0 || static_cast<std::uint64_t>(id) >= data.tets.size()) {
+            std::cerr << "cautery remove: --tet " << id << " is out of range: " << o.mesh << " has "
+                      << data.tets.size() << " tets (ids 0 to " << static_cast<std::int64_t>(data.tets.size()) - 1
+                      << ")\n";
+            exit_with(kExitBadInput);
+        }
+
+    const ValidityReport validity = check_validity(data);
+    if (!validity.valid()) {
+        std::cerr << "cautery remove: refusing " << o.mesh << ": " << validity.verdict() << '\n';
+        print_problems(std::cerr, validity, o.max_lines);
+        if (o.json) {
+            nlohmann::json j = to_json(validity);
+            j["file"] = o.mesh;
+            j["refused"] = true;
+            std::cout << j.dump(2) << '\n';
+        }
+        exit_with(kExitInvalid);
+    }
+
+    TetMesh mesh;
+    try {
+        mesh = TetMesh::build(data);
+    } catch (const MeshBuildError& e) {  // the validators should have caught it first
+        std::cerr << "cautery remove: " << o.mesh << ": " << e.what() << '\n';
+        exit_with(kExitInvalid);
+    }
+
+    // Steps continue after any removal stamps the file already carries.
+    std::int32_t base = 0;
+    for (std::int32_t s : data.removed_at) base = std::max(base, s + 1);
+
+    SolverOptions options;
+    options.mode = o.solver == "paper" ? SolverMode::paper : SolverMode::full;
+    options.criterion = o.criterion == "volume" ? Criterion::volume : Criterion::cardinality;
+    options.max_path_depth = o.max_path_depth;
+    options.exact_bound = o.exact_bound;
+    options.restrict_to_target_vertices = !o.any_vertex;
+
+    if (!o.json)
+        std::cout << o.mesh << ": " << read.format << ", " << data.points.size() << " vertices, "
+                  << mesh.num_alive_tets() << " alive tets; valid (conformal, manifold)\n";
+
+    std::vector<TargetResult> results;
+    std::set<std::uint32_t> touched;  // vertices of removed tets, for the final check
+    std::size_t removed = 0, unresolved = 0, already = 0;
+    for (std::size_t i = 0; i < o.targets.size(); ++i) {
+        TargetResult r{o.targets[i], base + static_cast<std::int32_t>(i), Outcome::removed, {}, -1, false};
+        const TetId t(static_cast<std::uint32_t>(r.target));
+        if (!mesh.alive(t)) {
+            r.outcome = Outcome::already_removed;
+            r.removed_at = mesh.removed_at(t);
+            r.removed_in_input = r.removed_at < base;
+            ++already;
+        } else {
+            r.plan = solve(mesh, t, options);
+            if (!r.plan.resolved()) {
+                r.outcome = Outcome::unresolved;
+                ++unresolved;
+            } else if (!apply_plan(mesh, r.plan, r.step)) {
+                std::cerr << "cautery remove: internal error: the plan for target " << r.target
+                          << " could not be applied\n";
+                exit_with(kExitInternal);
+            } else {
+                removed += r.plan.tets.size();
+                for (TetId x : r.plan.tets)
+                    for (VertexId v : mesh.vertices(x)) touched.insert(v.value());
+            }
+        }
+        if (!o.json) print_text(r, base);
+        results.push_back(std::move(r));
+    }
+
+    MeshData carved = mesh.to_data();
+    bool verified = false;
+    if (!o.no_verify && !touched.empty()) {
+        const ManifoldReport around =
+            check_manifold_around(carved, std::vector<std::uint32_t>(touched.begin(), touched.end()));
+        if (!around.ok()) {
+            std::cerr << "cautery remove: internal error: the carved mesh is not manifold:\n" << around.summary();
+            exit_with(kExitInternal);
+        }
+        verified = true;
+    }
+
+    if (!o.output.empty()) save_mesh(o.output, keeps_removed_at(o.output) ? carved : mesh.alive_data());
+
+    if (o.json) {
+        nlohmann::json plans = nlohmann::json::array();
+        for (const auto& r : results) plans.push_back(result_json(r));
+        nlohmann::json j = {
+            {"file", o.mesh},
+            {"format", read.format},
+            {"vertices", data.points.size()},
+            {"tets", data.tets.size()},
+            {"valid", true},
+            {"solver",
+             {{"mode", o.solver},
+              {"criterion", o.criterion},
+              {"max_path_depth", o.max_path_depth},
+              {"exact_bound", o.exact_bound},
+              {"restrict_to_target_vertices", !o.any_vertex}}},
+            {"plans", plans},
+            {"removed_tets", removed},
+            {"already_removed", already},
+            {"unresolved", unresolved},
+            {"alive_tets", mesh.num_alive_tets()},
+            {"verified", verified},
+            {"output", o.output.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.output)},
+        };
+        std::cout << j.dump(2) << '\n';
+    } else {
+        std::cout << "summary: " << o.targets.size() << " targets, " << removed << " tets removed, " << already
+                  << " already removed, " << unresolved << " unresolved; " << mesh.num_alive_tets()
+                  << " tets alive" << (verified ? "; carved region checked manifold" : "") << '\n';
+        if (!o.output.empty())
+            std::cout << "wrote " << o.output
+                      << (keeps_removed_at(o.output) ? " (every tet, with removed_at cell data)"
+                                                     : " (alive tets only, vertices renumbered)")
+                      << '\n';
+    }
+    if (unresolved) exit_with(kExitUnresolved);
+}
+
+}  // namespace
+
+void register_remove_command(CLI::App& app) {
+    auto o = std::make_shared<RemoveOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "remove", "Remove tets and keep the mesh manifold: solve and apply each target in turn.");
+    sub->add_option("MESH", o->mesh, "mesh file (.msh, .vtk, .vtu, .node/.ele, .mesh)")->required();
+    sub->add_option("--tet", o->targets, "target tet id (0-based); repeat, or give a comma list")
+        ->required()
+        ->delimiter(',')
+        ->allow_extra_args(false);
+    sub->add_option("-o,--output", o->output, "write the carved mesh (.vtk, .vtu, .msh, .mesh, .node)");
+    sub->add_flag("--json", o->json, "print the plans as JSON on stdout");
+    sub->add_option("--solver", o->solver, "the published algorithm, or more (see below)")
+        ->check(CLI::IsMember({"paper", "full"}))
+        ->capture_default_str();
+    sub->add_option("--criterion", o->criterion, "minimum number of tets, or minimum volume")
+        ->check(CLI::IsMember({"cardinality", "volume"}))
+        ->capture_default_str();
+    sub->add_option("--max-depth", o->max_path_depth, "3.4.2: search depth limit, in tets")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 1000));
+    sub->add_option("--exact-bound", o->exact_bound, "full: largest set the exact fallback tries")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 64));
+    sub->add_flag("--any-vertex", o->any_vertex, "candidates need not share a vertex with the target");
+    sub->add_flag("--no-verify", o->no_verify, "skip the final manifold check of the carved part");
+    sub->add_option("--max-lines", o->max_lines, "problems printed when refusing a mesh")->capture_default_str();
+    sub->footer(
+        "Targets are solved and applied in turn: target i at step i (after any removal steps the\n"
+        "file has already). A target removed by an earlier plan is reported as such.\n"
+        "--solver paper: the published algorithm (3.4.2 one singular vertex, 3.4.3 one singular\n"
+        "edge); full (default): also 0-surface-face tets with several singularities, and the exact\n"
+        "solver when the heuristics find nothing. -o: .vtk/.vtu keep every tet, with removed_at\n"
+        "cell data (-1 alive, else the step); .msh/.mesh/.node get the alive tets only.\n"
+        "Exit status: 0 every target removed, 1 the mesh is not conformal or not manifold (refused),\n"
+        "2 unreadable file, bad arguments (e.g. a tet id out of range: nothing is written) or cannot\n"
+        "write, 3 some target unresolved (the others are applied and written), 4 internal error.");
+    sub->callback([o] { run_remove(*o); });
+}
+
+}  // namespace cautery::app
