@@ -257,9 +257,9 @@ class VtkReader {
         num_cells_ = n;
         std::string_view block;
         if (binary_)
-            block = binary_block(size, kInt32, "cell");
+            block = binary_block(size, kInt32, "cell list value");
         else
-            s_.check_fits(size, 2, "cell");
+            s_.check_fits(size, 2, "cell list value");
         const std::size_t block_line = s_.token_line();
         offsets_.reserve(s_.reserve_cap(n, 2) + 1);
         cell_lines_.reserve(s_.reserve_cap(n, 2));
@@ -392,6 +392,10 @@ class VtkReader {
             const std::uint64_t ncomp = s_.at_line_end() ? 1 : s_.count_field("component count");
             s_.end_line("the component count");
             if (ncomp == 0) s_.fail_here("SCALARS with 0 components");
+            const bool removed = context_ == Context::kCell && name == "removed_at";
+            if (removed && (t.is_float || t.size == 0))
+                s_.fail_here("removed_at must have an integer type");
+            if (removed && ncomp != 1) s_.fail_here("removed_at must have 1 component");
             const auto m = s_.mark();
             const auto tok = s_.try_token();
             if (tok && iequals(*tok, "LOOKUP_TABLE")) {
@@ -400,12 +404,10 @@ class VtkReader {
             } else {
                 s_.reset(m);
             }
-            if (context_ == Context::kCell && name == "removed_at") {
-                if (ncomp != 1) s_.fail_here("removed_at must have 1 component");
+            if (removed)
                 read_removed_at(n, t);
-            } else {
+            else
                 skip_values(product(n, ncomp, "scalar"), t, "scalar");
-            }
         } else if (iequals(kw, "COLOR_SCALARS")) {
             const std::uint64_t nvalues = s_.count_field("value count");
             s_.end_line("the value count");
@@ -449,6 +451,8 @@ class VtkReader {
             s_.end_line("the data type");
             if (context_ == Context::kCell && name == "removed_at") {
                 if (ncomp != 1) s_.fail_here("removed_at must have 1 component");
+                if (t.is_float || t.size == 0)
+                    s_.fail_here("removed_at must have an integer type");
                 if (ntuples != context_count_)
                     s_.fail_here("removed_at has " + std::to_string(ntuples) + " values for " +
                                  std::to_string(context_count_) + " cells");

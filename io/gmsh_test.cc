@@ -1,0 +1,169 @@
+// Gmsh reader: the three ASCII dialects, the sections it skips, non-contiguous node ids,
+// CRLF, and its error reports (line and message) for broken files.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "io/gmsh.h"
+#include "io/mesh_io.h"
+#include "io/test_helpers.h"
+
+namespace cautery {
+namespace {
+
+using testing::data_path;
+using testing::fails_with;
+using Tet = std::array<std::uint32_t, 4>;
+
+const std::string kHead = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";  // lines 1-3
+const std::string kFourNodes =
+    "$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n$EndNodes\n";  // lines 4-10
+
+auto reading(std::string text) {
+    return [text = std::move(text)] { read_gmsh(text, "t.msh"); };
+}
+
+TEST(Gmsh, V22SkipsSectionsAndMapsSparseIds) {
+    const ReadResult r = read_mesh(data_path("io-tests/gmsh22_mixed.msh"));  // CRLF file
+    EXPECT_EQ(r.format, "gmsh-2.2");
+    ASSERT_EQ(r.mesh.points.size(), 5u);
+    EXPECT_EQ(r.mesh.points[4], (Point3{1, 1, 1}));  // node 30
+    EXPECT_EQ(r.mesh.tets, (std::vector<Tet>{{0, 1, 2, 3}, {1, 2, 3, 4}}));
+    EXPECT_EQ(r.skipped_elements, 3u);  // a point, a line, a triangle
+    EXPECT_TRUE(r.mesh.removed_at.empty());
+}
+
+TEST(Gmsh, V41ParametricNodesAndMixedBlocks) {
+    const ReadResult r = read_mesh(data_path("io-tests/gmsh41_parametric.msh"));
+    EXPECT_EQ(r.format, "gmsh-4.1");
+    ASSERT_EQ(r.mesh.points.size(), 5u);
+    EXPECT_EQ(r.mesh.points[1], (Point3{1, 0, 0}));  // tag 300, parametric (u, v) dropped
+    EXPECT_EQ(r.mesh.tets, (std::vector<Tet>{{0, 1, 2, 3}, {1, 2, 3, 4}}));
+    EXPECT_EQ(r.skipped_elements, 1u);
+}
+
+TEST(Gmsh, LegacyWithOtherElements) {
+    const ReadResult r = read_gmsh(
+        "$NOD\n4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n$ENDNOD\n"
+        "$ELM\n3\n1 2 1 1 3 1 2 3\n2 4 1 1 4 4 3 2 1\n3 15 1 1 1 4\n$ENDELM\n",
+        "l.msh");
+    EXPECT_EQ(r.format, "gmsh-legacy");
+    EXPECT_EQ(r.mesh.tets, (std::vector<Tet>{{3, 2, 1, 0}}));
+    EXPECT_EQ(r.skipped_elements, 2u);
+}
+
+TEST(Gmsh, VersionTwoWithoutMinorAndTrailingBlanks) {
+    const ReadResult r = read_gmsh("$MeshFormat\n2 0 8\n$EndMeshFormat\n" + kFourNodes +
+                                       "$Elements  \n1\n7 4 0 1 2 3 4   \n$EndElements",
+                                   "t.msh");
+    EXPECT_EQ(r.mesh.tets, (std::vector<Tet>{{0, 1, 2, 3}}));
+}
+
+TEST(GmshErrors, Truncated) {
+    EXPECT_TRUE(fails_with(reading(kHead + kFourNodes + "$Elements\n2\n1 4 2 0 1 1 2 3 4\n"), 13,
+                           "unexpected end of file, expected element id"));
+    EXPECT_TRUE(fails_with(reading(kHead + kFourNodes + "$Elements\n1\n1 4 2 0 1 1 2 3 4\n"), 13,
+                           "unexpected end of file, expected $EndElements"));
+    // Cut inside the node block: fewer bytes left than 3 nodes need.
+    EXPECT_TRUE(fails_with(reading(kHead + "$Nodes\n3\n1 0 0 0\n2 1 0 0\n"), 5,
+                           "node count 3 is more than the rest of the file can hold"));
+}
+
+TEST(GmshErrors, BadNumber) {
+    EXPECT_TRUE(fails_with(reading(kHead + "$Nodes\n2\n1 0 0 0\n2 1.0.0 0 0\n$EndNodes\n"), 7,
+                           "bad x coordinate '1.0.0'"));
+}
+
+TEST(GmshErrors, UnknownNode) {
+    EXPECT_TRUE(fails_with(
+        reading(kHead + kFourNodes + "$Elements\n2\n1 4 2 0 1 1 2 3 4\n2 4 2 0 1 1 2 3 999\n"
+                                     "$EndElements\n"),
+        14, "element 2 references unknown node 999"));
+}
+
+TEST(GmshErrors, FewerNodesThanDeclared) {
+    EXPECT_TRUE(fails_with(reading(kHead + "$Nodes\n3\n1 0 0 0\n2 0 0 0\n$EndNodes\n"), 8,
+                           "$EndNodes after 2 nodes, but 3 were declared"));
+}
+
+TEST(GmshErrors, MoreNodesThanDeclared) {
+    EXPECT_TRUE(fails_with(reading(kHead + "$Nodes\n1\n1 0 0 0\n2 0 0 0\n$EndNodes\n"), 7,
+                           "expected $EndNodes after 1 nodes, found '2'"));
+}
+
+TEST(GmshErrors, HugeCountInTinyFile) {
+    EXPECT_TRUE(fails_with(reading(kHead + "$Nodes\n99999999999\n1 0 0 0\n"), 5,
+                           "node count 99999999999 is more than the rest of the file can hold"));
+    EXPECT_TRUE(fails_with(reading(kHead + kFourNodes + "$Elements\n4000000000\n"), 12,
+                           "element count 4000000000 is more than"));
+}
+
+TEST(GmshErrors, MissingElementsSection) {
+    EXPECT_TRUE(fails_with(reading(kHead + kFourNodes), 10, "missing $Elements section"));
+    EXPECT_TRUE(fails_with(reading("$NOD\n1\n1 0 0 0\n$ENDNOD\n"), 4, "missing $ELM section"));
+    EXPECT_TRUE(fails_with(reading(kHead), 3, "missing $Nodes section"));
+}
+
+TEST(GmshErrors, MissingAndExtraFields) {
+    EXPECT_TRUE(fails_with(reading(kHead + "$Nodes\n1\n1 0 0\n$EndNodes\n"), 6,
+                           "missing z coordinate"));
+    EXPECT_TRUE(fails_with(
+        reading(kHead + kFourNodes + "$Elements\n1\n1 4 2 0 1 1 2 3 4 5\n$EndElements\n"), 13,
+        "unexpected '5' after tetrahedron nodes"));
+}
+
+TEST(GmshErrors, DuplicateAndNonPositiveNodeIds) {
+    EXPECT_TRUE(fails_with(reading(kHead + "$Nodes\n2\n7 0 0 0\n7 1 0 0\n$EndNodes\n"), 7,
+                           "duplicate node id 7"));
+    EXPECT_TRUE(fails_with(reading(kHead + "$Nodes\n1\n0 0 0 0\n$EndNodes\n"), 6,
+                           "node id 0 must be positive"));
+}
+
+TEST(GmshErrors, UnsupportedFormats) {
+    EXPECT_TRUE(fails_with(reading("$MeshFormat\n2.2 1 8\n"), 2,
+                           "binary .msh files are not supported"));
+    EXPECT_TRUE(fails_with(reading("$MeshFormat\n3.0 0 8\n$EndMeshFormat\n"), 2,
+                           "unsupported Gmsh format version '3.0'"));
+    EXPECT_TRUE(fails_with(reading("$MeshFormat\n4 0 8\n$EndMeshFormat\n"), 2,
+                           "unsupported Gmsh format version '4'"));
+}
+
+TEST(GmshErrors, UnclosedSectionAndStrayText) {
+    EXPECT_TRUE(fails_with(reading(kHead + "$Foo\nbar\n"), 4,
+                           "section $Foo is not closed (no $EndFoo)"));
+    EXPECT_TRUE(fails_with(reading(kHead + "\n\nhello\n"), 6,
+                           "expected a section header like $Nodes, found 'hello'"));
+    EXPECT_TRUE(fails_with(reading(kFourNodes), 1, "missing $MeshFormat before $Nodes"));
+}
+
+TEST(GmshErrors, NegativeOverflowingAndNonFiniteNumbers) {
+    EXPECT_TRUE(fails_with(reading(kHead + "$Nodes\n-5\n"), 5, "negative node count '-5'"));
+    EXPECT_TRUE(fails_with(reading(kHead + "$Nodes\n1\n99999999999999999999 0 0 0\n$EndNodes\n"),
+                           6, "node id '99999999999999999999' is out of range"));
+    EXPECT_TRUE(fails_with(reading(kHead + "$Nodes\n1\n1 nan 0 0\n$EndNodes\n"), 6,
+                           "non-finite x coordinate 'nan'"));
+    EXPECT_TRUE(fails_with(reading(kHead + "$Nodes\n1\n1 1e999 0 0\n$EndNodes\n"), 6,
+                           "x coordinate '1e999' is out of range"));
+}
+
+TEST(GmshErrors, LegacyTetWithThreeNodes) {
+    EXPECT_TRUE(fails_with(reading("$NOD\n3\n1 0 0 0\n2 1 0 0\n3 0 1 0\n$ENDNOD\n"
+                                   "$ELM\n1\n1 4 1 1 3 1 2 3\n$ENDELM\n"),
+                           9, "tetrahedron 1 has 3 nodes, expected 4"));
+}
+
+TEST(GmshErrors, V41BlockTotals) {
+    const std::string head = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+    EXPECT_TRUE(fails_with(reading(head + "$Nodes\n1 3 1 3\n0 1 0 2\n1\n2\n0 0 0\n1 0 0\n"
+                                          "$EndNodes\n"),
+                           11, "entity blocks hold 2 nodes, but the header declares 3"));
+    EXPECT_TRUE(fails_with(reading(head + "$Nodes\n1 1 1 1\n0 1 0 2\n"), 6,
+                           "node blocks hold more than the 1 nodes declared"));
+    EXPECT_TRUE(fails_with(reading(head + "$Nodes\n1 1 1 1\n0 1 0 1\n1\n0 0 0\n$EndNodes\n"
+                                          "$Elements\n1 1 1 1\n3 1 4 1\n1 1 1 1 2\n"
+                                          "$EndElements\n"),
+                           13, "element 1 references unknown node 2"));
+}
+
+}  // namespace
+}  // namespace cautery
