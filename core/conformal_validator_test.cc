@@ -28,7 +28,7 @@ const ConformalProblem* find(const ConformalReport& r, const std::string& why_pa
     return nullptr;
 }
 
-TEST(ConformalValidator, GoodMeshesPass) {
+TEST(conformal_validator, GoodMeshesPass) {
     EXPECT_TRUE(check_conformal_combinatorial(MeshData{}).ok());
     EXPECT_TRUE(check_conformal_combinatorial(with_points(4, {{0, 1, 2, 3}})).ok());
     const MeshData cube = with_points(8, {{0, 1, 2, 4}, {3, 1, 2, 7}, {5, 1, 4, 7}, {6, 2, 4, 7}, {1, 2, 4, 7}});
@@ -39,14 +39,14 @@ TEST(ConformalValidator, GoodMeshesPass) {
     EXPECT_TRUE(check_conformal_combinatorial(with_points(7, {{0, 1, 2, 3}, {0, 1, 4, 5}, {0, 6, 4, 5}})).ok());
 }
 
-TEST(ConformalValidator, VertexIndexOutOfRange) {
+TEST(conformal_validator, VertexIndexOutOfRange) {
     const ConformalReport r = check_conformal_combinatorial(with_points(5, {{0, 1, 2, 3}, {0, 1, 2, 5}}));
     ASSERT_EQ(r.problems.size(), 1u) << r.summary();
     EXPECT_EQ(r.problems[0].tets, (std::vector<std::uint32_t>{1}));
     EXPECT_EQ(r.problems[0].why, "vertex index 5 out of range (5 points)");
 }
 
-TEST(ConformalValidator, RepeatedVertex) {
+TEST(conformal_validator, RepeatedVertex) {
     const ConformalReport r = check_conformal_combinatorial(with_points(4, {{0, 1, 2, 3}, {2, 1, 2, 3}}));
     ASSERT_EQ(r.problems.size(), 1u) << r.summary();
     EXPECT_EQ(r.problems[0].tets, (std::vector<std::uint32_t>{1}));
@@ -56,7 +56,7 @@ TEST(ConformalValidator, RepeatedVertex) {
     EXPECT_EQ(check_conformal_combinatorial(with_points(4, {{1, 3, 1, 3}})).problems.size(), 2u);
 }
 
-TEST(ConformalValidator, DuplicateTetsInAnyOrder) {
+TEST(conformal_validator, DuplicateTetsInAnyOrder) {
     const ConformalReport r =
         check_conformal_combinatorial(with_points(6, {{0, 1, 2, 3}, {1, 2, 3, 4}, {3, 0, 2, 1}, {5, 1, 2, 3}}));
     ASSERT_FALSE(r.ok());
@@ -66,14 +66,14 @@ TEST(ConformalValidator, DuplicateTetsInAnyOrder) {
     EXPECT_NE(dup->why.find("(0,1,2,3)"), std::string::npos) << dup->why;
 }
 
-TEST(ConformalValidator, FaceInThreeTets) {
+TEST(conformal_validator, FaceInThreeTets) {
     const ConformalReport r = check_conformal_combinatorial(with_points(6, {{0, 1, 2, 3}, {1, 2, 0, 4}, {5, 2, 1, 0}}));
     ASSERT_EQ(r.problems.size(), 1u) << r.summary();
     EXPECT_EQ(r.problems[0].tets, (std::vector<std::uint32_t>{0, 1, 2}));
     EXPECT_EQ(r.problems[0].why, "face (0,1,2) in 3 tets");
 }
 
-TEST(ConformalValidator, OnlyAliveTetsCount) {
+TEST(conformal_validator, OnlyAliveTetsCount) {
     MeshData d = with_points(6, {{0, 1, 2, 3}, {1, 2, 0, 4}, {5, 2, 1, 0}, {3, 2, 1, 0}, {0, 0, 1, 2}});
     EXPECT_EQ(check_conformal_combinatorial(d).problems.size(), 3u) << check_conformal_combinatorial(d).summary();
     d.removed_at = {-1, -1, 2, 0, 1};
@@ -83,7 +83,7 @@ TEST(ConformalValidator, OnlyAliveTetsCount) {
     EXPECT_NE(find(check_conformal_combinatorial(d), "in 3 tets"), nullptr);
 }
 
-TEST(ConformalValidator, RemovedAtOfTheWrongLength) {
+TEST(conformal_validator, RemovedAtOfTheWrongLength) {
     MeshData d = with_points(4, {{0, 1, 2, 3}});
     d.removed_at = {-1, -1};
     const ConformalReport r = check_conformal_combinatorial(d);
@@ -92,7 +92,7 @@ TEST(ConformalValidator, RemovedAtOfTheWrongLength) {
     EXPECT_EQ(r.summary(), "mesh: removed_at has 2 entries for 1 tets\n");
 }
 
-TEST(ConformalValidator, SummaryHasOneLinePerProblem) {
+TEST(conformal_validator, SummaryHasOneLinePerProblem) {
     const ConformalReport r = check_conformal_combinatorial(
         with_points(6, {{0, 1, 2, 3}, {1, 2, 0, 4}, {5, 2, 1, 0}, {3, 2, 1, 0}, {0, 0, 1, 9}}));
     const std::string s = r.summary();

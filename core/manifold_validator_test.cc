@@ -113,12 +113,12 @@ std::vector<std::uint32_t> reported_vertices(const ManifoldReport& r) {
     return vs;
 }
 
-TEST(ManifoldValidator, EmptyMeshIsManifold) {
+TEST(manifold_validator, EmptyMeshIsManifold) {
     EXPECT_TRUE(check_manifold(MeshData{}).ok());
     EXPECT_EQ(describe_link(MeshData{}, 0).kind, LinkKind::empty);
 }
 
-TEST(ManifoldValidator, SingleTetHasFourDiskLinks) {
+TEST(manifold_validator, SingleTetHasFourDiskLinks) {
     const MeshData d = from_tets({{0, 1, 2, 3}});
     const ManifoldReport r = check_manifold(d);
     EXPECT_TRUE(r.ok()) << r.summary();
@@ -135,7 +135,7 @@ TEST(ManifoldValidator, SingleTetHasFourDiskLinks) {
     EXPECT_EQ(describe_link(d, 7).kind, LinkKind::empty);
 }
 
-TEST(ManifoldValidator, TwoTetsSharingAFace) {
+TEST(manifold_validator, TwoTetsSharingAFace) {
     const MeshData d = from_tets({{0, 1, 2, 3}, {1, 2, 0, 4}});
     const ManifoldReport r = check_manifold(d);
     EXPECT_TRUE(r.ok()) << r.summary();
@@ -148,7 +148,7 @@ TEST(ManifoldValidator, TwoTetsSharingAFace) {
     EXPECT_EQ(r.summary(), "");
 }
 
-TEST(ManifoldValidator, TwoTetsSharingOnlyAnEdge) {
+TEST(manifold_validator, TwoTetsSharingOnlyAnEdge) {
     const MeshData d = from_tets({{0, 1, 2, 3}, {4, 1, 5, 0}});
     const ManifoldReport r = check_manifold(d);
     ASSERT_FALSE(r.ok());
@@ -166,7 +166,7 @@ TEST(ManifoldValidator, TwoTetsSharingOnlyAnEdge) {
     EXPECT_EQ(describe_link(d, 2).kind, LinkKind::disk);
 }
 
-TEST(ManifoldValidator, TwoTetsSharingOnlyAVertex) {
+TEST(manifold_validator, TwoTetsSharingOnlyAVertex) {
     const MeshData d = from_tets({{0, 1, 2, 3}, {4, 5, 0, 6}});
     const ManifoldReport r = check_manifold(d);
     ASSERT_FALSE(r.ok());
@@ -179,14 +179,14 @@ TEST(ManifoldValidator, TwoTetsSharingOnlyAVertex) {
     EXPECT_TRUE(vertex_reported(r, 0, "link Euler characteristic 2 (expected 1 for a disk)")) << r.summary();
 }
 
-TEST(ManifoldValidator, FiveTetCube) {
+TEST(manifold_validator, FiveTetCube) {
     const MeshData d = five_tet_cube();
     const ManifoldReport r = check_manifold(d);
     EXPECT_TRUE(r.ok()) << r.summary();
     for (std::uint32_t v = 0; v < 8; ++v) EXPECT_EQ(describe_link(d, v).kind, LinkKind::disk) << v;
 }
 
-TEST(ManifoldValidator, SixTetCube) {
+TEST(manifold_validator, SixTetCube) {
     const Grid g = make_grid(1);
     ASSERT_EQ(g.data.tets.size(), 6u);
     const ManifoldReport r = check_manifold(g.data);
@@ -194,7 +194,7 @@ TEST(ManifoldValidator, SixTetCube) {
     for (std::uint32_t v = 0; v < 8; ++v) EXPECT_EQ(describe_link(g.data, v).kind, LinkKind::disk) << v;
 }
 
-TEST(ManifoldValidator, SubdividedCubeCentreHasSphereLink) {
+TEST(manifold_validator, SubdividedCubeCentreHasSphereLink) {
     const Grid g = make_grid(2);
     ASSERT_EQ(g.data.tets.size(), 48u);
     const ManifoldReport r = check_manifold(g.data);
@@ -213,7 +213,7 @@ TEST(ManifoldValidator, SubdividedCubeCentreHasSphereLink) {
         }
 }
 
-TEST(ManifoldValidator, RemovingATetWithASurfaceFaceOpposite_TheCentreStaysManifold) {
+TEST(manifold_validator, RemovingATetWithASurfaceFaceOpposite_TheCentreStaysManifold) {
     Grid g = make_grid(2);
     const std::uint32_t centre = g.id(1, 1, 1);
     // Every tet around the centre has its other three vertices on the surface; the one in
@@ -228,7 +228,7 @@ TEST(ManifoldValidator, RemovingATetWithASurfaceFaceOpposite_TheCentreStaysManif
     EXPECT_EQ(describe_link(g.data, centre).triangles, 23);
 }
 
-TEST(ManifoldValidator, RemovingAnInnerTetLeavesACavity) {
+TEST(manifold_validator, RemovingAnInnerTetLeavesACavity) {
     Grid g = make_grid(3);
     // The middle cell has all 8 corners inside; its tets touch no surface vertex.
     std::optional<std::uint32_t> inner;
@@ -244,7 +244,7 @@ TEST(ManifoldValidator, RemovingAnInnerTetLeavesACavity) {
     for (auto v : g.data.tets[*inner]) EXPECT_EQ(describe_link(g.data, v).kind, LinkKind::disk) << v;
 }
 
-TEST(ManifoldValidator, RemovingATetTouchingTheSurfaceAtOneVertexPinchesIt) {
+TEST(manifold_validator, RemovingATetTouchingTheSurfaceAtOneVertexPinchesIt) {
     Grid g = make_grid(3);
     std::optional<std::uint32_t> found;
     std::uint32_t pinched = 0;
@@ -276,7 +276,7 @@ TEST(ManifoldValidator, RemovingATetTouchingTheSurfaceAtOneVertexPinchesIt) {
     EXPECT_TRUE(check_manifold_around(g.data, others).ok()) << check_manifold_around(g.data, others).summary();
 }
 
-TEST(ManifoldValidator, RemovingATetWithASurfaceEdgeButNoSurfaceFaceSplitsTheEdge) {
+TEST(manifold_validator, RemovingATetWithASurfaceEdgeButNoSurfaceFaceSplitsTheEdge) {
     Grid g = make_grid(3);
     std::optional<std::uint32_t> found;
     std::array<std::uint32_t, 2> edge{};
@@ -301,7 +301,7 @@ TEST(ManifoldValidator, RemovingATetWithASurfaceEdgeButNoSurfaceFaceSplitsTheEdg
     EXPECT_EQ(reported_vertices(r), (std::vector<std::uint32_t>{edge[0], edge[1]})) << r.summary();
 }
 
-TEST(ManifoldValidator, ConeOverAnAnnulusHasAnAnnulusLink) {
+TEST(manifold_validator, ConeOverAnAnnulusHasAnAnnulusLink) {
     // Inner square 1..4, outer square 5..8 in a plane, apex 0 above: the apex's neighbourhood
     // is a pinched solid torus.
     std::vector<std::array<std::uint32_t, 3>> annulus;
@@ -324,7 +324,7 @@ TEST(ManifoldValidator, ConeOverAnAnnulusHasAnAnnulusLink) {
     EXPECT_EQ(s.euler(), 0);
 }
 
-TEST(ManifoldValidator, ConeOverAMobiusBandFailsOnlyTheEulerCheck) {
+TEST(manifold_validator, ConeOverAMobiusBandFailsOnlyTheEulerCheck) {
     // Triangles (i, i+1, i+2) mod 5: a Moebius band whose boundary is the single 5-cycle of
     // edges (i, i+2). Connected, unpinched, one boundary cycle, but chi = 0.
     std::vector<std::array<std::uint32_t, 3>> band;
@@ -337,7 +337,7 @@ TEST(ManifoldValidator, ConeOverAMobiusBandFailsOnlyTheEulerCheck) {
     EXPECT_EQ(r.vertices[0].why, "link Euler characteristic 0 (expected 1 for a disk)");
 }
 
-TEST(ManifoldValidator, ConeOverATorusFailsOnlyTheEulerCheck) {
+TEST(manifold_validator, ConeOverATorusFailsOnlyTheEulerCheck) {
     // The 7-vertex torus: triangles (i, i+1, i+3) and (i, i+2, i+3) mod 7.
     std::vector<std::array<std::uint32_t, 3>> torus;
     for (std::uint32_t i = 0; i < 7; ++i) {
@@ -352,7 +352,7 @@ TEST(ManifoldValidator, ConeOverATorusFailsOnlyTheEulerCheck) {
     EXPECT_EQ(r.vertices[0].why, "link Euler characteristic 0 (expected 2 for a sphere)");
 }
 
-TEST(ManifoldValidator, ConeOverAProjectivePlaneFailsOnlyTheEulerCheck) {
+TEST(manifold_validator, ConeOverAProjectivePlaneFailsOnlyTheEulerCheck) {
     // The 6-vertex projective plane: closed, connected, unpinched, chi = 1.
     const std::vector<std::array<std::uint32_t, 3>> rp2 = {{1, 2, 3}, {1, 3, 4}, {1, 4, 5}, {1, 5, 6}, {1, 6, 2},
                                                            {2, 3, 5}, {3, 4, 6}, {4, 5, 2}, {5, 6, 3}, {6, 2, 4}};
@@ -363,7 +363,7 @@ TEST(ManifoldValidator, ConeOverAProjectivePlaneFailsOnlyTheEulerCheck) {
     EXPECT_EQ(r.vertices[0].why, "link Euler characteristic 1 (expected 2 for a sphere)");
 }
 
-TEST(ManifoldValidator, FaceInThreeTets) {
+TEST(manifold_validator, FaceInThreeTets) {
     const MeshData d = from_tets({{0, 1, 2, 3}, {0, 1, 2, 4}, {2, 1, 0, 5}});
     const ManifoldReport r = check_manifold(d);
     ASSERT_FALSE(r.ok());
@@ -377,7 +377,7 @@ TEST(ManifoldValidator, FaceInThreeTets) {
     EXPECT_TRUE(check_manifold(fixed).ok()) << check_manifold(fixed).summary();
 }
 
-TEST(ManifoldValidator, DuplicateTetsAreNotASphere) {
+TEST(manifold_validator, DuplicateTetsAreNotASphere) {
     // Two copies of one tet: each link is a doubled triangle, which alone would count as a
     // closed surface with chi = 2.
     const MeshData d = from_tets({{0, 1, 2, 3}, {3, 2, 1, 0}});
@@ -389,7 +389,7 @@ TEST(ManifoldValidator, DuplicateTetsAreNotASphere) {
     }
 }
 
-TEST(ManifoldValidator, RepeatedVertexIsReportedNotFatal) {
+TEST(manifold_validator, RepeatedVertexIsReportedNotFatal) {
     const MeshData d = from_tets({{0, 1, 2, 3}, {0, 0, 1, 2}});
     const ManifoldReport r = check_manifold(d);
     ASSERT_FALSE(r.ok());
@@ -400,7 +400,7 @@ TEST(ManifoldValidator, RepeatedVertexIsReportedNotFatal) {
     EXPECT_EQ(describe_link(d, 3).kind, LinkKind::disk);
 }
 
-TEST(ManifoldValidator, OnlyAliveTetsCount) {
+TEST(manifold_validator, OnlyAliveTetsCount) {
     // Tet 1 joins tet 0 along an edge only; marking it removed (any step >= 0) fixes the mesh,
     // while -1 or an empty removed_at keeps it alive.
     MeshData d = from_tets({{0, 1, 2, 3}, {0, 1, 4, 5}});
@@ -415,7 +415,7 @@ TEST(ManifoldValidator, OnlyAliveTetsCount) {
     EXPECT_EQ(describe_link(d, 0).kind, LinkKind::empty);
 }
 
-TEST(ManifoldValidator, AroundChecksOnlyTheListedVerticesAndTheirEdges) {
+TEST(manifold_validator, AroundChecksOnlyTheListedVerticesAndTheirEdges) {
     const MeshData d = from_tets({{0, 1, 2, 3}, {4, 1, 5, 0}});
     EXPECT_TRUE(check_manifold_around(d, {}).ok());
     EXPECT_TRUE(check_manifold_around(d, {2, 3, 4, 5}).ok()) << check_manifold_around(d, {2, 3, 4, 5}).summary();
@@ -434,7 +434,7 @@ TEST(ManifoldValidator, AroundChecksOnlyTheListedVerticesAndTheirEdges) {
     EXPECT_EQ(both.summary(), all.summary());
 }
 
-TEST(ManifoldValidator, SummaryHasOneLinePerProblem) {
+TEST(manifold_validator, SummaryHasOneLinePerProblem) {
     const MeshData d = from_tets({{0, 1, 2, 3}, {4, 1, 5, 0}});
     const ManifoldReport r = check_manifold(d);
     const std::string s = r.summary();

@@ -17,6 +17,7 @@ if(CAUTERY_TESTS)
   if(CAUTERY_GEOM_TESTS)
     add_executable(geom_tests ${CAUTERY_GEOM_TESTS})
     target_link_libraries(geom_tests PRIVATE cautery::geom GTest::gtest_main)
-    gtest_discover_tests(geom_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+    # Names are prefixed "geom." so that `ctest -R geom` selects them.
+    gtest_discover_tests(geom_tests TEST_PREFIX "geom." PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
   endif()
 endif()

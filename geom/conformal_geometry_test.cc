@@ -79,7 +79,7 @@ bool has_problem(const GeometryReport& r, const std::vector<std::uint32_t>& tets
     });
 }
 
-TEST(GeomOrientation, SignConventionMatchesSignedVolume) {
+TEST(Orientation, SignConventionMatchesSignedVolume) {
     const Point3 o{0, 0, 0}, x{1, 0, 0}, y{0, 1, 0}, z{0, 0, 1};
     EXPECT_EQ(orientation_sign(o, x, y, z), 1);
     EXPECT_GT(signed_volume(o, x, y, z), 0);
@@ -97,7 +97,7 @@ TEST(GeomOrientation, SignConventionMatchesSignedVolume) {
     }
 }
 
-TEST(GeomOrientation, NearlyCoplanarIntegerPointsAreJudgedExactly) {
+TEST(Orientation, NearlyCoplanarIntegerPointsAreJudgedExactly) {
     // m = 1000003: floating point calls all three negative; m = 1594323: all three positive.
     for (std::int64_t m : {std::int64_t{1000003}, std::int64_t{1594323}}) {
         int naive_wrong = 0;
@@ -114,7 +114,7 @@ TEST(GeomOrientation, NearlyCoplanarIntegerPointsAreJudgedExactly) {
     }
 }
 
-TEST(GeomOrientation, AgreesWithInt128OnRandomNearDegenerateCases) {
+TEST(Orientation, AgreesWithInt128OnRandomNearDegenerateCases) {
     std::mt19937_64 rng(7);
     std::uniform_int_distribution<std::int64_t> ms(1 << 18, 1 << 20), deltas(-6, 2), shifts(-(1 << 30), 1 << 30);
     int naive_wrong = 0;
@@ -135,7 +135,7 @@ std::int64_t fixed56(double x) {
     return static_cast<std::int64_t>(scaled);
 }
 
-TEST(GeomOrientation, TinyVolumesOnATiltedPlane) {
+TEST(Orientation, TinyVolumesOnATiltedPlane) {
     // a, b, c span the plane x + y + z = 1 and det[b-a, c-a, d-a] = dx + dy + dz - 1. With
     // decimal coordinates that doubles cannot hold exactly, the true value is ~1e-17 or exactly
     // zero, and the floating-point evaluation is wrong in sign for several of these.
@@ -156,7 +156,7 @@ TEST(GeomOrientation, TinyVolumesOnATiltedPlane) {
     EXPECT_EQ(orientation_sign(a, b, c, Point3{0.1, 0.1, 0.8}), 1);
 }
 
-TEST(GeomOrientation, NonFiniteCoordinatesThrow) {
+TEST(Orientation, NonFiniteCoordinatesThrow) {
     const Point3 o{0, 0, 0}, x{1, 0, 0}, y{0, 1, 0};
     EXPECT_THROW((void)orientation_sign(o, x, y, Point3{0, 0, std::numeric_limits<double>::quiet_NaN()}),
                  std::invalid_argument);
@@ -164,7 +164,7 @@ TEST(GeomOrientation, NonFiniteCoordinatesThrow) {
                  std::invalid_argument);
 }
 
-TEST(GeomConformal, FlatTetIsReported) {
+TEST(Geometry, FlatTetIsReported) {
     const MeshData d = mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, {{0, 1, 2, 3}});
     const GeometryReport r = check_geometry(d);
     ASSERT_EQ(r.problems.size(), 1u) << r.summary();
@@ -173,7 +173,7 @@ TEST(GeomConformal, FlatTetIsReported) {
     EXPECT_EQ(r.summary(), "tet 0: zero volume (its four points are coplanar)\n");
 }
 
-TEST(GeomConformal, NearlyFlatTetsAreJudgedExactly) {
+TEST(Geometry, NearlyFlatTetsAreJudgedExactly) {
     // Exactly coplanar although doubles say volume 11.3; and volume 1/6 although doubles say
     // it is negative.
     const auto flat = near_coplanar(1594323, -2);
@@ -191,7 +191,7 @@ TEST(GeomConformal, NearlyFlatTetsAreJudgedExactly) {
     EXPECT_TRUE(has_problem(tilted, {0}, "zero volume")) << tilted.summary();
 }
 
-TEST(GeomConformal, ProperTwoTetMeshPasses) {
+TEST(Geometry, ProperTwoTetMeshPasses) {
     const MeshData d = mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.3, 0.3, -1}}, {{0, 1, 2, 3}, {2, 1, 0, 4}});
     const GeometryReport r = check_geometry(d);
     EXPECT_TRUE(r.ok()) << r.summary();
@@ -199,7 +199,7 @@ TEST(GeomConformal, ProperTwoTetMeshPasses) {
     EXPECT_EQ(conformal_summary(d), "");
 }
 
-TEST(GeomConformal, FoldedTwoTetMeshIsReported) {
+TEST(Geometry, FoldedTwoTetMeshIsReported) {
     // Both opposite vertices above the shared face (0, 1, 2).
     MeshData d = mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.2, 0.2, 0.5}}, {{0, 1, 2, 3}, {2, 1, 0, 4}});
     const GeometryReport r = check_geometry(d);
@@ -212,14 +212,14 @@ TEST(GeomConformal, FoldedTwoTetMeshIsReported) {
     EXPECT_TRUE(is_conformal(d));
 }
 
-TEST(GeomConformal, OppositeVertexExactlyOnTheFacePlaneIsAFlatTet) {
+TEST(Geometry, OppositeVertexExactlyOnTheFacePlaneIsAFlatTet) {
     const MeshData d = mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {2, 2, 0}}, {{0, 1, 2, 3}, {2, 1, 0, 4}});
     const GeometryReport r = check_geometry(d);
     ASSERT_EQ(r.problems.size(), 1u) << r.summary();
     EXPECT_TRUE(has_problem(r, {1}, "zero volume")) << r.summary();
 }
 
-TEST(GeomConformal, SubdividedCubesPass) {
+TEST(Geometry, SubdividedCubesPass) {
     for (int n : {1, 2, 3}) {
         const MeshData d = kuhn_grid(n);
         const GeometryReport r = check_geometry(d);
@@ -231,7 +231,7 @@ TEST(GeomConformal, SubdividedCubesPass) {
     EXPECT_TRUE(is_conformal(five)) << conformal_summary(five);
 }
 
-TEST(GeomConformal, MovingTheCentreVertexOutsideFoldsTheMesh) {
+TEST(Geometry, MovingTheCentreVertexOutsideFoldsTheMesh) {
     MeshData d = kuhn_grid(2);
     const std::uint32_t centre = 13;  // (1,1,1)
     ASSERT_EQ(d.points[centre], (Point3{1, 1, 1}));
@@ -250,7 +250,7 @@ TEST(GeomConformal, MovingTheCentreVertexOutsideFoldsTheMesh) {
     EXPECT_TRUE(check_geometry(d).ok()) << check_geometry(d).summary();
 }
 
-TEST(GeomConformal, MalformedInputIsHandled) {
+TEST(Geometry, MalformedInputIsHandled) {
     MeshData d = mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 1, 2, 3}, {0, 1, 2, 7}, {0, 0, 1, 2}});
     GeometryReport r = check_geometry(d);
     ASSERT_EQ(r.problems.size(), 1u) << r.summary();  // the out-of-range tet is not judged here
@@ -266,7 +266,7 @@ TEST(GeomConformal, MalformedInputIsHandled) {
     EXPECT_TRUE(has_problem(r, {0}, "vertex 3 has a non-finite coordinate")) << r.summary();
 }
 
-TEST(GeomConformal, CombinatorialProblemsMakeItNonConformal) {
+TEST(Geometry, CombinatorialProblemsMakeItNonConformal) {
     // Three tets on one face: geometry alone does not judge that face; the combination does.
     const MeshData d = mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.2, 0.2, -1}, {0.1, 0.1, 2}},
                             {{0, 1, 2, 3}, {2, 1, 0, 4}, {0, 1, 2, 5}});
