@@ -377,12 +377,11 @@ class VtuReader {
             });
         }
         if (nc == 0) return;
-        for (const ArrayInfo* a : {&p.connectivity, &p.offsets, &p.types})
-            if (!a->present)
-                x_.fail(p.line, "<Cells> lacks the DataArray " +
-                                    std::string(a == &p.offsets        ? "'offsets'"
-                                                : a == &p.connectivity ? "'connectivity'"
-                                                                       : "'types'"));
+        auto require = [&](const ArrayInfo& a, const char* name) {
+            if (!a.present)
+                x_.fail(p.line, "<Cells> lacks the DataArray '" + std::string(name) + "'");
+        };
+        require(p.offsets, "offsets");
         std::vector<std::uint64_t> off;
         off.reserve(reserve_cap(p.offsets, nc));
         values<std::int64_t>(p.offsets, nc, [&](std::uint64_t, std::int64_t v, std::size_t line) {
@@ -391,6 +390,7 @@ class VtuReader {
                 x_.fail(line, "offset " + std::to_string(v) + " is smaller than the one before");
             off.push_back(static_cast<std::uint64_t>(v));
         });
+        require(p.connectivity, "connectivity");
         std::vector<std::uint32_t> conn;
         conn.reserve(reserve_cap(p.connectivity, off.back()));
         values<std::int64_t>(p.connectivity, off.back(),
@@ -401,6 +401,7 @@ class VtuReader {
                                                        std::to_string(np) + " points");
                                  conn.push_back(static_cast<std::uint32_t>(v + base));
                              });
+        require(p.types, "types");
         std::vector<std::uint64_t> tet_cells;
         values<std::int64_t>(p.types, nc, [&](std::uint64_t i, std::int64_t v, std::size_t line) {
             if (v != kVtkTetra) {

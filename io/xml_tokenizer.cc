@@ -195,11 +195,11 @@ XmlEvent XmlTokenizer::next() {
                                     quote(text_.substr(pos_, 12)));
             skip_space();
             if (pos_ >= text_.size() || text_[pos_] != '=')
-                fail(line_, "expected '=' after attribute " + std::string(key));
+                fail(attr_line, "expected '=' after attribute " + std::string(key));
             ++pos_;
             skip_space();
             if (pos_ >= text_.size() || (text_[pos_] != '"' && text_[pos_] != '\''))
-                fail(line_, "expected a quoted value for attribute " + std::string(key));
+                fail(attr_line, "expected a quoted value for attribute " + std::string(key));
             const char q = text_[pos_];
             const std::size_t close = text_.find(q, pos_ + 1);
             if (close == std::string_view::npos)

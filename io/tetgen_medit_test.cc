@@ -1,0 +1,116 @@
+// TetGen .node/.ele and MEDIT .mesh readers, and read_mesh's file-level errors.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "io/mesh_io.h"
+#include "io/test_helpers.h"
+
+namespace cautery {
+namespace {
+
+using testing::data_path;
+using testing::fails_with;
+using Tet = std::array<std::uint32_t, 4>;
+
+TEST(Tetgen, ZeroBasedWithAttributesMarkersAndComments) {
+    const ReadResult r = read_mesh(data_path("io-tests/cube_0based.ele"));
+    EXPECT_EQ(r.format, "tetgen");
+    ASSERT_EQ(r.mesh.points.size(), 9u);
+    EXPECT_EQ(r.mesh.points[8], (Point3{0.5, 0.5, 0.5}));
+    EXPECT_EQ(r.mesh.tets, (std::vector<Tet>{{8, 0, 1, 2}, {8, 0, 2, 3}, {8, 4, 6, 5}, {8, 4, 7, 6}}));
+    EXPECT_EQ(r.skipped_elements, 0u);
+}
+
+TEST(Tetgen, OneBasedSparseIdsShortHeadersAndTenNodeTets) {
+    // Header "4" alone: dimension 3, no attributes, no markers. Mid-edge nodes 20..25.
+    std::string node = "10\n1 0 0 0\n2 1 0 0\n5 0 1 0\n9 0 0 1\n";
+    for (int id = 20; id < 26; ++id) node += std::to_string(id) + " 0.5 0.5 0.5\n";
+    const ReadResult r =
+        read_tetgen(node, "1 10\n1 9 5 2 1 20 21 22 23 24 25\n", "s.node", "s.ele");
+    EXPECT_EQ(r.mesh.points.size(), 10u);
+    EXPECT_EQ(r.mesh.tets, (std::vector<Tet>{{3, 2, 1, 0}}));
+}
+
+TEST(TetgenErrors, UnknownNodeDimensionAndExtraRecords) {
+    const std::string node = "4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n";
+    EXPECT_TRUE(fails_with([&] { read_tetgen(node, "1 4 0\n1 0 1 2 3\n", "c.node", "c.ele"); },
+                           2, "tetrahedron 1 references unknown node 0"));
+    EXPECT_TRUE(fails_with([&] { read_tetgen("4 2 0 0\n", "", "c.node", "c.ele"); }, 1,
+                           "dimension 2 is not supported"));
+    EXPECT_TRUE(fails_with([&] { read_tetgen(node + "5 1 1 1\n", "0\n", "c.node", "c.ele"); },
+                           6, "unexpected '5' after the 4 points declared"));
+    EXPECT_TRUE(fails_with([&] { read_tetgen(node, "1 4 0\n1 1 2 3 4 0.5\n", "c.node", "c.ele"); },
+                           2, "unexpected '0.5' after the tetrahedron"));
+    EXPECT_TRUE(fails_with([&] { read_tetgen("4000000000 3 0 0\n1 0 0 0\n", "", "h.node", "h.ele"); },
+                           1, "point count 4000000000 is more than the rest"));
+}
+
+TEST(TetgenErrors, ErrorsNameTheRightFile) {
+    try {
+        read_tetgen("1 3 0 0\n1 0 0 0\n", "1 4 0\n7 1 1 1   \n", "x.node", "x.ele");
+        FAIL() << "no exception";
+    } catch (const ParseError& e) {
+        EXPECT_EQ(e.file(), "x.ele");
+        EXPECT_EQ(e.line(), 2u);
+        EXPECT_EQ(e.problem(), "missing node index");
+    }
+}
+
+TEST(Medit, SkipsOtherKindsAndCountsElements) {
+    const ReadResult r = read_mesh(data_path("io-tests/mixed.mesh"));
+    EXPECT_EQ(r.format, "medit");
+    ASSERT_EQ(r.mesh.points.size(), 5u);
+    EXPECT_EQ(r.mesh.points[4], (Point3{1, 1, 1}));
+    EXPECT_EQ(r.mesh.tets, (std::vector<Tet>{{0, 1, 2, 3}, {1, 2, 3, 4}}));
+    EXPECT_EQ(r.skipped_elements, 3u);  // one edge, two triangles
+}
+
+TEST(Medit, TetrahedraBeforeVerticesAndFreeFormat) {
+    const ReadResult r = read_medit(
+        "MeshVersionFormatted 1 Dimension 3 Tetrahedra 1 4 3 2 1 0\r\n"
+        "Vertices 4 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1 0 End trailing text is ignored",
+        "f.mesh");
+    EXPECT_EQ(r.mesh.tets, (std::vector<Tet>{{3, 2, 1, 0}}));
+}
+
+TEST(MeditErrors, MissingEndUnknownKeywordBadIndexDimension) {
+    auto reading = [](std::string text) {
+        return [text = std::move(text)] { read_medit(text, "m.mesh"); };
+    };
+    const std::string verts = "MeshVersionFormatted 2\nDimension 3\nVertices\n1\n0 0 0 0\n";
+    EXPECT_TRUE(fails_with(reading(verts), 5, "missing End keyword"));
+    EXPECT_TRUE(fails_with(reading(verts + "Hexagons 0\nEnd\n"), 6, "unknown keyword 'Hexagons'"));
+    EXPECT_TRUE(fails_with(reading(verts + "Tetrahedra\n1\n1 1 1 0 0\nEnd\n"), 8,
+                           "tetrahedron 1 references unknown vertex 0 (there are 1)"));
+    EXPECT_TRUE(fails_with(reading("MeshVersionFormatted 2\nDimension 2\n"), 2,
+                           "only 3-D meshes are supported (Dimension 2)"));
+    EXPECT_TRUE(fails_with(reading(verts + "Triangles 1\n1 1 1\nEnd\n"), 8,
+                           "bad Triangles 'End'"));
+    EXPECT_TRUE(fails_with(reading("Vertices 999999999\n0 0 0 0\nEnd\n"), 1,
+                           "vertex count 999999999 is more than the rest"));
+}
+
+TEST(ReadMesh, FileLevelErrorsAreLineZero) {
+    EXPECT_TRUE(fails_with([] { read_mesh(data_path("meshes/README.md")); }, 0,
+                           "unknown mesh file extension 'md'"));
+    EXPECT_TRUE(fails_with([] { read_mesh(data_path("io-tests/no_such_file.vtu")); }, 0,
+                           "cannot open"));
+    EXPECT_TRUE(fails_with([] { read_mesh(data_path("meshes")); }, 0, "unknown mesh file"));
+    EXPECT_TRUE(fails_with([] { read_mesh(data_path("io-tests/no_such_pair.node")); }, 0,
+                           "cannot open"));
+}
+
+TEST(ReadMesh, ExtensionIsCaseInsensitiveAndErrorsCarryThePath) {
+    const std::string path = data_path("io-tests/no_such_file.MSH");
+    try {
+        read_mesh(path);
+        FAIL() << "no exception";
+    } catch (const ParseError& e) {
+        EXPECT_EQ(e.file(), path);
+        EXPECT_NE(e.problem().find("cannot open"), std::string::npos);
+    }
+}
+
+}  // namespace
+}  // namespace cautery
