@@ -1,0 +1,36 @@
+# props: RapidCheck property tests (label `props`), judged by the independent validators; the
+# liver gap report (props_gap_report). Needs librapidcheck-dev (CMake package `rapidcheck`).
+if(NOT CAUTERY_TESTS)
+  return()
+endif()
+foreach(dep cautery::core cautery::io cautery::geom cautery::gen)
+  if(NOT TARGET ${dep})
+    message(WARNING "props/ needs ${dep}; the property tests are not built")
+    return()
+  endif()
+endforeach()
+find_package(rapidcheck REQUIRED)
+
+# The harness: generators, the carver, the independent reference surface and search.
+add_library(cautery_props_support STATIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/carver.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/mesh_pool.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/paper_reference.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/reference_mesh.cc)
+target_include_directories(cautery_props_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cautery_props_support PUBLIC cautery::core cautery::io cautery::geom cautery::gen)
+target_compile_definitions(cautery_props_support PRIVATE CAUTERY_DATA_DIR="${CAUTERY_DATA_DIR}")
+
+file(GLOB CAUTERY_PROPS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_props.cc)
+add_executable(props_tests ${CAUTERY_PROPS_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/prop_runner.cc)
+target_link_libraries(props_tests PRIVATE cautery_props_support rapidcheck rapidcheck_gtest
+                                          GTest::gtest_main)
+if(CAUTERY_SANITIZE)
+  # Fewer cases by default under the sanitizers (see prop_runner.cc and README.md).
+  target_compile_definitions(props_tests PRIVATE CAUTERY_PROPS_SANITIZED=1)
+endif()
+gtest_discover_tests(props_tests PROPERTIES LABELS props DISCOVERY_TIMEOUT 60)
+
+# The gap between the paper's heuristics and the exact minimum on the livers (for the note).
+add_executable(props_gap_report ${CMAKE_CURRENT_SOURCE_DIR}/tools/gap_report.cc)
+target_link_libraries(props_gap_report PRIVATE cautery_props_support)

@@ -1,0 +1,150 @@
+// RapidCheck generators for the property tests: base meshes, pre-carving, pick sequences and
+// solver options, all small at small sizes and shrinking towards a 1-cell grid, no pre-carving,
+// short sequences and the default options; plus Scenario, the usual bundle of them.
+#pragma once
+
+#include <rapidcheck.h>
+
+#include <array>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "core/solver.h"
+#include "props/carver.h"
+#include "props/mesh_pool.h"
+
+namespace cautery::props {
+
+//! gen/ shapes, ordered by the smallest mesh each makes (so shrinking reaches small ones).
+inline constexpr std::array<const char*, 7> kShapes = {"points",   "cube",  "sheet", "cylinder",
+                                                       "sphere", "liver", "torus"};
+inline constexpr std::array<std::size_t, 10> kTargets = {5, 12, 30, 60, 120, 250, 500, 1000, 2000, 3000};
+inline constexpr std::array<std::size_t, 6> kCarveSteps = {0, 5, 15, 40, 100, 250};
+
+//! Grows with the size: an index range [0, 1 + (n - 1) * size / 100].
+inline int sized_max(int size, std::size_t n) {
+    return 1 + static_cast<int>((n - 1) * static_cast<std::size_t>(std::min(size, 100)) / 100);
+}
+
+inline rc::Gen<MeshSpec> gen_mesh_spec() {
+    return rc::gen::withSize([](int size) {
+        return rc::gen::apply(
+            [](int kind, int x, int y, int z, int shape, int target, int seed, int file) {
+                if (kind < 3) return MeshSpec::grid(x, y, z);
+                if (kind < 9)
+                    return MeshSpec::shape(kShapes[static_cast<std::size_t>(shape)],
+                                           kTargets[static_cast<std::size_t>(target)],
+                                           static_cast<std::uint64_t>(seed));
+                return MeshSpec::reference(kReferenceFiles[static_cast<std::size_t>(file)]);
+            },
+            rc::gen::inRange(0, 10), rc::gen::inRange(1, 2 + size / 34),
+            rc::gen::inRange(1, 2 + size / 34), rc::gen::inRange(1, 2 + size / 34),
+            rc::gen::inRange(0, sized_max(size, kShapes.size())),
+            rc::gen::inRange(0, sized_max(size, kTargets.size())), rc::gen::inRange(0, 4),
+            rc::gen::inRange(0, sized_max(size, std::size(kReferenceFiles))));
+    });
+}
+
+inline rc::Gen<CarveSpec> gen_carve_spec() {
+    return rc::gen::withSize([](int size) {
+        return rc::gen::apply(
+            [](int steps, int seed, int style) {
+                return CarveSpec{kCarveSteps[static_cast<std::size_t>(steps)],
+                                 static_cast<std::uint64_t>(seed),
+                                 static_cast<CarveSpec::Style>(style)};
+            },
+            rc::gen::inRange(0, sized_max(size, kCarveSteps.size())), rc::gen::inRange(0, 4),
+            rc::gen::inRange(0, 3));
+    });
+}
+
+//! \brief One pick; undo only when `with_undo`.
+inline rc::Gen<Pick> gen_pick(bool with_undo) {
+    return rc::gen::apply(
+        [with_undo](int kind, std::uint32_t a, std::uint32_t b) {
+            // Shrinks towards random picks.
+            if (kind < 3) return Pick::random(a);
+            if (kind < 7) return Pick::tool(a, b);
+            if (kind < 10 || !with_undo) return Pick::singular(a, b);
+            return Pick::undo();
+        },
+        rc::gen::inRange(0, 11), rc::gen::arbitrary<std::uint32_t>(),
+        rc::gen::arbitrary<std::uint32_t>());
+}
+
+//! \brief Up to about size / 3 picks.
+inline rc::Gen<std::vector<Pick>> gen_picks(bool with_undo) {
+    return rc::gen::scale(0.35, rc::gen::container<std::vector<Pick>>(gen_pick(with_undo)));
+}
+
+//! \brief Solver options around the defaults (which they shrink to): either mode, both
+//! criteria, path depths 1..10, with or without the extended heuristic and the restriction.
+inline rc::Gen<SolverOptions> gen_options() {
+    return rc::gen::apply(
+        [](int mode, int criterion, int depth_cut, int extended, int restrict, int bound) {
+            SolverOptions o = carve_options();
+            o.mode = mode < 2 ? SolverMode::full : SolverMode::paper;
+            o.criterion = criterion < 4 ? Criterion::cardinality : Criterion::volume;
+            o.max_path_depth = 10 - depth_cut;
+            o.extended_paths = extended < 3;
+            o.restrict_to_target_vertices = restrict < 4;
+            o.exact_bound = 6 - bound;
+            return o;
+        },
+        rc::gen::inRange(0, 4), rc::gen::inRange(0, 5), rc::gen::inRange(0, 10),
+        rc::gen::inRange(0, 4), rc::gen::inRange(0, 5), rc::gen::inRange(0, 4));
+}
+
+//! \brief Options for the paper's algorithm only (cardinality criterion, restriction on).
+inline rc::Gen<SolverOptions> gen_paper_options() {
+    return rc::gen::apply(
+        [](int depth_cut, bool no_extended) {
+            SolverOptions o = carve_options();
+            o.mode = SolverMode::paper;
+            o.max_path_depth = 10 - depth_cut;
+            o.extended_paths = !no_extended;
+            return o;
+        },
+        rc::gen::inRange(0, 10), rc::gen::arbitrary<bool>());
+}
+
+//! \brief A base mesh, its pre-carving, a property's own picks and options.
+struct Scenario {
+    MeshSpec mesh;
+    CarveSpec carve;
+    std::vector<Pick> picks;
+    SolverOptions options;
+};
+
+inline std::string picks_code(const std::vector<Pick>& picks) {
+    std::string s = "{";
+    for (std::size_t i = 0; i < picks.size(); ++i) s += (i ? ", " : "") + to_code(picks[i]);
+    return s + "}";
+}
+
+inline void showValue(const Scenario& s, std::ostream& os) {
+    os << "\n// Replay (props/ helpers): the carved mesh, then the picks\n"
+       << "Carver c = carve_afresh(" << to_code(s.mesh) << ", " << to_code(s.carve) << ");\n"
+       << "c.run(std::vector<Pick>" << picks_code(s.picks) << ", " << to_code(s.options) << ");\n";
+}
+
+inline rc::Gen<Scenario> gen_scenario(bool with_undo = false) {
+    return rc::gen::build<Scenario>(
+        rc::gen::set(&Scenario::mesh, gen_mesh_spec()),
+        rc::gen::set(&Scenario::carve, gen_carve_spec()),
+        rc::gen::set(&Scenario::picks, gen_picks(with_undo)),
+        rc::gen::set(&Scenario::options, gen_options()));
+}
+
+//! \brief The carved mesh of a scenario (cached), copied so the property may change it, with
+//! the scenario's own picks applied (each step checked).
+inline Carver play(const Scenario& s) {
+    Carver c = *carved(s.mesh, s.carve);
+    c.context = to_code(s.mesh) + " carved by " + to_code(s.carve) + ", then picks " +
+                picks_code(s.picks) + " with " + to_code(s.options);
+    c.run(s.picks, s.options);
+    return c;
+}
+
+}  // namespace cautery::props

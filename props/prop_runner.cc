@@ -1,0 +1,60 @@
+#include "props/prop_runner.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace cautery::props {
+
+namespace {
+
+// Whether RC_PARAMS sets `key` (e.g. "max_success"), so that it overrides our defaults.
+bool rc_params_set(const char* key) {
+    const char* p = std::getenv("RC_PARAMS");
+    return p != nullptr && std::string(p).find(key) != std::string::npos;
+}
+
+double env_double(const char* name, double fallback) {
+    const char* s = std::getenv(name);
+    if (s == nullptr || *s == '\0') return fallback;
+    char* end = nullptr;
+    const double v = std::strtod(s, &end);
+    if (end == s || *end != '\0' || !(v > 0) || !std::isfinite(v))
+        throw std::invalid_argument(std::string(name) + "='" + s + "': expected a positive number");
+    return v;
+}
+
+}  // namespace
+
+double case_scale() {
+#ifdef CAUTERY_PROPS_SANITIZED
+    constexpr double kDefault = 0.25;  // ASan + UBSan at -O1 run the same cases about 4x slower
+#else
+    constexpr double kDefault = 1.0;
+#endif
+    static const double scale = env_double("CAUTERY_PROPS_SCALE", kDefault);
+    return scale;
+}
+
+int case_count(int n) { return std::max(1, static_cast<int>(std::lround(n * case_scale()))); }
+
+rc::detail::TestParams test_params(int n) {
+    rc::detail::TestParams params = rc::detail::configuration().testParams;
+    if (!rc_params_set("max_success")) params.maxSuccess = case_count(n);
+    if (!rc_params_set("seed")) {
+        static const std::uint64_t seed =
+            static_cast<std::uint64_t>(env_double("CAUTERY_PROPS_SEED", 1));
+        params.seed = seed;
+    }
+    static bool printed = false;
+    if (!printed) {
+        printed = true;
+        std::printf("props: seed %llu, case scale %g (replay: RC_PARAMS=\"seed=%llu\"; more cases: "
+                    "RC_PARAMS=\"max_success=N\" or CAUTERY_PROPS_SCALE)\n",
+                    static_cast<unsigned long long>(params.seed), case_scale(),
+                    static_cast<unsigned long long>(params.seed));
+    }
+    return params;
+}
+
+}  // namespace cautery::props
