@@ -1,0 +1,104 @@
+# fuzz/: libFuzzer targets and their replay executables, simdjson-style. With CAUTERY_FUZZ
+# (clang) each target is fuzz_<name>; with CAUTERY_TESTS (any compiler) each is also built as
+# replay_<name>, which ctest runs on every file of corpus/<name>/ (label fuzz-replay).
+set(CAUTERY_FUZZ_ENGINE "-fsanitize=fuzzer" CACHE STRING
+    "Link flags that bring the fuzzing engine (OSS-Fuzz: $LIB_FUZZING_ENGINE)")
+set(CAUTERY_FUZZ_SANITIZERS "address,undefined" CACHE STRING
+    "Sanitizers for the fuzz build; empty when CMAKE_CXX_FLAGS already carry them")
+option(CAUTERY_FUZZ_TETGEN "Link TetGen into the fuzz targets (off: pre-generated meshes)" ON)
+
+set(CAUTERY_FUZZ_CORPUS ${PROJECT_SOURCE_DIR}/corpus)
+if(CAUTERY_FUZZ_TETGEN AND TARGET cautery_gen)
+  set(CAUTERY_FUZZ_WITH_TETGEN ON)
+else()
+  set(CAUTERY_FUZZ_WITH_TETGEN OFF)
+endif()
+
+if(CAUTERY_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "CAUTERY_FUZZ needs clang (libFuzzer); use the 'fuzz' preset")
+  endif()
+  set(fuzz_instrument -fsanitize=fuzzer-no-link -fno-omit-frame-pointer -g)
+  set(fuzz_link ${CAUTERY_FUZZ_ENGINE})
+  if(CAUTERY_FUZZ_SANITIZERS)
+    list(APPEND fuzz_instrument -fsanitize=${CAUTERY_FUZZ_SANITIZERS} -fno-sanitize-recover=all)
+    list(APPEND fuzz_link -fsanitize=${CAUTERY_FUZZ_SANITIZERS})
+  endif()
+  # Coverage feedback needs the code under test instrumented too, not only the targets.
+  foreach(lib cautery_core cautery_io cautery_gen cautery_geom)
+    if(TARGET ${lib})
+      target_compile_options(${lib} PRIVATE ${fuzz_instrument})
+    endif()
+  endforeach()
+endif()
+
+# What the targets share: the mesh table and the removal harness (core + io, TetGen optional).
+add_library(cautery_fuzz_support STATIC fuzz_meshes.cc removal_harness.cc reader_checks.cc)
+target_link_libraries(cautery_fuzz_support PUBLIC cautery::core cautery::io)
+target_compile_definitions(cautery_fuzz_support PRIVATE
+  CAUTERY_FUZZ_CORPUS_MESH_DIR="${CAUTERY_FUZZ_CORPUS}/meshes"
+  CAUTERY_DATA_DIR="${CAUTERY_DATA_DIR}")
+if(CAUTERY_FUZZ_WITH_TETGEN)
+  target_link_libraries(cautery_fuzz_support PUBLIC cautery::gen)
+  target_compile_definitions(cautery_fuzz_support PRIVATE CAUTERY_FUZZ_HAVE_TETGEN)
+endif()
+if(CAUTERY_FUZZ)
+  target_compile_options(cautery_fuzz_support PRIVATE ${fuzz_instrument})
+endif()
+
+set(CAUTERY_FUZZ_TARGETS "")
+function(cautery_fuzz_target name)
+  cmake_parse_arguments(F "" "" "LIBS" ${ARGN})
+  if(CAUTERY_FUZZ)
+    add_executable(fuzz_${name} ${name}.cc)
+    target_link_libraries(fuzz_${name} PRIVATE cautery_fuzz_support ${F_LIBS})
+    target_compile_options(fuzz_${name} PRIVATE ${fuzz_instrument})
+    target_link_options(fuzz_${name} PRIVATE ${fuzz_link})
+  elseif(CAUTERY_TESTS)
+    add_executable(replay_${name} ${name}.cc replay_main.cc)
+    target_link_libraries(replay_${name} PRIVATE cautery_fuzz_support ${F_LIBS})
+    target_compile_definitions(replay_${name} PRIVATE CAUTERY_FUZZ_REPLAY)
+    add_test(NAME fuzz_replay.${name} COMMAND replay_${name} ${CAUTERY_FUZZ_CORPUS}/${name})
+    set_tests_properties(fuzz_replay.${name} PROPERTIES LABELS fuzz-replay TIMEOUT 900)
+  endif()
+  set(CAUTERY_FUZZ_TARGETS ${CAUTERY_FUZZ_TARGETS} ${name} PARENT_SCOPE)
+endfunction()
+
+cautery_fuzz_target(removal_sequence)
+cautery_fuzz_target(differential_solver)
+cautery_fuzz_target(read_gmsh)
+cautery_fuzz_target(read_vtk)
+cautery_fuzz_target(read_vtu)
+cautery_fuzz_target(read_tetgen)
+cautery_fuzz_target(read_medit)
+if(CAUTERY_FUZZ_WITH_TETGEN AND TARGET cautery_geom)
+  cautery_fuzz_target(tetgen_input LIBS cautery::gen cautery::geom)
+endif()
+
+if(CAUTERY_FUZZ_WITH_TETGEN AND CAUTERY_TESTS AND NOT CAUTERY_FUZZ)
+  # The same removal corpus on the pre-generated meshes (the path OSS-Fuzz takes).
+  add_test(NAME fuzz_replay.removal_sequence.pregenerated
+           COMMAND replay_removal_sequence ${CAUTERY_FUZZ_CORPUS}/removal_sequence)
+  set_tests_properties(fuzz_replay.removal_sequence.pregenerated PROPERTIES
+    LABELS fuzz-replay TIMEOUT 900 ENVIRONMENT "CAUTERY_FUZZ_MESHES=files")
+endif()
+
+if(CAUTERY_FUZZ_WITH_TETGEN)
+  # Writes corpus/meshes/ (the TetGen families, for builds without TetGen).
+  add_executable(fuzz_pregenerate_meshes tools/pregenerate_meshes.cc)
+  target_link_libraries(fuzz_pregenerate_meshes PRIVATE cautery_fuzz_support)
+  target_compile_definitions(fuzz_pregenerate_meshes PRIVATE CAUTERY_FUZZ_HAVE_TETGEN)
+  if(CAUTERY_FUZZ)
+    target_compile_options(fuzz_pregenerate_meshes PRIVATE ${fuzz_instrument})
+    target_link_options(fuzz_pregenerate_meshes PRIVATE ${fuzz_link} -fsanitize=fuzzer-no-link)
+  endif()
+endif()
+
+add_custom_target(cautery_fuzz_all)
+foreach(name ${CAUTERY_FUZZ_TARGETS})
+  if(CAUTERY_FUZZ)
+    add_dependencies(cautery_fuzz_all fuzz_${name})
+  elseif(CAUTERY_TESTS)
+    add_dependencies(cautery_fuzz_all replay_${name})
+  endif()
+endforeach()

@@ -1,0 +1,90 @@
+// The shared assertions of the reader fuzz targets.
+#include "fuzz/reader_checks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <typeinfo>
+
+#include "core/invariants.h"
+#include "core/tet_mesh.h"
+
+namespace cautery::fuzz {
+
+void reader_fail(const std::string& reader, const std::string& what) {
+    std::fprintf(stderr, "\n=== cautery fuzz: reader %s: %s\n", reader.c_str(), what.c_str());
+    std::fflush(stderr);
+    std::abort();
+}
+
+void check_parse_error(const std::string& reader, const ParseError& e,
+                       std::initializer_list<std::pair<std::string, std::string_view>> files) {
+    const auto it = std::find_if(files.begin(), files.end(),
+                                 [&](const auto& f) { return f.first == e.file(); });
+    if (it == files.end())
+        reader_fail(reader, "ParseError names file '" + e.file() + "', not the one read: " + e.what());
+    if (e.problem().empty()) reader_fail(reader, std::string("ParseError without a problem: ") + e.what());
+    const std::size_t lines = 1 + static_cast<std::size_t>(std::count(it->second.begin(), it->second.end(), '\n'));
+    if (e.line() > lines)
+        reader_fail(reader, "ParseError at line " + std::to_string(e.line()) + " of a text with " +
+                                std::to_string(lines) + " lines: " + e.what());
+    const std::string what = e.what();
+    if (what.rfind(e.file() + ":", 0) != 0)
+        reader_fail(reader, "what() does not start with 'FILE:': " + what);
+}
+
+void check_read_result(const std::string& reader, const ReadResult& r,
+                       std::initializer_list<const char*> formats) {
+    if (std::none_of(formats.begin(), formats.end(), [&](const char* f) { return r.format == f; }))
+        reader_fail(reader, "unexpected format name '" + r.format + "'");
+    const MeshData& m = r.mesh;
+    for (std::size_t i = 0; i < m.points.size(); ++i) {
+        const Point3& p = m.points[i];
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+            reader_fail(reader, "point " + std::to_string(i) + " is not finite");
+    }
+    for (std::size_t t = 0; t < m.tets.size(); ++t)
+        for (auto v : m.tets[t])
+            if (v >= m.points.size())
+                reader_fail(reader, "tet " + std::to_string(t) + " uses vertex " + std::to_string(v) +
+                                        " of " + std::to_string(m.points.size()));
+    if (!m.removed_at.empty() && m.removed_at.size() != m.tets.size())
+        reader_fail(reader, "removed_at has " + std::to_string(m.removed_at.size()) + " entries for " +
+                                std::to_string(m.tets.size()) + " tets");
+    try {
+        const TetMesh mesh = TetMesh::build(m);
+        if (auto e = check_all_invariants(mesh); !e.empty())
+            reader_fail(reader, "TetMesh built from the result breaks its invariants: " + e);
+    } catch (const MeshBuildError&) {
+        // A repeated vertex or a face in three tets: refused cleanly, as documented.
+    }
+}
+
+void check_round_trip(const std::string& reader, const std::string& how, const MeshData& original,
+                      const MeshData& again, bool keeps_removed_at) {
+    if (again.points != original.points)
+        reader_fail(reader, how + ": points differ after the round trip");
+    if (again.tets != original.tets) reader_fail(reader, how + ": tets differ after the round trip");
+    if (keeps_removed_at && again.removed_at != original.removed_at)
+        reader_fail(reader, how + ": removed_at differs after the round trip");
+}
+
+bool run_reader(const std::string& reader, const std::function<ReadResult()>& read,
+                std::initializer_list<std::pair<std::string, std::string_view>> files,
+                ReadResult& out) {
+    try {
+        out = read();
+        return true;
+    } catch (const ParseError& e) {
+        check_parse_error(reader, e, files);
+    } catch (const std::exception& e) {
+        reader_fail(reader, std::string("threw ") + typeid(e).name() + " instead of ParseError: " + e.what());
+    } catch (...) {
+        reader_fail(reader, "threw a non-standard exception");
+    }
+    return false;
+}
+
+}  // namespace cautery::fuzz
