@@ -1,8 +1,17 @@
-# sim: the cautery simulator. PLACEHOLDER (app/ needs register_sim_command); the sim engineer
-# replaces it with the real library.
+# sim: the surgery simulator (a simulated Laparoscopic Impulse Engine, the fixed-step cautery
+# loop, the paper's tables) and the `cautery sim` subcommand the app links in; its unit tests and
+# its end-to-end tests (ctest label e2e).
+find_package(CGAL REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
-add_library(cautery_sim sim_command.cc)
+find_package(nlohmann_json REQUIRED)
+
+file(GLOB CAUTERY_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+list(FILTER CAUTERY_SIM_SOURCES EXCLUDE REGEX "_test\\.cc$")
+add_library(cautery_sim ${CAUTERY_SIM_SOURCES})
 add_library(cautery::sim ALIAS cautery_sim)
 target_include_directories(cautery_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(cautery_sim PUBLIC cautery::core CLI11::CLI11)
+# CGAL (the kd-tree) stays private: no public header includes it.
+target_link_libraries(cautery_sim
+  PUBLIC cautery::core cautery::io cautery::geom cautery::gen CLI11::CLI11
+  PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json)
 target_compile_features(cautery_sim PUBLIC cxx_std_20)

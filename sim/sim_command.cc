@@ -1,14 +1,305 @@
-// PLACEHOLDER until the simulator lands: `cautery sim` says it is not built yet and exits 2.
-// The sim engineer replaces this file.
 #include "sim/sim_command.h"
 
-#include <iostream>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <new>
+#include <vector>
+
+#include "gen/generators.h"
+#include "io/mesh_io.h"
+#include "sim/gesture.h"
+#include "sim/paper_results.h"
+#include "sim/progress.h"
+#include "sim/report.h"
+#include "sim/scenario.h"
+#include "sim/surface_plot.h"
+
+namespace cautery::sim {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string extension(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
+//! An output file must go to an existing directory; checked before a long run, not after.
+void check_output(const std::string& flag, const std::string& path) {
+    if (path.empty()) return;
+    const fs::path parent = fs::path(path).parent_path();
+    std::error_code ec;
+    if (!parent.empty() && !fs::is_directory(parent, ec))
+        throw InputError(flag + " " + path + ": the directory " + parent.string() + " does not exist",
+                         kExitBadInput);
+}
+
+void write_text(const std::string& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary);
+    if (out) out << text;
+    if (!out) throw InputError(path + ": cannot write", kExitBadInput);
+}
+
+void check_args(const SimArgs& a) {
+    if (a.radius && (!(*a.radius > 0) || !std::isfinite(*a.radius))) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%g", *a.radius);
+        throw InputError(std::string("--radius must be a positive number (got ") + buf + ")",
+                         kExitBadInput);
+    }
+    if (!a.solver.empty() && a.solver != "full" && a.solver != "paper")
+        throw InputError("--solver must be full or paper (got '" + a.solver + "')", kExitBadInput);
+    if (a.frame_every == 0) throw InputError("--frame-every must be at least 1", kExitBadInput);
+    if (!(a.noise >= 0) || !std::isfinite(a.noise))
+        throw InputError("--noise must be a non-negative number of encoder counts", kExitBadInput);
+    if (a.tets > gen::kMaxTargetTets)
+        throw InputError("--tets is above the limit of " + std::to_string(gen::kMaxTargetTets),
+                         kExitBadInput);
+    if (!a.save.empty() && extension(a.save) != ".vtk" && extension(a.save) != ".vtu")
+        throw InputError("--save " + a.save + ": use .vtk or .vtu (they keep the removal step per tet)",
+                         kExitBadInput);
+    if (!a.png.empty() && extension(a.png) != ".png")
+        throw InputError("--png " + a.png + ": the file name must end in .png", kExitBadInput);
+    check_output("--report", a.report);
+    check_output("--save", a.save);
+    check_output("--png", a.png);
+    check_output("--record", a.record);
+}
+
+SolverMode solver_of(const std::string& s) { return s == "paper" ? SolverMode::paper : SolverMode::full; }
+
+std::string describe(const RunSpec& s, const Scene& scene, const RunResult& r) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "cautery sim: %s (%zu tets, %zu vertices), gesture %s, seed %llu, radius %.4g, "
+                  "solver %s%s\n",
+                  r.report.name.c_str(), r.input.tets.size(), r.input.points.size(),
+                  s.gesture.c_str(), static_cast<unsigned long long>(s.seed), scene.radius,
+                  to_string(s.solver), s.validate ? ", validating every step" : "");
+    return buf;
+}
+
+int run_single(const SimArgs& a, std::ostream& out, std::ostream& err) {
+    RunSpec spec;
+    const bool defaults = a.mesh.empty() && a.shape.empty();
+    if (defaults) {
+        spec = default_scenario();
+    } else if (!a.mesh.empty()) {
+        spec.mesh_file = a.mesh;
+    } else {
+        spec.shape = a.shape;
+        spec.tets = a.tets;
+    }
+    if (!a.gesture.empty()) spec.gesture = a.gesture;
+    if (a.steps > 0) spec.steps = a.steps;
+    spec.seed = a.seed;
+    spec.radius = a.radius.value_or(0);
+    spec.solver = solver_of(a.solver);
+    spec.validate = a.validate;
+    spec.noise_counts = a.noise;
+    spec.max_operations = a.operations;
+    spec.record_readings = !a.record.empty();
+    if (!is_builtin_gesture(spec.gesture) && a.noise > 0)
+        err << "cautery sim: --noise is ignored for a recorded gesture (it replays exactly)\n";
+
+    if (!a.frames.empty()) {
+        std::error_code ec;
+        fs::create_directories(a.frames, ec);
+        if (ec || !fs::is_directory(a.frames))
+            throw InputError("--frames " + a.frames + ": cannot make the directory" +
+                                 (ec ? ": " + ec.message() : std::string()),
+                             kExitBadInput);
+    }
+    out << "cautery sim: seed " << spec.seed << " (the same seed replays the same run)\n"
+        << std::flush;
+
+    const std::size_t expected = spec.steps > 0 ? spec.steps : kDefaultSteps;
+    Progress progress("sim", is_builtin_gesture(spec.gesture) ? expected : 0);
+    std::size_t frame = 0;
+    std::string frame_error;
+    auto on_step = [&](const Simulator& sim) {
+        progress.update(sim.log().steps, sim.log().operations.size());
+        if (!a.frames.empty() && frame_error.empty() && sim.log().steps % a.frame_every == 0) {
+            char name[32];
+            std::snprintf(name, sizeof name, "frame_%06zu.vtu", frame++);
+            try {
+                write_mesh((fs::path(a.frames) / name).string(), sim.mesh().alive_data());
+            } catch (const std::exception& e) {
+                frame_error = e.what();
+            }
+        }
+    };
+    RunResult r = run_spec(spec, on_step);
+    progress.finish();
+    if (!frame_error.empty()) throw InputError("--frames: " + frame_error, kExitBadInput);
+
+    out << describe(spec, r.scene, r);
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "  loop: %zu steps (%.1f s of surgery at 1 kHz) in %.2f s\n",
+                  r.log.steps, static_cast<double>(r.log.steps) / 1000.0, r.seconds);
+    out << buf;
+    print_report(out, r.report);
+    print_definitions(out);
+
+    if (!a.report.empty()) {
+        write_text(a.report, report_json(r.report));
+        out << "wrote " << a.report << "\n";
+    }
+    if (!a.save.empty()) {
+        try {
+            write_mesh(a.save, r.mesh.to_data());
+        } catch (const std::exception& e) {
+            throw InputError(std::string("--save: ") + e.what(), kExitBadInput);
+        }
+        out << "wrote " << a.save << " (cell data removed_at: the step that removed each tet, -1 alive)\n";
+    }
+    if (!a.frames.empty()) out << "wrote " << frame << " frames to " << a.frames << "\n";
+    if (!a.record.empty()) {
+        try {
+            write_gesture_csv(a.record, r.log.readings);
+        } catch (const std::exception& e) {
+            throw InputError(std::string("--record: ") + e.what(), kExitBadInput);
+        }
+        out << "wrote " << a.record << " (replay it with --gesture " << a.record << ")\n";
+    }
+    if (!a.png.empty()) {
+        try {
+            plot_surface_png(r.mesh, a.png, r.report.name + " after " + spec.gesture + " (cut in red)");
+        } catch (const std::exception& e) {
+            throw InputError(std::string("--png: ") + e.what(), kExitBadInput);
+        }
+        out << "wrote " << a.png << "\n";
+    }
+    if (r.log.manifold_after_every_step == false) {
+        err << "cautery sim: internal error: validation failed " << r.log.validation_failure << "\n";
+        return kExitInternal;
+    }
+    return 0;
+}
+
+int run_paper(const SimArgs& a, std::ostream& out, std::ostream& err) {
+    if (!a.mesh.empty() || !a.shape.empty() || !a.gesture.empty() || a.steps > 0 || a.radius ||
+        !a.save.empty() || !a.frames.empty() || !a.png.empty() || !a.record.empty() ||
+        a.operations > 0 || a.noise > 0)
+        throw InputError("--paper runs the paper's own setup; it takes only --seed, --solver, "
+                         "--report and --validate",
+                         kExitBadInput);
+    std::vector<SolverMode> solvers;
+    if (a.solver.empty()) solvers = {SolverMode::paper, SolverMode::full};
+    else solvers = {solver_of(a.solver)};
+    out << "cautery sim --paper: the paper's five meshes, strokes, the paper's operation counts, "
+           "seed "
+        << a.seed << "\n"
+        << std::flush;
+    std::vector<std::vector<Report>> ours(kPaperResults.size());
+    std::vector<Report> flat;
+    bool failed = false;
+    for (std::size_t i = 0; i < kPaperResults.size(); ++i) {
+        for (SolverMode mode : solvers) {
+            RunSpec spec = paper_scenario(i, mode, a.seed);
+            spec.validate = a.validate;
+            Progress progress("sim --paper " + spec.name + " " + to_string(mode), spec.max_operations);
+            RunResult r = run_spec(spec, [&](const Simulator& sim) {
+                progress.update(sim.log().operations.size(), sim.log().operations.size());
+            });
+            progress.finish();
+            char buf[300];
+            std::snprintf(buf, sizeof buf,
+                          "  %s (%zu tets), solver %s: %zu operations in %zu steps, radius %.4g, "
+                          "%.2f s\n",
+                          spec.name.c_str(), r.input.tets.size(), to_string(mode), r.report.operations,
+                          r.log.steps, r.scene.radius, r.seconds);
+            out << buf << std::flush;
+            if (r.log.manifold_after_every_step == false) {
+                err << "cautery sim: internal error: " << spec.name << ": validation failed "
+                    << r.log.validation_failure << "\n";
+                failed = true;
+            }
+            ours[i].push_back(r.report);
+            flat.push_back(r.report);
+        }
+    }
+    print_paper_comparison(out, ours);
+    print_definitions(out);
+    if (!a.report.empty()) {
+        write_text(a.report, reports_json(flat));
+        out << "wrote " << a.report << "\n";
+    }
+    return failed ? kExitInternal : 0;
+}
+
+}  // namespace
+
+void add_sim_flags(CLI::App& cmd, SimArgs& a) {
+    auto* mesh = cmd.add_option("--mesh", a.mesh, "Mesh file to carve (.msh .vtk .vtu .mesh .node)");
+    auto* shape = cmd.add_option("--shape", a.shape,
+                                 "Generated shape instead: cube, sphere, cylinder, sheet, torus, "
+                                 "liver, liver3970, liver8454, liver9933, points");
+    mesh->excludes(shape);
+    cmd.add_option("--tets", a.tets, "Tets of the generated shape (default: the shape's)")->needs(shape);
+    cmd.add_option("--gesture", a.gesture,
+                   "sweep, plunge, scrape, strokes (default), random, or a CSV file of timed device "
+                   "states (time,pitch,yaw,insertion,roll,pedal)");
+    cmd.add_option("--steps", a.steps,
+                   "Simulation steps at 1 kHz (default 8000; all of a CSV; 20000 for the default "
+                   "scenario)");
+    cmd.add_option("--seed", a.seed, "Seed of the generated mesh, the gesture and the noise (default 1)");
+    cmd.add_option("--radius", a.radius,
+                   "Cautery radius in mesh units (default: a ball holding ~10 median tets)");
+    cmd.add_option("--report", a.report, "Write the tables as JSON to this file");
+    cmd.add_option("--save", a.save, "Write the carved mesh (.vtk/.vtu, removal step per tet)");
+    cmd.add_option("--frames", a.frames, "Write a .vtu frame of the alive tets every N steps into DIR");
+    cmd.add_option("--frame-every", a.frame_every, "Steps between frames (default 100)");
+    cmd.add_option("--png", a.png, "Draw the carved surface with gnuplot into this PNG");
+    cmd.add_option("--record", a.record,
+                   "Write the device readings as a gesture CSV (replays the run exactly)");
+    cmd.add_flag("--validate", a.validate,
+                 "Run the independent manifold validator after every step (and the conformality "
+                 "check at the start and the end)");
+    cmd.add_option("--solver", a.solver,
+                   "full (default: every singularity, exact fallback) or paper (as published)");
+    cmd.add_flag("--paper", a.paper,
+                 "Run the paper's experiment on its five meshes and print our tables beside its");
+    cmd.add_option("--noise", a.noise, "Encoder noise, standard deviation in counts (default 0)");
+    cmd.add_option("--operations", a.operations, "Stop after this many operations");
+}
+
+int run_sim_command(const SimArgs& args, std::ostream& out, std::ostream& err) {
+    try {
+        check_args(args);
+        return args.paper ? run_paper(args, out, err) : run_single(args, out, err);
+    } catch (const InputError& e) {
+        out << std::flush;
+        err << "cautery sim: " << e.what() << (std::string(e.what()).ends_with("\n") ? "" : "\n");
+        return e.exit_code();
+    } catch (const SimulationError& e) {
+        err << "cautery sim: internal error: " << e.what() << "\n";
+        return kExitInternal;
+    } catch (const std::bad_alloc&) {
+        err << "cautery sim: out of memory\n";
+        return kExitBadInput;
+    } catch (const std::exception& e) {
+        err << "cautery sim: internal error: " << e.what() << "\n";
+        return kExitInternal;
+    }
+}
+
+}  // namespace cautery::sim
 
 void register_sim_command(CLI::App& app) {
-    CLI::App* sub = app.add_subcommand("sim", "Cautery simulation (not built yet).");
-    sub->allow_extras();
-    sub->callback([] {
-        std::cerr << "sim: not built yet\n";
-        throw CLI::RuntimeError(2);
+    CLI::App* cmd = app.add_subcommand(
+        "sim",
+        "Surgery simulator: a simulated Laparoscopic Impulse Engine carves a mesh with an "
+        "ultrasound cautery; prints the paper's tables. No arguments: strokes on a liver.");
+    auto args = std::make_shared<cautery::sim::SimArgs>();
+    cautery::sim::add_sim_flags(*cmd, *args);
+    cmd->callback([args] {
+        const int code = cautery::sim::run_sim_command(*args, std::cout, std::cerr);
+        if (code != 0) throw CLI::RuntimeError(code);
     });
 }

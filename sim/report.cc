@@ -1,0 +1,347 @@
+#include "sim/report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+namespace cautery::sim {
+
+namespace {
+
+Fraction ratio(std::size_t num, std::size_t den) {
+    if (den == 0) return std::nullopt;
+    return static_cast<double>(num) / static_cast<double>(den);
+}
+
+std::optional<double> mean(std::size_t sum, std::size_t count) {
+    if (count == 0) return std::nullopt;
+    return static_cast<double>(sum) / static_cast<double>(count);
+}
+
+//! Nearest-rank percentile of sorted values.
+std::optional<double> percentile(const std::vector<double>& sorted, double p) {
+    if (sorted.empty()) return std::nullopt;
+    const auto rank = static_cast<std::size_t>(std::ceil(p * static_cast<double>(sorted.size())));
+    return sorted[std::clamp<std::size_t>(rank, 1, sorted.size()) - 1];
+}
+
+bool is_vertex_problem(const Operation& op) {
+    return op.kind == SingularityKind::vertex && op.surface_faces == 1;
+}
+bool is_edge_problem(const Operation& op) { return op.kind == SingularityKind::edge; }
+
+}  // namespace
+
+Report make_report(const RunLog& log, const std::string& name, const std::string& solver) {
+    Report r;
+    r.name = name;
+    r.solver = solver;
+    r.operations = log.operations.size();
+    std::size_t removable = 0, vertex = 0, edge = 0, other = 0;
+    std::size_t v_simple = 0, v_extended = 0, v_exact = 0, v_unres = 0, v_card = 0;
+    std::size_t e_half = 0, e_whole = 0, e_exact = 0, e_unres = 0, e_card = 0;
+    std::size_t o_unres = 0, o_card = 0;
+    std::size_t unresolved = 0, card = 0, problems_card = 0;
+    for (const Operation& op : log.operations) {
+        const bool solved = op.strategy != Strategy::unresolved;
+        unresolved += solved ? 0 : 1;
+        card += op.cardinality;
+        if (op.kind == SingularityKind::none) {
+            ++removable;
+            continue;
+        }
+        problems_card += op.cardinality;
+        if (is_vertex_problem(op)) {
+            ++vertex;
+            v_card += op.cardinality;
+            v_simple += op.strategy == Strategy::simple_path;
+            v_extended += op.strategy == Strategy::extended_path;
+            v_exact += op.strategy == Strategy::exact;
+            v_unres += !solved;
+        } else if (is_edge_problem(op)) {
+            ++edge;
+            e_card += op.cardinality;
+            e_half += op.strategy == Strategy::half_adjacency;
+            e_whole += op.strategy == Strategy::whole_adjacency;
+            e_exact += op.strategy == Strategy::exact;
+            e_unres += !solved;
+        } else {
+            ++other;
+            o_card += op.cardinality;
+            o_unres += !solved;
+        }
+    }
+    const std::size_t n = r.operations, problems = vertex + edge + other;
+    r.importance = {ratio(removable, n), ratio(vertex, n), ratio(edge, n), ratio(other, n)};
+    r.vertex = {vertex, ratio(v_simple, vertex), ratio(v_extended, vertex), ratio(v_exact, vertex),
+                ratio(v_unres, vertex), mean(v_card, vertex - v_unres)};
+    r.edge = {edge, ratio(e_half, edge), ratio(e_whole, edge), ratio(e_exact, edge),
+              ratio(e_unres, edge), mean(e_card, edge - e_unres)};
+    r.other = {other, ratio(other - o_unres, other), ratio(o_unres, other), mean(o_card, other - o_unres)};
+    const std::size_t problems_unres = v_unres + e_unres + o_unres;
+    r.global = {ratio(unresolved, n), mean(card, n - unresolved), ratio(problems_unres, problems),
+                mean(problems_card, problems - problems_unres)};
+    std::vector<double> times = log.step_time_us;
+    std::sort(times.begin(), times.end());
+    r.step_time_us = {percentile(times, 0.5), percentile(times, 0.99),
+                      times.empty() ? std::nullopt : std::optional<double>(times.back())};
+    r.manifold_after_every_step = log.manifold_after_every_step;
+    r.steps = log.steps;
+    r.removed_tets = log.removed_tets;
+    r.retries = log.retries;
+    r.retries_resolved = log.retries_resolved;
+    r.max_force = log.max_force;
+    return r;
+}
+
+// --- JSON ---
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json value(const std::optional<double>& x) { return x ? Json(*x) : Json(nullptr); }
+
+Json to_json(const Report& r, bool with_name) {
+    Json j;
+    if (with_name) {
+        j["name"] = r.name;
+        j["solver"] = r.solver;
+    }
+    j["operations"] = r.operations;
+    j["importance"] = {{"removable", value(r.importance.removable)},
+                       {"vertex_problems", value(r.importance.vertex_problems)},
+                       {"edge_problems", value(r.importance.edge_problems)},
+                       {"other_problems", value(r.importance.other_problems)}};
+    j["vertex"] = {{"simple_path", value(r.vertex.simple_path)},
+                   {"extended_path", value(r.vertex.extended_path)},
+                   {"unresolved", value(r.vertex.unresolved)},
+                   {"mean_cardinality", value(r.vertex.mean_cardinality)},
+                   {"exact", value(r.vertex.exact)}};
+    j["edge"] = {{"half_adjacency", value(r.edge.half_adjacency)},
+                 {"whole_adjacency", value(r.edge.whole_adjacency)},
+                 {"unresolved", value(r.edge.unresolved)},
+                 {"mean_cardinality", value(r.edge.mean_cardinality)},
+                 {"exact", value(r.edge.exact)}};
+    j["other"] = {{"resolved", value(r.other.resolved)},
+                  {"unresolved", value(r.other.unresolved)},
+                  {"mean_cardinality", value(r.other.mean_cardinality)}};
+    j["global"] = {{"unsolved", value(r.global.unsolved)},
+                   {"mean_cardinality", value(r.global.mean_cardinality)},
+                   {"problems_unsolved", value(r.global.problems_unsolved)},
+                   {"problems_mean_cardinality", value(r.global.problems_mean_cardinality)}};
+    j["step_time_us"] = {{"p50", value(r.step_time_us.p50)},
+                         {"p99", value(r.step_time_us.p99)},
+                         {"max", value(r.step_time_us.max)}};
+    j["manifold_after_every_step"] =
+        r.manifold_after_every_step ? Json(*r.manifold_after_every_step) : Json(nullptr);
+    return j;
+}
+
+}  // namespace
+
+std::string report_json(const Report& report, bool with_name) {
+    return to_json(report, with_name).dump(2) + "\n";
+}
+
+std::string reports_json(std::span<const Report> reports) {
+    Json list = Json::array();
+    for (const Report& r : reports) list.push_back(to_json(r, true));
+    Json j;
+    j["meshes"] = std::move(list);
+    return j.dump(2) + "\n";
+}
+
+// --- terminal ---
+
+namespace {
+
+std::string pct(const Fraction& f) {
+    if (!f) return "-";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.1f%%", 100.0 * *f);
+    return buf;
+}
+std::string num(const std::optional<double>& x, int digits = 1) {
+    if (!x) return "-";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, *x);
+    return buf;
+}
+std::string count(std::size_t n) { return std::to_string(n); }
+
+//! A plain text table: a header row, then rows; the first `left` columns are left-aligned.
+class Table {
+   public:
+    Table(std::vector<std::string> header, std::size_t left) : left_(left) {
+        rows_.push_back(std::move(header));
+    }
+    void row(std::vector<std::string> cells) { rows_.push_back(std::move(cells)); }
+    void print(std::ostream& out) const {
+        std::vector<std::size_t> width;
+        for (const auto& r : rows_)
+            for (std::size_t c = 0; c < r.size(); ++c) {
+                if (width.size() <= c) width.push_back(0);
+                width[c] = std::max(width[c], r[c].size());
+            }
+        for (std::size_t i = 0; i < rows_.size(); ++i) {
+            std::string line = " ";
+            for (std::size_t c = 0; c < rows_[i].size(); ++c) {
+                const std::string& s = rows_[i][c];
+                const std::string pad(width[c] - s.size(), ' ');
+                line += "  " + (c < left_ ? s + pad : pad + s);
+            }
+            while (!line.empty() && line.back() == ' ') line.pop_back();
+            out << line << "\n";
+        }
+    }
+
+   private:
+    std::size_t left_;
+    std::vector<std::vector<std::string>> rows_;
+};
+
+std::vector<std::string> importance_cells(const Report& r) {
+    return {count(r.operations), pct(r.importance.removable), pct(r.importance.vertex_problems),
+            pct(r.importance.edge_problems), pct(r.importance.other_problems)};
+}
+std::vector<std::string> vertex_cells(const Report& r) {
+    return {count(r.vertex.count), pct(r.vertex.simple_path), pct(r.vertex.extended_path),
+            pct(r.vertex.exact), pct(r.vertex.unresolved), num(r.vertex.mean_cardinality)};
+}
+std::vector<std::string> edge_cells(const Report& r) {
+    return {count(r.edge.count), pct(r.edge.half_adjacency), pct(r.edge.whole_adjacency),
+            pct(r.edge.exact), pct(r.edge.unresolved), num(r.edge.mean_cardinality)};
+}
+std::vector<std::string> other_cells(const Report& r) {
+    return {count(r.other.count), pct(r.other.resolved), pct(r.other.unresolved),
+            num(r.other.mean_cardinality)};
+}
+std::vector<std::string> global_cells(const Report& r) {
+    return {pct(r.global.unsolved), num(r.global.mean_cardinality, 2), pct(r.global.problems_unsolved),
+            num(r.global.problems_mean_cardinality, 2)};
+}
+
+const std::vector<std::string> kImportance{"operations", "removable", "pbs. on vertices",
+                                           "pbs. on edges", "other pbs."};
+const std::vector<std::string> kVertex{"problems", "simple path", "extended path", "exact",
+                                       "non resolved", "average card."};
+const std::vector<std::string> kEdge{"problems", "half adjacency", "whole adjacency", "exact",
+                                     "non resolved", "average card."};
+const std::vector<std::string> kOther{"problems", "resolved", "non resolved", "average card."};
+const std::vector<std::string> kGlobal{"non solved", "average card.", "pbs. non solved",
+                                       "pbs. average card."};
+
+std::vector<std::string> join(std::vector<std::string> a, const std::vector<std::string>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
+void print_context(std::ostream& out, const Report& r) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "  %zu steps, %zu tets removed; %zu retries of unresolved targets (%zu then "
+                  "solved, not counted); max penalty force %.3g\n",
+                  r.steps, r.removed_tets, r.retries, r.retries_resolved, r.max_force);
+    out << buf;
+    out << "  step time: p50 " << num(r.step_time_us.p50) << " us, p99 " << num(r.step_time_us.p99)
+        << " us, max " << num(r.step_time_us.max) << " us; manifold after every step: "
+        << (r.manifold_after_every_step ? (*r.manifold_after_every_step ? "yes" : "NO")
+                                        : "not validated (use --validate)")
+        << "\n";
+}
+
+}  // namespace
+
+void print_report(std::ostream& out, const Report& r) {
+    out << "\nImportance of the algorithm (" << r.name << ", solver " << r.solver << ")\n";
+    Table a(kImportance, 0);
+    a.row(importance_cells(r));
+    a.print(out);
+    out << "\nAlgorithm on the vertices\n";
+    Table b(kVertex, 0);
+    b.row(vertex_cells(r));
+    b.print(out);
+    out << "\nAlgorithm on the edges\n";
+    Table c(kEdge, 0);
+    c.row(edge_cells(r));
+    c.print(out);
+    out << "\nOther problems (no surface face; not in the paper)\n";
+    Table d(kOther, 0);
+    d.row(other_cells(r));
+    d.print(out);
+    out << "\nGlobal figures (general, then problems only)\n";
+    Table e(kGlobal, 0);
+    e.row(global_cells(r));
+    e.print(out);
+    out << "\n";
+    print_context(out, r);
+}
+
+void print_paper_comparison(std::ostream& out, std::span<const std::vector<Report>> ours) {
+    const std::vector<std::string> lead{"mesh", "source"};
+    auto section = [&](const char* title, const std::vector<std::string>& header, auto paper_cells,
+                       auto our_cells) {
+        out << "\n" << title << "\n";
+        Table t(join(lead, header), 2);
+        for (std::size_t i = 0; i < kPaperResults.size(); ++i) {
+            const PaperRow& p = kPaperResults[i];
+            t.row(join({p.mesh, "paper"}, paper_cells(p)));
+            if (i < ours.size())
+                for (const Report& r : ours[i])
+                    t.row(join({"", "ours, " + r.solver + " (" + r.name + ")"}, our_cells(r)));
+        }
+        t.print(out);
+    };
+    section("Importance of the algorithm", kImportance,
+            [](const PaperRow& p) {
+                return std::vector<std::string>{count(static_cast<std::size_t>(p.operations)),
+                                                pct(p.removable), pct(p.vertex_problems),
+                                                pct(p.edge_problems), "-"};
+            },
+            importance_cells);
+    section("Algorithm on the vertices", kVertex,
+            [](const PaperRow& p) {
+                return std::vector<std::string>{"-", pct(p.simple_path), pct(p.extended_path), "-",
+                                                pct(p.vertex_unresolved), num(p.vertex_cardinality)};
+            },
+            vertex_cells);
+    section("Algorithm on the edges", kEdge,
+            [](const PaperRow& p) {
+                return std::vector<std::string>{"-", pct(p.half_adjacency), pct(p.whole_adjacency),
+                                                "-", pct(p.edge_unresolved), num(p.edge_cardinality)};
+            },
+            edge_cells);
+    section("Other problems (no surface face; not in the paper)", kOther,
+            [](const PaperRow&) { return std::vector<std::string>{"-", "-", "-", "-"}; },
+            other_cells);
+    section("Global figures (general, then problems only)", kGlobal,
+            [](const PaperRow& p) {
+                return std::vector<std::string>{pct(p.unsolved), num(p.mean_cardinality, 2),
+                                                pct(p.problems_unsolved),
+                                                num(p.problems_mean_cardinality, 2)};
+            },
+            global_cells);
+    out << "\nRuns\n";
+    for (const auto& per_mesh : ours)
+        for (const Report& r : per_mesh) {
+            out << " " << r.name << ", solver " << r.solver << ":\n";
+            print_context(out, r);
+        }
+}
+
+void print_definitions(std::ostream& out) {
+    out << "\nDefinitions: an operation is the first attempt at removing a target tet (the\n"
+           "alive tets whose centroid is within the cautery radius of the tip, nearest first);\n"
+           "a target left unresolved is retried when its neighbourhood changes but counted once.\n"
+           "Importance: fractions of the operations. Vertex problem: one surface face and the\n"
+           "opposite vertex on the surface; edge problem: two surface faces and the opposite edge\n"
+           "on the surface; other: no surface face but a corner on the surface. Vertex/edge/\n"
+           "other tables: fractions of their problems; average card.: tets removed per solved\n"
+           "problem. Global: non solved over all operations, average card. over the solved ones\n"
+           "(removable targets count 1); then the same over the problems only. exact: the full\n"
+           "solver's exhaustive fallback (not in the paper).\n";
+}
+
+}  // namespace cautery::sim
