@@ -1,0 +1,568 @@
+// cautery_bench: the per-step cost of removing tets with the paper's algorithm, its growth with
+// mesh size (Complexity fits), the baselines (a) global brute-force check, (b) local brute-force
+// check, (c) bookkeeping only, the exact solver, and mesh build speed and memory per tet.
+// Flags of its own (--cautery_*) come first; the rest go to Google Benchmark. See README.md.
+#include <benchmark/benchmark.h>
+#include <malloc.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bench/alloc_counter.h"
+#include "bench/mesh_cache.h"
+#include "bench/workload.h"
+#include "core/exact_solver.h"
+#include "core/manifold_validator.h"
+#include "core/removability.h"
+#include "core/solver.h"
+#include "gen/generators.h"
+
+namespace cautery::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_between(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+}
+
+struct Config {
+    std::vector<std::string> shapes{"cube", "liver"};
+    std::vector<std::size_t> sizes{1000, 10000, 100000, 1000000};
+    std::uint64_t seed = 1;
+    std::string cache;
+    int latency_strokes = 64;  //!< cautery strokes timed attempt by attempt (p99.9)
+};
+
+[[noreturn]] void usage_error(const std::string& problem) {
+    std::fprintf(stderr,
+                 "cautery_bench: %s\n"
+                 "usage: cautery_bench [--cautery_shapes=cube,liver] "
+                 "[--cautery_sizes=1000,10000,100000,1000000]\n"
+                 "       [--cautery_seed=N] [--cautery_cache=DIR] [--cautery_latency_strokes=N]\n"
+                 "       [--benchmark_* flags]\n",
+                 problem.c_str());
+    std::exit(2);
+}
+
+std::vector<std::string> split(const std::string& s) {
+    std::vector<std::string> out;
+    std::stringstream in(s);
+    for (std::string item; std::getline(in, item, ',');)
+        if (!item.empty()) out.push_back(item);
+    return out;
+}
+
+std::uint64_t parse_unsigned(const std::string& flag, const std::string& text, std::uint64_t max) {
+    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+        usage_error(flag + ": '" + text + "' is not a non-negative integer");
+    errno = 0;
+    const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
+    if (errno != 0 || v > max) usage_error(flag + ": " + text + " is out of range");
+    return v;
+}
+
+// Takes the --cautery_* flags out of argv (leaving the others for Google Benchmark).
+Config parse_flags(int& argc, char** argv) {
+    Config c;
+    const auto known = gen::shape_names();
+    int kept = 1;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg.rfind("--cautery_", 0) != 0) {
+            argv[kept++] = argv[i];
+            continue;
+        }
+        const auto eq = arg.find('=');
+        if (eq == std::string::npos) usage_error(arg + ": expected --cautery_NAME=VALUE");
+        const std::string name = arg.substr(0, eq);
+        const std::string value = arg.substr(eq + 1);
+        if (name == "--cautery_shapes") {
+            c.shapes = split(value);
+            if (c.shapes.empty()) usage_error(name + ": no shape given");
+            for (const auto& s : c.shapes)
+                if (std::find(known.begin(), known.end(), s) == known.end())
+                    usage_error(name + ": unknown shape '" + s + "'");
+        } else if (name == "--cautery_sizes") {
+            c.sizes.clear();
+            for (const auto& s : split(value)) {
+                const auto n = parse_unsigned(name, s, gen::kMaxTargetTets);
+                if (n == 0) usage_error(name + ": sizes must be positive");
+                c.sizes.push_back(n);
+            }
+            if (c.sizes.empty()) usage_error(name + ": no size given");
+            std::sort(c.sizes.begin(), c.sizes.end());
+            c.sizes.erase(std::unique(c.sizes.begin(), c.sizes.end()), c.sizes.end());
+        } else if (name == "--cautery_seed") {
+            c.seed = parse_unsigned(name, value, UINT64_MAX);
+        } else if (name == "--cautery_cache") {
+            if (value.empty()) usage_error(name + ": empty directory");
+            c.cache = value;
+        } else if (name == "--cautery_latency_strokes") {
+            c.latency_strokes = static_cast<int>(parse_unsigned(name, value, 100000));
+            if (c.latency_strokes == 0) usage_error(name + ": at least one stroke");
+        } else {
+            usage_error("unknown flag " + name);
+        }
+    }
+    argc = kept;
+    argv[argc] = nullptr;
+    return c;
+}
+
+// The workloads, by shape and requested size (the benchmark argument).
+std::map<std::pair<std::string, std::int64_t>, std::unique_ptr<Workload>> g_workloads;
+
+Workload& workload(const std::string& shape, std::int64_t size) {
+    return *g_workloads.at({shape, size});
+}
+
+// A removal stamp that grows across the run (apply_plan wants step >= 0).
+std::int32_t g_step = 1;
+std::int32_t next_step() {
+    if (g_step == INT32_MAX) g_step = 1;
+    return g_step++;
+}
+
+double percentile(std::vector<double>& v, double p) {
+    if (v.empty()) return 0;
+    std::sort(v.begin(), v.end());
+    const auto rank = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size())));
+    return v[std::min(v.size() - 1, rank == 0 ? 0 : rank - 1)];
+}
+
+// What a steady_clock::now() pair costs: per-call timings include it.
+double clock_overhead_ns() {
+    constexpr int n = 100000;
+    const auto t0 = Clock::now();
+    for (int i = 0; i < n; ++i) benchmark::DoNotOptimize(Clock::now());
+    return seconds_between(t0, Clock::now()) * 1e9 / n;
+}
+
+// --- benchmark bodies -----------------------------------------------------------------------
+
+// Removal mutates the mesh, so targets are removed a batch at a time and restored untimed.
+// `run(batch)` does that and returns the timed seconds; the batch then counts as batch.size()
+// iterations of equal manual time, so the reported time is per call, the clock is read twice
+// per batch (not per call), and --benchmark_min_time keeps its meaning.
+template <class Run>
+void batched(benchmark::State& state, const std::vector<std::vector<TetId>>& batches, Run&& run) {
+    std::size_t next = 0, left = 0;
+    double per_call = 0;
+    for (auto _ : state) {
+        if (left == 0) {
+            const auto& batch = batches[next++ % batches.size()];
+            per_call = run(batch) / static_cast<double>(batch.size());
+            left = batch.size();
+        }
+        --left;
+        state.SetIterationTime(per_call);
+    }
+}
+
+// 3.3.1 alone, on every target found (all outcomes).
+void single_test(benchmark::State& state, const std::string& shape) {
+    Workload& w = workload(shape, state.range(0));
+    const auto& targets = w.probe_targets;
+    std::size_t i = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(is_removable(w.mesh, targets[i]));
+        if (++i == targets.size()) i = 0;
+    }
+    state.SetComplexityN(static_cast<std::int64_t>(w.num_tets()));
+    state.counters["targets"] = static_cast<double>(targets.size());
+}
+
+// solve + apply_plan per target of one outcome.
+void solve_apply(benchmark::State& state, const std::string& shape, Outcome outcome) {
+    Workload& w = workload(shape, state.range(0));
+    const auto& batches = w.batches[static_cast<std::size_t>(outcome)];
+    std::vector<Plan> plans;
+    std::vector<char> applied;
+    std::size_t calls = 0, removed = 0;
+    batched(state, batches, [&](const std::vector<TetId>& batch) {
+        plans.resize(std::max(plans.size(), batch.size()));
+        applied.resize(plans.size());
+        const std::int32_t step = next_step();
+        const auto t0 = Clock::now();
+        for (std::size_t i = 0; i < batch.size(); ++i) {
+            plans[i] = solve(w.mesh, batch[i]);
+            applied[i] = apply_plan(w.mesh, plans[i], step) ? 1 : 0;
+        }
+        const auto t1 = Clock::now();
+        for (std::size_t i = batch.size(); i-- > 0;)
+            if (applied[i]) {
+                removed += plans[i].tets.size();
+                undo_plan(w.mesh, plans[i]);
+            }
+        calls += batch.size();
+        return seconds_between(t0, t1);
+    });
+    state.SetComplexityN(static_cast<std::int64_t>(w.num_tets()));
+    state.counters["targets"] = static_cast<double>(w.batch_targets(outcome));
+    state.counters["batches"] = static_cast<double>(batches.size());
+    state.counters["tets_per_call"] = calls ? static_cast<double>(removed) / static_cast<double>(calls) : 0;
+}
+
+// The exact reference solver on the targets that are not removable alone (it changes nothing;
+// passes over fixed groups of targets keep the iteration estimate stable, as calls range from
+// microseconds to a second).
+void exact_solver(benchmark::State& state, const std::string& shape) {
+    Workload& w = workload(shape, state.range(0));
+    std::vector<std::vector<TetId>> groups;
+    for (std::size_t i = 0; i < w.singular_targets.size(); i += 8)
+        groups.emplace_back(w.singular_targets.begin() + static_cast<std::ptrdiff_t>(i),
+                            w.singular_targets.begin() +
+                                static_cast<std::ptrdiff_t>(std::min(i + 8, w.singular_targets.size())));
+    std::size_t found = 0, nodes = 0, calls = 0;
+    batched(state, groups, [&](const std::vector<TetId>& group) {
+        const auto t0 = Clock::now();
+        for (TetId t : group) {
+            const ExactResult r = solve_exact(w.mesh, t);
+            found += r.found ? 1 : 0;
+            nodes += r.nodes;
+        }
+        const auto t1 = Clock::now();
+        calls += group.size();
+        return seconds_between(t0, t1);
+    });
+    state.SetComplexityN(static_cast<std::int64_t>(w.num_tets()));
+    state.counters["targets"] = static_cast<double>(w.singular_targets.size());
+    state.counters["found_fraction"] = calls ? static_cast<double>(found) / static_cast<double>(calls) : 0;
+    state.counters["nodes_per_call"] = calls ? static_cast<double>(nodes) / static_cast<double>(calls) : 0;
+}
+
+// One simulator step per iteration: the spatial query around the tip and up to 6 removal
+// attempts. The strokes are replayed from the carved mesh (restored untimed at their end).
+void sim_step(benchmark::State& state, const std::string& shape, const SolverOptions& options) {
+    Workload& w = workload(shape, state.range(0));
+    StepScratch scratch;
+    std::vector<TetId> removed;
+    removed.reserve(64 * w.tips.size());
+    std::vector<double> step_us;
+    std::size_t next = 0, attempts = 0, tets = 0;
+    for (auto _ : state) {
+        const std::int32_t step = next_step();
+        const std::size_t before = removed.size();
+        const auto t0 = Clock::now();
+        attempts += static_cast<std::size_t>(simulator_step(w.mesh, w.grid, w.tips[next],
+                                                            w.tip_radius, w.attempts_per_step,
+                                                            step, scratch, removed, options));
+        const auto t1 = Clock::now();
+        tets += removed.size() - before;
+        state.SetIterationTime(seconds_between(t0, t1));
+        step_us.push_back(seconds_between(t0, t1) * 1e6);
+        if (++next == w.tips.size()) {
+            next = 0;
+            restore_all(w.mesh, removed);
+        }
+    }
+    restore_all(w.mesh, removed);
+    state.SetComplexityN(static_cast<std::int64_t>(w.num_tets()));
+    const double n = static_cast<double>(std::max<std::size_t>(1, step_us.size()));
+    state.counters["attempts_per_step"] = static_cast<double>(attempts) / n;
+    state.counters["tets_per_step"] = static_cast<double>(tets) / n;
+    state.counters["p50_us"] = percentile(step_us, 0.5);
+    state.counters["p99_us"] = percentile(step_us, 0.99);
+    state.counters["p999_us"] = percentile(step_us, 0.999);
+    state.counters["max_us"] = step_us.empty() ? 0 : step_us.back();
+}
+
+// Every removal attempt of the latency strokes timed on its own (each stroke replayed from the
+// carved mesh, then restored): the latency distribution (p99.9) overall and per outcome.
+// One pass; the manual time is the mean attempt.
+void attempt_latency(benchmark::State& state, const std::string& shape, const SolverOptions& options) {
+    Workload& w = workload(shape, state.range(0));
+    StepScratch scratch;
+    std::vector<TetId> removed;
+    std::vector<double> all, alone, singular, unresolved, steps;
+    for (auto _ : state) {
+        all.clear();
+        alone.clear();
+        singular.clear();
+        unresolved.clear();
+        steps.clear();
+        double total = 0;
+        for (const auto& path : w.latency_paths) {
+            for (const Point3& tip : path) {
+                const std::int32_t step = next_step();
+                double step_total = 0;
+                scratch.near.clear();
+                w.grid.query(tip, w.tip_radius, scratch.near);
+                scratch.ranked.clear();
+                for (TetId t : scratch.near)
+                    if (w.mesh.alive(t))
+                        scratch.ranked.emplace_back(squared_distance(w.grid.centroid(t), tip), t);
+                std::sort(scratch.ranked.begin(), scratch.ranked.end());
+                int made = 0;
+                for (const auto& [d2, t] : scratch.ranked) {
+                    if (made == w.attempts_per_step) break;
+                    if (!w.mesh.alive(t)) continue;
+                    ++made;
+                    const auto t0 = Clock::now();
+                    Plan plan = solve(w.mesh, t, options);
+                    const bool ok = apply_plan(w.mesh, plan, step);
+                    const auto t1 = Clock::now();
+                    const double us = seconds_between(t0, t1) * 1e6;
+                    step_total += us;
+                    all.push_back(us);
+                    if (plan.strategy == Strategy::single) alone.push_back(us);
+                    else if (plan.resolved()) singular.push_back(us);
+                    else unresolved.push_back(us);
+                    if (ok) removed.insert(removed.end(), plan.tets.begin(), plan.tets.end());
+                }
+                total += step_total;
+                steps.push_back(step_total);
+            }
+            restore_all(w.mesh, removed);
+        }
+        state.SetIterationTime(total * 1e-6 / static_cast<double>(std::max<std::size_t>(1, all.size())));
+    }
+    state.SetComplexityN(static_cast<std::int64_t>(w.num_tets()));
+    const double n = static_cast<double>(std::max<std::size_t>(1, all.size()));
+    state.counters["samples"] = static_cast<double>(all.size());
+    state.counters["removable_fraction"] = static_cast<double>(alone.size()) / n;
+    state.counters["singular_resolved_fraction"] = static_cast<double>(singular.size()) / n;
+    state.counters["unresolved_fraction"] = static_cast<double>(unresolved.size()) / n;
+    state.counters["p50_us"] = percentile(all, 0.5);
+    state.counters["p99_us"] = percentile(all, 0.99);
+    state.counters["p999_us"] = percentile(all, 0.999);
+    state.counters["max_us"] = all.empty() ? 0 : all.back();
+    state.counters["removable_p50_us"] = percentile(alone, 0.5);
+    state.counters["singular_resolved_p50_us"] = percentile(singular, 0.5);
+    state.counters["singular_resolved_p999_us"] = percentile(singular, 0.999);
+    state.counters["unresolved_p50_us"] = percentile(unresolved, 0.5);
+    state.counters["attempts_p999_per_step_us"] = percentile(steps, 0.999);
+}
+
+// Baseline (a): stamp the tet removed, then check the whole mesh with the brute-force
+// validator (and put it back if that fails): the obvious alternative.
+void baseline_global(benchmark::State& state, const std::string& shape) {
+    Workload& w = workload(shape, state.range(0));
+    const auto& batches = w.batches[static_cast<std::size_t>(Outcome::removable)];
+    std::size_t b = 0, i = 0, accepted = 0, calls = 0;
+    for (auto _ : state) {
+        const TetId t = batches[b][i];
+        if (++i == batches[b].size()) i = 0, b = (b + 1) % batches.size();
+        const auto t0 = Clock::now();
+        w.mesh_data.removed_at[t.value()] = next_step();
+        const bool ok = check_manifold(w.mesh_data).ok();
+        if (!ok) w.mesh_data.removed_at[t.value()] = TetMesh::kAlive;
+        const auto t1 = Clock::now();
+        w.mesh_data.removed_at[t.value()] = TetMesh::kAlive;
+        accepted += ok ? 1 : 0;
+        ++calls;
+        state.SetIterationTime(seconds_between(t0, t1));
+    }
+    state.SetComplexityN(static_cast<std::int64_t>(w.num_tets()));
+    state.counters["accepted_fraction"] = calls ? static_cast<double>(accepted) / static_cast<double>(calls) : 0;
+}
+
+// Baseline (b): remove, then the brute-force validator on the touched stars only.
+void baseline_local(benchmark::State& state, const std::string& shape) {
+    Workload& w = workload(shape, state.range(0));
+    MeshData scratch;
+    std::vector<char> kept;
+    std::size_t accepted = 0, calls = 0;
+    batched(state, w.batches[static_cast<std::size_t>(Outcome::removable)],
+            [&](const std::vector<TetId>& batch) {
+                kept.resize(std::max(kept.size(), batch.size()));
+                const std::int32_t step = next_step();
+                const auto t0 = Clock::now();
+                for (std::size_t i = 0; i < batch.size(); ++i)
+                    kept[i] = remove_with_local_check(w.mesh, batch[i], step, scratch) ? 1 : 0;
+                const auto t1 = Clock::now();
+                for (std::size_t i = batch.size(); i-- > 0;)
+                    if (kept[i]) {
+                        ++accepted;
+                        w.mesh.restore(batch[i]);
+                    }
+                calls += batch.size();
+                return seconds_between(t0, t1);
+            });
+    state.SetComplexityN(static_cast<std::int64_t>(w.num_tets()));
+    state.counters["accepted_fraction"] = calls ? static_cast<double>(accepted) / static_cast<double>(calls) : 0;
+}
+
+// Baseline (c), the floor: TetMesh::remove only (bookkeeping, no check), as SOFA carves.
+void baseline_floor(benchmark::State& state, const std::string& shape) {
+    Workload& w = workload(shape, state.range(0));
+    batched(state, w.batches[static_cast<std::size_t>(Outcome::removable)],
+            [&](const std::vector<TetId>& batch) {
+                const std::int32_t step = next_step();
+                const auto t0 = Clock::now();
+                for (TetId t : batch) w.mesh.remove(t, step);
+                const auto t1 = Clock::now();
+                for (std::size_t i = batch.size(); i-- > 0;) w.mesh.restore(batch[i]);
+                return seconds_between(t0, t1);
+            });
+    state.SetComplexityN(static_cast<std::int64_t>(w.num_tets()));
+}
+
+// TetMesh::build (adjacency, incidence, surface) from the generated arrays; memory per tet from
+// the allocations the build leaves behind.
+void mesh_build(benchmark::State& state, const std::string& shape) {
+    Workload& w = workload(shape, state.range(0));
+    const double tets = static_cast<double>(w.num_tets());
+    double live = 0, peak = 0, allocations = 0, malloc_live = 0;
+    {
+        const struct mallinfo2 before = mallinfo2();
+        HeapMeasurement heap;
+        auto m = std::make_unique<TetMesh>(TetMesh::build(w.data));
+        live = static_cast<double>(heap.live_bytes());
+        peak = static_cast<double>(heap.peak_bytes());
+        allocations = static_cast<double>(heap.allocations());
+        const struct mallinfo2 after = mallinfo2();
+        malloc_live = static_cast<double>(after.uordblks + after.hblkhd) -
+                      static_cast<double>(before.uordblks + before.hblkhd);
+        // The unique_ptr's block holds the TetMesh object itself, so sizeof is counted too.
+    }
+    std::optional<TetMesh> m;
+    for (auto _ : state) {
+        m.emplace(TetMesh::build(w.data));
+        benchmark::DoNotOptimize(m->num_surface_faces());
+        state.PauseTiming();
+        m.reset();
+        state.ResumeTiming();
+    }
+    state.SetComplexityN(static_cast<std::int64_t>(w.num_tets()));
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(w.num_tets()));
+    state.counters["bytes_per_tet"] = live / tets;
+    state.counters["malloc_bytes_per_tet"] = malloc_live / tets;
+    state.counters["peak_bytes_per_tet"] = peak / tets;
+    state.counters["allocations"] = allocations;
+    state.counters["input_bytes_per_tet"] =
+        static_cast<double>(w.data.points.size() * sizeof(Point3) +
+                            w.data.tets.size() * sizeof(w.data.tets[0])) / tets;
+    state.counters["vertices_per_tet"] = static_cast<double>(w.data.points.size()) / tets;
+}
+
+// --- registration ---------------------------------------------------------------------------
+
+// Registers `name` with one argument per mesh size for which `present` holds, and a Complexity
+// fit when there are two sizes or more.
+template <class F>
+benchmark::internal::Benchmark* add_family(const std::string& name, const Config& c,
+                                           const std::string& shape, F&& body,
+                                           const std::function<bool(const Workload&)>& present,
+                                           benchmark::TimeUnit unit, bool manual) {
+    std::vector<std::int64_t> args;
+    for (std::size_t size : c.sizes)
+        if (present(workload(shape, static_cast<std::int64_t>(size))))
+            args.push_back(static_cast<std::int64_t>(size));
+    if (args.empty()) return nullptr;
+    auto* b = benchmark::RegisterBenchmark(name.c_str(), std::forward<F>(body));
+    for (auto a : args) b->Arg(a);
+    b->Unit(unit);
+    if (manual) b->UseManualTime();
+    if (args.size() >= 2) b->Complexity(benchmark::oAuto);
+    return b;
+}
+
+bool always(const Workload&) { return true; }
+
+void register_all(const Config& c) {
+    constexpr std::array<Outcome, kOutcomeCount> outcomes = {
+        Outcome::removable,      Outcome::interior,        Outcome::simple_path,
+        Outcome::extended_path,  Outcome::half_adjacency,  Outcome::whole_adjacency,
+        Outcome::exact,          Outcome::unresolved};
+    auto has_batches = [](Outcome o) {
+        return [o](const Workload& w) { return !w.batches[static_cast<std::size_t>(o)].empty(); };
+    };
+    SolverOptions paper;
+    paper.mode = SolverMode::paper;
+    const std::pair<std::string, SolverOptions> modes[] = {{"", SolverOptions{}}, {"_paper", paper}};
+    for (const auto& shape : c.shapes) {
+        add_family("single_test/" + shape, c, shape,
+                   [shape](benchmark::State& s) { single_test(s, shape); },
+                   [](const Workload& w) { return !w.probe_targets.empty(); },
+                   benchmark::kNanosecond, false);
+        for (Outcome o : outcomes)
+            add_family(std::string("solve_apply/") + outcome_name(o) + "/" + shape, c, shape,
+                       [shape, o](benchmark::State& s) { solve_apply(s, shape, o); },
+                       has_batches(o), benchmark::kNanosecond, true);
+        add_family("exact_solver/" + shape, c, shape,
+                   [shape](benchmark::State& s) { exact_solver(s, shape); },
+                   [](const Workload& w) { return !w.singular_targets.empty(); },
+                   benchmark::kMicrosecond, true);
+        for (const auto& [label, options] : modes) {
+            add_family("sim_step" + label + "/" + shape, c, shape,
+                       [shape, options = options](benchmark::State& s) { sim_step(s, shape, options); },
+                       always, benchmark::kMicrosecond, true);
+            if (auto* b = add_family(
+                    "attempt_latency" + label + "/" + shape, c, shape,
+                    [shape, options = options](benchmark::State& s) {
+                        attempt_latency(s, shape, options);
+                    },
+                    always, benchmark::kMicrosecond, true))
+                b->Iterations(1);
+        }
+        add_family("baseline_c_floor/" + shape, c, shape,
+                   [shape](benchmark::State& s) { baseline_floor(s, shape); },
+                   has_batches(Outcome::removable), benchmark::kNanosecond, true);
+        add_family("baseline_b_local/" + shape, c, shape,
+                   [shape](benchmark::State& s) { baseline_local(s, shape); },
+                   has_batches(Outcome::removable), benchmark::kMicrosecond, true);
+        add_family("baseline_a_global/" + shape, c, shape,
+                   [shape](benchmark::State& s) { baseline_global(s, shape); },
+                   has_batches(Outcome::removable), benchmark::kMillisecond, true);
+        add_family("build/" + shape, c, shape,
+                   [shape](benchmark::State& s) { mesh_build(s, shape); }, always,
+                   benchmark::kMillisecond, false);
+    }
+}
+
+}  // namespace
+}  // namespace cautery::bench
+
+int main(int argc, char** argv) {
+    using namespace cautery::bench;
+    Config config = parse_flags(argc, argv);
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+
+    std::fprintf(stderr, "cautery_bench: seed %llu (replay with --cautery_seed=%llu)\n",
+                 static_cast<unsigned long long>(config.seed),
+                 static_cast<unsigned long long>(config.seed));
+    const std::string cache = cache_directory(config.cache);
+    WorkloadOptions options;
+    options.seed = config.seed;
+    options.latency_strokes = config.latency_strokes;
+    try {
+        for (const auto& shape : config.shapes)
+            for (std::size_t size : config.sizes) {
+                MeshSpec spec{shape, size, config.seed};
+                auto w = std::make_unique<Workload>(
+                    make_workload(spec, load_or_generate(spec, cache), options));
+                const std::string key = "cautery.mesh." + shape + "." + std::to_string(size);
+                std::fprintf(stderr, "cautery_bench: %s: %s\n", key.c_str(), w->describe().c_str());
+                benchmark::AddCustomContext(key, w->describe());
+                if (w->batches[static_cast<std::size_t>(Outcome::removable)].empty())
+                    throw std::runtime_error(key + ": no removable target found");
+                g_workloads[{shape, static_cast<std::int64_t>(size)}] = std::move(w);
+            }
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "cautery_bench: %s\n", e.what());
+        return 1;
+    }
+    benchmark::AddCustomContext("cautery.seed", std::to_string(config.seed));
+    benchmark::AddCustomContext("cautery.cache", cache);
+    benchmark::AddCustomContext("cautery.solver", "SolverOptions{} (mode full, cardinality, "
+                                                  "path depth 10, exact bound 6)");
+    benchmark::AddCustomContext("cautery.clock_overhead_ns", std::to_string(clock_overhead_ns()));
+    register_all(config);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -1,0 +1,392 @@
+#include "bench/workload.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/classification.h"
+#include "core/manifold_validator.h"
+
+namespace cautery::bench {
+
+const char* outcome_name(Outcome o) {
+    switch (o) {
+        case Outcome::removable: return "removable";
+        case Outcome::interior: return "interior";
+        case Outcome::simple_path: return "simple_path";
+        case Outcome::extended_path: return "extended_path";
+        case Outcome::half_adjacency: return "half_adjacency";
+        case Outcome::whole_adjacency: return "whole_adjacency";
+        case Outcome::exact: return "exact";
+        case Outcome::unresolved: return "unresolved";
+    }
+    return "?";
+}
+
+namespace {
+
+bool touches_surface(const TetMesh& mesh, TetId t) {
+    for (VertexId v : mesh.vertices(t))
+        if (mesh.is_surface_vertex(v)) return true;
+    return false;
+}
+
+std::size_t index_of(Outcome o) { return static_cast<std::size_t>(o); }
+
+double mesh_volume(const TetMesh& mesh) {
+    double v = 0;
+    for (std::size_t i = 0; i < mesh.num_tets(); ++i) {
+        const auto c = mesh.vertices(TetId(static_cast<std::uint32_t>(i)));
+        v += std::abs(signed_volume(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2]),
+                                    mesh.point(c[3])));
+    }
+    return v;
+}
+
+Point3 normalized(const Point3& p) {
+    const double n = std::sqrt(dot(p, p));
+    return n > 0 ? (1.0 / n) * p : Point3{0, 0, 1};
+}
+
+// A cautery stroke: the tip enters through a surface face and sweeps sideways (towards the
+// middle of the mesh, so that it stays in tissue) while digging slowly, cutting a groove.
+struct Stroke {
+    Point3 start;
+    Point3 inward;   // unit, into the mesh
+    Point3 lateral;  // unit, perpendicular to inward
+};
+
+using FaceList = std::vector<std::pair<TetId, int>>;
+
+FaceList surface_faces(const TetMesh& mesh) {
+    FaceList faces;
+    for (std::size_t i = 0; i < mesh.num_tets(); ++i) {
+        const TetId t(static_cast<std::uint32_t>(i));
+        if (!mesh.alive(t)) continue;
+        for (int f = 0; f < 4; ++f)
+            if (mesh.is_surface_face(t, f)) faces.emplace_back(t, f);
+    }
+    if (faces.empty()) throw std::runtime_error("mesh has no surface face to carve from");
+    return faces;
+}
+
+Stroke random_stroke(const TetMesh& mesh, const FaceList& faces, const Point3& middle, Rng& rng) {
+    const auto [t, f] = faces[rng.below(faces.size())];
+    const Point3 a = mesh.point(mesh.vertex(t, kFaceVertices[f][0]));
+    const Point3 b = mesh.point(mesh.vertex(t, kFaceVertices[f][1]));
+    const Point3 c = mesh.point(mesh.vertex(t, kFaceVertices[f][2]));
+    const Point3 opposite = mesh.point(mesh.vertex(t, f));
+    Point3 n = normalized(cross(b - a, c - a));
+    if (dot(n, opposite - a) < 0) n = -1.0 * n;
+    const Point3 start = (1.0 / 3.0) * (a + b + c);
+    Point3 towards = middle - start;
+    towards = towards - dot(towards, n) * n;
+    if (dot(towards, towards) < 1e-20) towards = cross(n, std::abs(n.x) < 0.9 ? Point3{1, 0, 0} : Point3{0, 1, 0});
+    return {start, n, normalized(towards)};
+}
+
+Point3 tip_at(const Stroke& s, int step, const WorkloadOptions& o, double spacing) {
+    return s.start + ((0.25 + o.dig_per_step * step) * spacing) * s.inward +
+           (o.sweep_per_step * step * spacing) * s.lateral;
+}
+
+// The vertices within `depth` rings of the target's corners: what a solve of it may read
+// (solve() looks at the stars of the target's vertices, set tests at the stars of the
+// candidates' vertices: depth 2; a single removal only at the target's 1-ring).
+void ring(const TetMesh& mesh, TetId target, int depth, std::vector<std::uint32_t>& stamp,
+          std::uint32_t epoch, std::vector<VertexId>& out) {
+    out.clear();
+    auto add = [&](VertexId v) {
+        if (stamp[v.value()] == epoch) return;
+        stamp[v.value()] = epoch;
+        out.push_back(v);
+    };
+    for (VertexId v : mesh.vertices(target)) add(v);
+    std::size_t begin = 0;
+    for (int d = 0; d < depth; ++d) {
+        const std::size_t end = out.size();
+        for (std::size_t i = begin; i < end; ++i)
+            for (TetId t : mesh.incident_tets(out[i]))
+                for (VertexId w : mesh.vertices(t)) add(w);
+        begin = end;
+    }
+}
+
+bool same_plan(const Plan& a, const Plan& b) { return a.strategy == b.strategy && a.tets == b.tets; }
+
+}  // namespace
+
+Outcome outcome_of(const TetMesh& mesh, const Plan& plan) {
+    switch (plan.strategy) {
+        case Strategy::single:
+            return touches_surface(mesh, plan.target) ? Outcome::removable : Outcome::interior;
+        case Strategy::simple_path: return Outcome::simple_path;
+        case Strategy::extended_path: return Outcome::extended_path;
+        case Strategy::half_adjacency: return Outcome::half_adjacency;
+        case Strategy::whole_adjacency: return Outcome::whole_adjacency;
+        case Strategy::exact: return Outcome::exact;
+        case Strategy::unresolved: return Outcome::unresolved;
+    }
+    return Outcome::unresolved;
+}
+
+int simulator_step(TetMesh& mesh, const CentroidGrid& grid, const Point3& tip, double radius,
+                   int attempts, std::int32_t step, StepScratch& scratch,
+                   std::vector<TetId>& removed, const SolverOptions& options) {
+    scratch.near.clear();
+    grid.query(tip, radius, scratch.near);
+    scratch.ranked.clear();
+    for (TetId t : scratch.near)
+        if (mesh.alive(t)) scratch.ranked.emplace_back(squared_distance(grid.centroid(t), tip), t);
+    std::sort(scratch.ranked.begin(), scratch.ranked.end());
+    int made = 0;
+    for (const auto& [d2, t] : scratch.ranked) {
+        if (made == attempts) break;
+        if (!mesh.alive(t)) continue;  // taken by an earlier plan of this step
+        ++made;
+        const Plan plan = solve(mesh, t, options);
+        if (apply_plan(mesh, plan, step)) removed.insert(removed.end(), plan.tets.begin(), plan.tets.end());
+    }
+    return made;
+}
+
+void restore_all(TetMesh& mesh, std::vector<TetId>& removed) {
+    for (auto it = removed.rbegin(); it != removed.rend(); ++it) mesh.restore(*it);
+    removed.clear();
+}
+
+bool remove_with_local_check(TetMesh& mesh, TetId t, std::int32_t step, MeshData& scratch) {
+    mesh.remove(t, step);
+    // Copy the alive stars of t's corners into a small mesh: the link of a vertex and the fans
+    // of its edges lie in its star, so the validator's answer there equals the global one.
+    scratch.points.clear();
+    scratch.tets.clear();
+    scratch.removed_at.clear();
+    std::vector<std::pair<VertexId, std::uint32_t>> local;  // global -> local, small
+    auto local_id = [&](VertexId v) {
+        for (const auto& [g, l] : local)
+            if (g == v) return l;
+        const auto l = static_cast<std::uint32_t>(scratch.points.size());
+        local.emplace_back(v, l);
+        scratch.points.push_back(mesh.point(v));
+        return l;
+    };
+    std::vector<TetId> star;
+    const auto corners = mesh.vertices(t);
+    for (VertexId v : corners) mesh.for_each_star_tet(v, [&](TetId s) { star.push_back(s); });
+    std::sort(star.begin(), star.end());
+    star.erase(std::unique(star.begin(), star.end()), star.end());
+    std::vector<std::uint32_t> checked;
+    for (VertexId v : corners) checked.push_back(local_id(v));
+    for (TetId s : star) {
+        const auto c = mesh.vertices(s);
+        scratch.tets.push_back({local_id(c[0]), local_id(c[1]), local_id(c[2]), local_id(c[3])});
+    }
+    if (check_manifold_around(scratch, checked).ok()) return true;
+    mesh.restore(t);
+    return false;
+}
+
+std::size_t Workload::batch_targets(Outcome o) const {
+    std::size_t n = 0;
+    for (const auto& b : batches[index_of(o)]) n += b.size();
+    return n;
+}
+
+std::string Workload::describe() const {
+    std::ostringstream s;
+    s << data.tets.size() << " tets, " << data.points.size() << " points, TetGen "
+      << generate_seconds << " s" << (from_cache ? " (cached)" : "") << "; carved "
+      << carved_tets << " tets; spacing " << spacing << "; targets:";
+    for (std::size_t o = 0; o < kOutcomeCount; ++o)
+        s << " " << outcome_name(static_cast<Outcome>(o)) << "=" << batch_targets(static_cast<Outcome>(o))
+          << "/" << batches[o].size();
+    s << "; setup " << setup_seconds << " s";
+    return s.str();
+}
+
+Workload make_workload(const MeshSpec& spec, CachedMesh cached, const WorkloadOptions& options) {
+    const auto t0 = std::chrono::steady_clock::now();
+    Workload w;
+    w.spec = spec;
+    w.generate_seconds = cached.generate_seconds;
+    w.from_cache = cached.from_cache;
+    w.data = std::move(cached.data);
+    w.mesh = TetMesh::build(w.data);
+    w.attempts_per_step = options.attempts_per_step;
+    if (w.mesh.num_tets() == 0) throw std::runtime_error(spec.file_name() + ": empty mesh");
+    w.spacing = std::cbrt(mesh_volume(w.mesh) / static_cast<double>(w.mesh.num_tets()));
+    w.tip_radius = options.tip_radius * w.spacing;
+    w.grid = CentroidGrid(w.mesh, w.tip_radius);
+    Rng rng(options.seed ^ (0x51ed27ull * (spec.target + 1)));
+    Point3 lo = w.mesh.point(VertexId(0)), hi = lo;
+    for (std::size_t v = 0; v < w.mesh.num_vertices(); ++v) {
+        const Point3& p = w.mesh.point(VertexId(static_cast<std::uint32_t>(v)));
+        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+    const Point3 middle = 0.5 * (lo + hi);
+
+    // Carving prelude: cut a few grooves so that targets sit on a surface made by removal; the
+    // simulator benchmark then carries each stroke on (sim_steps more steps).
+    const FaceList faces = surface_faces(w.mesh);
+    std::vector<Stroke> strokes;
+    for (int c = 0; c < options.carve_strokes; ++c)
+        strokes.push_back(random_stroke(w.mesh, faces, middle, rng));
+    StepScratch scratch;
+    std::vector<TetId> carved;
+    std::int32_t step = 0;
+    for (const Stroke& st : strokes)
+        for (int k = 0; k < options.carve_steps; ++k)
+            simulator_step(w.mesh, w.grid, tip_at(st, k, options, w.spacing), w.tip_radius,
+                           options.attempts_per_step, step++, scratch, carved);
+    w.carved_tets = carved.size();
+    for (const Stroke& st : strokes)
+        for (int k = options.carve_steps; k < options.carve_steps + options.sim_steps; ++k)
+            w.tips.push_back(tip_at(st, k, options, w.spacing));
+    // The latency strokes start from the carved mesh one at a time (restored in between).
+    for (int c = 0; c < options.latency_strokes; ++c) {
+        const Stroke st = random_stroke(w.mesh, faces, middle, rng);
+        auto& path = w.latency_paths.emplace_back();
+        for (int k = 0; k < options.carve_steps + options.sim_steps; ++k)
+            path.push_back(tip_at(st, k, options, w.spacing));
+    }
+
+    // Candidates: the neighbourhood of the channels first, then the rest of the surface layer.
+    std::vector<TetId> pool;
+    std::vector<char> pooled(w.mesh.num_tets(), 0);
+    {
+        std::vector<TetId> near;
+        for (const Stroke& st : strokes)
+            for (int k = 0; k < options.carve_steps + options.sim_steps; ++k)
+                w.grid.query(tip_at(st, k, options, w.spacing), 3 * w.tip_radius, near);
+        rng.shuffle(near);
+        for (TetId t : near)
+            if (!pooled[t.value()] && w.mesh.alive(t)) {
+                pooled[t.value()] = 1;
+                pool.push_back(t);
+            }
+        std::vector<TetId> layer;
+        for (std::size_t i = 0; i < w.mesh.num_tets(); ++i) {
+            const TetId t(static_cast<std::uint32_t>(i));
+            if (!pooled[i] && w.mesh.alive(t) && touches_surface(w.mesh, t)) layer.push_back(t);
+        }
+        rng.shuffle(layer);
+        // Alternate: half the targets from the cut walls, half from anywhere on the surface
+        // (spread out, so that large independent batches exist).
+        std::vector<TetId> merged;
+        for (std::size_t i = 0; i < std::max(pool.size(), layer.size()); ++i) {
+            if (i < pool.size()) merged.push_back(pool[i]);
+            if (i < layer.size()) merged.push_back(layer[i]);
+        }
+        pool = std::move(merged);
+    }
+    std::array<std::vector<std::pair<TetId, Plan>>, kOutcomeCount> found;
+    auto full = [&](Outcome o) { return found[index_of(o)].size() >= options.max_targets; };
+    auto singular_full = [&] {
+        for (Outcome o : {Outcome::simple_path, Outcome::extended_path, Outcome::half_adjacency,
+                          Outcome::whole_adjacency, Outcome::exact, Outcome::unresolved})
+            if (!full(o)) return false;
+        return true;
+    };
+    // Paper mode first (fast); the full mode differs only where the paper gives up, and its
+    // exact fallback can take milliseconds, so it runs on a time budget.
+    SolverOptions paper;
+    paper.mode = SolverMode::paper;
+    double full_seconds = 0;
+    for (TetId t : pool) {
+        if (w.candidates_solved >= options.max_candidates) break;
+        const Classification c = classify(w.mesh, t);
+        if (c.kind == SingularityKind::none ? full(Outcome::removable) : singular_full()) continue;
+        ++w.candidates_solved;
+        Plan plan = solve(w.mesh, t, paper);
+        if (!plan.resolved()) {
+            if ((full(Outcome::exact) && full(Outcome::unresolved)) ||
+                full_seconds > options.full_solve_budget)
+                continue;
+            const auto f0 = std::chrono::steady_clock::now();
+            plan = solve(w.mesh, t);
+            full_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - f0).count();
+        }
+        const Outcome o = outcome_of(w.mesh, plan);
+        if (!full(o)) found[index_of(o)].emplace_back(t, std::move(plan));
+    }
+    // Interior tets: removable alone, far from any surface.
+    for (std::size_t tries = 0; tries < 50 * options.max_targets && !full(Outcome::interior); ++tries) {
+        const TetId t(static_cast<std::uint32_t>(rng.below(w.mesh.num_tets())));
+        if (pooled[t.value()] || !w.mesh.alive(t) || touches_surface(w.mesh, t)) continue;
+        pooled[t.value()] = 1;
+        Plan plan = solve(w.mesh, t);
+        if (outcome_of(w.mesh, plan) == Outcome::interior)
+            found[index_of(Outcome::interior)].emplace_back(t, std::move(plan));
+    }
+
+    // Batches of targets whose 2-rings are disjoint (at most 64 batches: one bit per batch).
+    std::vector<std::uint64_t> used(w.mesh.num_vertices(), 0);
+    std::vector<std::uint32_t> stamp(w.mesh.num_vertices(), 0);
+    std::uint32_t epoch = 0;
+    std::vector<VertexId> region;
+    const TetMesh reference = w.mesh;
+    for (std::size_t o = 0; o < kOutcomeCount; ++o) {
+        w.found[o] = found[o].size();
+        std::fill(used.begin(), used.end(), 0);
+        auto& batches = w.batches[o];
+        std::vector<std::vector<const Plan*>> expected;
+        // A single removal reads and changes only the target's 1-ring; a solver path reads the
+        // stars of the candidates' vertices too: the 2-ring.
+        const bool alone = o == index_of(Outcome::removable) || o == index_of(Outcome::interior);
+        // The slow outcomes (milliseconds per call) go one per batch: nothing to amortize.
+        const bool slow = o == index_of(Outcome::exact) || o == index_of(Outcome::unresolved);
+        const std::size_t batch_size = slow ? 1 : options.batch_size;
+        for (const auto& [t, plan] : found[o]) {
+            ring(w.mesh, t, alone ? 1 : 2, stamp, ++epoch, region);
+            for (std::size_t b = 0; b < 64; ++b) {
+                if (b < batches.size() && batches[b].size() >= batch_size) continue;
+                const std::uint64_t bit = std::uint64_t{1} << b;
+                bool clash = false;
+                for (VertexId v : region) clash = clash || (used[v.value()] & bit) != 0;
+                if (clash) continue;
+                for (VertexId v : region) used[v.value()] |= bit;
+                if (b == batches.size()) {
+                    batches.emplace_back();
+                    expected.emplace_back();
+                }
+                batches[b].push_back(t);
+                expected[b].push_back(&plan);
+                break;
+            }
+        }
+        // Check the independence empirically: solved in sequence, each target must get the plan
+        // it gets alone; drop any that does not.
+        for (std::size_t b = 0; b < batches.size(); ++b) {
+            std::vector<TetId> kept;
+            std::vector<Plan> applied;
+            for (std::size_t i = 0; i < batches[b].size(); ++i) {
+                Plan plan = solve(w.mesh, batches[b][i]);
+                if (!same_plan(plan, *expected[b][i])) continue;
+                kept.push_back(batches[b][i]);
+                if (apply_plan(w.mesh, plan, 0)) applied.push_back(std::move(plan));
+            }
+            for (auto it = applied.rbegin(); it != applied.rend(); ++it) undo_plan(w.mesh, *it);
+            batches[b] = std::move(kept);
+        }
+        std::erase_if(batches, [](const auto& b) { return b.empty(); });
+        for (const auto& [t, plan] : found[o]) {
+            w.probe_targets.push_back(t);
+            if (o != index_of(Outcome::removable) && o != index_of(Outcome::interior))
+                w.singular_targets.push_back(t);
+        }
+    }
+    if (!(w.mesh == reference))
+        throw std::logic_error(spec.file_name() + ": undo_plan did not restore the mesh exactly");
+    rng.shuffle(w.probe_targets);
+    rng.shuffle(w.singular_targets);
+    w.mesh_data = w.mesh.to_data();
+    w.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return w;
+}
+
+}  // namespace cautery::bench
