@@ -20,9 +20,11 @@ if(CAUTERY_FUZZ)
   endif()
   set(fuzz_instrument -fsanitize=fuzzer-no-link -fno-omit-frame-pointer -g)
   set(fuzz_link ${CAUTERY_FUZZ_ENGINE})
+  set(fuzz_tool_link "")  # tools have their own main(): sanitizer runtimes only
   if(CAUTERY_FUZZ_SANITIZERS)
     list(APPEND fuzz_instrument -fsanitize=${CAUTERY_FUZZ_SANITIZERS} -fno-sanitize-recover=all)
     list(APPEND fuzz_link -fsanitize=${CAUTERY_FUZZ_SANITIZERS})
+    list(APPEND fuzz_tool_link -fsanitize=${CAUTERY_FUZZ_SANITIZERS})
   endif()
   # Coverage feedback needs the code under test instrumented too, not only the targets.
   foreach(lib cautery_core cautery_io cautery_gen cautery_geom)
@@ -83,6 +85,17 @@ if(CAUTERY_FUZZ_WITH_TETGEN AND CAUTERY_TESTS AND NOT CAUTERY_FUZZ)
     LABELS fuzz-replay TIMEOUT 900 ENVIRONMENT "CAUTERY_FUZZ_MESHES=files")
 endif()
 
+if(CAUTERY_TESTS AND NOT CAUTERY_FUZZ)
+  # The checks can fail: with the solver bypassed (raw removal of each target) the harness
+  # must report a broken manifold.
+  add_test(NAME fuzz_replay.removal_sequence.sabotage_is_caught
+           COMMAND replay_removal_sequence ${CAUTERY_FUZZ_CORPUS}/removal_sequence/seed-cube-0-cautery.bin)
+  set_tests_properties(fuzz_replay.removal_sequence.sabotage_is_caught PROPERTIES
+    LABELS fuzz-replay
+    ENVIRONMENT "CAUTERY_FUZZ_SABOTAGE=raw-remove;CAUTERY_FUZZ_EXIT_ON_FAILURE=1"
+    PASS_REGULAR_EXPRESSION "invariant broken: manifold \\(independent validator")
+endif()
+
 if(CAUTERY_FUZZ_WITH_TETGEN)
   # Writes corpus/meshes/ (the TetGen families, for builds without TetGen).
   add_executable(fuzz_pregenerate_meshes tools/pregenerate_meshes.cc)
@@ -90,8 +103,16 @@ if(CAUTERY_FUZZ_WITH_TETGEN)
   target_compile_definitions(fuzz_pregenerate_meshes PRIVATE CAUTERY_FUZZ_HAVE_TETGEN)
   if(CAUTERY_FUZZ)
     target_compile_options(fuzz_pregenerate_meshes PRIVATE ${fuzz_instrument})
-    target_link_options(fuzz_pregenerate_meshes PRIVATE ${fuzz_link} -fsanitize=fuzzer-no-link)
+    target_link_options(fuzz_pregenerate_meshes PRIVATE ${fuzz_tool_link})
   endif()
+endif()
+
+# Writes the reader seed corpora (real files, conversions, corrupted variants).
+add_executable(fuzz_make_reader_seeds tools/make_reader_seeds.cc)
+target_link_libraries(fuzz_make_reader_seeds PRIVATE cautery::io)
+if(CAUTERY_FUZZ)
+  target_compile_options(fuzz_make_reader_seeds PRIVATE ${fuzz_instrument})
+  target_link_options(fuzz_make_reader_seeds PRIVATE ${fuzz_tool_link})
 endif()
 
 add_custom_target(cautery_fuzz_all)

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -154,5 +155,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     h.begin_op("final full check");
     h.full_check();
+#ifdef CAUTERY_FUZZ_REPLAY
+    std::fprintf(stderr, "  %s\n", h.summary().c_str());
+#endif
     return 0;
 }

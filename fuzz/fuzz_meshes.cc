@@ -12,6 +12,7 @@
 
 #include "core/invariants.h"
 #include "core/manifold_validator.h"
+#include "fuzz/failure.h"
 #include "io/mesh_io.h"
 #include "testkit/grid_mesh.h"
 
@@ -45,11 +46,7 @@ std::string& program_dir() {
     return dir;
 }
 
-[[noreturn]] void die(const std::string& what) {
-    std::fprintf(stderr, "fuzz mesh table: %s\n", what.c_str());
-    std::fflush(stderr);
-    std::abort();
-}
+[[noreturn]] void die(const std::string& what) { report_and_abort("mesh table: " + what); }
 
 std::uint64_t splitmix(std::uint64_t& state) {
     std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);

@@ -10,13 +10,12 @@
 
 #include "core/invariants.h"
 #include "core/tet_mesh.h"
+#include "fuzz/failure.h"
 
 namespace cautery::fuzz {
 
 void reader_fail(const std::string& reader, const std::string& what) {
-    std::fprintf(stderr, "\n=== cautery fuzz: reader %s: %s\n", reader.c_str(), what.c_str());
-    std::fflush(stderr);
-    std::abort();
+    report_and_abort("reader " + reader + ": " + what);
 }
 
 void check_parse_error(const std::string& reader, const ParseError& e,

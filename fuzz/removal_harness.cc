@@ -12,6 +12,7 @@
 #include "core/invariants.h"
 #include "core/manifold_validator.h"
 #include "core/removability.h"
+#include "fuzz/failure.h"
 
 namespace cautery::fuzz {
 
@@ -72,6 +73,8 @@ RemovalHarness::RemovalHarness(const FuzzMesh& base, FullCheck full_check)
     scratch_.points = base_.data.points;
     tet_mark_.assign(base_.data.tets.size(), 0);
     vertex_mark_.assign(base_.data.points.size(), 0);
+    const char* sabotage = std::getenv("CAUTERY_FUZZ_SABOTAGE");
+    sabotage_ = sabotage != nullptr && std::string(sabotage) == "raw-remove";
 }
 
 void RemovalHarness::begin_op(std::string description) {
@@ -80,14 +83,17 @@ void RemovalHarness::begin_op(std::string description) {
 }
 
 void RemovalHarness::fail(const std::string& invariant, const std::string& detail) const {
-    std::fprintf(stderr,
-                 "\n=== cautery fuzz: invariant broken: %s\n"
-                 "mesh: %s (%zu tets, %zu alive, source %s)\n"
-                 "operation #%zu: %s\n%s\n",
-                 invariant.c_str(), base_.name.c_str(), base_.data.tets.size(), alive_count_,
-                 mesh_source(), op_index_, op_.c_str(), detail.c_str());
-    std::fflush(stderr);
-    std::abort();
+    report_and_abort("invariant broken: " + invariant + "\nmesh: " + base_.name + " (" +
+                     std::to_string(base_.data.tets.size()) + " tets, " + std::to_string(alive_count_) +
+                     " alive, source " + mesh_source() + ")\noperation #" + std::to_string(op_index_) +
+                     ": " + op_ + "\n" + detail);
+}
+
+std::string RemovalHarness::summary() const {
+    return base_.name + ": " + std::to_string(op_index_) + " operations, " +
+           std::to_string(base_.data.tets.size() - alive_count_) + " of " +
+           std::to_string(base_.data.tets.size()) + " tets removed, " + std::to_string(unresolved_) +
+           " unresolved solves, " + std::to_string(applied_.size()) + " removals in effect";
 }
 
 TetId RemovalHarness::kth_alive(std::size_t k) const {
@@ -210,6 +216,13 @@ void RemovalHarness::check_plan(const Plan& plan, TetId target, const SolverOpti
 }
 
 Plan RemovalHarness::remove_with_solver(TetId target, const SolverOptions& options) {
+    if (sabotage_) {  // self-test: remove the target alone, whatever it breaks
+        const TetId one[1] = {target};
+        remove_raw(one);
+        check_after_change(one, "sabotaged removal");
+        applied_.push_back({target});
+        return {};
+    }
     Plan plan = solve(mesh_, target, options);
     check_plan(plan, target, options);
     if (!plan.resolved()) {

@@ -57,6 +57,8 @@ class RemovalHarness {
     [[nodiscard]] const FuzzMesh& base() const { return base_; }
 
     //! \brief solve() for `target`, checks the plan, applies it, validates. Returns the plan.
+    //! With CAUTERY_FUZZ_SABOTAGE=raw-remove (a self-test) the target is removed alone instead,
+    //! which the checks must catch as soon as that breaks the manifold.
     Plan remove_with_solver(TetId target, const SolverOptions& options);
     //! \brief A cautery step: every alive tet whose centroid is within `radius` of `centre`,
     //! nearest first (at most `max_tets`), removed through the solver.
@@ -86,6 +88,9 @@ class RemovalHarness {
     //! \brief Aborts: prints the invariant, mesh, operation and details.
     [[noreturn]] void fail(const std::string& invariant, const std::string& detail) const;
 
+    //! \brief One line for replay logs: mesh, operations, tets removed, unresolved solves.
+    [[nodiscard]] std::string summary() const;
+
     [[nodiscard]] std::size_t operations() const { return op_index_; }
     [[nodiscard]] std::size_t unresolved() const { return unresolved_; }
 
@@ -110,6 +115,7 @@ class RemovalHarness {
     std::size_t op_index_ = 0;
     std::size_t unresolved_ = 0;
     std::string op_;
+    bool sabotage_ = false;  // CAUTERY_FUZZ_SABOTAGE=raw-remove: the self-test of the checks
 };
 
 }  // namespace cautery::fuzz

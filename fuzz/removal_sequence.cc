@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -94,5 +95,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     h.begin_op("final full check");
     h.full_check();
+#ifdef CAUTERY_FUZZ_REPLAY
+    std::fprintf(stderr, "  %s\n", h.summary().c_str());
+#endif
     return 0;
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -14,6 +15,7 @@
 #include "core/manifold_validator.h"
 #include "core/tet_mesh.h"
 #include "fuzz/byte_reader.h"
+#include "fuzz/failure.h"
 #include "fuzz/fuzz_meshes.h"
 #include "fuzz/removal_harness.h"
 #include "gen/tetgen_runner.h"
@@ -111,10 +113,9 @@ double bbox_volume(const std::vector<Point3>& pts) {
 }
 
 [[noreturn]] void die(const std::string& what, const std::string& switches, const Plc& plc) {
-    std::fprintf(stderr, "\n=== cautery fuzz: tetgen_input: %s\nswitches '%s', %zu points, %zu facets\n",
-                 what.c_str(), switches.c_str(), plc.points.size(), plc.facets.size());
-    std::fflush(stderr);
-    std::abort();
+    report_and_abort("tetgen_input: " + what + "\nswitches '" + switches + "', " +
+                     std::to_string(plc.points.size()) + " points, " + std::to_string(plc.facets.size()) +
+                     " facets");
 }
 
 }  // namespace
@@ -146,7 +147,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     MeshData mesh;
     try {
         mesh = gen::detail::run_tetgen(plc, switches);
-    } catch (const std::runtime_error&) {
+    } catch (const std::runtime_error& e) {
+#ifdef CAUTERY_FUZZ_REPLAY
+        std::fprintf(stderr, "  TetGen refused: %s\n", e.what());
+#endif
+        (void)e;
         return 0;  // TetGen refused (flat point set, intersecting facets...): not our failure
     }
     if (mesh.tets.empty()) return 0;
@@ -173,5 +178,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     h.begin_op("final full check");
     h.full_check();
+#ifdef CAUTERY_FUZZ_REPLAY
+    std::fprintf(stderr, "  %s\n", h.summary().c_str());
+#endif
     return 0;
 }
