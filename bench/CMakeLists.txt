@@ -3,6 +3,10 @@
 if(NOT CAUTERY_BENCH)
   return()
 endif()
+if(NOT TARGET cautery::gen)
+  message(STATUS "bench: skipped (needs gen/ for the TetGen meshes)")
+  return()
+endif()
 find_package(benchmark REQUIRED)
 
 add_executable(cautery_bench

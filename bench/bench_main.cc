@@ -152,6 +152,12 @@ double clock_overhead_ns() {
 
 // --- benchmark bodies -----------------------------------------------------------------------
 
+// The mesh size, for the Complexity fit and (as a counter) for the report's x axis.
+void finish(benchmark::State& state, const Workload& w) {
+    state.SetComplexityN(static_cast<std::int64_t>(w.num_tets()));
+    state.counters["tets"] = static_cast<double>(w.num_tets());
+}
+
 // Removal mutates the mesh, so targets are removed a batch at a time and restored untimed.
 // `run(batch)` does that and returns the timed seconds; the batch then counts as batch.size()
 // iterations of equal manual time, so the reported time is per call, the clock is read twice
@@ -180,7 +186,7 @@ void single_test(benchmark::State& state, const std::string& shape) {
         benchmark::DoNotOptimize(is_removable(w.mesh, targets[i]));
         if (++i == targets.size()) i = 0;
     }
-    state.SetComplexityN(static_cast<std::int64_t>(w.num_tets()));
+    finish(state, w);
     state.counters["targets"] = static_cast<double>(targets.size());
 }
 
@@ -209,7 +215,7 @@ void solve_apply(benchmark::State& state, const std::string& shape, Outcome outc
         calls += batch.size();
         return seconds_between(t0, t1);
     });
-    state.SetComplexityN(static_cast<std::int64_t>(w.num_tets()));
+    finish(state, w);
     state.counters["targets"] = static_cast<double>(w.batch_targets(outcome));
     state.counters["batches"] = static_cast<double>(batches.size());
     state.counters["tets_per_call"] = calls ? static_cast<double>(removed) / static_cast<double>(calls) : 0;
@@ -237,7 +243,7 @@ void exact_solver(benchmark::State& state, const std::string& shape) {
         calls += group.size();
         return seconds_between(t0, t1);
     });
-    state.SetComplexityN(static_cast<std::int64_t>(w.num_tets()));
+    finish(state, w);
     state.counters["targets"] = static_cast<double>(w.singular_targets.size());
     state.counters["found_fraction"] = calls ? static_cast<double>(found) / static_cast<double>(calls) : 0;
     state.counters["nodes_per_call"] = calls ? static_cast<double>(nodes) / static_cast<double>(calls) : 0;
@@ -269,7 +275,7 @@ void sim_step(benchmark::State& state, const std::string& shape, const SolverOpt
         }
     }
     restore_all(w.mesh, removed);
-    state.SetComplexityN(static_cast<std::int64_t>(w.num_tets()));
+    finish(state, w);
     const double n = static_cast<double>(std::max<std::size_t>(1, step_us.size()));
     state.counters["attempts_per_step"] = static_cast<double>(attempts) / n;
     state.counters["tets_per_step"] = static_cast<double>(tets) / n;
@@ -329,7 +335,7 @@ void attempt_latency(benchmark::State& state, const std::string& shape, const So
         }
         state.SetIterationTime(total * 1e-6 / static_cast<double>(std::max<std::size_t>(1, all.size())));
     }
-    state.SetComplexityN(static_cast<std::int64_t>(w.num_tets()));
+    finish(state, w);
     const double n = static_cast<double>(std::max<std::size_t>(1, all.size()));
     state.counters["samples"] = static_cast<double>(all.size());
     state.counters["removable_fraction"] = static_cast<double>(alone.size()) / n;
@@ -365,7 +371,7 @@ void baseline_global(benchmark::State& state, const std::string& shape) {
         ++calls;
         state.SetIterationTime(seconds_between(t0, t1));
     }
-    state.SetComplexityN(static_cast<std::int64_t>(w.num_tets()));
+    finish(state, w);
     state.counters["accepted_fraction"] = calls ? static_cast<double>(accepted) / static_cast<double>(calls) : 0;
 }
 
@@ -391,7 +397,7 @@ void baseline_local(benchmark::State& state, const std::string& shape) {
                 calls += batch.size();
                 return seconds_between(t0, t1);
             });
-    state.SetComplexityN(static_cast<std::int64_t>(w.num_tets()));
+    finish(state, w);
     state.counters["accepted_fraction"] = calls ? static_cast<double>(accepted) / static_cast<double>(calls) : 0;
 }
 
@@ -407,7 +413,7 @@ void baseline_floor(benchmark::State& state, const std::string& shape) {
                 for (std::size_t i = batch.size(); i-- > 0;) w.mesh.restore(batch[i]);
                 return seconds_between(t0, t1);
             });
-    state.SetComplexityN(static_cast<std::int64_t>(w.num_tets()));
+    finish(state, w);
 }
 
 // TetMesh::build (adjacency, incidence, surface) from the generated arrays; memory per tet from
@@ -436,7 +442,7 @@ void mesh_build(benchmark::State& state, const std::string& shape) {
         m.reset();
         state.ResumeTiming();
     }
-    state.SetComplexityN(static_cast<std::int64_t>(w.num_tets()));
+    finish(state, w);
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(w.num_tets()));
     state.counters["bytes_per_tet"] = live / tets;
     state.counters["malloc_bytes_per_tet"] = malloc_live / tets;
