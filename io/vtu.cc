@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <type_traits>
 #include <vector>
 
@@ -101,6 +102,7 @@ class VtuReader {
                                              ">");
                     end_of(ev.name);
                     stack_.pop_back();
+                    if (open_piece_ && *open_piece_ == stack_.size()) open_piece_.reset();
                     if (stack_.empty()) root_done_ = true;
                     break;
             }
@@ -139,8 +141,7 @@ class VtuReader {
             return;
         }
         const std::string_view parent = stack_.back();
-        const std::string_view grandparent =
-            stack_.size() >= 2 ? stack_[stack_.size() - 2] : std::string_view{};
+        const bool in_piece_child = open_piece_ && *open_piece_ + 2 == stack_.size();
         if (ev.name == "UnstructuredGrid" && parent == "VTKFile") {
             saw_grid_ = true;
         } else if (ev.name == "Piece" && parent == "UnstructuredGrid") {
@@ -149,7 +150,8 @@ class VtuReader {
             p.num_points = count_attribute(ev, "NumberOfPoints", true, 0);
             p.num_cells = count_attribute(ev, "NumberOfCells", true, 0);
             pieces_.push_back(std::move(p));
-        } else if (ev.name == "DataArray" && grandparent == "Piece") {
+            if (!ev.self_closing) open_piece_ = stack_.size();  // its index once pushed
+        } else if (ev.name == "DataArray" && in_piece_child) {
             data_array(ev, parent);
         } else if (ev.name == "AppendedData" && parent == "VTKFile") {
             appended(ev);
@@ -442,6 +444,7 @@ class VtuReader {
     std::vector<std::string_view> stack_;
     std::vector<PieceInfo> pieces_;
     ArrayInfo* current_ = nullptr;  // the DataArray whose text is being collected
+    std::optional<std::size_t> open_piece_;  // stack index of the open <Piece>, if any
     bool root_done_ = false, saw_grid_ = false;
     bool big_endian_ = false;
     std::size_t header_size_ = 4;
