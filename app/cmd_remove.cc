@@ -54,25 +54,24 @@ std::string tets_list(const std::vector<TetId>& tets) {
     return join(tets, ", ", [](TetId t) { return t.value(); });
 }
 
-void print_text(const TargetResult& r, std::int32_t base) {
+void print_text(const TargetResult& r, const std::vector<TargetResult>& earlier, std::int32_t base) {
     std::cout << "target " << r.target << " (step " << r.step << "): ";
     switch (r.outcome) {
         case Outcome::already_removed:
             if (r.removed_in_input)
                 std::cout << "already removed in the input (removed_at " << r.removed_at << ")\n";
             else
-                std::cout << "already removed by the plan of step " << r.removed_at << " (target index "
-                          << r.removed_at - base << ")\n";
+                std::cout << "already removed at step " << r.removed_at << " by the plan of target "
+                          << earlier[static_cast<std::size_t>(r.removed_at - base)].target << "\n";
             return;
         case Outcome::removed:
-            std::cout << "removed " << r.plan.tets.size() << (r.plan.tets.size() == 1 ? " tet" : " tets")
-                      << " [" << tets_list(r.plan.tets) << "]\n";
+            std::cout << "removed " << plural(r.plan.tets.size(), "tet") << " [" << tets_list(r.plan.tets) << "]\n";
             break;
         case Outcome::unresolved: std::cout << "UNRESOLVED: no removable set found, nothing removed\n"; break;
     }
     std::cout << "  classification: " << describe(r.plan.classification) << '\n'
-              << "  strategy: " << to_string(r.plan.strategy) << " (" << r.plan.candidates_tested
-              << " candidates tested)\n";
+              << "  strategy: " << to_string(r.plan.strategy) << " ("
+              << plural(r.plan.candidates_tested, "candidate") << " tested)\n";
 }
 
 nlohmann::json result_json(const TargetResult& r) {
@@ -168,7 +167,7 @@ void run_remove(const RemoveOptions& o) {
                     for (VertexId v : mesh.vertices(x)) touched.insert(v.value());
             }
         }
-        if (!o.json) print_text(r, base);
+        if (!o.json) print_text(r, results, base);
         results.push_back(std::move(r));
     }
 
@@ -211,7 +210,7 @@ void run_remove(const RemoveOptions& o) {
         };
         std::cout << j.dump(2) << '\n';
     } else {
-        std::cout << "summary: " << o.targets.size() << " targets, " << removed << " tets removed, " << already
+        std::cout << "summary: " << plural(o.targets.size(), "target") << ", " << removed << " tets removed, " << already
                   << " already removed, " << unresolved << " unresolved; " << mesh.num_alive_tets()
                   << " tets alive" << (verified ? "; carved region checked manifold" : "") << '\n';
         if (!o.output.empty())

@@ -2,6 +2,7 @@
 // numbers print as they would with <<; avoids chains of operator+ on temporaries.
 #pragma once
 
+#include <cstddef>
 #include <sstream>
 #include <string>
 
@@ -13,6 +14,11 @@ template <class... Args>
     std::ostringstream out;
     (out << ... << args);
     return out.str();
+}
+
+//! \brief "1 tet", "2 tets": n and the noun, with an "s" unless n == 1.
+[[nodiscard]] inline std::string plural(std::size_t n, const std::string& noun) {
+    return cat(n, " ", noun, n == 1 ? "" : "s");
 }
 
 //! \brief "a, b, c": each element streamed, separated by `separator`.

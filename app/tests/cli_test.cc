@@ -1,2 +1,659 @@
+// End-to-end tests of the `cautery` command: run the built binary as a user would, check exit
+// codes and key output lines, and judge the files it writes with the io readers and the
+// independent validators (core/manifold_validator.h, geom/conformal_geometry.h).
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
 #include <gtest/gtest.h>
-TEST(Cli, Placeholder) { EXPECT_TRUE(true); }
+#include <nlohmann/json.hpp>
+
+#include "core/manifold_validator.h"
+#include "core/mesh_data.h"
+#include "geom/conformal_geometry.h"
+#include "io/mesh_io.h"
+#include "testkit/grid_mesh.h"
+
+namespace cautery {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kData = CAUTERY_DATA_DIR;
+const std::string kMeshes = kData + "/meshes/";
+
+struct Outcome {
+    int code = -1;
+    std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::string quote(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+//! A scratch directory per test (ctest runs tests in parallel), emptied at the start.
+fs::path scratch() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string(info->test_suite_name()) + "." + info->name();
+    std::replace(name.begin(), name.end(), '/', '_');
+    const fs::path dir = fs::path(CAUTERY_TEST_TMP) / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+//! Runs `cautery ARGS...` with stdout and stderr captured; stdin is empty.
+Outcome cautery(const std::vector<std::string>& args) {
+    static int counter = 0;
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string(info->test_suite_name()) + "." + info->name();
+    std::replace(name.begin(), name.end(), '/', '_');
+    const fs::path dir = fs::path(CAUTERY_TEST_TMP) / "runs";
+    fs::create_directories(dir);
+    const fs::path out = dir / (name + "." + std::to_string(++counter) + ".out");
+    const fs::path err = dir / (name + "." + std::to_string(counter) + ".err");
+    std::string cmd = quote(CAUTERY_BINARY);
+    for (const auto& a : args) {
+        cmd += ' ';
+        cmd += quote(a);
+    }
+    cmd += " </dev/null >";
+    cmd += quote(out.string());
+    cmd += " 2>";
+    cmd += quote(err.string());
+    const int status = std::system(cmd.c_str());
+    Outcome r;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    if (status != -1 && WIFEXITED(status))
+        r.code = WEXITSTATUS(status);
+    else
+        ADD_FAILURE() << "cautery did not exit normally (status " << status << "): " << cmd << "\n" << r.err;
+    // A sanitizer report is a failure whatever the exit code says.
+    EXPECT_EQ(r.err.find("Sanitizer"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("runtime error:"), std::string::npos) << r.err;
+    return r;
+}
+
+bool contains(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
+
+//! "  vertex V: ", how check starts the line of a bad vertex.
+std::string vertex_line(std::uint32_t v) {
+    std::string s = "  vertex ";
+    s += std::to_string(v);
+    s += ": ";
+    return s;
+}
+
+std::vector<std::string> lines_starting(const std::string& text, const std::string& prefix) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind(prefix, 0) == 0) out.push_back(line);
+    return out;
+}
+
+json parse_json(const std::string& text) {
+    json j;
+    EXPECT_NO_THROW(j = json::parse(text)) << text;
+    return j;
+}
+
+//! The test's own oracle for "a vertex whose link is disconnected": the tets around v, joined
+//! when they share a face through v, fall into more than one piece.
+std::set<std::uint32_t> vertices_with_split_star(const MeshData& d) {
+    std::map<std::uint32_t, std::vector<std::size_t>> star;
+    for (std::size_t t = 0; t < d.tets.size(); ++t)
+        for (auto v : d.tets[t]) star[v].push_back(t);
+    std::set<std::uint32_t> out;
+    for (const auto& [v, tets] : star) {
+        std::vector<int> piece(tets.size(), -1);
+        int pieces = 0;
+        for (std::size_t s = 0; s < tets.size(); ++s) {
+            if (piece[s] >= 0) continue;
+            std::vector<std::size_t> todo{s};
+            piece[s] = pieces;
+            while (!todo.empty()) {
+                const std::size_t i = todo.back();
+                todo.pop_back();
+                for (std::size_t j = 0; j < tets.size(); ++j) {
+                    if (piece[j] >= 0) continue;
+                    int common = 0;
+                    for (auto a : d.tets[tets[i]])
+                        for (auto b : d.tets[tets[j]]) common += a == b ? 1 : 0;
+                    if (common >= 3) {  // both hold v, so the shared face goes through v
+                        piece[j] = pieces;
+                        todo.push_back(j);
+                    }
+                }
+            }
+            ++pieces;
+        }
+        if (pieces > 1) out.insert(v);
+    }
+    return out;
+}
+
+void expect_valid_mesh_file(const std::string& path) {
+    const ReadResult r = read_mesh(path);
+    const ManifoldReport m = check_manifold(r.mesh);
+    EXPECT_TRUE(m.ok()) << path << ":\n" << m.summary();
+    EXPECT_TRUE(is_conformal(r.mesh)) << path << ":\n" << conformal_summary(r.mesh);
+}
+
+// ---------------------------------------------------------------------------------------------
+// check
+
+struct Reference {
+    const char* file;
+    bool manifold;
+    std::size_t vertices, tets;  // from data/meshes/README.md
+};
+
+// Verdicts and sizes as documented in data/meshes/README.md, not as computed here.
+const Reference kReferences[] = {
+    {"liver.msh", true, 181, 596},
+    {"cylinder.msh", true, 510, 2430},
+    {"cube_low_res.msh", true, 26, 44},
+    {"msh4_cube.msh", true, 14, 24},
+    {"single_tetra.msh", true, 4, 1},
+    {"6_tetra_bad.msh", false, 17, 6},
+    {"Armadillo_Tetra_4406.vtu", false, 1446, 4406},
+};
+
+// Names the parameter in test output (gtest would print its bytes).
+void PrintTo(const Reference& ref, std::ostream* os) { *os << ref.file; }
+
+class CliReferenceMesh : public ::testing::TestWithParam<Reference> {};
+
+TEST_P(CliReferenceMesh, CheckGivesTheDocumentedVerdict) {
+    const Reference& ref = GetParam();
+    const Outcome r = cautery({"check", kMeshes + ref.file});
+    EXPECT_EQ(r.code, ref.manifold ? 0 : 1) << r.out << r.err;
+    EXPECT_TRUE(contains(r.out, ref.manifold ? "verdict: valid" : "verdict: not manifold")) << r.out;
+    EXPECT_TRUE(contains(r.out, std::to_string(ref.vertices) + " vertices")) << r.out;
+}
+
+TEST_P(CliReferenceMesh, CheckJsonHasTheFields) {
+    const Reference& ref = GetParam();
+    const Outcome r = cautery({"check", "--json", kMeshes + ref.file});
+    EXPECT_EQ(r.code, ref.manifold ? 0 : 1) << r.err;
+    const json j = parse_json(r.out);
+    EXPECT_EQ(j.at("valid").get<bool>(), ref.manifold);
+    EXPECT_EQ(j.at("manifold").at("ok").get<bool>(), ref.manifold);
+    EXPECT_TRUE(j.at("conformal").at("ok").get<bool>());  // all the references are conformal
+    EXPECT_TRUE(j.at("conformal").at("problems").is_array());
+    EXPECT_EQ(j.at("vertices").get<std::size_t>(), ref.vertices);
+    EXPECT_EQ(j.at("tets").get<std::size_t>(), ref.tets);
+    EXPECT_EQ(j.at("file").get<std::string>(), kMeshes + ref.file);
+    EXPECT_TRUE(j.at("format").is_string());
+    EXPECT_EQ(j.at("manifold").at("bad_vertices").empty(), ref.manifold);
+    EXPECT_EQ(j.at("manifold").at("vertices").empty(), ref.manifold);
+}
+
+INSTANTIATE_TEST_SUITE_P(DataMeshes, CliReferenceMesh, ::testing::ValuesIn(kReferences),
+                         [](const auto& info) {
+                             std::string n = info.param.file;
+                             for (char& c : n)
+                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                             return n;
+                         });
+
+TEST(CliCheck, EveryShippedMeshHasAnExpectedVerdict) {
+    // A mesh added to data/meshes/ without a verdict above would go untested.
+    std::set<std::string> known;
+    for (const auto& ref : kReferences) known.insert(ref.file);
+    for (const auto& entry : fs::directory_iterator(kMeshes)) {
+        const std::string name = entry.path().filename().string();
+        if (name == "README.md") continue;
+        EXPECT_TRUE(known.count(name)) << name << " has no expected verdict in cli_test.cc";
+    }
+}
+
+TEST(CliCheck, SixTetraBadNamesTheVerticesWhereTetsTouch) {
+    // By hand from the file: the six tets share only single vertices, nodes 5, 6, 9, 11 and 15
+    // (ids are 1..17 in order), i.e. 0-based vertices 4, 5, 8, 10, 14. No edge is shared.
+    const std::set<std::uint32_t> expected{4, 5, 8, 10, 14};
+    const Outcome text = cautery({"check", kMeshes + "6_tetra_bad.msh"});
+    EXPECT_EQ(text.code, 1);
+    const auto vertex_lines = lines_starting(text.out, "  vertex ");
+    EXPECT_EQ(vertex_lines.size(), expected.size()) << text.out;
+    for (auto v : expected) EXPECT_TRUE(contains(text.out, vertex_line(v))) << text.out;
+
+    const json j = parse_json(cautery({"check", "--json", kMeshes + "6_tetra_bad.msh"}).out);
+    EXPECT_EQ(j.at("manifold").at("bad_vertices").get<std::set<std::uint32_t>>(), expected);
+    EXPECT_TRUE(j.at("manifold").at("bad_edges").empty());
+    EXPECT_EQ(j.at("verdict").get<std::string>(), "not manifold");
+}
+
+TEST(CliCheck, ArmadilloNamesTheVertexWithADisconnectedLink) {
+    const std::string path = kMeshes + "Armadillo_Tetra_4406.vtu";
+    const std::set<std::uint32_t> expected = vertices_with_split_star(read_mesh(path).mesh);
+    ASSERT_EQ(expected.size(), 1u);  // README: one vertex whose link is disconnected
+    const Outcome r = cautery({"check", "--json", path});
+    EXPECT_EQ(r.code, 1);
+    const json j = parse_json(r.out);
+    EXPECT_EQ(j.at("manifold").at("bad_vertices").get<std::set<std::uint32_t>>(), expected);
+    const Outcome text = cautery({"check", path});
+    EXPECT_TRUE(contains(text.out, vertex_line(*expected.begin()))) << text.out;
+}
+
+TEST(CliCheck, TextIsCappedButJsonListsEveryProblem) {
+    // 25 pairs of tets, each pair touching at one vertex only: 25 bad vertices.
+    MeshData d;
+    for (int k = 0; k < 25; ++k) {
+        const double x = 10.0 * k;
+        const auto base = static_cast<std::uint32_t>(d.points.size());
+        d.points.insert(d.points.end(), {{x, 0, 0}, {x + 1, 0, 0}, {x, 1, 0}, {x, 0, 1},
+                                         {x - 1, 0, 0}, {x, -1, 0}, {x, 0, -1}});
+        d.tets.push_back({base, base + 1, base + 2, base + 3});
+        d.tets.push_back({base, base + 4, base + 5, base + 6});
+    }
+    const fs::path file = scratch() / "pinched.vtk";
+    write_mesh(file.string(), d);
+
+    const Outcome text = cautery({"check", file.string()});
+    EXPECT_EQ(text.code, 1);
+    EXPECT_EQ(lines_starting(text.out, "  vertex ").size(), 20u) << text.out;
+    EXPECT_TRUE(contains(text.out, "... and 5 more")) << text.out;
+
+    const Outcome capped = cautery({"check", "--max-lines", "3", file.string()});
+    EXPECT_EQ(lines_starting(capped.out, "  vertex ").size(), 3u) << capped.out;
+
+    const json j = parse_json(cautery({"check", "--json", file.string()}).out);
+    std::set<std::uint32_t> expected;
+    for (std::uint32_t k = 0; k < 25; ++k) expected.insert(7 * k);
+    EXPECT_EQ(j.at("manifold").at("bad_vertices").get<std::set<std::uint32_t>>(), expected);
+}
+
+TEST(CliCheck, FlatTetIsNotConformal) {
+    MeshData d;
+    d.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};  // four coplanar points
+    d.tets = {{0, 1, 2, 3}};
+    const fs::path file = scratch() / "flat.vtu";
+    write_mesh(file.string(), d);
+    const Outcome r = cautery({"check", file.string()});
+    EXPECT_EQ(r.code, 1) << r.out;
+    EXPECT_TRUE(contains(r.out, "conformal: NO")) << r.out;
+    EXPECT_TRUE(contains(r.out, "tet 0: ")) << r.out;
+    const json j = parse_json(cautery({"check", "--json", file.string()}).out);
+    EXPECT_FALSE(j.at("conformal").at("ok").get<bool>());
+    ASSERT_FALSE(j.at("conformal").at("problems").empty());
+    EXPECT_EQ(j.at("conformal").at("problems")[0].at("tets"), json::array({0}));
+}
+
+TEST(CliCheck, MissingFileIsUnreadable) {
+    const std::string path = (scratch() / "missing.msh").string();
+    const Outcome r = cautery({"check", path});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(contains(r.err, path + ":0: ")) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST(CliCheck, GarbageIsUnreadableWithFileAndLine) {
+    const fs::path file = scratch() / "garbage.msh";
+    std::ofstream(file) << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n3\n1 0 0 0\n2 zero 0 0\n3 0 1 0\n"
+                           "$EndNodes\n$Elements\n0\n$EndElements\n";
+    const Outcome r = cautery({"check", file.string()});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(contains(r.err, file.string() + ":7: ")) << r.err;  // the bad node is on line 7
+
+    const Outcome j = cautery({"check", "--json", file.string()});
+    EXPECT_EQ(j.code, 2);
+    const json doc = parse_json(j.out);
+    EXPECT_FALSE(doc.at("valid").get<bool>());
+    EXPECT_EQ(doc.at("error").at("line").get<int>(), 7);
+    EXPECT_FALSE(doc.at("error").at("problem").get<std::string>().empty());
+}
+
+TEST(CliCheck, RandomBytesAreUnreadableNotACrash) {
+    const fs::path dir = scratch();
+    std::uint64_t x = 0x9e3779b97f4a7c15ull;  // fixed seed: the same bytes every run
+    for (const char* ext : {".msh", ".vtk", ".vtu", ".mesh", ".node"}) {
+        std::string bytes;
+        for (int i = 0; i < 4096; ++i) {
+            x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+            bytes += static_cast<char>(x & 0xff);
+        }
+        const fs::path file = dir / (std::string("noise") + ext);
+        std::ofstream(file, std::ios::binary) << bytes;
+        const Outcome r = cautery({"check", file.string()});
+        EXPECT_EQ(r.code, 2) << ext << "\n" << r.out << r.err;
+        // .node names its .ele partner when that is what is missing: the stem is what counts.
+        EXPECT_EQ(r.err.rfind((dir / "noise").string(), 0), 0u) << r.err;
+    }
+}
+
+TEST(CliCheck, UnknownExtensionIsUnreadable) {
+    const fs::path file = scratch() / "mesh.txt";
+    std::ofstream(file) << "hello\n";
+    const Outcome r = cautery({"check", file.string()});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(contains(r.err, file.string())) << r.err;
+}
+
+// ---------------------------------------------------------------------------------------------
+// gen
+
+class CliGenShape : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CliGenShape, RoundTripIsValid) {
+    const fs::path file = scratch() / (std::string(GetParam()) + ".vtu");
+    const Outcome g = cautery({"gen", GetParam(), "--tets", "400", "--seed", "7", "-o", file.string()});
+    ASSERT_EQ(g.code, 0) << g.out << g.err;
+    EXPECT_TRUE(contains(g.out, "seed 7")) << g.out;
+    ASSERT_TRUE(fs::exists(file));
+    expect_valid_mesh_file(file.string());
+    const Outcome c = cautery({"check", file.string()});
+    EXPECT_EQ(c.code, 0) << c.out;
+    // The printed tet count is the file's.
+    const ReadResult read = read_mesh(file.string());
+    EXPECT_TRUE(contains(g.out, std::to_string(read.mesh.tets.size()) + " tets")) << g.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, CliGenShape,
+                         ::testing::Values("cube", "sphere", "cylinder", "sheet", "torus", "liver", "points"),
+                         [](const auto& info) { return std::string(info.param); });
+
+TEST(CliGen, SameSeedSameFile) {
+    const fs::path dir = scratch();
+    for (const char* name : {"a.msh", "b.msh"})
+        ASSERT_EQ(cautery({"gen", "torus", "--tets", "600", "--seed", "42", "-o", (dir / name).string()}).code, 0);
+    EXPECT_EQ(slurp(dir / "a.msh"), slurp(dir / "b.msh"));
+}
+
+TEST(CliGen, EveryWritableFormatReadsBackValid) {
+    const fs::path dir = scratch();
+    for (const char* name : {"c.vtk", "c.vtu", "c.msh", "c.mesh", "c.node"}) {
+        const fs::path file = dir / name;
+        const Outcome g = cautery({"gen", "cube", "--tets", "300", "-o", file.string()});
+        ASSERT_EQ(g.code, 0) << name << g.err;
+        expect_valid_mesh_file(file.string());
+    }
+    EXPECT_TRUE(fs::exists(dir / "c.ele"));
+}
+
+TEST(CliGen, BadArgumentsExitTwo) {
+    const fs::path dir = scratch();
+    EXPECT_EQ(cautery({"gen", "dodecahedron", "-o", (dir / "x.vtu").string()}).code, 2);
+    const Outcome ext = cautery({"gen", "cube", "-o", (dir / "x.stl").string()});
+    EXPECT_EQ(ext.code, 2);
+    EXPECT_TRUE(contains(ext.err, "x.stl")) << ext.err;
+    EXPECT_EQ(cautery({"gen", "cube"}).code, 2);  // no -o
+    EXPECT_EQ(cautery({"gen", "cube", "--tets", "many", "-o", (dir / "x.vtu").string()}).code, 2);
+    EXPECT_EQ(cautery({"gen", "cube", "--tets", "100000000000", "-o", (dir / "x.vtu").string()}).code, 2);
+    EXPECT_EQ(cautery({"gen", "cube", "-o", (dir / "no" / "such" / "dir.vtu").string()}).code, 2);
+    EXPECT_FALSE(fs::exists(dir / "x.vtu"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// remove
+
+TEST(CliRemove, PlansAreAppliedAndTheOutputIsValid) {
+    const fs::path out = scratch() / "carved.vtu";
+    const std::vector<std::string> targets{"0", "5", "10", "100", "300", "595"};
+    std::vector<std::string> args{"remove", kMeshes + "liver.msh", "--json", "-o", out.string()};
+    for (const auto& t : targets) args.insert(args.end(), {"--tet", t});
+    const Outcome r = cautery(args);
+    ASSERT_EQ(r.code, 0) << r.out << r.err;
+    const json j = parse_json(r.out);
+    ASSERT_EQ(j.at("plans").size(), targets.size());
+
+    const ReadResult carved = read_mesh(out.string());
+    ASSERT_EQ(carved.mesh.tets.size(), 596u);  // .vtu keeps every tet, with removed_at
+    ASSERT_EQ(carved.mesh.removed_at.size(), 596u);
+    std::map<std::uint32_t, std::int32_t> expected_step;  // tet -> the step that removed it
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+        const json& p = j.at("plans")[i];
+        const auto target = static_cast<std::uint32_t>(std::stoul(targets[i]));
+        EXPECT_EQ(p.at("target").get<std::uint32_t>(), target);
+        EXPECT_EQ(p.at("step").get<std::int32_t>(), static_cast<std::int32_t>(i));
+        const std::string status = p.at("status").get<std::string>();
+        if (status == "already_removed") {
+            EXPECT_TRUE(expected_step.count(target)) << "target " << target << " was not removed before";
+            continue;
+        }
+        ASSERT_EQ(status, "removed") << p.dump();
+        const auto tets = p.at("tets").get<std::vector<std::uint32_t>>();
+        EXPECT_TRUE(std::count(tets.begin(), tets.end(), target)) << p.dump();
+        EXPECT_TRUE(p.at("classification").contains("kind"));
+        EXPECT_TRUE(p.at("classification").contains("surface_faces"));
+        EXPECT_NE(p.at("strategy").get<std::string>(), "unresolved");
+        for (auto t : tets) {
+            EXPECT_FALSE(expected_step.count(t)) << "tet " << t << " planned twice";
+            expected_step[t] = static_cast<std::int32_t>(i);
+        }
+    }
+    for (std::uint32_t t = 0; t < 596; ++t) {
+        const auto it = expected_step.find(t);
+        EXPECT_EQ(carved.mesh.removed_at[t], it == expected_step.end() ? -1 : it->second) << "tet " << t;
+    }
+    EXPECT_EQ(j.at("alive_tets").get<std::size_t>(), 596 - expected_step.size());
+    expect_valid_mesh_file(out.string());
+    EXPECT_EQ(cautery({"check", out.string()}).code, 0);
+}
+
+TEST(CliRemove, TextShowsEachPlan) {
+    const Outcome r = cautery({"remove", kMeshes + "liver.msh", "--tet", "3,3", "--tet", "100"});
+    ASSERT_EQ(r.code, 0) << r.out << r.err;
+    EXPECT_EQ(lines_starting(r.out, "target 3 (step 0): removed ").size(), 1u) << r.out;
+    EXPECT_EQ(lines_starting(r.out, "target 3 (step 1): already removed at step 0").size(), 1u) << r.out;
+    EXPECT_EQ(lines_starting(r.out, "target 100 (step 2): ").size(), 1u) << r.out;
+    EXPECT_EQ(lines_starting(r.out, "  classification: ").size(), 2u) << r.out;
+    EXPECT_EQ(lines_starting(r.out, "  strategy: ").size(), 2u) << r.out;
+}
+
+TEST(CliRemove, AliveOnlyFormatsGetTheAliveTets) {
+    const fs::path out = scratch() / "carved.msh";
+    const Outcome r = cautery({"remove", kMeshes + "liver.msh", "--tet", "0,7,42", "--json", "-o", out.string()});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const json j = parse_json(r.out);
+    const ReadResult carved = read_mesh(out.string());
+    EXPECT_EQ(carved.mesh.tets.size(), j.at("alive_tets").get<std::size_t>());
+    EXPECT_LT(carved.mesh.tets.size(), 596u);
+    expect_valid_mesh_file(out.string());
+}
+
+TEST(CliRemove, EverySolverAndCriterionKeepsTheMeshValid) {
+    const fs::path dir = scratch();
+    for (const char* solver : {"paper", "full"})
+        for (const char* criterion : {"cardinality", "volume"}) {
+            const fs::path out = dir / (std::string(solver) + "-" + criterion + ".vtk");
+            const Outcome r = cautery({"remove", kMeshes + "cylinder.msh", "--tet", "1,50,200,1000,2000", "--solver",
+                                   solver, "--criterion", criterion, "--json", "-o", out.string()});
+            ASSERT_TRUE(r.code == 0 || r.code == 3) << solver << " " << criterion << "\n" << r.err;
+            const json j = parse_json(r.out);
+            EXPECT_EQ(j.at("solver").at("mode").get<std::string>(), solver);
+            EXPECT_EQ(j.at("unresolved").get<int>() > 0, r.code == 3);
+            expect_valid_mesh_file(out.string());
+        }
+}
+
+TEST(CliRemove, UnresolvedTargetExitsThreeAndKeepsTheRest) {
+    // The carved grid of core's figure-3 test: tet 70 has no local solution (core proves it by
+    // brute force). Tets removed there carry removed_at 0, so this run's steps start at 1.
+    MeshData d = testkit::grid_mesh(2, 3, 2);
+    d.removed_at.assign(d.tets.size(), -1);
+    for (int t : {0,  1,  2,  4,  5,  6,  8,  9,  11, 12, 13, 14, 15, 17, 18, 19, 20,
+                  21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 34, 36, 37, 38, 39,
+                  40, 41, 43, 46, 49, 50, 51, 52, 53, 54, 55, 56, 61, 64, 66, 67})
+        d.removed_at[static_cast<std::size_t>(t)] = 0;
+    ASSERT_TRUE(check_manifold(d).ok());
+    const fs::path dir = scratch();
+    const fs::path in = dir / "figure3.vtu";
+    const fs::path out = dir / "out.vtu";
+    write_mesh(in.string(), d);
+
+    const Outcome r = cautery({"remove", in.string(), "--tet", "70", "--tet", "0", "--tet", "71", "--json", "-o",
+                           out.string()});
+    EXPECT_EQ(r.code, 3) << r.out << r.err;
+    const json j = parse_json(r.out);
+    ASSERT_EQ(j.at("plans").size(), 3u);
+    EXPECT_EQ(j.at("plans")[0].at("status"), "unresolved");
+    EXPECT_EQ(j.at("plans")[0].at("step"), 1);
+    EXPECT_TRUE(j.at("plans")[0].at("tets").empty());
+    EXPECT_EQ(j.at("plans")[1].at("status"), "already_removed");
+    EXPECT_EQ(j.at("plans")[1].at("removed_in_input"), true);
+    EXPECT_EQ(j.at("unresolved"), 1);
+
+    const ReadResult carved = read_mesh(out.string());  // written despite the unresolved target
+    ASSERT_EQ(carved.mesh.removed_at.size(), d.tets.size());
+    EXPECT_EQ(carved.mesh.removed_at[70], -1);
+    EXPECT_EQ(carved.mesh.removed_at[0], 0);
+    const bool third_removed = j.at("plans")[2].at("status") == "removed";
+    EXPECT_EQ(carved.mesh.removed_at[71], third_removed ? 3 : -1);
+    expect_valid_mesh_file(out.string());
+
+    const Outcome text = cautery({"remove", in.string(), "--tet", "70"});
+    EXPECT_EQ(text.code, 3);
+    EXPECT_TRUE(contains(text.out, "target 70 (step 1): UNRESOLVED")) << text.out;
+}
+
+TEST(CliRemove, RefusesANonManifoldMesh) {
+    const fs::path out = scratch() / "out.vtu";
+    const Outcome r = cautery({"remove", kMeshes + "6_tetra_bad.msh", "--tet", "0", "-o", out.string()});
+    EXPECT_EQ(r.code, 1);
+    EXPECT_TRUE(contains(r.err, "not manifold")) << r.err;
+    EXPECT_TRUE(contains(r.err, "vertex 10: ")) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+
+    const Outcome arm = cautery({"remove", kMeshes + "Armadillo_Tetra_4406.vtu", "--tet", "0", "--json"});
+    EXPECT_EQ(arm.code, 1);
+    const json j = parse_json(arm.out);
+    EXPECT_EQ(j.at("refused"), true);
+    EXPECT_FALSE(j.at("manifold").at("bad_vertices").empty());
+}
+
+TEST(CliRemove, OutOfRangeIdExitsTwoAndWritesNothing) {
+    const fs::path out = scratch() / "out.vtu";
+    for (const char* id : {"596", "-1", "4000000000"}) {
+        const Outcome r = cautery({"remove", kMeshes + "liver.msh", "--tet", "1", "--tet", id, "-o", out.string()});
+        EXPECT_EQ(r.code, 2) << id << "\n" << r.out << r.err;
+        EXPECT_TRUE(contains(r.err, "out of range")) << r.err;
+        EXPECT_FALSE(fs::exists(out)) << id;
+        EXPECT_FALSE(contains(r.out, "target 1 ")) << "solved before checking every id:\n" << r.out;
+    }
+}
+
+TEST(CliRemove, BadInputsExitTwo) {
+    const fs::path dir = scratch();
+    EXPECT_EQ(cautery({"remove", (dir / "missing.vtu").string(), "--tet", "0"}).code, 2);
+    const fs::path garbage = dir / "garbage.vtk";
+    std::ofstream(garbage) << "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\n";
+    const Outcome g = cautery({"remove", garbage.string(), "--tet", "0"});
+    EXPECT_EQ(g.code, 2);
+    EXPECT_TRUE(contains(g.err, garbage.string() + ":")) << g.err;
+    EXPECT_EQ(cautery({"remove", kMeshes + "liver.msh"}).code, 2);                          // no --tet
+    EXPECT_EQ(cautery({"remove", kMeshes + "liver.msh", "--tet", "x"}).code, 2);            // not a number
+    EXPECT_EQ(cautery({"remove", kMeshes + "liver.msh", "--tet", "1", "--solver", "magic"}).code, 2);
+    EXPECT_EQ(cautery({"remove", kMeshes + "liver.msh", "--tet", "1", "-o", (dir / "o.stl").string()}).code, 2);
+    EXPECT_FALSE(fs::exists(dir / "o.stl"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// info
+
+TEST(CliInfo, LiverCountsMatchTheReadme) {
+    const Outcome r = cautery({"info", kMeshes + "liver.msh", "--json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const json j = parse_json(r.out);
+    EXPECT_EQ(j.at("vertices"), 181);
+    EXPECT_EQ(j.at("tets"), 596);
+    EXPECT_EQ(j.at("surface_faces"), 276);  // README: the surface has 140 vertices, 276 triangles
+    EXPECT_EQ(j.at("surface_vertices"), 140);
+    EXPECT_EQ(j.at("components"), 1);
+    EXPECT_EQ(j.at("format"), "gmsh-legacy");
+    const Outcome text = cautery({"info", kMeshes + "liver.msh"});
+    EXPECT_EQ(text.code, 0);
+    EXPECT_EQ(lines_starting(text.out, "surface:").size(), 1u) << text.out;
+    EXPECT_EQ(lines_starting(text.out, "components:").size(), 1u) << text.out;
+    EXPECT_EQ(lines_starting(text.out, "bounding box:").size(), 1u) << text.out;
+}
+
+TEST(CliInfo, SixTetraBadHasSixComponents) {
+    // By hand: the six tets share no face, so each is its own component with 4 surface faces.
+    const json j = parse_json(cautery({"info", kMeshes + "6_tetra_bad.msh", "--json"}).out);
+    EXPECT_EQ(j.at("components"), 6);
+    EXPECT_EQ(j.at("surface_faces"), 24);
+    EXPECT_EQ(j.at("surface_vertices"), 17);
+}
+
+TEST(CliInfo, SingleTetraBoundingBox) {
+    // single_tetra.msh: points (5,5,0), (0,5,0), (0,0,0), (2.5,3.5,-3).
+    const json j = parse_json(cautery({"info", kMeshes + "single_tetra.msh", "--json"}).out);
+    EXPECT_EQ(j.at("bounding_box").at("min"), json::array({0.0, 0.0, -3.0}));
+    EXPECT_EQ(j.at("bounding_box").at("max"), json::array({5.0, 5.0, 0.0}));
+    EXPECT_EQ(j.at("surface_faces"), 4);
+}
+
+TEST(CliInfo, SkippedElementsAndRemovedTetsAreCounted) {
+    // msh4_cube.msh: 24 tets and 44 other elements (README: 14 vertices / 24 tets).
+    const json cube = parse_json(cautery({"info", kMeshes + "msh4_cube.msh", "--json"}).out);
+    EXPECT_EQ(cube.at("tets"), 24);
+    EXPECT_GT(cube.at("skipped_elements").get<int>(), 0);
+
+    MeshData d = testkit::grid_mesh(1, 1, 1);  // 6 tets
+    d.removed_at = {-1, 0, -1, -1, 2, -1};
+    const fs::path file = scratch() / "grid.vtu";
+    write_mesh(file.string(), d);
+    const json j = parse_json(cautery({"info", file.string(), "--json"}).out);
+    EXPECT_EQ(j.at("tets"), 6);
+    EXPECT_EQ(j.at("alive_tets"), 4);
+    EXPECT_EQ(j.at("removed_tets"), 2);
+}
+
+TEST(CliInfo, MissingFileExitsTwo) {
+    const Outcome r = cautery({"info", (scratch() / "nope.vtk").string()});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(contains(r.err, "nope.vtk:0:")) << r.err;
+}
+
+// ---------------------------------------------------------------------------------------------
+// the command as a whole
+
+TEST(CliCommand, HelpAndVersion) {
+    const Outcome help = cautery({"--help"});
+    EXPECT_EQ(help.code, 0);
+    for (const char* sub : {"check", "gen", "remove", "info", "sim"})
+        EXPECT_TRUE(contains(help.out, std::string("  ") + sub + " ")) << sub << "\n" << help.out;
+    const Outcome version = cautery({"--version"});
+    EXPECT_EQ(version.code, 0);
+    EXPECT_EQ(version.out.rfind("cautery ", 0), 0u) << version.out;
+    for (const char* sub : {"check", "gen", "remove", "info"}) {
+        const Outcome h = cautery({sub, "--help"});
+        EXPECT_EQ(h.code, 0) << sub;
+        EXPECT_TRUE(contains(h.out, std::string("cautery ") + sub)) << h.out;
+        EXPECT_TRUE(contains(h.out, "Exit status")) << h.out;
+    }
+}
+
+TEST(CliCommand, UsageErrorsExitTwo) {
+    EXPECT_EQ(cautery({}).code, 2);
+    EXPECT_EQ(cautery({"carve"}).code, 2);
+    EXPECT_EQ(cautery({"check"}).code, 2);
+    const Outcome r = cautery({"check", kMeshes + "liver.msh", "--bogus"});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_FALSE(r.err.empty());
+}
+
+}  // namespace
+}  // namespace cautery
