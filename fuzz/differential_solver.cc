@@ -138,7 +138,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const std::uint16_t k = in.u16();
         const TetId t = h.kth_alive(k);
         h.begin_op("carve: remove alive tet #" + std::to_string(k));
-        if (t.valid()) (void)h.remove_with_solver(t, SolverOptions{});
+        if (t.valid()) (void)h.remove_with_solver(t, default_fuzz_options());
     }
     for (std::size_t q = 0; q < kMaxQueries && !in.empty(); ++q) {
         const std::uint16_t k = in.u16();
@@ -154,7 +154,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (apply) (void)h.remove_with_solver(t, o);
     }
     h.begin_op("final full check");
-    h.full_check();
+    h.full_check(true);
 #ifdef CAUTERY_FUZZ_REPLAY
     std::fprintf(stderr, "  %s\n", h.summary().c_str());
 #endif

@@ -56,6 +56,8 @@ SolverOptions solver_options_from_byte(std::uint8_t b) {
     return o;
 }
 
+SolverOptions default_fuzz_options() { return solver_options_from_byte(0); }
+
 std::string describe(const SolverOptions& o) {
     return std::string("mode=") + (o.mode == SolverMode::paper ? "paper" : "full") +
            " criterion=" + (o.criterion == Criterion::volume ? "volume" : "cardinality") +
@@ -113,12 +115,16 @@ void RemovalHarness::set_alive(TetId t, bool alive) {
     alive_count_ = alive ? alive_count_ + 1 : alive_count_ - 1;
 }
 
-std::string RemovalHarness::region_problems(std::span<const TetId> tets) {
+void RemovalHarness::next_epoch() {
     if (++epoch_ == 0) {  // wrapped: clear the stamps
         std::fill(tet_mark_.begin(), tet_mark_.end(), 0);
         std::fill(vertex_mark_.begin(), vertex_mark_.end(), 0);
         epoch_ = 1;
     }
+}
+
+std::string RemovalHarness::region_problems(std::span<const TetId> tets) {
+    next_epoch();
     std::vector<std::uint32_t> vertices;
     for (TetId t : tets)
         for (std::uint32_t v : base_.data.tets[t.value()])
@@ -126,6 +132,11 @@ std::string RemovalHarness::region_problems(std::span<const TetId> tets) {
                 vertex_mark_[v] = epoch_;
                 vertices.push_back(v);
             }
+    return region_problems_at(vertices);
+}
+
+std::string RemovalHarness::region_problems_at(const std::vector<std::uint32_t>& vertices) {
+    next_epoch();
     // Every alive tet around those vertices: all a vertex's link and its edges' fans depend on.
     scratch_.tets.clear();
     for (std::uint32_t v : vertices)
@@ -138,7 +149,8 @@ std::string RemovalHarness::region_problems(std::span<const TetId> tets) {
     return report.ok() ? std::string() : report.summary();
 }
 
-void RemovalHarness::check_after_change(std::span<const TetId> tets, const char* what) {
+void RemovalHarness::check_after_change(std::span<const TetId> tets, const char* what,
+                                        bool region_checked) {
     for (TetId t : tets)
         if (mesh_.alive(t) != static_cast<bool>(alive_[t.value()]))
             fail("alive flags", std::string(what) + ": TetMesh says tet " + std::to_string(t.value()) +
@@ -150,9 +162,10 @@ void RemovalHarness::check_after_change(std::span<const TetId> tets, const char*
                                 std::to_string(alive_count_));
     if (auto e = check_local_invariants(mesh_, tets); !e.empty())
         fail("local invariants (core/invariants.h)", std::string(what) + " " + tet_list(tets) + ": " + e);
-    if (auto r = region_problems(tets); !r.empty())
-        fail("manifold (independent validator, touched region)",
-             std::string(what) + " " + tet_list(tets) + " left:\n" + r);
+    if (!region_checked)
+        if (auto r = region_problems(tets); !r.empty())
+            fail("manifold (independent validator, touched region)",
+                 std::string(what) + " " + tet_list(tets) + " left:\n" + r);
     for (TetId t : tets)
         for (std::uint32_t v : base_.data.tets[t.value()]) touched_since_full_.push_back(v);
 }
@@ -271,7 +284,7 @@ void RemovalHarness::remove_single(TetId t) {
         fail("3.3.1 is_removable agrees with the validator",
              "is_removable(" + std::to_string(t.value()) + ") = no, but the validator accepts the removal");
     if (removable) {
-        check_after_change(one, "single removal");
+        check_after_change(one, "single removal", true);
         applied_.push_back({t});
     } else {
         restore_raw(one);
@@ -301,7 +314,7 @@ void RemovalHarness::remove_batch(std::vector<TetId> tets) {
         fail("3.3.2 is_removable_set agrees with the validator",
              what + ": the set test says not removable, but the validator accepts the removal");
     if (removable) {
-        check_after_change(tets, "batch removal");
+        check_after_change(tets, "batch removal", true);
         applied_.push_back(std::move(tets));
     } else {
         restore_raw(tets);
@@ -328,13 +341,16 @@ bool RemovalHarness::validator_accepts_removal(std::span<const TetId> tets) {
     return ok;
 }
 
-void RemovalHarness::full_check() {
-    if (auto e = check_all_invariants(mesh_); !e.empty())
-        fail("all invariants (core/invariants.h check_all_invariants)", e);
+void RemovalHarness::full_check(bool final_check) {
     for (std::size_t t = 0; t < alive_.size(); ++t)
         if (mesh_.alive(TetId(static_cast<std::uint32_t>(t))) != static_cast<bool>(alive_[t]))
             fail("alive flags", "full check: tet " + std::to_string(t) + " differs from the harness's record");
     if (mesh_.num_alive_tets() != alive_count_) fail("alive count", "full check");
+    // O(n); in region mode the local checks after each operation already covered every
+    // touched tet, so the whole-mesh pass runs once, at the end.
+    if (final_check || full_check_ == FullCheck::whole)
+        if (auto e = check_all_invariants(mesh_); !e.empty())
+            fail("all invariants (core/invariants.h check_all_invariants)", e);
     if (full_check_ == FullCheck::whole) {
         const MeshData data = mesh_.to_data();
         if (data.tets != base_.data.tets || data.removed_at.size() != alive_.size())
@@ -345,15 +361,11 @@ void RemovalHarness::full_check() {
         const ManifoldReport report = check_manifold(data);
         if (!report.ok()) fail("manifold (independent validator, whole mesh)", report.summary());
     } else if (!touched_since_full_.empty()) {
-        // The stars of every vertex touched since the last full check, as one region.
-        std::vector<TetId> around;
+        // Every vertex touched since the last full check, as one region.
         std::sort(touched_since_full_.begin(), touched_since_full_.end());
         touched_since_full_.erase(std::unique(touched_since_full_.begin(), touched_since_full_.end()),
                                   touched_since_full_.end());
-        for (std::uint32_t v : touched_since_full_)
-            for (std::uint32_t t : base_.tets_of_vertex[v]) around.push_back(TetId(t));
-        // region_problems looks at the vertices of these tets: a superset of the touched ones.
-        if (auto r = region_problems(around); !r.empty())
+        if (auto r = region_problems_at(touched_since_full_); !r.empty())
             fail("manifold (independent validator, all touched regions)", r);
     }
     touched_since_full_.clear();

@@ -38,6 +38,10 @@ inline constexpr FullCheck kDefaultFullCheck = FullCheck::region;
 //! \brief The full check mode from CAUTERY_FUZZ_FULL_CHECK=whole|region, else `fallback`.
 [[nodiscard]] FullCheck full_check_from_env(FullCheck fallback = kDefaultFullCheck);
 
+//! \brief The options the targets use where the input does not choose: the defaults, with
+//! the small exact node limit of solver_options_from_byte().
+[[nodiscard]] SolverOptions default_fuzz_options();
+
 //! \brief Solver options from one input byte (mode, criterion, extended paths, restriction,
 //! path depth, exact bound); the exact node limit is kept small so inputs stay fast.
 [[nodiscard]] SolverOptions solver_options_from_byte(std::uint8_t b);
@@ -72,8 +76,9 @@ class RemovalHarness {
     void remove_batch(std::vector<TetId> tets);
     //! \brief Restores the last removal still applied (LIFO), then validates.
     void undo();
-    //! \brief The periodic / final check (see FullCheck).
-    void full_check();
+    //! \brief The periodic check (see FullCheck); `final_check` adds check_all_invariants in
+    //! region mode (whole mode runs it every time).
+    void full_check(bool final_check = false);
 
     //! \brief Whether the independent validator accepts the mesh with `tets` removed as well
     //! (they are removed, judged and restored; the mesh is left as it was).
@@ -96,7 +101,10 @@ class RemovalHarness {
 
    private:
     void set_alive(TetId t, bool alive);
-    void check_after_change(std::span<const TetId> tets, const char* what);
+    //! `region_checked`: the caller already ran the validator on this region.
+    void check_after_change(std::span<const TetId> tets, const char* what, bool region_checked = false);
+    void next_epoch();
+    std::string region_problems_at(const std::vector<std::uint32_t>& vertices);
     void remove_raw(std::span<const TetId> tets);
     void restore_raw(std::span<const TetId> tets);
 

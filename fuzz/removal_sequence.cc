@@ -94,7 +94,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if ((n + 1) % period == 0) h.full_check();
     }
     h.begin_op("final full check");
-    h.full_check();
+    h.full_check(true);
 #ifdef CAUTERY_FUZZ_REPLAY
     std::fprintf(stderr, "  %s\n", h.summary().c_str());
 #endif

@@ -177,7 +177,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (t.valid()) (void)h.remove_with_solver(t, o);
     }
     h.begin_op("final full check");
-    h.full_check();
+    h.full_check(true);
 #ifdef CAUTERY_FUZZ_REPLAY
     std::fprintf(stderr, "  %s\n", h.summary().c_str());
 #endif
