@@ -60,7 +60,9 @@ Scanner::Scanner(std::string_view text, std::string name, bool hash_comments,
       hash_comments_(hash_comments),
       first_line_(first_line),
       line_(first_line),
-      token_line_(first_line) {}
+      token_line_(first_line) {
+    if (text_.starts_with("\xEF\xBB\xBF")) pos_ = 3;  // a UTF-8 byte order mark
+}
 
 std::size_t Scanner::last_line() const {
     const auto breaks = static_cast<std::size_t>(std::count(text_.begin(), text_.end(), '\n'));
