@@ -145,7 +145,9 @@ Gesture scrape(const Scene& s, std::size_t steps, double rate_hz) {
     });
 }
 
-//! The paper's "repeated small incisions": see make_gesture().
+//! The paper's "repeated small incisions": see make_gesture(). Strokes are grouped in passes
+//! along an incision line, each pass deeper; after kPasses passes the next line, beside the
+//! previous ones (alternately on either side of the first), so the groove widens.
 class Strokes {
    public:
     static constexpr double kStroke = 0.150, kGap = 0.050;
@@ -153,6 +155,12 @@ class Strokes {
     Strokes(const Scene& s, std::uint64_t seed) : s_(s), seed_(seed) {
         length_ = 0.5 * lateral_size(s);
         per_pass_ = std::max(1, static_cast<int>(std::round(length_ / (2 * s.radius))));
+        // Enough passes to reach through an organ about as thick as the ball is wide (a thin
+        // sheet is pierced), at most eight.
+        const Point3 dir = s.aim(s.work_centre.x, s.work_centre.y);
+        const auto hits = s.ray_hits(dir);
+        const double thickness = hits ? (*hits)[1] - (*hits)[0] : 8 * s.radius;
+        passes_ = std::clamp(static_cast<int>(std::ceil(thickness / (kDepthStep * s.radius))), 3, 8);
     }
 
     DeviceState at(double t) const {
@@ -175,6 +183,8 @@ class Strokes {
     }
 
    private:
+    static constexpr double kDepthStep = 0.4;  //!< radii deeper at each pass
+
     struct Stroke {
         double x0, y0, x1, y1, depth;
     };
@@ -182,24 +192,31 @@ class Strokes {
     Stroke stroke(std::uint64_t k) const {
         // Each stroke draws from its own stream, so any stroke can be computed on its own.
         Random rng(seed_ ^ (0x5851f42d4c957f2dULL * (k + 1)));
-        const auto pass = static_cast<int>(k / static_cast<std::uint64_t>(per_pass_));
+        const auto per_line = static_cast<std::uint64_t>(per_pass_) * static_cast<std::uint64_t>(passes_);
+        const std::uint64_t line = k / per_line;
+        const auto pass = static_cast<int>((k % per_line) / static_cast<std::uint64_t>(per_pass_));
         int idx = static_cast<int>(k % static_cast<std::uint64_t>(per_pass_));
         if (pass % 2 == 1) idx = per_pass_ - 1 - idx;  // back and forth along the line
+        // Lines 0, +1, -1, +2, -2, ... times 2.5 radii beside the first, wrapping after 8 a side.
+        const auto side = static_cast<double>((line % 17 + 1) / 2) * (line % 2 == 1 ? 1.0 : -1.0);
         const double cx = s_.work_centre.x - length_ / 2 + (idx + 0.5) / per_pass_ * length_;
-        const double cy = s_.work_centre.y;
-        const double rho = s_.radius * std::sqrt(rng.uniform()), phi = rng.uniform(0, 2 * std::numbers::pi);
-        const double theta = rng.uniform(0, 2 * std::numbers::pi);
+        const double cy = s_.work_centre.y + 2.5 * s_.radius * side;
+        // Around the point, half a radius at most; roughly along the line (within 30 degrees).
+        const double rho = 0.5 * s_.radius * std::sqrt(rng.uniform());
+        const double phi = rng.uniform(0, 2 * std::numbers::pi);
+        const double theta = rng.uniform(-1, 1) * std::numbers::pi / 6 + (rng.chance(0.5) ? std::numbers::pi : 0.0);
         const double half = 0.5 * s_.radius * rng.uniform(3, 6);
         const double mx = cx + rho * std::cos(phi), my = cy + rho * std::sin(phi);
         return {mx - half * std::cos(theta), my - half * std::sin(theta),
                 mx + half * std::cos(theta), my + half * std::sin(theta),
-                s_.radius * (0.3 + 0.4 * pass)};
+                s_.radius * (0.3 + kDepthStep * pass)};
     }
 
     const Scene& s_;
     std::uint64_t seed_;
     double length_ = 0;
     int per_pass_ = 1;
+    int passes_ = 3;
 };
 
 Gesture random_gesture(const Scene& s, std::size_t steps, double rate_hz, std::uint64_t seed) {

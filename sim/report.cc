@@ -89,6 +89,7 @@ Report make_report(const RunLog& log, const std::string& name, const std::string
     r.manifold_after_every_step = log.manifold_after_every_step;
     r.steps = log.steps;
     r.removed_tets = log.removed_tets;
+    r.first_unresolved = log.first_unresolved;
     r.retries = log.retries;
     r.retries_resolved = log.retries_resolved;
     r.max_force = log.max_force;
@@ -241,9 +242,10 @@ std::vector<std::string> join(std::vector<std::string> a, const std::vector<std:
 void print_context(std::ostream& out, const Report& r) {
     char buf[256];
     std::snprintf(buf, sizeof buf,
-                  "  %zu steps, %zu tets removed; %zu retries of unresolved targets (%zu then "
-                  "solved, not counted); max penalty force %.3g\n",
-                  r.steps, r.removed_tets, r.retries, r.retries_resolved, r.max_force);
+                  "  %zu steps, %zu tets removed, max penalty force %.3g; %zu operations unresolved "
+                  "at first attempt, %zu retries, %zu of those targets solved then\n",
+                  r.steps, r.removed_tets, r.max_force, r.first_unresolved, r.retries,
+                  r.retries_resolved);
     out << buf;
     out << "  step time: p50 " << num(r.step_time_us.p50) << " us, p99 " << num(r.step_time_us.p99)
         << " us, max " << num(r.step_time_us.max) << " us; manifold after every step: "
@@ -332,9 +334,10 @@ void print_paper_comparison(std::ostream& out, std::span<const std::vector<Repor
 }
 
 void print_definitions(std::ostream& out) {
-    out << "\nDefinitions: an operation is the first attempt at removing a target tet (the\n"
-           "alive tets whose centroid is within the cautery radius of the tip, nearest first);\n"
-           "a target left unresolved is retried when its neighbourhood changes but counted once.\n"
+    out << "\nDefinitions: an operation is a target tet handed to the solver (the alive tets\n"
+           "whose centroid is within the cautery radius of the tip, nearest first). A target left\n"
+           "unresolved is retried when its neighbourhood changes but counted once, with the\n"
+           "outcome of its last attempt.\n"
            "Importance: fractions of the operations. Vertex problem: one surface face and the\n"
            "opposite vertex on the surface; edge problem: two surface faces and the opposite edge\n"
            "on the surface; other: no surface face but a corner on the surface. Vertex/edge/\n"

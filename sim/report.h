@@ -1,6 +1,7 @@
 // The paper's four result tables (section 4) computed from a run's counted operations, printed
-// for people and written as JSON. Definitions (an operation is the first attempt at a target
-// tet; see Operation):
+// for people and written as JSON. Definitions (an operation is a target tet handed to the
+// solver, counted once however often it is met; a target solved on a retry counts as solved,
+// as classified then; see Operation):
 //  - importance: fractions of the operations whose target was removable on its own (3.3.1),
 //    had a vertex problem (one surface face, 3.4.1), an edge problem (two surface faces), or
 //    another problem (no surface face yet touching the surface; not in the paper, so counted
@@ -61,7 +62,7 @@ struct Report {
     } step_time_us;
     std::optional<bool> manifold_after_every_step;
     // Context, printed but not part of the paper's tables.
-    std::size_t steps = 0, removed_tets = 0, retries = 0, retries_resolved = 0;
+    std::size_t steps = 0, removed_tets = 0, first_unresolved = 0, retries = 0, retries_resolved = 0;
     double max_force = 0;
 };
 

@@ -43,38 +43,40 @@ bool Simulator::needs_retry(TetId target, std::uint64_t last_epoch) const {
 void Simulator::attempt(TetId target, std::vector<TetId>& removed) {
     const auto known = unresolved_.find(target);
     const bool retry = known != unresolved_.end();
-    if (retry && !needs_retry(target, known->second)) return;
+    if (retry && !needs_retry(target, known->second.epoch)) return;
     const Plan plan = solve(mesh_, target, options_.solver);
+    Operation op;
+    op.target = target;
+    op.step = step_;
+    op.kind = plan.classification.kind;
+    op.surface_faces = plan.classification.surface_faces;
+    op.strategy = plan.strategy;
+    op.cardinality = plan.resolved() ? plan.tets.size() : 0;
     if (retry) {
         ++log_.retries;
-        known->second = epoch_;
+        known->second.epoch = epoch_;
+        if (!plan.resolved()) return;
+        ++log_.retries_resolved;
+        log_.operations[known->second.operation] = op;  // counted once: its last attempt
+        unresolved_.erase(known);
     } else {
-        Operation op;
-        op.target = target;
-        op.step = step_;
-        op.kind = plan.classification.kind;
-        op.surface_faces = plan.classification.surface_faces;
-        op.strategy = plan.strategy;
-        op.cardinality = plan.resolved() ? plan.tets.size() : 0;
         log_.operations.push_back(op);
-        if (!plan.resolved()) unresolved_.emplace(target, epoch_);
+        if (!plan.resolved()) {
+            ++log_.first_unresolved;
+            unresolved_.emplace(target, Unresolved{epoch_, log_.operations.size() - 1});
+            return;
+        }
     }
-    if (!plan.resolved()) return;
     if (!apply_plan(mesh_, plan, step_))
         throw SimulationError("step " + std::to_string(step_) + ": the plan for tet " +
                               std::to_string(target.value()) + " could not be applied");
-    if (retry) {
-        ++log_.retries_resolved;
-        unresolved_.erase(known);
-    }
     ++epoch_;
     for (TetId t : plan.tets) {
         for (VertexId v : mesh_.vertices(t)) vertex_epoch_[v.value()] = epoch_;
         removed.push_back(t);
     }
     log_.removed_tets += plan.tets.size();
-    if (options_.record_plans)
-        log_.plans.push_back({step_, tip_, target, plan.tets, retry});
+    if (options_.record_plans) log_.plans.push_back({step_, tip_, target, plan.tets, retry});
 }
 
 bool Simulator::step() {

@@ -44,9 +44,10 @@ struct SimOptions {
     bool record_plans = false;        //!< keep every applied plan with the tip (for tests)
 };
 
-//! \brief One counted operation: the first attempt at removing a given target tet. A target
-//! left unresolved and met again is retried when its neighbourhood has changed, but it is not
-//! counted again (as in the paper); see RunLog::retries.
+//! \brief One counted operation: an attempt at removing a given target tet. A target left
+//! unresolved and met again is retried when its neighbourhood has changed, but counted once (as
+//! in the paper): when a retry solves it, its operation takes the classification and plan of
+//! that retry; see RunLog::retries.
 struct Operation {
     TetId target;
     std::int32_t step = 0;
@@ -69,6 +70,7 @@ struct RunLog {
     std::vector<Operation> operations;
     std::size_t steps = 0;             //!< steps run
     std::size_t removed_tets = 0;
+    std::size_t first_unresolved = 0;  //!< operations left unresolved by their first attempt
     std::size_t retries = 0;           //!< attempts at targets already counted as unresolved
     std::size_t retries_resolved = 0;  //!< of which a plan was found and applied
     std::vector<double> step_time_us;  //!< wall time of each step (validation excluded)
@@ -122,8 +124,12 @@ class Simulator {
     //! Plans applied so far; each vertex remembers the epoch of the last plan that touched it.
     std::uint64_t epoch_ = 0;
     std::vector<std::uint64_t> vertex_epoch_;
-    //! Targets counted as unresolved, with the epoch of their last attempt.
-    std::unordered_map<TetId, std::uint64_t> unresolved_;
+    //! Targets counted as unresolved: the epoch of their last attempt, and their operation.
+    struct Unresolved {
+        std::uint64_t epoch;
+        std::size_t operation;
+    };
+    std::unordered_map<TetId, Unresolved> unresolved_;
 };
 
 }  // namespace cautery::sim

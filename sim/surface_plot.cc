@@ -86,7 +86,7 @@ void plot_surface_png(const TetMesh& mesh, const std::string& png_path, const st
         g << "set terminal pngcairo size 1000,800 enhanced font 'sans,11'\n"
           << "set output " << quoted(png_path) << "\n"
           << "set title " << quoted(title) << " noenhanced\n"
-          << "set view 55, 30\nset view equal xyz\nunset border\nunset tics\nunset key\n"
+          << "set view 55, 30, 1.6\nset view equal xyz\nunset border\nunset tics\nunset key\n"
           << "set pm3d depthorder border lc rgb '#505050' lw 0.2\n"
           << "set pm3d lighting primary 0.45 specular 0.15\n"
           << "splot " << quoted(data.string())
