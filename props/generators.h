@@ -22,41 +22,38 @@ inline constexpr std::array<const char*, 7> kShapes = {"points",   "cube",  "she
 inline constexpr std::array<std::size_t, 10> kTargets = {5, 12, 30, 60, 120, 250, 500, 1000, 2000, 3000};
 inline constexpr std::array<std::size_t, 6> kCarveSteps = {0, 5, 15, 40, 100, 250};
 
-//! Grows with the size: an index range [0, 1 + (n - 1) * size / 100].
-inline int sized_max(int size, std::size_t n) {
-    return 1 + static_cast<int>((n - 1) * static_cast<std::size_t>(std::min(size, 100)) / 100);
+// rc::gen::inRange narrows its range with the size (at size 0 it gives `lo`); that is what we
+// want for magnitudes (mesh size, carving length). Choices between kinds use the whole range at
+// every size, and still shrink towards `lo`.
+inline rc::Gen<int> choice(int lo, int hi) { return rc::gen::resize(100, rc::gen::inRange(lo, hi)); }
+//! Any 32-bit value at every size (rc::gen::arbitrary gives only 0 at size 0); shrinks to 0.
+inline rc::Gen<std::uint32_t> any_u32() {
+    return rc::gen::resize(100, rc::gen::arbitrary<std::uint32_t>());
 }
 
 inline rc::Gen<MeshSpec> gen_mesh_spec() {
-    return rc::gen::withSize([](int size) {
-        return rc::gen::apply(
-            [](int kind, int x, int y, int z, int shape, int target, int seed, int file) {
-                if (kind < 3) return MeshSpec::grid(x, y, z);
-                if (kind < 9)
-                    return MeshSpec::shape(kShapes[static_cast<std::size_t>(shape)],
-                                           kTargets[static_cast<std::size_t>(target)],
-                                           static_cast<std::uint64_t>(seed));
-                return MeshSpec::reference(kReferenceFiles[static_cast<std::size_t>(file)]);
-            },
-            rc::gen::inRange(0, 10), rc::gen::inRange(1, 2 + size / 34),
-            rc::gen::inRange(1, 2 + size / 34), rc::gen::inRange(1, 2 + size / 34),
-            rc::gen::inRange(0, sized_max(size, kShapes.size())),
-            rc::gen::inRange(0, sized_max(size, kTargets.size())), rc::gen::inRange(0, 4),
-            rc::gen::inRange(0, sized_max(size, std::size(kReferenceFiles))));
-    });
+    return rc::gen::apply(
+        [](int kind, int x, int y, int z, int shape, int target, int seed, int file) {
+            if (kind < 3) return MeshSpec::grid(x, y, z);
+            if (kind < 9)
+                return MeshSpec::shape(kShapes[static_cast<std::size_t>(shape)],
+                                       kTargets[static_cast<std::size_t>(target)],
+                                       static_cast<std::uint64_t>(seed));
+            return MeshSpec::reference(kReferenceFiles[static_cast<std::size_t>(file)]);
+        },
+        choice(0, 10), rc::gen::inRange(1, 5), rc::gen::inRange(1, 5), rc::gen::inRange(1, 4),
+        choice(0, static_cast<int>(kShapes.size())),
+        rc::gen::inRange(0, static_cast<int>(kTargets.size())), choice(0, 4),
+        rc::gen::inRange(0, static_cast<int>(std::size(kReferenceFiles))));
 }
 
 inline rc::Gen<CarveSpec> gen_carve_spec() {
-    return rc::gen::withSize([](int size) {
-        return rc::gen::apply(
-            [](int steps, int seed, int style) {
-                return CarveSpec{kCarveSteps[static_cast<std::size_t>(steps)],
-                                 static_cast<std::uint64_t>(seed),
-                                 static_cast<CarveSpec::Style>(style)};
-            },
-            rc::gen::inRange(0, sized_max(size, kCarveSteps.size())), rc::gen::inRange(0, 4),
-            rc::gen::inRange(0, 3));
-    });
+    return rc::gen::apply(
+        [](int steps, int seed, int style) {
+            return CarveSpec{kCarveSteps[static_cast<std::size_t>(steps)],
+                             static_cast<std::uint64_t>(seed), static_cast<CarveSpec::Style>(style)};
+        },
+        rc::gen::inRange(0, static_cast<int>(kCarveSteps.size())), choice(0, 4), choice(0, 3));
 }
 
 //! \brief One pick; undo only when `with_undo`.
@@ -69,8 +66,7 @@ inline rc::Gen<Pick> gen_pick(bool with_undo) {
             if (kind < 10 || !with_undo) return Pick::singular(a, b);
             return Pick::undo();
         },
-        rc::gen::inRange(0, 11), rc::gen::arbitrary<std::uint32_t>(),
-        rc::gen::arbitrary<std::uint32_t>());
+        choice(0, 11), any_u32(), any_u32());
 }
 
 //! \brief Up to about size / 3 picks.
@@ -92,8 +88,7 @@ inline rc::Gen<SolverOptions> gen_options() {
             o.exact_bound = 6 - bound;
             return o;
         },
-        rc::gen::inRange(0, 4), rc::gen::inRange(0, 5), rc::gen::inRange(0, 10),
-        rc::gen::inRange(0, 4), rc::gen::inRange(0, 5), rc::gen::inRange(0, 4));
+        choice(0, 4), choice(0, 5), choice(0, 10), choice(0, 4), choice(0, 5), choice(0, 4));
 }
 
 //! \brief Options for the paper's algorithm only (cardinality criterion, restriction on).
@@ -106,7 +101,7 @@ inline rc::Gen<SolverOptions> gen_paper_options() {
             o.extended_paths = !no_extended;
             return o;
         },
-        rc::gen::inRange(0, 10), rc::gen::arbitrary<bool>());
+        choice(0, 10), rc::gen::arbitrary<bool>());
 }
 
 //! \brief A base mesh, its pre-carving, a property's own picks and options.

@@ -25,14 +25,13 @@ CAUTERY_PROP(Manifold, AfterEveryPlan, 80, ()) {
     const Scenario s = *gen_scenario().as("scenario");
     const Carver c = play(s);
     c.check_all();
-    // What ran: the strategies of the scenario's own steps.
-    std::vector<std::string> seen;
+    // What ran: the strategies of the scenario's own steps, and the kinds of base mesh.
     for (const StepRecord& r : c.log())
-        if (!r.undo) seen.emplace_back(to_string(r.plan.strategy));
-    std::sort(seen.begin(), seen.end());
-    seen.erase(std::unique(seen.begin(), seen.end()), seen.end());
-    for (const auto& x : seen) RC_TAG(x);
-    RC_TAG(mesh_kind(s.mesh));
+        if (!r.undo) count("strategies of the checked steps", to_string(r.plan.strategy));
+    count("base meshes", mesh_kind(s.mesh));
+    count("alive tets at the end", c.mesh().num_alive_tets() < 100    ? "< 100"
+                                   : c.mesh().num_alive_tets() < 1000 ? "100..999"
+                                                                      : ">= 1000");
 }
 
 //! apply_plan must refuse `bad` and leave the mesh exactly as it was.
@@ -57,13 +56,14 @@ CAUTERY_PROP(Plans, AllOrNothing, 60, ()) {
             expect_refused(mesh, plan, c.next_step(), "an unresolved plan");
             Plan forged = plan;
             forged.tets = {TetId(*target)};
-            RC_TAG("unresolved");
+            count("targets", "unresolved");
             expect_refused(mesh, forged, c.next_step(), "an unresolved plan with its target");
             continue;
         }
+        if (plan.tets.size() == 1) count("targets", "single-tet plan");
         expect_refused(mesh, plan, -1, "a plan with a negative step");
         Plan dup = plan;
-        dup.tets.push_back(plan.tets[*rc::gen::inRange<std::size_t>(0, plan.tets.size())]);
+        dup.tets.push_back(plan.tets[*any_u32() % plan.tets.size()]);
         expect_refused(mesh, dup, c.next_step(), "a plan listing a tet twice");
         Plan out_of_range = plan;
         out_of_range.tets.push_back(TetId(static_cast<std::uint32_t>(mesh.num_tets() + 3)));
@@ -74,7 +74,7 @@ CAUTERY_PROP(Plans, AllOrNothing, 60, ()) {
         if (plan.tets.size() >= 2) {
             // Stale: one of its tets (by default the last, so that a removal loop meets it
             // late) died meanwhile. remove + restore must also be an exact round trip.
-            RC_TAG("multi-tet plan");
+            count("targets", "multi-tet plan");
             const std::size_t k =
                 plan.tets.size() - 1 - *rc::gen::inRange<std::size_t>(0, plan.tets.size());
             const TetMesh pristine = mesh;

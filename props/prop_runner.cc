@@ -24,7 +24,25 @@ double env_double(const char* name, double fallback) {
     return v;
 }
 
+std::map<std::string, std::map<std::string, long>>& counts() {
+    static std::map<std::string, std::map<std::string, long>> c;
+    return c;
+}
+
 }  // namespace
+
+void count(const std::string& name, const std::string& kind, long n) { counts()[name][kind] += n; }
+
+void print_counts() {
+    for (const auto& [name, bins] : counts()) {
+        long total = 0;
+        for (const auto& [kind, n] : bins) total += n;
+        std::printf("  %s (%ld):\n", name.c_str(), total);
+        for (const auto& [kind, n] : bins)
+            std::printf("    %-36s %7ld  %5.1f%%\n", kind.c_str(), n, 100.0 * static_cast<double>(n) / static_cast<double>(total));
+    }
+    counts().clear();
+}
 
 double case_scale() {
 #ifdef CAUTERY_PROPS_SANITIZED

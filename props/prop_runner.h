@@ -9,6 +9,8 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -26,6 +28,11 @@ namespace cautery::props {
 //! The test parameters for a property with default `n` cases (prints the seed once).
 [[nodiscard]] rc::detail::TestParams test_params(int n);
 
+//! \brief Counts one event of `kind` in histogram `name`; run_property prints (and clears) the
+//! histograms after each property. For distributions over steps, where RC_TAG counts cases.
+void count(const std::string& name, const std::string& kind, long n = 1);
+void print_counts();
+
 //! \brief Checks `property` (a callable taking generated arguments) with RapidCheck, reporting
 //! a failure (the shrunk counterexample) to GoogleTest, and the speed on success.
 template <class Property>
@@ -35,19 +42,23 @@ void run_property(const std::string& id, int default_cases, Property&& property)
     metadata.id = id;
     metadata.description = id;
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     const auto result = rc::detail::checkProperty(
         rc::detail::toProperty(std::forward<Property>(property)), metadata, params,
         rc::detail::globalTestListener(), rc::detail::configuration().reproduce);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     if (result.template is<rc::detail::SuccessResult>()) {
         const auto success = result.template get<rc::detail::SuccessResult>();
         if (!success.distribution.empty()) {
             rc::detail::printResultMessage(result, std::cout);
             std::cout << "\n";
         }
-        std::printf("props: %s: %d cases in %.2f s (%.1f cases/s)\n", id.c_str(),
-                    success.numSuccess, seconds, success.numSuccess / (seconds > 0 ? seconds : 1e-9));
+        print_counts();
+        std::printf("props: %s: %d cases in %.2f s wall, %.2f s cpu (%.1f cases per cpu second)\n",
+                    id.c_str(), success.numSuccess, seconds, cpu,
+                    success.numSuccess / (cpu > 0 ? cpu : 1e-9));
     } else {
         std::ostringstream ss;
         rc::detail::printResultMessage(result, ss);

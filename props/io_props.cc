@@ -1,0 +1,125 @@
+// Property 8: every writer of io/ with its reader gives the mesh back exactly: the same points
+// (bit for bit), the same tets in the same order and corner order, and removed_at where the
+// format keeps it (.vtk, .vtu). In memory for each writer variant, and through files by extension.
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <unistd.h>
+
+#include "io/mesh_io.h"
+#include "props/generators.h"
+#include "props/prop_runner.h"
+
+namespace cautery::props {
+namespace {
+
+struct Format {
+    const char* name;
+    bool keeps_removed_at;
+    std::function<ReadResult(const MeshData&)> round_trip;
+    const char* reported;  //!< ReadResult::format
+};
+
+const std::vector<Format>& formats() {
+    static const std::vector<Format> f = {
+        {"gmsh 2.2", false, [](const MeshData& m) { return read_gmsh(to_gmsh(m), "p.msh"); }, "gmsh-2.2"},
+        {"vtk ascii", true, [](const MeshData& m) { return read_vtk(to_vtk(m, false), "p.vtk"); }, "vtk-ascii"},
+        {"vtk binary", true, [](const MeshData& m) { return read_vtk(to_vtk(m, true), "p.vtk"); }, "vtk-binary"},
+        {"vtu ascii", true, [](const MeshData& m) { return read_vtu(to_vtu(m, false), "p.vtu"); }, "vtu-ascii"},
+        {"vtu binary", true, [](const MeshData& m) { return read_vtu(to_vtu(m, true), "p.vtu"); }, "vtu-binary"},
+        {"tetgen", false,
+         [](const MeshData& m) {
+             const TetgenText t = to_tetgen(m);
+             return read_tetgen(t.node, t.ele, "p.node", "p.ele");
+         },
+         "tetgen"},
+        {"medit", false, [](const MeshData& m) { return read_medit(to_medit(m), "p.mesh"); }, "medit"},
+    };
+    return f;
+}
+
+//! Points equal bit for bit (so -0.0 and 0.0 differ, and no rounding hides).
+bool same_bits(const std::vector<Point3>& a, const std::vector<Point3>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        for (auto [x, y] : {std::pair{a[i].x, b[i].x}, {a[i].y, b[i].y}, {a[i].z, b[i].z}})
+            if (std::bit_cast<std::uint64_t>(x) != std::bit_cast<std::uint64_t>(y)) return false;
+    return true;
+}
+
+//! A finite double from raw bits, so every exponent and mantissa pattern can turn up.
+double finite_from_bits(std::uint64_t bits) {
+    double d = std::bit_cast<double>(bits);
+    if (!std::isfinite(d)) d = std::bit_cast<double>(bits & ~(std::uint64_t{1} << 62));
+    return d;
+}
+
+//! The mesh to write: a carved mesh (all tets with removed_at, or only the alive part), its
+//! points optionally replaced by arbitrary finite doubles.
+MeshData mesh_to_write(const Scenario& s) {
+    const Carver c = play(s);
+    MeshData d = *rc::gen::arbitrary<bool>().as("alive part only") ? c.mesh().alive_data()
+                                                                    : c.mesh().to_data();
+    if (*choice(0, 3).as("coordinates (0 mesh, 1 round, 2 arbitrary bits)") == 2) {
+        for (Point3& p : d.points) {
+            const auto bits = *rc::gen::resize(100, rc::gen::arbitrary<std::array<std::uint64_t, 3>>());
+            p = {finite_from_bits(bits[0]), finite_from_bits(bits[1]), finite_from_bits(bits[2])};
+        }
+    } else if (*choice(0, 2) == 1) {
+        for (Point3& p : d.points) p = {std::round(p.x * 1e3) / 1e3, -p.y, p.z * 1e-300};
+    }
+    return d;
+}
+
+void expect_same(const MeshData& want, const ReadResult& got, const Format& f) {
+    std::string why;
+    if (!same_bits(want.points, got.mesh.points)) why = "points differ";
+    else if (want.tets != got.mesh.tets) why = "tets differ";
+    else if (f.keeps_removed_at && want.removed_at != got.mesh.removed_at) why = "removed_at differs";
+    else if (!f.keeps_removed_at && !got.mesh.removed_at.empty()) why = "removed_at appeared";
+    else if (got.skipped_elements != 0) why = "skipped elements";
+    else if (got.format != f.reported) why = "format reported as '" + got.format + "'";
+    if (!why.empty())
+        throw CheckFailure(std::string(f.name) + " round trip of a mesh with " +
+                           std::to_string(want.points.size()) + " points and " +
+                           std::to_string(want.tets.size()) + " tets: " + why);
+}
+
+CAUTERY_PROP(RoundTrip, EveryWriterWithItsReader, 40, ()) {
+    const Scenario s = *gen_scenario().as("scenario");
+    const MeshData d = mesh_to_write(s);
+    for (const Format& f : formats()) {
+        MeshData want = d;
+        if (!f.keeps_removed_at) want.removed_at.clear();
+        expect_same(want, f.round_trip(d), f);
+        count("round trips", f.name);
+    }
+}
+
+CAUTERY_PROP(RoundTrip, ThroughFilesByExtension, 15, ()) {
+    const Scenario s = *gen_scenario().as("scenario");
+    const MeshData d = mesh_to_write(s);
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("cautery-props-io-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    struct ByExtension {
+        const char* ext;
+        const Format& format;
+    };
+    const auto& f = formats();
+    for (const ByExtension& e : {ByExtension{"msh", f[0]}, {"vtk", f[1]}, {"vtu", f[3]},
+                                 {"node", f[5]}, {"mesh", f[6]}}) {
+        const std::string path = (dir / (std::string("m.") + e.ext)).string();
+        write_mesh(path, d);
+        MeshData want = d;
+        if (!e.format.keeps_removed_at) want.removed_at.clear();
+        expect_same(want, read_mesh(path), e.format);
+    }
+    std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace cautery::props

@@ -1,0 +1,135 @@
+#!/usr/bin/env python3
+# Regenerates props/mutants/*.patch from the current sources: each mutant is one textual edit of
+# a file in core/ (or io/), applied to a scratch copy and written as `diff -u`. Run it when a
+# patch stops applying (scripts/mutation-check says so); an edit whose text is gone fails loudly.
+#
+#   props/mutants/regenerate.py            # rewrite every patch
+#   props/mutants/regenerate.py --check    # only check that every edit still finds its text
+import os
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.dirname(os.path.dirname(HERE))
+
+# (name, file, [(old text, new text), ...], what the bug is)
+MUTANTS = [
+    ("01-removable-one-face-wrong-vertex", "core/removability.cc",
+     "return !mesh.is_surface_vertex(mesh.vertex(t, faces[0]));",
+     "return !mesh.is_surface_vertex(mesh.vertex(t, (faces[0] + 1) % 4));",
+     "3.3.1, one surface face: tests a corner of the face instead of the opposite vertex"),
+    ("02-removable-two-faces-ends-not-edge", "core/removability.cc",
+     "return !mesh.is_surface_edge(Edge(mesh.vertex(t, faces[0]), mesh.vertex(t, faces[1])));",
+     "return !(mesh.is_surface_vertex(mesh.vertex(t, faces[0])) &&\n"
+     "                     mesh.is_surface_vertex(mesh.vertex(t, faces[1])));",
+     "3.3.1, two surface faces: tests the edge's two ends instead of the edge"),
+    ("03-removable-zero-faces-three-corners", "core/removability.cc",
+     "            for (int i = 0; i < 4; ++i)\n                if (mesh.is_surface_vertex(mesh.vertex(t, i))) return false;",
+     "            for (int i = 0; i < 3; ++i)\n                if (mesh.is_surface_vertex(mesh.vertex(t, i))) return false;",
+     "3.3.1, no surface face: an off-by-one skips the last corner"),
+    ("04-path-depth-off-by-one", "core/vertex_singularity.cc",
+     "if (node.depth >= options.max_path_depth) continue;",
+     "if (node.depth > options.max_path_depth) continue;",
+     "3.4.2: the breadth-first search goes one tet deeper than max_path_depth"),
+    ("05-extended-path-wrong-component", "core/vertex_singularity.cc",
+     "            extended.insert_all(comp);",
+     "            extended.insert_all(comps.front());",
+     "3.4.2 extended paths: always adds the first component of the split star"),
+    ("06-edge-fan-split-at-wrong-tet", "core/edge_singularity.cc",
+     [("        side.push_back(cur);\n        TetId next = kNoTet;", "        TetId next = kNoTet;"),
+      ("        prev = cur;\n        cur = next;",
+       "        if (next.valid()) side.push_back(cur);\n        prev = cur;\n        cur = next;")],
+     "3.4.3: the fan side stops one tet short of the surface (the last tet is dropped)"),
+    ("07-stale-surface-counter-after-remove", "core/tet_mesh.cc",
+     "    for (int f = 0; f < 4; ++f) add_tet_surface(t, f, neighbor(t, f).valid() ? +1 : -1);\n    removed_at_[t.value()] = step;",
+     "    for (int f = 0; f < 4; ++f)\n        if (neighbor(t, f).valid()) add_tet_surface(t, f, +1);\n    removed_at_[t.value()] = step;",
+     "remove(): the removed tet's own surface faces are not taken off the vertex counters"),
+    ("08-half-applied-plan", "core/plan.cc",
+     "    for (TetId t : sorted)\n        if (t.value() >= mesh.num_tets() || !mesh.alive(t)) return false;\n    for (TetId t : sorted) mesh.remove(t, step);",
+     "    for (TetId t : sorted) {\n        if (t.value() >= mesh.num_tets() || !mesh.alive(t)) return false;\n        mesh.remove(t, step);\n    }",
+     "apply_plan checks each tet while removing: a stale plan is half applied"),
+    ("09-validator-accepts-pinched-link", "core/manifold_validator.cc",
+     "if (common_count(tris[in[i]], tris[in[j]]) >= 2) fan.unite(i, j);",
+     "if (common_count(tris[in[i]], tris[in[j]]) >= 1) fan.unite(i, j);",
+     "validator: link triangles sharing only the pinch vertex count as one fan", ),
+    ("10-set-test-ignores-two-tet-fans", "core/removability.cc",
+     "    if (remaining.size() <= 1) return true;",
+     "    if (remaining.size() <= 2) return true;",
+     "3.3.2 edge test: a fan left with two tets is assumed connected"),
+    ("11-set-test-misses-faces-towards-the-set", "core/removability.cc",
+     "            if (n.valid() && !set.contains(n)) continue;",
+     "            if (n.valid()) continue;",
+     "3.3.2 vertex test: faces shared with another removed tet are not counted as new surface"),
+    ("12-classify-two-corners-as-vertex", "core/classification.cc",
+     "    if (c.surface_vertices.size() == 1) {",
+     "    if (c.surface_vertices.size() <= 2) {",
+     "3.4.1 beyond the paper: two surface corners classified as one vertex singularity"),
+    ("13-stale-surface-counter-after-restore", "core/tet_mesh.cc",
+     "    for (int f = 0; f < 4; ++f) add_tet_surface(t, f, neighbor(t, f).valid() ? -1 : +1);\n    removed_at_[t.value()] = kAlive;",
+     "    for (int f = 0; f < 4; ++f)\n        if (!neighbor(t, f).valid()) add_tet_surface(t, f, +1);\n    removed_at_[t.value()] = kAlive;",
+     "restore(): the neighbours' faces that stop being surface are not taken off the counters"),
+    ("14-build-counts-dead-tets", "core/tet_mesh.cc",
+     "        if (!m.alive(id)) continue;\n        ++m.alive_count_;",
+     "        ++m.alive_count_;",
+     "build(): tets already removed in the data are counted alive with their surface"),
+    ("15-surface-edge-wrong-faces", "core/tet_mesh.cc",
+     "            if (f != ia && f != ib && is_surface_face(t, f)) return true;",
+     "            if (f != ia && is_surface_face(t, f)) return true;",
+     "is_surface_edge(): also looks at a face that does not contain the edge"),
+    ("16-edge-solver-larger-side-first", "core/edge_singularity.cc",
+     "                                ? left.size() <= right.size()",
+     "                                ? left.size() >= right.size()",
+     "3.4.3: the larger side of the fan is tried first"),
+    ("17-vertex-search-leaves-the-star", "core/vertex_singularity.cc",
+     "        for (int f = 0; f < 4; ++f) {\n            if (f == iv) continue;\n            const TetId n = mesh.neighbor(node.tet, f);\n            if (!n.valid() || std::find(visited.begin(), visited.end(), n) != visited.end())",
+     "        for (int f = 0; f < 4; ++f) {\n            const TetId n = mesh.neighbor(node.tet, f);\n            if (!n.valid() || std::find(visited.begin(), visited.end(), n) != visited.end())",
+     "3.4.2: the search crosses faces that do not contain the singular vertex"),
+    ("18-vtu-reader-offset-off-by-one", "io/vtu.cc",
+     "const std::uint64_t begin = i == 0 ? 0 : off[i - 1];",
+     "const std::uint64_t begin = i <= 1 ? 0 : off[i - 1];",
+     "io: the .vtu reader starts the second cell at offset 0 (off by one in the offsets)"),
+]
+
+
+def apply_edit(text, old, new, name):
+    if text.count(old) != 1:
+        raise SystemExit(f"{name}: the text to mutate occurs {text.count(old)} times (want 1); "
+                         "update MUTANTS in props/mutants/regenerate.py")
+    return text.replace(old, new)
+
+
+def main():
+    check_only = "--check" in sys.argv[1:]
+    with tempfile.TemporaryDirectory() as tmp:
+        for entry in MUTANTS:
+            name, path = entry[0], entry[1]
+            edits = entry[2] if len(entry) == 4 else [(entry[2], entry[3])]
+            why = entry[-1]
+            src = os.path.join(REPO, path)
+            with open(src) as f:
+                text = f.read()
+            mutated = text
+            for old, new in edits:
+                mutated = apply_edit(mutated, old, new, name)
+            if check_only:
+                continue
+            a = os.path.join(tmp, "a", path)
+            b = os.path.join(tmp, "b", path)
+            os.makedirs(os.path.dirname(a), exist_ok=True)
+            os.makedirs(os.path.dirname(b), exist_ok=True)
+            with open(a, "w") as f:
+                f.write(text)
+            with open(b, "w") as f:
+                f.write(mutated)
+            diff = subprocess.run(["diff", "-u", "--label", f"a/{path}", "--label", f"b/{path}",
+                                   f"a/{path}", f"b/{path}"], cwd=tmp,
+                                  capture_output=True, text=True).stdout
+            with open(os.path.join(HERE, name + ".patch"), "w") as f:
+                f.write(f"Mutant {name}: {why}\n\n")
+                f.write(diff)
+    print("all mutant edits apply" if check_only else f"wrote {len(MUTANTS)} patches to {HERE}")
+
+
+if __name__ == "__main__":
+    main()
