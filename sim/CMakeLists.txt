@@ -15,3 +15,24 @@ target_link_libraries(cautery_sim
   PUBLIC cautery::core cautery::io cautery::geom cautery::gen CLI11::CLI11
   PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json)
 target_compile_features(cautery_sim PUBLIC cxx_std_20)
+
+if(CAUTERY_TESTS)
+  add_executable(sim_tests
+    ${CMAKE_CURRENT_SOURCE_DIR}/gesture_test.cc
+    ${CMAKE_CURRENT_SOURCE_DIR}/device_test.cc
+    ${CMAKE_CURRENT_SOURCE_DIR}/spatial_index_test.cc
+    ${CMAKE_CURRENT_SOURCE_DIR}/report_test.cc)
+  target_link_libraries(sim_tests PRIVATE cautery::sim nlohmann_json::nlohmann_json GTest::gtest_main)
+  gtest_discover_tests(sim_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+  add_executable(sim_e2e_tests ${CMAKE_CURRENT_SOURCE_DIR}/e2e_test.cc)
+  target_link_libraries(sim_e2e_tests PRIVATE cautery::sim nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_compile_definitions(sim_e2e_tests PRIVATE
+    CAUTERY_DATA_DIR="${CAUTERY_DATA_DIR}"
+    CAUTERY_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/test-tmp")
+  if(CAUTERY_SANITIZE)
+    # About five times slower: fewer steps keep the suite within its budget.
+    target_compile_definitions(sim_e2e_tests PRIVATE CAUTERY_E2E_LIGHT=1)
+  endif()
+  gtest_discover_tests(sim_e2e_tests PROPERTIES LABELS e2e TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+endif()

@@ -33,6 +33,7 @@ std::string first_lines(const std::string& text, std::size_t max) {
 
 std::string input_name(const RunSpec& spec) {
     if (!spec.name.empty()) return spec.name;
+    if (spec.mesh_data) return "mesh";
     return spec.mesh_file.empty() ? spec.shape : spec.mesh_file;
 }
 
@@ -42,8 +43,12 @@ const char* to_string(SolverMode mode) { return mode == SolverMode::paper ? "pap
 
 MeshData load_input(const RunSpec& spec) {
     MeshData data;
-    const std::string name = spec.mesh_file.empty() ? "shape " + spec.shape : spec.mesh_file;
-    if (!spec.mesh_file.empty()) {
+    const std::string name = spec.mesh_data          ? input_name(spec)
+                             : spec.mesh_file.empty() ? "shape " + spec.shape
+                                                      : spec.mesh_file;
+    if (spec.mesh_data) {
+        data = *spec.mesh_data;
+    } else if (!spec.mesh_file.empty()) {
         try {
             data = read_mesh(spec.mesh_file).mesh;
         } catch (const ParseError& e) {

@@ -40,6 +40,7 @@ class InputError : public std::runtime_error {
 
 struct RunSpec {
     std::string name;              //!< for the report (default: the file or shape name)
+    std::optional<MeshData> mesh_data;  //!< the mesh itself, when set (checked like a file)
     std::string mesh_file;         //!< a mesh file, or empty to generate `shape`
     std::string shape = "liver";   //!< gen/ shape when no file is given
     std::size_t tets = 0;          //!< gen/ target (0: the shape's default)

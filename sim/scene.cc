@@ -44,7 +44,7 @@ std::optional<std::array<double, 2>> Scene::ray_hits(const Point3& dir) const {
 }
 
 Point3 Scene::aim(double x, double y) const {
-    const Point3 d = Point3{x, y, lo.z} - trocar.origin;
+    const Point3 d = Point3{x, y, hi.z} - trocar.origin;
     return (1.0 / std::sqrt(dot(d, d))) * d;
 }
 

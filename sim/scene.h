@@ -29,7 +29,7 @@ struct Scene {
     //! \brief Distances from the trocar along `dir` (unit) at which the ray first enters and
     //! last leaves the surface; nullopt when it misses. Brute force over the triangles.
     [[nodiscard]] std::optional<std::array<double, 2>> ray_hits(const Point3& dir) const;
-    //! \brief Unit direction from the trocar toward the point (x, y, lo.z).
+    //! \brief Unit direction from the trocar toward the point (x, y, hi.z) on the box top.
     [[nodiscard]] Point3 aim(double x, double y) const;
 };
 

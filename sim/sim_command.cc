@@ -200,8 +200,10 @@ int run_paper(const SimArgs& a, std::ostream& out, std::ostream& err) {
     std::vector<Report> flat;
     bool failed = false;
     for (std::size_t i = 0; i < kPaperResults.size(); ++i) {
+        const MeshData mesh = load_input(paper_scenario(i, SolverMode::full, a.seed));  // once
         for (SolverMode mode : solvers) {
             RunSpec spec = paper_scenario(i, mode, a.seed);
+            spec.mesh_data = mesh;
             spec.validate = a.validate;
             Progress progress("sim --paper " + spec.name + " " + to_string(mode), spec.max_operations);
             RunResult r = run_spec(spec, [&](const Simulator& sim) {

@@ -1,0 +1,382 @@
+// End-to-end checks of the simulator (ctest label e2e), judged by the independent validators:
+// every built-in gesture on every paper mesh and reference mesh stays manifold and conformal
+// after every step; runs replay from their seed and from a recorded CSV; a plunge pierces the
+// thin sheet; nothing is removed outside the cautery radius but plan tets in the stars of their
+// targets' vertices; bad input gets a clear error and a non-zero exit.
+//
+// Sanitizer builds define CAUTERY_E2E_LIGHT (fewer steps); CAUTERY_E2E_STEPS overrides the
+// number of steps of the gesture runs.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/manifold_validator.h"
+#include "core/removability.h"
+#include "gen/generators.h"
+#include "geom/conformal_geometry.h"
+#include "io/mesh_io.h"
+#include "sim/scenario.h"
+#include "sim/sim_command.h"
+#include "sim/simulated_device.h"
+#include "sim/spatial_index.h"
+
+#ifndef CAUTERY_E2E_LIGHT
+#define CAUTERY_E2E_LIGHT 0
+#endif
+
+namespace cautery::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::size_t gesture_steps() {
+    if (const char* s = std::getenv("CAUTERY_E2E_STEPS")) return std::strtoull(s, nullptr, 10);
+    return CAUTERY_E2E_LIGHT ? 500 : 2000;
+}
+
+fs::path tmp_dir() {
+    const fs::path d = fs::path(CAUTERY_TEST_TMP) / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::create_directories(d);
+    return d;
+}
+
+std::string data_file(const std::string& name) { return std::string(CAUTERY_DATA_DIR) + "/meshes/" + name; }
+
+//! Meshes are generated once per process.
+const MeshData& paper_mesh(const std::string& shape) {
+    static std::map<std::string, MeshData> cache;
+    auto it = cache.find(shape);
+    if (it == cache.end()) it = cache.emplace(shape, gen::generate(shape, 0, 1)).first;
+    return it->second;
+}
+
+MeshData input_mesh(const std::string& name) {
+    if (name.find('.') != std::string::npos) return read_mesh(data_file(name)).mesh;
+    return paper_mesh(name);
+}
+
+//! Euler characteristic V - E + F of the boundary of the alive tets, counted from scratch.
+long surface_euler(const MeshData& d) {
+    std::map<std::array<std::uint32_t, 3>, int> faces;
+    for (std::size_t t = 0; t < d.tets.size(); ++t) {
+        if (!d.removed_at.empty() && d.removed_at[t] >= 0) continue;
+        for (int skip = 0; skip < 4; ++skip) {
+            std::array<std::uint32_t, 3> f{};
+            for (int i = 0, j = 0; i < 4; ++i)
+                if (i != skip) f[j++] = d.tets[t][i];
+            std::sort(f.begin(), f.end());
+            ++faces[f];
+        }
+    }
+    std::set<std::uint32_t> vertices;
+    std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
+    long triangles = 0;
+    for (const auto& [f, n] : faces) {
+        if (n != 1) continue;
+        ++triangles;
+        vertices.insert(f.begin(), f.end());
+        edges.insert({f[0], f[1]});
+        edges.insert({f[0], f[2]});
+        edges.insert({f[1], f[2]});
+    }
+    return static_cast<long>(vertices.size()) - static_cast<long>(edges.size()) + triangles;
+}
+
+RunSpec spec_for(const std::string& mesh, const std::string& gesture, std::size_t steps) {
+    RunSpec s;
+    s.name = mesh;
+    s.mesh_data = input_mesh(mesh);
+    s.gesture = gesture;
+    s.steps = steps;
+    s.seed = 3;
+    return s;
+}
+
+// --- every gesture on every mesh, validator on ---
+
+class EveryGesture : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryGesture, StaysManifoldAndConformalAfterEveryStep) {
+    const std::string mesh = GetParam();
+    for (const std::string& gesture : gesture_names()) {
+        SCOPED_TRACE(mesh + ", gesture " + gesture + ", seed 3");
+        RunSpec spec = spec_for(mesh, gesture, gesture_steps());
+        spec.validate = true;
+        const RunResult r = run_spec(spec);
+        ASSERT_TRUE(r.log.manifold_after_every_step.has_value());
+        EXPECT_TRUE(*r.log.manifold_after_every_step) << r.log.validation_failure;
+        // Judge the end ourselves too, rather than trusting the simulator's flag.
+        const MeshData end = r.mesh.to_data();
+        const ManifoldReport m = check_manifold(end);
+        EXPECT_TRUE(m.ok()) << m.summary();
+        EXPECT_TRUE(is_conformal(end)) << conformal_summary(end);
+        EXPECT_EQ(r.log.steps, gesture_steps());
+        if (gesture != "random") {
+            EXPECT_GT(r.log.removed_tets, 0u) << "the cautery removed nothing";
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(PaperMeshes, EveryGesture,
+                         ::testing::Values("cylinder", "sheet", "liver3970", "liver8454", "liver9933"));
+INSTANTIATE_TEST_SUITE_P(ReferenceMeshes, EveryGesture,
+                         ::testing::Values("liver.msh", "cylinder.msh", "cube_low_res.msh",
+                                           "msh4_cube.msh", "single_tetra.msh"),
+                         [](const auto& info) {
+                             std::string n = info.param;
+                             std::replace(n.begin(), n.end(), '.', '_');
+                             return n;
+                         });
+
+// --- replay ---
+
+nlohmann::json without_timing(const Report& r) {
+    nlohmann::json j = nlohmann::json::parse(report_json(r));
+    j.erase("step_time_us");
+    return j;
+}
+
+TEST(Replay, SameSeedSameReportAndMesh) {
+    RunSpec spec = spec_for("liver3970", "random", CAUTERY_E2E_LIGHT ? 1500 : 6000);
+    spec.noise_counts = 3;
+    spec.seed = 11;
+    const RunResult a = run_spec(spec), b = run_spec(spec);
+    ASSERT_GT(a.report.operations, 10u) << "too short a run to mean anything";
+    EXPECT_EQ(without_timing(a.report), without_timing(b.report));
+    EXPECT_EQ(a.mesh.to_data(), b.mesh.to_data());
+    spec.seed = 12;
+    const RunResult c = run_spec(spec);
+    EXPECT_NE(a.mesh.to_data(), c.mesh.to_data()) << "the seed should matter";
+}
+
+TEST(Replay, RecordedCsvReplaysExactly) {
+    RunSpec spec = spec_for("liver3970", "strokes", CAUTERY_E2E_LIGHT ? 1500 : 5000);
+    spec.noise_counts = 2;
+    spec.record_readings = true;
+    spec.record_plans = true;
+    const RunResult first = run_spec(spec);
+    ASSERT_GT(first.report.operations, 10u);
+    const fs::path csv = tmp_dir() / "session.csv";
+    write_gesture_csv(csv.string(), first.log.readings);
+
+    RunSpec replay = spec_for("liver3970", csv.string(), 0);
+    replay.record_readings = true;
+    replay.record_plans = true;
+    const RunResult second = run_spec(replay);
+    EXPECT_EQ(second.log.readings, first.log.readings);
+    EXPECT_EQ(second.mesh.to_data(), first.mesh.to_data());
+    EXPECT_EQ(without_timing(second.report), without_timing(first.report));
+    ASSERT_EQ(second.log.plans.size(), first.log.plans.size());
+    for (std::size_t i = 0; i < first.log.plans.size(); ++i) {
+        EXPECT_EQ(second.log.plans[i].tets, first.log.plans[i].tets) << i;
+        EXPECT_EQ(second.log.plans[i].step, first.log.plans[i].step) << i;
+    }
+}
+
+// --- piercing the thin sheet (section 3.1) ---
+
+TEST(Plunge, PiercesTheThinSheet) {
+    RunSpec spec = spec_for("sheet", "plunge", 2000);
+    spec.validate = true;
+    const RunResult r = run_spec(spec);
+    ASSERT_EQ(surface_euler(r.input), 2) << "the sheet should start as a sphere";
+    const MeshData end = r.mesh.to_data();
+    EXPECT_EQ(surface_euler(end), 0) << "a hole through the sheet makes its surface a torus";
+    EXPECT_TRUE(check_manifold(end).ok());
+    EXPECT_TRUE(r.log.manifold_after_every_step.value_or(false)) << r.log.validation_failure;
+
+    // The same tip path with one-by-one removal (3.3.1 only) cannot pierce it.
+    TetMesh naive = TetMesh::build(r.input);
+    SpatialIndex index(naive);
+    DeviceOptions options;
+    options.insertion_quantum = r.scene.diagonal * 1e-5;
+    options.limits.insertion_max = r.scene.insertion_max;
+    SimulatedDevice device(r.gesture, options);
+    DeviceState s;
+    std::int32_t step = 0;
+    std::size_t removed = 0;
+    while (device.read(s)) {
+        if (s.pedal)
+            for (const TetHit& h : index.within(r.scene.trocar.tip(s), r.scene.radius))
+                if (naive.alive(h.tet) && is_removable(naive, h.tet)) {
+                    naive.remove(h.tet, step);
+                    ++removed;
+                }
+        ++step;
+    }
+    EXPECT_GT(removed, 0u);
+    const MeshData one_by_one = naive.to_data();
+    EXPECT_TRUE(check_manifold(one_by_one).ok());
+    EXPECT_EQ(surface_euler(one_by_one), 2) << "one-by-one removal should not make a hole";
+}
+
+// --- locality ---
+
+TEST(Locality, OnlyTargetsInTheRadiusAndPlanTetsInTheirStars) {
+    for (const std::string gesture : {"strokes", "random", "plunge"}) {
+        SCOPED_TRACE(gesture);
+        RunSpec spec = spec_for("liver8454", gesture, CAUTERY_E2E_LIGHT ? 1500 : 6000);
+        spec.record_plans = true;
+        const RunResult r = run_spec(spec);
+        const MeshData& in = r.input;
+        const MeshData end = r.mesh.to_data();
+        ASSERT_FALSE(r.log.plans.empty());
+        std::map<std::uint32_t, std::int32_t> planned;  // tet -> step of its plan
+        for (const AppliedPlan& p : r.log.plans) {
+            const auto& tv = in.tets[p.target.value()];
+            Point3 c{0, 0, 0};
+            for (std::uint32_t v : tv) c = c + in.points[v];
+            c = 0.25 * c;
+            EXPECT_LE(std::sqrt(squared_distance(c, p.tip)), r.scene.radius * (1 + 1e-12))
+                << "target " << p.target.value() << " at step " << p.step;
+            const std::set<std::uint32_t> target_vertices(tv.begin(), tv.end());
+            EXPECT_TRUE(std::find(p.tets.begin(), p.tets.end(), p.target) != p.tets.end());
+            for (TetId t : p.tets) {
+                const auto& x = in.tets[t.value()];
+                EXPECT_TRUE(std::any_of(x.begin(), x.end(), [&](std::uint32_t v) {
+                    return target_vertices.count(v) > 0;
+                })) << "tet " << t.value() << " of the plan for " << p.target.value()
+                    << " is outside the stars of its vertices";
+                EXPECT_TRUE(planned.emplace(t.value(), p.step).second) << "tet removed twice";
+            }
+        }
+        for (std::size_t t = 0; t < end.tets.size(); ++t) {
+            const auto it = planned.find(static_cast<std::uint32_t>(t));
+            if (it == planned.end()) {
+                EXPECT_LT(end.removed_at[t], 0) << "tet " << t << " died outside any plan";
+            } else {
+                EXPECT_EQ(end.removed_at[t], it->second) << "tet " << t;
+            }
+        }
+    }
+}
+
+// --- the command ---
+
+struct Outcome {
+    int code;
+    std::string out, err;
+};
+
+Outcome run_cli(const std::vector<std::string>& args) {
+    CLI::App app("test");
+    register_sim_command(app);
+    std::vector<std::string> argv{"cautery", "sim"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    std::vector<const char*> c;
+    for (const auto& a : argv) c.push_back(a.c_str());
+    std::ostringstream out, err;
+    auto* old_out = std::cout.rdbuf(out.rdbuf());
+    auto* old_err = std::cerr.rdbuf(err.rdbuf());
+    int code = 0;
+    try {
+        app.parse(static_cast<int>(c.size()), c.data());
+    } catch (const CLI::ParseError& e) {
+        code = app.exit(e, out, err);
+    }
+    std::cout.rdbuf(old_out);
+    std::cerr.rdbuf(old_err);
+    return {code, out.str(), err.str()};
+}
+
+TEST(Command, BadInputGivesAClearErrorAndNonZeroExit) {
+    const fs::path dir = tmp_dir();
+    {
+        std::ofstream(dir / "bad.csv") << "time,pitch,yaw,insertion,roll,pedal\n0,0,0,1,0,0\n0.001,0,zero,1,0,0\n";
+    }
+    struct Case {
+        std::vector<std::string> args;
+        int code;
+        std::string message;
+    };
+    const std::vector<Case> cases{
+        {{"--mesh", (dir / "missing.msh").string()}, 2, "missing.msh:0: cannot open"},
+        {{"--mesh", data_file("6_tetra_bad.msh")}, 1, "not a manifold mesh"},
+        {{"--mesh", data_file("Armadillo_Tetra_4406.vtu")}, 1, "not a manifold mesh"},
+        {{"--shape", "cube", "--gesture", (dir / "bad.csv").string()}, 2, "bad.csv:3: yaw: 'zero' is not a number"},
+        {{"--shape", "cube", "--gesture", "twirl"}, 2, "neither a built-in gesture"},
+        {{"--shape", "cube", "--radius", "0"}, 2, "--radius must be a positive number"},
+        {{"--shape", "cube", "--radius", "-0.5"}, 2, "--radius must be a positive number"},
+        {{"--shape", "dodecahedron"}, 2, "unknown shape"},
+        {{"--shape", "cube", "--save", (dir / "out.stl").string()}, 2, "use .vtk or .vtu"},
+        {{"--shape", "cube", "--report", (dir / "no/such/dir/r.json").string()}, 2, "does not exist"},
+        {{"--shape", "cube", "--solver", "fast"}, 2, "--solver must be full or paper"},
+        {{"--paper", "--shape", "cube"}, 2, "--paper runs the paper's own setup"},
+    };
+    for (const Case& c : cases) {
+        std::string joined;
+        for (const auto& a : c.args) joined += a + " ";
+        SCOPED_TRACE(joined);
+        const Outcome o = run_cli(c.args);
+        EXPECT_EQ(o.code, c.code) << o.err;
+        EXPECT_NE(o.err.find(c.message), std::string::npos) << o.err;
+    }
+    // CLI11's own checks: a flag without its value, --mesh with --shape.
+    EXPECT_NE(run_cli({"--steps"}).code, 0);
+    EXPECT_NE(run_cli({"--mesh", data_file("liver.msh"), "--shape", "cube"}).code, 0);
+}
+
+TEST(Command, WritesTheReportTheMeshTheFramesThePictureAndTheRecording) {
+    const fs::path dir = tmp_dir();
+    const std::string steps = CAUTERY_E2E_LIGHT ? "600" : "2000";
+    const Outcome o = run_cli({"--mesh", data_file("liver.msh"), "--gesture", "sweep", "--steps", steps,
+                               "--validate", "--report", (dir / "r.json").string(), "--save",
+                               (dir / "carved.vtu").string(), "--frames", (dir / "frames").string(),
+                               "--frame-every", "200", "--png", (dir / "cut.png").string(), "--record",
+                               (dir / "session.csv").string()});
+    ASSERT_EQ(o.code, 0) << o.err;
+    EXPECT_NE(o.out.find("seed 1"), std::string::npos) << "the seed must be printed";
+    EXPECT_NE(o.out.find("Importance of the algorithm"), std::string::npos);
+    EXPECT_NE(o.out.find("Global figures"), std::string::npos);
+
+    std::ifstream rj(dir / "r.json");
+    const nlohmann::json j = nlohmann::json::parse(rj);
+    EXPECT_EQ(j["manifold_after_every_step"], true);
+    ASSERT_TRUE(j["operations"].is_number());
+    const double sum = j["importance"]["removable"].get<double>() + j["importance"]["vertex_problems"].get<double>() +
+                       j["importance"]["edge_problems"].get<double>() + j["importance"]["other_problems"].get<double>();
+    EXPECT_NEAR(sum, 1.0, 1e-9);
+
+    const MeshData carved = read_mesh((dir / "carved.vtu").string()).mesh;
+    ASSERT_EQ(carved.removed_at.size(), carved.tets.size());
+    EXPECT_GT(std::count_if(carved.removed_at.begin(), carved.removed_at.end(), [](int s) { return s >= 0; }), 0);
+    EXPECT_TRUE(check_manifold(carved).ok());
+
+    std::size_t frames = 0;
+    for (const auto& e : fs::directory_iterator(dir / "frames")) {
+        EXPECT_TRUE(check_manifold(read_mesh(e.path().string()).mesh).ok()) << e.path();
+        ++frames;
+    }
+    EXPECT_EQ(frames, std::stoul(steps) / 200);
+
+    std::ifstream png(dir / "cut.png", std::ios::binary);
+    char magic[8] = {};
+    png.read(magic, 8);
+    EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+
+    // The recording replays to the same carved mesh.
+    const Outcome again = run_cli({"--mesh", data_file("liver.msh"), "--gesture", (dir / "session.csv").string(),
+                                   "--save", (dir / "again.vtu").string()});
+    ASSERT_EQ(again.code, 0) << again.err;
+    EXPECT_EQ(read_mesh((dir / "again.vtu").string()).mesh, carved);
+}
+
+TEST(Command, NoArgumentsRunsTheLiverScenarioAndPrintsTheTables) {
+    const Outcome o = CAUTERY_E2E_LIGHT ? run_cli({"--steps", "3000"}) : run_cli({});
+    ASSERT_EQ(o.code, 0) << o.err;
+    for (const char* table : {"Importance of the algorithm", "Algorithm on the vertices",
+                              "Algorithm on the edges", "Global figures"})
+        EXPECT_NE(o.out.find(table), std::string::npos) << table;
+    EXPECT_NE(o.out.find("liver"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace cautery::sim
