@@ -20,20 +20,21 @@ bool is_space(char c) {
     return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
 }
 
-// Appends the bytes held by `data_chars` (2..4) base64 characters accumulated in `acc`.
-void emit(std::uint32_t acc, int data_chars, std::string& out) {
+// Writes the bytes held by `data_chars` (2..4) base64 characters accumulated in `acc`.
+char* emit(std::uint32_t acc, int data_chars, char* w) {
     if (data_chars == 4) {
-        out += static_cast<char>((acc >> 16) & 0xff);
-        out += static_cast<char>((acc >> 8) & 0xff);
-        out += static_cast<char>(acc & 0xff);
+        *w++ = static_cast<char>((acc >> 16) & 0xff);
+        *w++ = static_cast<char>((acc >> 8) & 0xff);
+        *w++ = static_cast<char>(acc & 0xff);
     } else if (data_chars == 3) {
         acc >>= 2;
-        out += static_cast<char>((acc >> 8) & 0xff);
-        out += static_cast<char>(acc & 0xff);
+        *w++ = static_cast<char>((acc >> 8) & 0xff);
+        *w++ = static_cast<char>(acc & 0xff);
     } else if (data_chars == 2) {
         acc >>= 4;
-        out += static_cast<char>(acc & 0xff);
+        *w++ = static_cast<char>(acc & 0xff);
     }
+    return w;
 }
 
 }  // namespace
@@ -69,21 +70,33 @@ void base64_encode(std::string_view bytes, std::string& out) {
 std::size_t Base64Decoder::feed(std::string_view text, std::string& out, bool& bad,
                                 std::size_t max_bytes) {
     bad = false;
+    // Room for everything `text` can hold (3 bytes per 4 characters, plus a pending block),
+    // written through a pointer and trimmed at the end.
+    const std::size_t base = out.size();
+    out.resize(base + text.size() / 4 * 3 + 3);
+    char* const begin = out.data();
+    char* w = begin + base;
+    std::size_t stop = text.size();
     for (std::size_t i = 0; i < text.size(); ++i) {
-        if (have_ == 0 && out.size() >= max_bytes) return i;
+        if (have_ == 0 && static_cast<std::size_t>(w - begin) >= max_bytes) {
+            stop = i;
+            break;
+        }
         const char c = text[i];
         if (is_space(c)) continue;
         if (pad_ > 0) {
             if (c != '=') {
                 bad = true;
-                return i;
+                stop = i;
+                break;
             }
             ++pad_;
             ++have_;
         } else if (c == '=') {
             if (have_ < 2) {
                 bad = true;
-                return i;
+                stop = i;
+                break;
             }
             pad_ = 1;
             ++have_;
@@ -91,25 +104,30 @@ std::size_t Base64Decoder::feed(std::string_view text, std::string& out, bool& b
             const int v = decode_char(c);
             if (v < 0) {
                 bad = true;
-                return i;
+                stop = i;
+                break;
             }
             acc_ = (acc_ << 6) | static_cast<std::uint32_t>(v);
             ++have_;
         }
         if (have_ == 4) {
-            emit(acc_, 4 - pad_, out);
+            w = emit(acc_, 4 - pad_, w);
             acc_ = 0;
             have_ = 0;
             pad_ = 0;
         }
     }
-    return text.size();
+    out.resize(static_cast<std::size_t>(w - begin));
+    return stop;
 }
 
 bool Base64Decoder::finish(std::string& out) {
     const int data_chars = have_ - pad_;
     const bool ok = have_ == 0 || data_chars >= 2;
-    if (ok) emit(acc_, data_chars, out);
+    if (ok) {
+        char buf[3];
+        out.append(buf, static_cast<std::size_t>(emit(acc_, data_chars, buf) - buf));
+    }
     acc_ = 0;
     have_ = 0;
     pad_ = 0;

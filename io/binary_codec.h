@@ -38,10 +38,12 @@ inline double load_float(const char* p, std::size_t size, bool big_endian) {
 
 //! \brief Appends the low `size` bytes of `v` in the given order.
 inline void store_uint(std::string& out, std::uint64_t v, std::size_t size, bool big_endian) {
+    char buf[8];
     for (std::size_t i = 0; i < size; ++i) {
         const std::size_t shift = 8 * (big_endian ? size - 1 - i : i);
-        out += static_cast<char>((v >> shift) & 0xff);
+        buf[i] = static_cast<char>((v >> shift) & 0xff);
     }
+    out.append(buf, size);
 }
 
 inline void store_double(std::string& out, double d, bool big_endian) {

@@ -263,6 +263,7 @@ class VtkReader {
         const std::size_t block_line = s_.token_line();
         offsets_.reserve(s_.reserve_cap(n, 2) + 1);
         cell_lines_.reserve(s_.reserve_cap(n, 2));
+        conn_.reserve(binary_ ? static_cast<std::size_t>(size - n) : s_.reserve_cap(size - n, 2));
         offsets_.push_back(0);
         std::uint64_t used = 0;
         auto next = [&](std::string_view what, std::size_t& line) -> std::int64_t {

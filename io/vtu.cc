@@ -462,7 +462,9 @@ class VtuWriter {
    public:
     VtuWriter(std::string& out, bool binary) : out_(out), binary_(binary) {}
 
-    void begin_array(std::string_view type, std::string_view name, int components) {
+    //! `count` values of `size` bytes will follow (for the binary buffer).
+    void begin_array(std::string_view type, std::string_view name, int components,
+                     std::size_t count, std::size_t size) {
         out_ += "        <DataArray type=\"";
         out_ += type;
         out_ += "\" Name=\"";
@@ -475,6 +477,10 @@ class VtuWriter {
         }
         out_ += binary_ ? " format=\"binary\">\n" : " format=\"ascii\">\n";
         bytes_.clear();
+        if (binary_) {
+            bytes_.reserve(8 + count * size);
+            bytes_.append(8, '\0');  // the UInt64 size header, filled in by end_array
+        }
         in_line_ = 0;
     }
 
@@ -492,11 +498,11 @@ class VtuWriter {
 
     void end_array() {
         if (binary_) {
-            std::string payload;
-            io_detail::store_uint(payload, bytes_.size(), 8, false);
-            payload += bytes_;
+            std::string header;
+            io_detail::store_uint(header, bytes_.size() - 8, 8, false);
+            bytes_.replace(0, 8, header);
             out_ += "          ";
-            io_detail::base64_encode(payload, out_);
+            io_detail::base64_encode(bytes_, out_);
         }
         out_ += "\n        </DataArray>\n";
     }
@@ -537,26 +543,26 @@ std::string to_vtu(const MeshData& mesh, bool binary) {
     io_detail::append_int(out, static_cast<std::int64_t>(mesh.tets.size()));
     out += "\">\n      <Points>\n";
     VtuWriter w(out, binary);
-    w.begin_array("Float64", "Points", 3);
+    w.begin_array("Float64", "Points", 3, 3 * mesh.points.size(), 8);
     for (const Point3& p : mesh.points)
         for (const double c : {p.x, p.y, p.z}) w.value(c, 3);
     w.end_array();
     out += "      </Points>\n      <Cells>\n";
-    w.begin_array("Int64", "connectivity", 1);
+    w.begin_array("Int64", "connectivity", 1, 4 * mesh.tets.size(), 8);
     for (const auto& tet : mesh.tets)
         for (const std::uint32_t v : tet) w.value(static_cast<std::int64_t>(v), 8, 4);
     w.end_array();
-    w.begin_array("Int64", "offsets", 1);
+    w.begin_array("Int64", "offsets", 1, mesh.tets.size(), 8);
     for (std::size_t t = 0; t < mesh.tets.size(); ++t)
         w.value(static_cast<std::int64_t>(4 * (t + 1)), 8, 10);
     w.end_array();
-    w.begin_array("UInt8", "types", 1);
+    w.begin_array("UInt8", "types", 1, mesh.tets.size(), 1);
     for (std::size_t t = 0; t < mesh.tets.size(); ++t) w.value(std::int64_t{10}, 1, 20);
     w.end_array();
     out += "      </Cells>\n";
     if (!mesh.removed_at.empty()) {
         out += "      <CellData Scalars=\"removed_at\">\n";
-        w.begin_array("Int32", "removed_at", 1);
+        w.begin_array("Int32", "removed_at", 1, mesh.tets.size(), 4);
         for (const std::int32_t r : mesh.removed_at) w.value(std::int64_t{r}, 4, 10);
         w.end_array();
         out += "      </CellData>\n";
