@@ -90,8 +90,9 @@ TEST(Solver, VertexSingularityFigure2) {
         EXPECT_TRUE(p.strategy == Strategy::simple_path || p.strategy == Strategy::extended_path)
             << to_string(p.strategy);
         // Every planned tet is in the star of the singular vertex for a simple path.
-        if (p.strategy == Strategy::simple_path)
+        if (p.strategy == Strategy::simple_path) {
             for (TetId x : p.tets) EXPECT_TRUE(m.contains(x, bottom_centre));
+        }
         const ExactResult ex = solve_exact(m, t);
         ASSERT_TRUE(ex.found && ex.complete);
         EXPECT_GE(p.tets.size(), ex.tets.size());
@@ -224,7 +225,9 @@ void carve_and_check(TetMesh& m, unsigned seed, int steps, SolverMode mode, Carv
                 if (p.tets.size() <= 6) {
                     ASSERT_TRUE(ex.found) << "heuristic found a set the exact search missed";
                 }
-                if (ex.found) EXPECT_GE(p.tets.size(), ex.tets.size());
+                if (ex.found) {
+                    EXPECT_GE(p.tets.size(), ex.tets.size());
+                }
             }
         }
         expect_valid_plan(m, p);
