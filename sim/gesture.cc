@@ -153,7 +153,7 @@ class Strokes {
     static constexpr double kStroke = 0.150, kGap = 0.050;
 
     Strokes(const Scene& s, std::uint64_t seed) : s_(s), seed_(seed) {
-        length_ = 0.5 * lateral_size(s);
+        length_ = std::min(0.5 * lateral_size(s), 24 * s.radius);
         per_pass_ = std::max(1, static_cast<int>(std::round(length_ / (2 * s.radius))));
         // Enough passes to reach through an organ about as thick as the ball is wide (a thin
         // sheet is pierced), at most eight.
@@ -197,7 +197,9 @@ class Strokes {
         const auto pass = static_cast<int>((k % per_line) / static_cast<std::uint64_t>(per_pass_));
         int idx = static_cast<int>(k % static_cast<std::uint64_t>(per_pass_));
         if (pass % 2 == 1) idx = per_pass_ - 1 - idx;  // back and forth along the line
-        // Lines 0, +1, -1, +2, -2, ... times 2.5 radii beside the first, wrapping after 8 a side.
+        // Lines 0, +1, -1, +2, -2, ... times 2.5 radii beside the first; after 8 a side, the
+        // same lines again, one set of passes deeper.
+        const auto cycle = static_cast<int>(line / 17);
         const auto side = static_cast<double>((line % 17 + 1) / 2) * (line % 2 == 1 ? 1.0 : -1.0);
         const double cx = s_.work_centre.x - length_ / 2 + (idx + 0.5) / per_pass_ * length_;
         const double cy = s_.work_centre.y + 2.5 * s_.radius * side;
@@ -209,7 +211,7 @@ class Strokes {
         const double mx = cx + rho * std::cos(phi), my = cy + rho * std::sin(phi);
         return {mx - half * std::cos(theta), my - half * std::sin(theta),
                 mx + half * std::cos(theta), my + half * std::sin(theta),
-                s_.radius * (0.3 + kDepthStep * pass)};
+                s_.radius * (0.3 + kDepthStep * (pass + passes_ * cycle))};
     }
 
     const Scene& s_;

@@ -91,25 +91,9 @@ RunResult run_spec(const RunSpec& spec, const std::function<void(const Simulator
     if (spec.radius < 0 || !std::isfinite(spec.radius))
         throw InputError("--radius must be a positive number", kExitBadInput);
     RunResult result;
-    result.input = load_input(spec);
-    try {
-        result.mesh = TetMesh::build(result.input);
-    } catch (const MeshBuildError& e) {
-        throw InputError(input_name(spec) + ": " + e.what(), kExitInvalidMesh);
-    }
-    result.scene = make_scene(result.mesh, spec.radius, spec.work_centre);
-
+    // A recorded gesture is read first: a malformed file fails before any mesh work.
     const bool builtin = is_builtin_gesture(spec.gesture);
-    const std::size_t steps = spec.steps > 0 ? spec.steps : kDefaultSteps;
-    DeviceOptions device;
-    device.rate_hz = 1000;
-    device.insertion_quantum = result.scene.diagonal * 1e-5;
-    device.limits.insertion_max = result.scene.insertion_max;
-    device.seed = spec.seed;
-    if (builtin) {
-        result.gesture = make_gesture(spec.gesture, result.scene, steps, device.rate_hz, spec.seed);
-        device.noise_counts = spec.noise_counts;
-    } else {
+    if (!builtin) {
         try {
             result.gesture = read_gesture_csv(spec.gesture);
         } catch (const ParseError& e) {
@@ -121,6 +105,24 @@ RunResult run_spec(const RunSpec& spec, const std::function<void(const Simulator
                                  kExitBadInput);
             throw InputError(e.what(), kExitBadInput);
         }
+    }
+    result.input = load_input(spec);
+    try {
+        result.mesh = TetMesh::build(result.input);
+    } catch (const MeshBuildError& e) {
+        throw InputError(input_name(spec) + ": " + e.what(), kExitInvalidMesh);
+    }
+    result.scene = make_scene(result.mesh, spec.radius, spec.work_centre);
+
+    const std::size_t steps = spec.steps > 0 ? spec.steps : kDefaultSteps;
+    DeviceOptions device;
+    device.rate_hz = 1000;
+    device.insertion_quantum = result.scene.diagonal * 1e-5;
+    device.limits.insertion_max = result.scene.insertion_max;
+    device.seed = spec.seed;
+    if (builtin) {
+        result.gesture = make_gesture(spec.gesture, result.scene, steps, device.rate_hz, spec.seed);
+        device.noise_counts = spec.noise_counts;
     }
     SimulatedDevice dev(result.gesture, device);
 
@@ -146,10 +148,10 @@ RunResult run_spec(const RunSpec& spec, const std::function<void(const Simulator
 
 RunSpec default_scenario() {
     RunSpec s;
-    s.name = "liver3970";
-    s.shape = "liver3970";
+    s.name = "liver8454";
+    s.shape = "liver8454";
     s.gesture = "strokes";
-    s.steps = 20000;
+    s.steps = 30000;
     return s;
 }
 

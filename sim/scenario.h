@@ -79,7 +79,7 @@ struct RunResult {
 [[nodiscard]] RunResult run_spec(const RunSpec& spec,
                                  const std::function<void(const Simulator&)>& on_step = {});
 
-//! \brief `cautery sim` with no arguments: strokes on the liver (3970 tets), 20 s of surgery.
+//! \brief `cautery sim` with no arguments: strokes on the liver of 8454 tets, 30 s of surgery.
 [[nodiscard]] RunSpec default_scenario();
 
 //! \brief The paper's experiment: mesh i of section 4 (0-based), with the paper's operation count

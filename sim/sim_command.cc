@@ -248,7 +248,7 @@ void add_sim_flags(CLI::App& cmd, SimArgs& a) {
                    "sweep, plunge, scrape, strokes (default), random, or a CSV file of timed device "
                    "states (time,pitch,yaw,insertion,roll,pedal)");
     cmd.add_option("--steps", a.steps,
-                   "Simulation steps at 1 kHz (default 8000; all of a CSV; 20000 for the default "
+                   "Simulation steps at 1 kHz (default 8000; all of a CSV; 30000 for the default "
                    "scenario)");
     cmd.add_option("--seed", a.seed, "Seed of the generated mesh, the gesture and the noise (default 1)");
     cmd.add_option("--radius", a.radius,
