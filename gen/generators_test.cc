@@ -1,5 +1,6 @@
-// Tests of the TetGen generators. The manifold check here is written for these tests alone
-// (brute force, sharing nothing with core/), so that it can judge the generated meshes.
+// Tests of the TetGen generators. Every mesh is judged twice: by core's independent validators
+// (check_manifold, check_conformal_combinatorial) and by a brute-force check written here for
+// these tests alone (it also checks that the tets are positive and fill their boundary).
 #include "gen/generators.h"
 
 #include <gtest/gtest.h>
@@ -16,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "core/conformal_validator.h"
+#include "core/manifold_validator.h"
 #include "core/tet_mesh.h"
 #include "gen/tetgen_runner.h"
 
@@ -221,10 +224,23 @@ void expect_valid(const std::string& what, const MeshData& m) {
     EXPECT_TRUE(m.removed_at.empty()) << what;
     const std::vector<std::string> problems = mesh_problems(m);
     EXPECT_TRUE(problems.empty()) << what << " is not a manifold conformal mesh:\n" << join(problems);
+    const ManifoldReport manifold = check_manifold(m);
+    EXPECT_TRUE(manifold.ok()) << what << ": check_manifold says\n" << manifold.summary();
+    const ConformalReport conformal = check_conformal_combinatorial(m);
+    EXPECT_TRUE(conformal.ok()) << what << ": check_conformal_combinatorial says\n" << conformal.summary();
     TetMesh mesh;
     ASSERT_NO_THROW(mesh = TetMesh::build(m)) << what;
     EXPECT_EQ(mesh.num_alive_tets(), m.tets.size()) << what;
     EXPECT_EQ(mesh.num_surface_faces(), boundary_faces(m).size()) << what;
+}
+
+// Meshes several tests look at, generated once per test run (asan runs are slow).
+const MeshData& cached(const std::string& shape, std::size_t target, std::uint64_t seed) {
+    static std::map<std::tuple<std::string, std::size_t, std::uint64_t>, MeshData> cache;
+    const auto key = std::make_tuple(shape, target, seed);
+    auto it = cache.find(key);
+    if (it == cache.end()) it = cache.emplace(key, generate(shape, target, seed)).first;
+    return it->second;
 }
 
 void expect_near(const std::string& what, std::size_t n, std::size_t target, double tolerance) {
@@ -244,12 +260,12 @@ TEST(Generators, ShapeNames) {
 TEST(Generators, EveryShapeAtASmallSizeIsValidAndNearTheTarget) {
     for (const std::string shape : {"cube", "sphere", "cylinder", "sheet", "torus", "points"}) {
         SCOPED_TRACE(shape);
-        const MeshData m = generate(shape, 1000, 1);
+        const MeshData& m = cached(shape, 1000, 1);
         expect_valid(shape, m);
         expect_near(shape, m.tets.size(), 1000, 0.15);
     }
     // The liver's surface is fixed (140 vertices): its smallest quality meshes have ~2000 tets.
-    const MeshData liver = generate("liver", 2500, 1);
+    const MeshData& liver = cached("liver", 2500, 1);
     expect_valid("liver", liver);
     expect_near("liver", liver.tets.size(), 2500, 0.15);
 }
@@ -278,50 +294,54 @@ TEST(Generators, ZeroMeansTheDefaultSize) {
     expect_near("points", m.tets.size(), default_target("points"), 0.15);
 }
 
-TEST(Generators, Deterministic) {
-    for (const std::string shape : {"cube", "sphere", "cylinder", "sheet", "torus", "points", "liver9933"}) {
-        const MeshData a = generate(shape, 800, 42);
-        const MeshData b = generate(shape, 800, 42);
+TEST(Generators, Deterministic) {  // one shape per code path, against the meshes made earlier
+    for (const std::string shape : {"cube", "torus", "sheet", "points", "liver"}) {
+        const std::size_t target = shape == "liver" ? 2500 : 1000;
+        const MeshData& a = cached(shape, target, 1);
+        const MeshData b = generate(shape, target, 1);
         EXPECT_TRUE(a == b) << shape << " differs between two runs";
     }
 }
 
 TEST(Generators, TheSeedChangesTheMesh) {
     for (const std::string shape : {"cube", "sphere", "cylinder", "sheet", "torus", "points", "liver"}) {
-        const std::size_t target = shape == "liver" ? 2500 : 800;
-        const MeshData a = generate(shape, target, 1);
-        const MeshData b = generate(shape, target, 2);
+        const std::size_t target = shape == "liver" ? 2500 : 1000;
+        const MeshData& a = cached(shape, target, 1);
+        const MeshData& b = cached(shape, target, 2);
         EXPECT_FALSE(a == b) << shape << ": seeds 1 and 2 give the same mesh";
         EXPECT_NE(a.points, b.points) << shape;
     }
 }
 
 TEST(Generators, SurfaceTopology) {
-    EXPECT_EQ(surface_euler(generate("torus", 1500, 1)), 0);  // genus 1
-    EXPECT_EQ(surface_euler(generate("sphere", 1500, 1)), 2);
-    EXPECT_EQ(surface_euler(generate("cube", 1500, 1)), 2);
-    EXPECT_EQ(surface_euler(generate("cylinder", 1500, 1)), 2);
-    EXPECT_EQ(surface_euler(generate("sheet", 1500, 1)), 2);
-    EXPECT_EQ(surface_euler(generate("points", 1500, 1)), 2);
+    EXPECT_EQ(surface_euler(cached("torus", 1000, 1)), 0);  // genus 1
+    EXPECT_EQ(surface_euler(cached("torus", 3000, 1)), 0);
+    EXPECT_EQ(surface_euler(cached("sphere", 1000, 1)), 2);
+    EXPECT_EQ(surface_euler(cached("cube", 1000, 1)), 2);
+    EXPECT_EQ(surface_euler(cached("cylinder", 1000, 1)), 2);
+    EXPECT_EQ(surface_euler(cached("sheet", 1000, 1)), 2);
+    EXPECT_EQ(surface_euler(cached("points", 1000, 1)), 2);
+    EXPECT_EQ(surface_euler(cached("liver", 2500, 1)), 2);
 }
 
 TEST(Generators, ShapesHaveTheirVolumes) {
     constexpr double pi = std::numbers::pi;
-    EXPECT_NEAR(total_volume(generate("cube", 1500, 1)), 1.0, 1e-9);
-    // Polyhedral approximations lie inside the smooth shapes, a little smaller; at 5000 tets:
-    const double sphere = total_volume(generate("sphere", 5000, 1));
+    EXPECT_NEAR(total_volume(cached("cube", 1000, 1)), 1.0, 1e-9);
+    // Polyhedral approximations lie inside the smooth shapes, a little smaller; at 3000 tets
+    // (measured: sphere 93%, torus 80%, cylinder 94%; at 1000 tets 77%, 58%, 86%):
+    const double sphere = total_volume(cached("sphere", 3000, 1));
     EXPECT_LT(sphere, 4.0 / 3.0 * pi);
-    EXPECT_GT(sphere, 0.93 * 4.0 / 3.0 * pi);
-    const double torus = total_volume(generate("torus", 5000, 1));
+    EXPECT_GT(sphere, 0.9 * 4.0 / 3.0 * pi);
+    const double torus = total_volume(cached("torus", 3000, 1));
     EXPECT_LT(torus, 2 * pi * pi * kTorusMajorRadius * kTorusMinorRadius * kTorusMinorRadius);
-    EXPECT_GT(torus, 0.8 * 2 * pi * pi * kTorusMajorRadius * kTorusMinorRadius * kTorusMinorRadius);
-    const double cylinder = total_volume(generate("cylinder", 5000, 1));
+    EXPECT_GT(torus, 0.75 * 2 * pi * pi * kTorusMajorRadius * kTorusMinorRadius * kTorusMinorRadius);
+    const double cylinder = total_volume(cached("cylinder", 3000, 1));
     EXPECT_LT(cylinder, pi * kCylinderRadius * kCylinderRadius * kCylinderHeight);
-    EXPECT_GT(cylinder, 0.93 * pi * kCylinderRadius * kCylinderRadius * kCylinderHeight);
-    // Random points in the unit cube: the hull holds most of it.
-    const double hull = total_volume(generate("points", 3000, 1));
+    EXPECT_GT(cylinder, 0.9 * pi * kCylinderRadius * kCylinderRadius * kCylinderHeight);
+    // Random points in the unit cube: the hull holds most of it (89% with ~470 points).
+    const double hull = total_volume(cached("points", 3000, 1));
     EXPECT_LT(hull, 1.0);
-    EXPECT_GT(hull, 0.8);
+    EXPECT_GT(hull, 0.85);
 }
 
 // The sheet is two tets thick: a shortest path of mesh edges from its bottom face to its top face
@@ -329,9 +349,9 @@ TEST(Generators, ShapesHaveTheirVolumes) {
 // surface. (For scale: one layer of tets, all vertices on the surface, gives one edge, and a
 // vertical line then crosses about 3.3 tets; two layers give about 6.9.)
 TEST(Generators, SheetIsTwoTetsThick) {
-    for (std::size_t target : {3000, 20000}) {
+    for (std::size_t target : {3000, 10000}) {
         SCOPED_TRACE(target);
-        const MeshData m = generate("sheet", target, 1);
+        const MeshData& m = cached("sheet", target, 1);
         expect_valid("sheet", m);
         expect_near("sheet", m.tets.size(), target, 0.15);
         double zmax = 0, xmax = 0;
@@ -340,7 +360,7 @@ TEST(Generators, SheetIsTwoTetsThick) {
             xmax = std::max(xmax, p.x);
         }
         EXPECT_EQ(xmax, kSheetSide);
-        EXPECT_LT(zmax, 0.2 * kSheetSide);  // thin (0.15 at 3000 tets, 0.06 at 20000)
+        EXPECT_LT(zmax, 0.2 * kSheetSide);  // thin (0.15 at 3000 tets, 0.08 at 10000)
         EXPECT_NEAR(total_volume(m), zmax * kSheetSide * kSheetSide, 1e-9);
         const double hops = mean_edge_hops_across(m, 0.1, 0.9, 0.1, 0.9);
         EXPECT_GE(hops, 1.7);
@@ -392,7 +412,7 @@ TEST(Generators, MeanTetsCrossedCountsAStackOfCubes) {
 TEST(Generators, LiversHaveThePapersSizes) {
     const std::pair<const char*, std::size_t> livers[] = {{"liver3970", 3970}, {"liver8454", 8454}, {"liver9933", 9933}};
     for (const auto& [name, count] : livers) {
-        const MeshData m = generate(name, 0, 1);
+        const MeshData& m = cached(name, 0, 1);
         expect_valid(name, m);
         expect_near(name, m.tets.size(), count, 0.10);
         EXPECT_EQ(surface_euler(m), 2) << name;
@@ -400,7 +420,8 @@ TEST(Generators, LiversHaveThePapersSizes) {
 }
 
 TEST(Generators, Liver9933IsFineInsideTheBallAndCoarseOutside) {
-    const MeshData m = generate("liver9933", 0, 1);
+    const MeshData& m = cached("liver9933", 0, 1);
+    EXPECT_TRUE(m == generate("liver9933", 0, 1)) << "liver9933 differs between two runs";
     double vin = 0, vout = 0;
     std::size_t nin = 0, nout = 0;
     for (const auto& t : m.tets) {
@@ -580,13 +601,13 @@ TEST(Generators, TheCheckerRejectsBadMeshes) {
             std::swap(t[2], t[3]);
     EXPECT_FALSE(mesh_problems(bowtie).empty());
 
-    MeshData overlap = generate("cube", 200, 1);  // a copy of a tet on top of the mesh
+    MeshData overlap = cached("cube", 1000, 1);  // a copy of a tet on top of the mesh
     overlap.tets.push_back(overlap.tets.front());
     std::swap(overlap.tets.back()[0], overlap.tets.back()[1]);
     std::swap(overlap.tets.back()[2], overlap.tets.back()[3]);
     EXPECT_FALSE(mesh_problems(overlap).empty());
 
-    MeshData inverted = generate("cube", 200, 1);
+    MeshData inverted = cached("cube", 1000, 1);
     std::swap(inverted.tets[0][0], inverted.tets[0][1]);
     EXPECT_FALSE(mesh_problems(inverted).empty());
 }
