@@ -7,9 +7,10 @@
 // point is used by some tet.
 //
 // Determinism: the same (shape, target_tets, seed) gives the same MeshData, bit for bit, on the
-// same build. The seed only perturbs the input (seeded points inside the domain, seeded sample
-// positions along the sheet's edges, the point cloud of "points"); TetGen itself is
-// deterministic. Each TetGen run happens in a forked child process (Debian's TetGen 1.5.0 crashes
+// same build. The seed only perturbs the input: it moves the surface sample points of the
+// analytic shapes within their faces (up to 0.2 of a sample step; flat faces stay exactly flat),
+// places a few seeded points inside the liver (its surface is fixed), and draws the point cloud
+// of "points". TetGen itself is deterministic. Each TetGen run happens in a forked child process (Debian's TetGen 1.5.0 crashes
 // on its own error path), so calls are thread-safe and a TetGen failure is a std::runtime_error.
 #pragma once
 
@@ -53,25 +54,35 @@ inline constexpr double kSheetSide = 1.0;         //!< [0,1]^2 x [0, thickness];
 //! \brief Generates a mesh of `shape` with about `target_tets` tetrahedra (0: the shape's
 //! default, see default_target()).
 //!
-//! The count is fitted by re-running TetGen with a corrected maximum-volume bound (a few runs,
-//! secant on log(count) vs log(bound)); results are within about +-5% for targets of a few
-//! thousand and up, within +-10% above 300k. Tiny targets that the shape cannot reach (e.g. 200
-//! tets of a liver) give the closest mesh the quality ladder q1.4 / q2.0 / q3.0 / none allows.
+//! The count is fitted by re-running TetGen (-pq<ratio>a<volume>Q): the analytic shapes fit one
+//! length h that sets both the surface sampling and the volume bound (0.2 h^3), the livers fit
+//! the volume bound, liver9933 its fine size, points its point count; secant steps on
+//! log(count), and for targets above 40k two cheap pilot runs (target/16, target/4) first.
+//! Measured: within +-5% from a few hundred tets up (livers +-2%), +-8% above 150k tets.
+//! Quality: radius-edge ratio 1.4 for the cube, sheet and livers above ~7000 tets, 2.0 for the
+//! curved shapes and smaller livers, coarser only when nothing else reaches a small target.
+//! Shapes that cannot reach a tiny target give the closest mesh they can: the torus has at
+//! least ~330 tets (its coarsest 6 x 4 lattice), the liver ~680 (its bare surface mesh, no
+//! quality bound) and nothing between ~700 and ~2000 (its quality-bounded meshes start there).
 //!
 //! Shapes:
 //!  - cube: [0,1]^3.  sphere: a cube-sphere surface of radius 1.  cylinder: radius 0.25, height 1.
-//!  - sheet: [0,1]^2 x [0,t] with t chosen so that a line normal to the sheet crosses about two
-//!    tetrahedra on average (see mean_tets_crossed()).
+//!  - sheet: [0,1]^2 x [0,t], t = 1.6 h: two tets thick (a shortest edge path from the bottom
+//!    face to the top face has two edges; see mean_edge_hops_across()). t shrinks with the
+//!    target (0.15 at 3000 tets, 0.08 at 10k, 0.007 at 1M).
 //!  - torus: radii 1 and 0.35 (genus 1).
-//!  - points: Delaunay tetrahedralization of seeded uniform points in [0,1]^3 (its convex hull);
-//!    the point count is fitted to the target.
+//!  - points: Delaunay tetrahedralization of seeded uniform points in [0,1]^3 (their convex
+//!    hull); the point count is fitted to the target.
 //!  - liver: the liver surface re-meshed uniformly to the target (default 3970).
-//!  - liver3970, liver8454: the same with those defaults (the paper's meshes 3 and 4).
+//!  - liver3970, liver8454: the same with those defaults (the paper's meshes 3 and 4);
+//!    generate("liver3970", 0, s) == generate("liver", 3970, s).
 //!  - liver9933: locally refined liver (the paper's mesh 5), fine inside the ball
-//!    (kLiverRefinedCentre, kLiverRefinedRadius), coarse elsewhere; default 9933 tets.
+//!    (kLiverRefinedCentre, kLiverRefinedRadius), coarse elsewhere; default 9933 tets, 70% of them
+//!    inside the ball (32% of the volume; tets there are 5x smaller on average). A nonzero
+//!    target refines the ball further.
 //!
 //! \throws std::invalid_argument for an unknown shape (the message lists the known ones) or a
-//! target above kMaxTargetTets. \throws std::runtime_error when TetGen reports a failure.
+//! target above kMaxTargetTets. \throws std::runtime_error when TetGen fails (or crashes).
 [[nodiscard]] MeshData generate(const std::string& shape, std::size_t target_tets, std::uint64_t seed);
 
 //! \brief A triangulated closed surface.

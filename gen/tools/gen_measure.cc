@@ -40,6 +40,24 @@ int main(int argc, char** argv) {
                 shape.c_str(), target, static_cast<unsigned long long>(seed), mesh.tets.size(),
                 mesh.points.size(), s, static_cast<double>(mesh.tets.size()) / s, cpu,
                 static_cast<double>(mesh.tets.size()) / cpu);
+    if (shape == "liver9933") {
+        std::size_t inside = 0;
+        double vin = 0, vall = 0;
+        for (const auto& t : mesh.tets) {
+            const auto& p = mesh.points;
+            const cautery::Point3 c = 0.25 * (p[t[0]] + p[t[1]] + p[t[2]] + p[t[3]]);
+            const double v = cautery::signed_volume(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
+            vall += v;
+            if (cautery::squared_distance(c, cautery::gen::kLiverRefinedCentre) <
+                cautery::gen::kLiverRefinedRadius * cautery::gen::kLiverRefinedRadius) {
+                ++inside;
+                vin += v;
+            }
+        }
+        std::printf("  refined ball: %zu tets (%.0f%%) in %.0f%% of the volume; mean tet volume inside %.4g, outside %.4g\n",
+                    inside, 100.0 * inside / mesh.tets.size(), 100.0 * vin / vall, vin / inside,
+                    (vall - vin) / (mesh.tets.size() - inside));
+    }
     if (shape == "sheet") {
         double zmax = 0;
         for (const auto& p : mesh.points) zmax = std::max(zmax, p.z);
