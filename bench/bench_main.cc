@@ -42,7 +42,10 @@ struct Config {
     std::vector<std::size_t> sizes{1000, 10000, 100000, 1000000};
     std::uint64_t seed = 1;
     std::string cache;
-    int latency_strokes = 64;  //!< cautery strokes timed attempt by attempt (p99.9)
+    int latency_strokes = 64;       //!< cautery strokes timed attempt by attempt (p99.9)
+    //! The same in full mode, where an unresolved target can cost a second: fewer strokes
+    //! (0: not measured).
+    int full_latency_strokes = 16;
 };
 
 [[noreturn]] void usage_error(const std::string& problem) {
@@ -51,7 +54,7 @@ struct Config {
                  "usage: cautery_bench [--cautery_shapes=cube,liver] "
                  "[--cautery_sizes=1000,10000,100000,1000000]\n"
                  "       [--cautery_seed=N] [--cautery_cache=DIR] [--cautery_latency_strokes=N]\n"
-                 "       [--benchmark_* flags]\n",
+                 "       [--cautery_full_latency_strokes=N] [--benchmark_* flags]\n",
                  problem.c_str());
     std::exit(2);
 }
@@ -112,6 +115,8 @@ Config parse_flags(int& argc, char** argv) {
         } else if (name == "--cautery_latency_strokes") {
             c.latency_strokes = static_cast<int>(parse_unsigned(name, value, 100000));
             if (c.latency_strokes == 0) usage_error(name + ": at least one stroke");
+        } else if (name == "--cautery_full_latency_strokes") {
+            c.full_latency_strokes = static_cast<int>(parse_unsigned(name, value, 100000));
         } else {
             usage_error("unknown flag " + name);
         }
@@ -196,7 +201,7 @@ void solve_apply(benchmark::State& state, const std::string& shape, Outcome outc
     const auto& batches = w.batches[static_cast<std::size_t>(outcome)];
     std::vector<Plan> plans;
     std::vector<char> applied;
-    std::size_t calls = 0, removed = 0;
+    std::size_t calls = 0, removed = 0, tested = 0;
     batched(state, batches, [&](const std::vector<TetId>& batch) {
         plans.resize(std::max(plans.size(), batch.size()));
         applied.resize(plans.size());
@@ -207,11 +212,13 @@ void solve_apply(benchmark::State& state, const std::string& shape, Outcome outc
             applied[i] = apply_plan(w.mesh, plans[i], step) ? 1 : 0;
         }
         const auto t1 = Clock::now();
-        for (std::size_t i = batch.size(); i-- > 0;)
+        for (std::size_t i = batch.size(); i-- > 0;) {
+            tested += plans[i].candidates_tested;
             if (applied[i]) {
                 removed += plans[i].tets.size();
                 undo_plan(w.mesh, plans[i]);
             }
+        }
         calls += batch.size();
         return seconds_between(t0, t1);
     });
@@ -219,6 +226,8 @@ void solve_apply(benchmark::State& state, const std::string& shape, Outcome outc
     state.counters["targets"] = static_cast<double>(w.batch_targets(outcome));
     state.counters["batches"] = static_cast<double>(batches.size());
     state.counters["tets_per_call"] = calls ? static_cast<double>(removed) / static_cast<double>(calls) : 0;
+    // Set tests (and exact-search nodes) per call: where the time of a singular target goes.
+    state.counters["tests_per_call"] = calls ? static_cast<double>(tested) / static_cast<double>(calls) : 0;
 }
 
 // The exact reference solver on the targets that are not removable alone (it changes nothing;
@@ -288,8 +297,10 @@ void sim_step(benchmark::State& state, const std::string& shape, const SolverOpt
 // Every removal attempt of the latency strokes timed on its own (each stroke replayed from the
 // carved mesh, then restored): the latency distribution (p99.9) overall and per outcome.
 // One pass; the manual time is the mean attempt.
-void attempt_latency(benchmark::State& state, const std::string& shape, const SolverOptions& options) {
+void attempt_latency(benchmark::State& state, const std::string& shape, const SolverOptions& options,
+                     std::size_t strokes) {
     Workload& w = workload(shape, state.range(0));
+    const std::size_t paths = std::min(strokes, w.latency_paths.size());
     StepScratch scratch;
     std::vector<TetId> removed;
     std::vector<double> all, alone, singular, unresolved, steps;
@@ -300,8 +311,8 @@ void attempt_latency(benchmark::State& state, const std::string& shape, const So
         unresolved.clear();
         steps.clear();
         double total = 0;
-        for (const auto& path : w.latency_paths) {
-            for (const Point3& tip : path) {
+        for (std::size_t p = 0; p < paths; ++p) {
+            for (const Point3& tip : w.latency_paths[p]) {
                 const std::int32_t step = next_step();
                 double step_total = 0;
                 scratch.near.clear();
@@ -338,6 +349,7 @@ void attempt_latency(benchmark::State& state, const std::string& shape, const So
     finish(state, w);
     const double n = static_cast<double>(std::max<std::size_t>(1, all.size()));
     state.counters["samples"] = static_cast<double>(all.size());
+    state.counters["strokes"] = static_cast<double>(paths);
     state.counters["removable_fraction"] = static_cast<double>(alone.size()) / n;
     state.counters["singular_resolved_fraction"] = static_cast<double>(singular.size()) / n;
     state.counters["unresolved_fraction"] = static_cast<double>(unresolved.size()) / n;
@@ -488,7 +500,13 @@ void register_all(const Config& c) {
     };
     SolverOptions paper;
     paper.mode = SolverMode::paper;
-    const std::pair<std::string, SolverOptions> modes[] = {{"", SolverOptions{}}, {"_paper", paper}};
+    struct Mode {
+        std::string label;
+        SolverOptions options;
+        std::size_t strokes;
+    };
+    const Mode modes[] = {{"", SolverOptions{}, static_cast<std::size_t>(c.full_latency_strokes)},
+                          {"_paper", paper, static_cast<std::size_t>(c.latency_strokes)}};
     for (const auto& shape : c.shapes) {
         add_family("single_test/" + shape, c, shape,
                    [shape](benchmark::State& s) { single_test(s, shape); },
@@ -502,17 +520,18 @@ void register_all(const Config& c) {
                    [shape](benchmark::State& s) { exact_solver(s, shape); },
                    [](const Workload& w) { return !w.singular_targets.empty(); },
                    benchmark::kMicrosecond, true);
-        for (const auto& [label, options] : modes) {
+        for (const auto& [label, options, strokes] : modes) {
             add_family("sim_step" + label + "/" + shape, c, shape,
                        [shape, options = options](benchmark::State& s) { sim_step(s, shape, options); },
                        always, benchmark::kMicrosecond, true);
+            if (strokes == 0) continue;
             if (auto* b = add_family(
                     "attempt_latency" + label + "/" + shape, c, shape,
-                    [shape, options = options](benchmark::State& s) {
-                        attempt_latency(s, shape, options);
+                    [shape, options = options, strokes = strokes](benchmark::State& s) {
+                        attempt_latency(s, shape, options, strokes);
                     },
                     always, benchmark::kMicrosecond, true))
-                b->Iterations(1);
+                b->Iterations(1)->Repetitions(1);  // one pass of distinct attempts is the sample
         }
         add_family("baseline_c_floor/" + shape, c, shape,
                    [shape](benchmark::State& s) { baseline_floor(s, shape); },
@@ -544,7 +563,7 @@ int main(int argc, char** argv) {
     const std::string cache = cache_directory(config.cache);
     WorkloadOptions options;
     options.seed = config.seed;
-    options.latency_strokes = config.latency_strokes;
+    options.latency_strokes = std::max(config.latency_strokes, config.full_latency_strokes);
     try {
         for (const auto& shape : config.shapes)
             for (std::size_t size : config.sizes) {

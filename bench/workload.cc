@@ -293,10 +293,11 @@ Workload make_workload(const MeshSpec& spec, CachedMesh cached, const WorkloadOp
         return true;
     };
     // Paper mode first (fast); the full mode differs only where the paper gives up, and its
-    // exact fallback can take milliseconds, so it runs on a time budget.
+    // exact fallback can take up to a second, so it runs a bounded number of times (a count,
+    // not a time, so that the targets do not depend on the machine).
     SolverOptions paper;
     paper.mode = SolverMode::paper;
-    double full_seconds = 0;
+    std::size_t full_solves = 0;
     for (TetId t : pool) {
         if (w.candidates_solved >= options.max_candidates) break;
         const Classification c = classify(w.mesh, t);
@@ -305,11 +306,10 @@ Workload make_workload(const MeshSpec& spec, CachedMesh cached, const WorkloadOp
         Plan plan = solve(w.mesh, t, paper);
         if (!plan.resolved()) {
             if ((full(Outcome::exact) && full(Outcome::unresolved)) ||
-                full_seconds > options.full_solve_budget)
+                full_solves >= options.max_full_solves)
                 continue;
-            const auto f0 = std::chrono::steady_clock::now();
+            ++full_solves;
             plan = solve(w.mesh, t);
-            full_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - f0).count();
         }
         const Outcome o = outcome_of(w.mesh, plan);
         if (!full(o)) found[index_of(o)].emplace_back(t, std::move(plan));

@@ -61,7 +61,7 @@ struct WorkloadOptions {
     std::size_t max_targets = 256;   //!< per outcome
     std::size_t batch_size = 32;     //!< targets removed together between restores
     std::size_t max_candidates = 30000;  //!< tets solved while looking for targets
-    double full_solve_budget = 1.0;  //!< seconds of full-mode solves while looking for targets
+    std::size_t max_full_solves = 16;  //!< full-mode solves (slow) while looking for targets
     int carve_strokes = 4;           //!< cautery strokes of the carving prelude
     int carve_steps = 4;             //!< steps per carving stroke
     int sim_steps = 8;               //!< timed steps per stroke (continuing each carving stroke)
