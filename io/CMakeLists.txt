@@ -21,6 +21,7 @@ if(CAUTERY_TESTS)
     add_executable(io_tests ${CAUTERY_IO_TESTS})
     target_link_libraries(io_tests PRIVATE cautery::io GTest::gtest_main)
     target_compile_definitions(io_tests PRIVATE CAUTERY_DATA_DIR="${CAUTERY_DATA_DIR}")
-    gtest_discover_tests(io_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+    # The "io." prefix lets `ctest -R io` pick every io test.
+    gtest_discover_tests(io_tests TEST_PREFIX "io." PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
   endif()
 endif()
