@@ -21,6 +21,7 @@
 
 #include "bench/alloc_counter.h"
 #include "bench/mesh_cache.h"
+#include "bench/timing.h"
 #include "bench/workload.h"
 #include "core/exact_solver.h"
 #include "core/manifold_validator.h"
@@ -30,12 +31,6 @@
 
 namespace cautery::bench {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_between(Clock::time_point a, Clock::time_point b) {
-    return std::chrono::duration<double>(b - a).count();
-}
 
 struct Config {
     std::vector<std::string> shapes{"cube", "liver"};
@@ -163,26 +158,46 @@ void finish(benchmark::State& state, const Workload& w) {
     state.counters["tets"] = static_cast<double>(w.num_tets());
 }
 
-// Removal mutates the mesh, so targets are removed a batch at a time and restored untimed.
-// `run(batch)` does that and returns the timed seconds; the batch then counts as batch.size()
-// iterations of equal manual time, so the reported time is per call, the clock is read twice
-// per batch (not per call), and --benchmark_min_time keeps its meaning.
-template <class Run>
-void batched(benchmark::State& state, const std::vector<std::vector<TetId>>& batches, Run&& run) {
+// How many samples measure() had to retry, or to report as CPU time (see timing.h).
+struct Preemption {
+    std::size_t samples = 0, retries = 0, cpu_fallbacks = 0;
+    void note(const Measurement& m) {
+        ++samples;
+        retries += static_cast<std::size_t>(m.retries);
+        cpu_fallbacks += m.fell_back_to_cpu ? 1 : 0;
+    }
+    void report(benchmark::State& state) const {
+        state.counters["preempted_retries"] = static_cast<double>(retries);
+        state.counters["cpu_time_samples"] = static_cast<double>(cpu_fallbacks);
+    }
+};
+
+// Removal mutates the mesh, so targets are removed a batch at a time: work(batch) is timed,
+// undo(batch) restores the mesh (untimed; also before a retry of a preempted batch). The batch
+// then counts as batch.size() iterations of equal manual time: the reported time is per call,
+// the clock is read twice per batch (not per call), and --benchmark_min_time keeps its meaning.
+template <class Work, class Undo>
+void batched(benchmark::State& state, const std::vector<std::vector<TetId>>& batches, Work&& work,
+             Undo&& undo) {
     std::size_t next = 0, left = 0;
     double per_call = 0;
+    Preemption preemption;
     for (auto _ : state) {
         if (left == 0) {
             const auto& batch = batches[next++ % batches.size()];
-            per_call = run(batch) / static_cast<double>(batch.size());
+            const Measurement m = measure([&] { work(batch); }, [&] { undo(batch); });
+            undo(batch);
+            preemption.note(m);
+            per_call = m.seconds / static_cast<double>(batch.size());
             left = batch.size();
         }
         --left;
         state.SetIterationTime(per_call);
     }
+    preemption.report(state);
 }
 
-// 3.3.1 alone, on every target found (all outcomes).
+// 3.3.1 alone, on every target found (all outcomes). Reads only: plain timing.
 void single_test(benchmark::State& state, const std::string& shape) {
     Workload& w = workload(shape, state.range(0));
     const auto& targets = w.probe_targets;
@@ -195,33 +210,48 @@ void single_test(benchmark::State& state, const std::string& shape) {
     state.counters["targets"] = static_cast<double>(targets.size());
 }
 
+// The plan vectors of solve_apply must exist before the first batch; sized here once.
+void size_for(std::vector<Plan>& plans, std::vector<char>& applied,
+              const std::vector<std::vector<TetId>>& batches) {
+    std::size_t longest = 0;
+    for (const auto& b : batches) longest = std::max(longest, b.size());
+    plans.resize(longest);
+    applied.assign(longest, 0);
+}
+
 // solve + apply_plan per target of one outcome.
 void solve_apply(benchmark::State& state, const std::string& shape, Outcome outcome) {
     Workload& w = workload(shape, state.range(0));
     const auto& batches = w.batches[static_cast<std::size_t>(outcome)];
     std::vector<Plan> plans;
     std::vector<char> applied;
+    size_for(plans, applied, batches);
     std::size_t calls = 0, removed = 0, tested = 0;
-    batched(state, batches, [&](const std::vector<TetId>& batch) {
-        plans.resize(std::max(plans.size(), batch.size()));
-        applied.resize(plans.size());
-        const std::int32_t step = next_step();
-        const auto t0 = Clock::now();
-        for (std::size_t i = 0; i < batch.size(); ++i) {
-            plans[i] = solve(w.mesh, batch[i]);
-            applied[i] = apply_plan(w.mesh, plans[i], step) ? 1 : 0;
-        }
-        const auto t1 = Clock::now();
-        for (std::size_t i = batch.size(); i-- > 0;) {
-            tested += plans[i].candidates_tested;
-            if (applied[i]) {
-                removed += plans[i].tets.size();
-                undo_plan(w.mesh, plans[i]);
+    batched(
+        state, batches,
+        [&](const std::vector<TetId>& batch) {
+            const std::int32_t step = next_step();
+            for (std::size_t i = 0; i < batch.size(); ++i) {
+                plans[i] = solve(w.mesh, batch[i]);
+                applied[i] = apply_plan(w.mesh, plans[i], step) ? 1 : 0;
             }
+        },
+        [&](const std::vector<TetId>& batch) {
+            for (std::size_t i = batch.size(); i-- > 0;)
+                if (applied[i]) {
+                    undo_plan(w.mesh, plans[i]);
+                    applied[i] = 0;
+                }
+        });
+    // One more pass for the counters (untimed).
+    for (const auto& batch : batches) {
+        for (TetId t : batch) {
+            const Plan plan = solve(w.mesh, t);
+            tested += plan.candidates_tested;
+            removed += plan.tets.size();
+            ++calls;
         }
-        calls += batch.size();
-        return seconds_between(t0, t1);
-    });
+    }
     finish(state, w);
     state.counters["targets"] = static_cast<double>(w.batch_targets(outcome));
     state.counters["batches"] = static_cast<double>(batches.size());
@@ -241,17 +271,17 @@ void exact_solver(benchmark::State& state, const std::string& shape) {
                             w.singular_targets.begin() +
                                 static_cast<std::ptrdiff_t>(std::min(i + 8, w.singular_targets.size())));
     std::size_t found = 0, nodes = 0, calls = 0;
-    batched(state, groups, [&](const std::vector<TetId>& group) {
-        const auto t0 = Clock::now();
-        for (TetId t : group) {
-            const ExactResult r = solve_exact(w.mesh, t);
-            found += r.found ? 1 : 0;
-            nodes += r.nodes;
-        }
-        const auto t1 = Clock::now();
-        calls += group.size();
-        return seconds_between(t0, t1);
-    });
+    batched(
+        state, groups,
+        [&](const std::vector<TetId>& group) {
+            for (TetId t : group) {
+                const ExactResult r = solve_exact(w.mesh, t);
+                found += r.found ? 1 : 0;
+                nodes += r.nodes;
+                ++calls;
+            }
+        },
+        [](const std::vector<TetId>&) {});
     finish(state, w);
     state.counters["targets"] = static_cast<double>(w.singular_targets.size());
     state.counters["found_fraction"] = calls ? static_cast<double>(found) / static_cast<double>(calls) : 0;
@@ -259,7 +289,8 @@ void exact_solver(benchmark::State& state, const std::string& shape) {
 }
 
 // One simulator step per iteration: the spatial query around the tip and up to 6 removal
-// attempts. The strokes are replayed from the carved mesh (restored untimed at their end).
+// attempts. The strokes are replayed from the carved mesh (restored untimed at their end; a
+// preempted step is undone and run again).
 void sim_step(benchmark::State& state, const std::string& shape, const SolverOptions& options) {
     Workload& w = workload(shape, state.range(0));
     StepScratch scratch;
@@ -267,17 +298,27 @@ void sim_step(benchmark::State& state, const std::string& shape, const SolverOpt
     removed.reserve(64 * w.tips.size());
     std::vector<double> step_us;
     std::size_t next = 0, attempts = 0, tets = 0;
+    Preemption preemption;
     for (auto _ : state) {
         const std::int32_t step = next_step();
         const std::size_t before = removed.size();
-        const auto t0 = Clock::now();
-        attempts += static_cast<std::size_t>(simulator_step(w.mesh, w.grid, w.tips[next],
-                                                            w.tip_radius, w.attempts_per_step,
-                                                            step, scratch, removed, options));
-        const auto t1 = Clock::now();
+        int made = 0;
+        const Measurement m = measure(
+            [&] {
+                made = simulator_step(w.mesh, w.grid, w.tips[next], w.tip_radius,
+                                      w.attempts_per_step, step, scratch, removed, options);
+            },
+            [&] {
+                while (removed.size() > before) {
+                    w.mesh.restore(removed.back());
+                    removed.pop_back();
+                }
+            });
+        preemption.note(m);
+        attempts += static_cast<std::size_t>(made);
         tets += removed.size() - before;
-        state.SetIterationTime(seconds_between(t0, t1));
-        step_us.push_back(seconds_between(t0, t1) * 1e6);
+        state.SetIterationTime(m.seconds);
+        step_us.push_back(m.seconds * 1e6);
         if (++next == w.tips.size()) {
             next = 0;
             restore_all(w.mesh, removed);
@@ -285,6 +326,7 @@ void sim_step(benchmark::State& state, const std::string& shape, const SolverOpt
     }
     restore_all(w.mesh, removed);
     finish(state, w);
+    preemption.report(state);
     const double n = static_cast<double>(std::max<std::size_t>(1, step_us.size()));
     state.counters["attempts_per_step"] = static_cast<double>(attempts) / n;
     state.counters["tets_per_step"] = static_cast<double>(tets) / n;
@@ -304,6 +346,7 @@ void attempt_latency(benchmark::State& state, const std::string& shape, const So
     StepScratch scratch;
     std::vector<TetId> removed;
     std::vector<double> all, alone, singular, unresolved, steps;
+    Preemption preemption;
     for (auto _ : state) {
         all.clear();
         alone.clear();
@@ -327,11 +370,18 @@ void attempt_latency(benchmark::State& state, const std::string& shape, const So
                     if (made == w.attempts_per_step) break;
                     if (!w.mesh.alive(t)) continue;
                     ++made;
-                    const auto t0 = Clock::now();
-                    Plan plan = solve(w.mesh, t, options);
-                    const bool ok = apply_plan(w.mesh, plan, step);
-                    const auto t1 = Clock::now();
-                    const double us = seconds_between(t0, t1) * 1e6;
+                    Plan plan;
+                    bool ok = false;
+                    const Measurement m = measure(
+                        [&] {
+                            plan = solve(w.mesh, t, options);
+                            ok = apply_plan(w.mesh, plan, step);
+                        },
+                        [&] {
+                            if (ok) undo_plan(w.mesh, plan);
+                        });
+                    preemption.note(m);
+                    const double us = m.seconds * 1e6;
                     step_total += us;
                     all.push_back(us);
                     if (plan.strategy == Strategy::single) alone.push_back(us);
@@ -347,6 +397,7 @@ void attempt_latency(benchmark::State& state, const std::string& shape, const So
         state.SetIterationTime(total * 1e-6 / static_cast<double>(std::max<std::size_t>(1, all.size())));
     }
     finish(state, w);
+    preemption.report(state);
     const double n = static_cast<double>(std::max<std::size_t>(1, all.size()));
     state.counters["samples"] = static_cast<double>(all.size());
     state.counters["strokes"] = static_cast<double>(paths);
@@ -365,25 +416,32 @@ void attempt_latency(benchmark::State& state, const std::string& shape, const So
 }
 
 // Baseline (a): stamp the tet removed, then check the whole mesh with the brute-force
-// validator (and put it back if that fails): the obvious alternative.
+// validator (and put it back if that fails): the obvious alternative. A call takes
+// milliseconds to seconds, so on a busy machine it is mostly reported as thread CPU time.
 void baseline_global(benchmark::State& state, const std::string& shape) {
     Workload& w = workload(shape, state.range(0));
     const auto& batches = w.batches[static_cast<std::size_t>(Outcome::removable)];
     std::size_t b = 0, i = 0, accepted = 0, calls = 0;
+    Preemption preemption;
     for (auto _ : state) {
         const TetId t = batches[b][i];
         if (++i == batches[b].size()) i = 0, b = (b + 1) % batches.size();
-        const auto t0 = Clock::now();
-        w.mesh_data.removed_at[t.value()] = next_step();
-        const bool ok = check_manifold(w.mesh_data).ok();
-        if (!ok) w.mesh_data.removed_at[t.value()] = TetMesh::kAlive;
-        const auto t1 = Clock::now();
+        bool ok = false;
+        const Measurement m = measure(
+            [&] {
+                w.mesh_data.removed_at[t.value()] = next_step();
+                ok = check_manifold(w.mesh_data).ok();
+                if (!ok) w.mesh_data.removed_at[t.value()] = TetMesh::kAlive;
+            },
+            [&] { w.mesh_data.removed_at[t.value()] = TetMesh::kAlive; }, 2);
         w.mesh_data.removed_at[t.value()] = TetMesh::kAlive;
+        preemption.note(m);
         accepted += ok ? 1 : 0;
         ++calls;
-        state.SetIterationTime(seconds_between(t0, t1));
+        state.SetIterationTime(m.seconds);
     }
     finish(state, w);
+    preemption.report(state);
     state.counters["accepted_fraction"] = calls ? static_cast<double>(accepted) / static_cast<double>(calls) : 0;
 }
 
@@ -391,24 +449,28 @@ void baseline_global(benchmark::State& state, const std::string& shape) {
 void baseline_local(benchmark::State& state, const std::string& shape) {
     Workload& w = workload(shape, state.range(0));
     MeshData scratch;
-    std::vector<char> kept;
+    std::vector<char> kept(64, 0);
     std::size_t accepted = 0, calls = 0;
-    batched(state, w.batches[static_cast<std::size_t>(Outcome::removable)],
-            [&](const std::vector<TetId>& batch) {
-                kept.resize(std::max(kept.size(), batch.size()));
-                const std::int32_t step = next_step();
-                const auto t0 = Clock::now();
-                for (std::size_t i = 0; i < batch.size(); ++i)
-                    kept[i] = remove_with_local_check(w.mesh, batch[i], step, scratch) ? 1 : 0;
-                const auto t1 = Clock::now();
-                for (std::size_t i = batch.size(); i-- > 0;)
-                    if (kept[i]) {
-                        ++accepted;
-                        w.mesh.restore(batch[i]);
-                    }
-                calls += batch.size();
-                return seconds_between(t0, t1);
-            });
+    const auto& batches = w.batches[static_cast<std::size_t>(Outcome::removable)];
+    for (const auto& b : batches) kept.resize(std::max(kept.size(), b.size()));
+    batched(
+        state, batches,
+        [&](const std::vector<TetId>& batch) {
+            const std::int32_t step = next_step();
+            for (std::size_t i = 0; i < batch.size(); ++i)
+                kept[i] = remove_with_local_check(w.mesh, batch[i], step, scratch) ? 1 : 0;
+        },
+        [&](const std::vector<TetId>& batch) {
+            for (std::size_t i = batch.size(); i-- > 0;)
+                if (kept[i]) {
+                    ++accepted;
+                    ++calls;
+                    w.mesh.restore(batch[i]);
+                    kept[i] = 0;
+                } else if (w.mesh.alive(batch[i])) {
+                    ++calls;
+                }
+        });
     finish(state, w);
     state.counters["accepted_fraction"] = calls ? static_cast<double>(accepted) / static_cast<double>(calls) : 0;
 }
@@ -416,15 +478,52 @@ void baseline_local(benchmark::State& state, const std::string& shape) {
 // Baseline (c), the floor: TetMesh::remove only (bookkeeping, no check), as SOFA carves.
 void baseline_floor(benchmark::State& state, const std::string& shape) {
     Workload& w = workload(shape, state.range(0));
-    batched(state, w.batches[static_cast<std::size_t>(Outcome::removable)],
-            [&](const std::vector<TetId>& batch) {
-                const std::int32_t step = next_step();
-                const auto t0 = Clock::now();
-                for (TetId t : batch) w.mesh.remove(t, step);
-                const auto t1 = Clock::now();
-                for (std::size_t i = batch.size(); i-- > 0;) w.mesh.restore(batch[i]);
-                return seconds_between(t0, t1);
-            });
+    std::vector<char> done;
+    const auto& batches = w.batches[static_cast<std::size_t>(Outcome::removable)];
+    for (const auto& b : batches) done.resize(std::max(done.size(), b.size()));
+    batched(
+        state, batches,
+        [&](const std::vector<TetId>& batch) {
+            const std::int32_t step = next_step();
+            for (std::size_t i = 0; i < batch.size(); ++i) {
+                w.mesh.remove(batch[i], step);
+                done[i] = 1;
+            }
+        },
+        [&](const std::vector<TetId>& batch) {
+            for (std::size_t i = batch.size(); i-- > 0;)
+                if (done[i]) {
+                    w.mesh.restore(batch[i]);
+                    done[i] = 0;
+                }
+        });
+    finish(state, w);
+}
+
+// Not a baseline of the issue but the lower bound of a correct removal of a removable tet:
+// the 3.3.1 test, then TetMesh::remove, with no Plan (shows what solve + apply_plan add).
+void test_then_remove(benchmark::State& state, const std::string& shape) {
+    Workload& w = workload(shape, state.range(0));
+    std::vector<char> done;
+    const auto& batches = w.batches[static_cast<std::size_t>(Outcome::removable)];
+    for (const auto& b : batches) done.resize(std::max(done.size(), b.size()));
+    batched(
+        state, batches,
+        [&](const std::vector<TetId>& batch) {
+            const std::int32_t step = next_step();
+            for (std::size_t i = 0; i < batch.size(); ++i)
+                if (is_removable(w.mesh, batch[i])) {
+                    w.mesh.remove(batch[i], step);
+                    done[i] = 1;
+                }
+        },
+        [&](const std::vector<TetId>& batch) {
+            for (std::size_t i = batch.size(); i-- > 0;)
+                if (done[i]) {
+                    w.mesh.restore(batch[i]);
+                    done[i] = 0;
+                }
+        });
     finish(state, w);
 }
 
@@ -535,6 +634,9 @@ void register_all(const Config& c) {
         }
         add_family("baseline_c_floor/" + shape, c, shape,
                    [shape](benchmark::State& s) { baseline_floor(s, shape); },
+                   has_batches(Outcome::removable), benchmark::kNanosecond, true);
+        add_family("test_then_remove/" + shape, c, shape,
+                   [shape](benchmark::State& s) { test_then_remove(s, shape); },
                    has_batches(Outcome::removable), benchmark::kNanosecond, true);
         add_family("baseline_b_local/" + shape, c, shape,
                    [shape](benchmark::State& s) { baseline_local(s, shape); },

@@ -99,9 +99,11 @@ class Run:
         self.context = d.get("context", {})
 
     def get(self, family, size, counter=None):
-        for suffix in ("/%d/manual_time" % size, "/%d/iterations:1/manual_time" % size, "/%d" % size):
-            name = family + suffix
-            if name in self.time:
+        if size is None:
+            return None
+        key = "%s/%d" % (family, size)
+        for name in self.time:
+            if name == key or name.startswith(key + "/"):
                 return self.time[name] if counter is None else self.counters[name].get(counter)
         return None
 
@@ -158,6 +160,9 @@ def table(path, out=sys.stdout):
         ("  ... / floor (c)", "<= 3x",
          lambda s, n: div(r.get("solve_apply/removable/" + s, n), r.get("baseline_c_floor/" + s, n)),
          "x", lambda v: v <= 3),
+        ("  (3.3.1 test + remove, no Plan) / floor (c)", "",
+         lambda s, n: div(r.get("test_then_remove/" + s, n), r.get("baseline_c_floor/" + s, n)),
+         "x", None),
         ("solve+apply, resolved singular (median of attempts, full mode)", "<= 25 us",
          lambda s, n: r.get(lat % s, n, "singular_resolved_p50_us"), "us", lambda v: v <= 25),
         ("  ... paper mode", "<= 25 us",
@@ -216,9 +221,10 @@ def table(path, out=sys.stdout):
         out.write("| %s | %s |\n|---|%s\n" % (
             s, " | ".join(fmt(r.get("build/" + s, n, "tets") or n) + " tets" for n in sizes),
             "---|" * len(sizes)))
-        for o in outcomes + ["floor (c)", "local brute-force (b)", "global brute-force (a)",
+        for o in outcomes + ["floor (c)", "test + remove (no Plan)", "local brute-force (b)", "global brute-force (a)",
                              "single test (3.3.1)", "exact solver", "sim step", "sim step paper"]:
-            fam = {"floor (c)": "baseline_c_floor/", "local brute-force (b)": "baseline_b_local/",
+            fam = {"floor (c)": "baseline_c_floor/", "test + remove (no Plan)": "test_then_remove/",
+                   "local brute-force (b)": "baseline_b_local/",
                    "global brute-force (a)": "baseline_a_global/",
                    "single test (3.3.1)": "single_test/", "exact solver": "exact_solver/",
                    "sim step": "sim_step/", "sim step paper": "sim_step_paper/"}.get(o, "solve_apply/%s/" % o)
