@@ -52,7 +52,7 @@ SolverOptions solver_options_from_byte(std::uint8_t b) {
     o.restrict_to_target_vertices = (b & 8) == 0;
     o.max_path_depth = kDepths[(b >> 4) & 3];
     o.exact_bound = kBounds[(b >> 6) & 3];
-    o.exact_node_limit = 3000;  // enough for small sets, keeps a single input fast
+    o.exact_node_limit = 300;  // enough for small sets; an unresolvable tet stays cheap
     return o;
 }
 
