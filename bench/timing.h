@@ -58,7 +58,9 @@ struct Measurement {
 
 //! \brief Times work(); when the thread was preempted inside it, calls undo() and tries again,
 //! up to `tries` times; the last try falls back to the thread CPU time (which excludes the time
-//! the thread waited) if it was preempted too. undo() must restore exactly what work() changed.
+//! the thread waited) if it was preempted too. A region of more than a millisecond of CPU is
+//! preempted every time on a busy machine: it goes to CPU time at once. undo() must restore
+//! exactly what work() changed.
 template <class Work, class Undo>
 Measurement measure(Work&& work, Undo&& undo, int tries = 4) {
     Measurement m;
@@ -68,7 +70,7 @@ Measurement measure(Work&& work, Undo&& undo, int tries = 4) {
             m.seconds = r.seconds;
             return m;
         }
-        if (i + 1 >= tries) {
+        if (i + 1 >= tries || r.cpu_seconds > 1e-3) {
             m.seconds = r.cpu_seconds < r.seconds ? r.cpu_seconds : r.seconds;
             m.fell_back_to_cpu = true;
             return m;
