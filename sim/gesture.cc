@@ -57,8 +57,8 @@ bool is_builtin_gesture(const std::string& name) {
 
 namespace {
 
-//! Built-in gestures are sampled every 5 ms; the device interpolates in between.
-constexpr double kKeyframeSeconds = 0.005;
+//! Built-in gestures are sampled every 10 ms; the device interpolates in between.
+constexpr double kKeyframeSeconds = 0.010;
 
 //! Where the hand wants the tip: above (x, y), `depth` below where the shaft enters the surface.
 struct Aim {

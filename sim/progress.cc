@@ -7,9 +7,10 @@
 
 namespace cautery::sim {
 
-Progress::Progress(std::string label, std::size_t total)
+Progress::Progress(std::string label, std::size_t total, std::string unit)
     : label_(std::move(label)),
       total_(total),
+      unit_(std::move(unit)),
       enabled_(isatty(STDERR_FILENO) == 1),
       start_(std::chrono::steady_clock::now()),
       last_(start_) {}
@@ -30,10 +31,11 @@ void Progress::update(std::size_t done, std::size_t operations) {
     bar[kWidth] = '\0';
     const double s = std::chrono::duration<double>(now - start_).count();
     if (total_ > 0)
-        std::fprintf(stderr, "\r%s [%s] %3.0f%%  step %zu/%zu  %zu ops  %.0f s ", label_.c_str(), bar,
-                     100 * f, done, total_, operations, s);
+        std::fprintf(stderr, "\r%s [%s] %3.0f%%  %zu/%zu %s  %zu ops  %.0f s ", label_.c_str(), bar,
+                     100 * f, done, total_, unit_.c_str(), operations, s);
     else
-        std::fprintf(stderr, "\r%s step %zu  %zu ops  %.0f s ", label_.c_str(), done, operations, s);
+        std::fprintf(stderr, "\r%s %zu %s  %zu ops  %.0f s ", label_.c_str(), done, unit_.c_str(),
+                     operations, s);
     std::fflush(stderr);
     drawn_ = true;
 }

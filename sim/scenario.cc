@@ -164,7 +164,7 @@ RunSpec paper_scenario(std::size_t mesh, SolverMode solver, std::uint64_t seed) 
     s.seed = seed;
     s.solver = solver;
     s.max_operations = static_cast<std::size_t>(kPaperResults[mesh].operations);
-    s.steps = 400000;  // a cap; the operation count ends the run long before
+    s.steps = 300000;  // a cap (5 minutes of surgery); the operation count ends the run first
     if (s.shape == "liver9933") s.work_centre = gen::kLiverRefinedCentre;  // where it is refined
     return s;
 }

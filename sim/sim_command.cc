@@ -205,7 +205,8 @@ int run_paper(const SimArgs& a, std::ostream& out, std::ostream& err) {
             RunSpec spec = paper_scenario(i, mode, a.seed);
             spec.mesh_data = mesh;
             spec.validate = a.validate;
-            Progress progress("sim --paper " + spec.name + " " + to_string(mode), spec.max_operations);
+            Progress progress("sim --paper " + spec.name + " " + to_string(mode), spec.max_operations,
+                              "operations");
             RunResult r = run_spec(spec, [&](const Simulator& sim) {
                 progress.update(sim.log().operations.size(), sim.log().operations.size());
             });
