@@ -73,7 +73,9 @@ std::size_t Base64Decoder::feed(std::string_view text, std::string& out, bool& b
     // Room for everything `text` can hold (3 bytes per 4 characters, plus a pending block),
     // written through a pointer and trimmed at the end.
     const std::size_t base = out.size();
-    out.resize(base + text.size() / 4 * 3 + 3);
+    std::size_t room = text.size() / 4 * 3 + 3;
+    if (max_bytes >= base && max_bytes - base < room) room = max_bytes - base + 3;
+    out.resize(base + room);
     char* const begin = out.data();
     char* w = begin + base;
     std::size_t stop = text.size();

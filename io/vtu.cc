@@ -268,24 +268,35 @@ class VtuReader {
                 x_.fail(a.line, a.label() + " offset " + std::to_string(a.offset) +
                                     " is beyond the appended data");
             const std::string_view from = appended_.substr(static_cast<std::size_t>(a.offset));
+            std::size_t consumed = 0;  // bytes of the appended section this array takes
             if (appended_base64_) {
                 buffer_.clear();
                 io_detail::Base64Decoder dec;
                 bool bad = false;
-                std::size_t used = dec.feed(from, buffer_, bad, header_size_);
+                consumed = dec.feed(from, buffer_, bad, header_size_);
                 if (!bad && buffer_.size() >= header_size_) {
                     const std::uint64_t n =
                         io_detail::load_uint(buffer_.data(), header_size_, big_endian_);
                     if (n <= from.size())  // base64 never holds more bytes than characters
-                        dec.feed(from.substr(used), buffer_, bad,
-                                 header_size_ + static_cast<std::size_t>(n));
+                        consumed += dec.feed(from.substr(consumed), buffer_, bad,
+                                             header_size_ + static_cast<std::size_t>(n));
                 }
                 if (bad) x_.fail(appended_line_, "invalid base64 in appended data of " + a.label());
                 dec.finish(buffer_);
                 header_and_data = buffer_;
             } else {
                 header_and_data = from;
+                if (from.size() >= header_size_)
+                    consumed = header_size_ + static_cast<std::size_t>(std::min<std::uint64_t>(
+                                                  io_detail::load_uint(from.data(), header_size_,
+                                                                       big_endian_),
+                                                  from.size()));
             }
+            // Arrays of a valid file do not share bytes; refusing overlap keeps the work and
+            // the mesh linear in the size of the file.
+            appended_used_ += consumed;
+            if (appended_used_ > appended_.size())
+                x_.fail(a.line, a.label() + ": appended arrays overlap or overrun the data");
         }
         if (header_and_data.size() < header_size_)
             x_.fail(a.line, a.label() + " is shorter than its " +
@@ -350,11 +361,14 @@ class VtuReader {
         }
     }
 
-    std::size_t reserve_cap(const ArrayInfo& a, std::uint64_t count) const {
+    // A safe reserve() for `count` items of `per_item` values each: at least one byte of
+    // text or data per value.
+    std::size_t reserve_cap(const ArrayInfo& a, std::uint64_t count,
+                            std::uint64_t per_item = 1) const {
         std::uint64_t bytes = 0;
         for (const TextPiece& piece : a.text) bytes += piece.text.size();
         if (a.format == "appended") bytes = appended_.size();
-        return static_cast<std::size_t>(std::min(count, bytes / 2 + 1));
+        return static_cast<std::size_t>(std::min(count, bytes / per_item + 1));
     }
 
     // --- assembly ---------------------------------------------------------------------
@@ -371,7 +385,7 @@ class VtuReader {
             if (p.points.components != 3)
                 x_.fail(p.points.line, "Points must have 3 components, not " +
                                            std::to_string(p.points.components));
-            mesh.points.reserve(mesh.points.size() + reserve_cap(p.points, np));
+            mesh.points.reserve(mesh.points.size() + reserve_cap(p.points, np, 3));
             Point3 q;
             values<double>(p.points, 3 * np, [&](std::uint64_t i, double v, std::size_t) {
                 (i % 3 == 0 ? q.x : i % 3 == 1 ? q.y : q.z) = v;
@@ -451,6 +465,7 @@ class VtuReader {
     bool have_appended_ = false, appended_base64_ = false;
     std::string_view appended_;
     std::size_t appended_line_ = 0;
+    std::size_t appended_used_ = 0;  // bytes of appended_ taken by arrays so far
     bool any_binary_ = false, any_removed_ = false;
     std::vector<std::int32_t> removed_;  // per tet, across pieces
     std::string buffer_;                 // decoded base64

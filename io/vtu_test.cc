@@ -220,5 +220,23 @@ TEST(VtuErrors, MissingPiecesAndArrays) {
                            5, "refers to appended data, but there is no <AppendedData>"));
 }
 
+TEST(VtuErrors, AppendedArraysMayNotShareData) {
+    // Three pieces whose points all sit at offset 0 of the same 28 appended bytes.
+    std::string piece =
+        "<Piece NumberOfPoints=\"1\" NumberOfCells=\"0\"><Points><DataArray type=\"Float64\" "
+        "NumberOfComponents=\"3\" format=\"appended\" offset=\"0\"/></Points></Piece>\n";
+    std::string text = "<VTKFile type=\"UnstructuredGrid\" byte_order=\"LittleEndian\">\n"
+                       "<UnstructuredGrid>\n" +
+                       piece + piece + piece +
+                       "</UnstructuredGrid>\n<AppendedData encoding=\"raw\">_";
+    text += std::string("\x18\0\0\0", 4) + std::string(24, '\0') + "</AppendedData></VTKFile>";
+    const ReadResult one = read_vtu(text.substr(0, text.find(piece) + piece.size()) +
+                                        text.substr(text.find("</UnstructuredGrid>")),
+                                    "one.vtu");
+    EXPECT_EQ(one.mesh.points.size(), 1u);
+    EXPECT_EQ(one.format, "vtu-binary");
+    EXPECT_TRUE(fails_with(reading(text), 4, "appended arrays overlap or overrun the data"));
+}
+
 }  // namespace
 }  // namespace cautery
