@@ -9,6 +9,7 @@
 #include <new>
 #include <random>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "io/mesh_io.h"
@@ -128,12 +129,12 @@ TEST(Robustness, EveryPrefix) {
 }
 
 std::string mutate(std::string t, std::mt19937_64& rng) {
-    static const char* const kTokens[] = {
+    static constexpr std::string_view kTokens[] = {
         " 4294967295 ", " -1 ", " 99999999999999999999 ", " 1e308 ", " nan ", "\n", "\r\n",
         " 0 ", "$EndNodes\n", "$Elements\n", "<", ">", "\"", "=", "&#x110000;", "AAAA", "====",
         "</DataArray>", "<DataArray type=\"Int64\" Name=\"offsets\" format=\"binary\">",
         " 18446744073709551615 ", " 2147483648 ", " 4000000000 ", "#", "End\n", "CELLS 9 9\n",
-        std::string("\0\0\0\x7f", 4).c_str(), "\xff\xff\xff\xff", " 10 ", " 4 "};
+        std::string_view("\0\0\0\x7f", 4), "\xff\xff\xff\xff", " 10 ", " 4 "};
     const int ops = 1 + static_cast<int>(rng() % 3);
     for (int k = 0; k < ops; ++k) {
         const std::size_t pos = t.empty() ? 0 : rng() % (t.size() + 1);
@@ -145,7 +146,7 @@ std::string mutate(std::string t, std::mt19937_64& rng) {
                 t.erase(pos, 1 + rng() % 8);
                 break;
             case 2:
-                t.insert(pos, kTokens[rng() % std::size(kTokens)]);
+                t.insert(pos, std::string(kTokens[rng() % std::size(kTokens)]));
                 break;
             case 3: {
                 const std::size_t len = rng() % 32;
