@@ -43,7 +43,7 @@ inline rc::Gen<MeshSpec> gen_mesh_spec() {
         },
         choice(0, 10), rc::gen::inRange(1, 5), rc::gen::inRange(1, 5), rc::gen::inRange(1, 4),
         choice(0, static_cast<int>(kShapes.size())),
-        rc::gen::inRange(0, static_cast<int>(kTargets.size())), choice(0, 4),
+        rc::gen::scale(1.6, rc::gen::inRange(0, static_cast<int>(kTargets.size()))), choice(0, 4),
         rc::gen::inRange(0, static_cast<int>(std::size(kReferenceFiles))));
 }
 
@@ -53,7 +53,8 @@ inline rc::Gen<CarveSpec> gen_carve_spec() {
             return CarveSpec{kCarveSteps[static_cast<std::size_t>(steps)],
                              static_cast<std::uint64_t>(seed), static_cast<CarveSpec::Style>(style)};
         },
-        rc::gen::inRange(0, static_cast<int>(kCarveSteps.size())), choice(0, 4), choice(0, 3));
+        rc::gen::scale(1.6, rc::gen::inRange(0, static_cast<int>(kCarveSteps.size()))), choice(0, 4),
+        choice(0, 3));
 }
 
 //! \brief One pick; undo only when `with_undo`.
@@ -104,6 +105,18 @@ inline rc::Gen<SolverOptions> gen_paper_options() {
         choice(0, 10), rc::gen::arbitrary<bool>());
 }
 
+//! Targets for the solver properties: mostly singular tets, so the heuristics run.
+inline std::vector<Pick> solver_targets(std::size_t n) {
+    return *rc::gen::container<std::vector<Pick>>(
+                n, rc::gen::apply(
+                       [](bool any, std::uint32_t a, std::uint32_t b) {
+                           return any ? Pick::tool(a, b) : Pick::singular(a, b);
+                       },
+                       rc::gen::weightedElement<bool>({{4, false}, {1, true}}),
+                       any_u32(), any_u32()))
+                .as("targets");
+}
+
 //! \brief A base mesh, its pre-carving, a property's own picks and options.
 struct Scenario {
     MeshSpec mesh;
@@ -124,7 +137,7 @@ inline void showValue(const Scenario& s, std::ostream& os) {
        << "c.run(std::vector<Pick>" << picks_code(s.picks) << ", " << to_code(s.options) << ");\n";
 }
 
-inline rc::Gen<Scenario> gen_scenario(bool with_undo = false) {
+inline rc::Gen<Scenario> gen_scenario(bool with_undo = true) {
     return rc::gen::build<Scenario>(
         rc::gen::set(&Scenario::mesh, gen_mesh_spec()),
         rc::gen::set(&Scenario::carve, gen_carve_spec()),

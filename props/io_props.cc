@@ -88,7 +88,7 @@ void expect_same(const MeshData& want, const ReadResult& got, const Format& f) {
                            std::to_string(want.tets.size()) + " tets: " + why);
 }
 
-CAUTERY_PROP(RoundTrip, EveryWriterWithItsReader, 40, ()) {
+CAUTERY_PROP(RoundTrip, EveryWriterWithItsReader, 80, ()) {
     const Scenario s = *gen_scenario().as("scenario");
     const MeshData d = mesh_to_write(s);
     for (const Format& f : formats()) {

@@ -21,19 +21,6 @@ const char* mesh_kind(const MeshSpec& s) {
     return "?";
 }
 
-CAUTERY_PROP(Manifold, AfterEveryPlan, 80, ()) {
-    const Scenario s = *gen_scenario().as("scenario");
-    const Carver c = play(s);
-    c.check_all();
-    // What ran: the strategies of the scenario's own steps, and the kinds of base mesh.
-    for (const StepRecord& r : c.log())
-        if (!r.undo) count("strategies of the checked steps", to_string(r.plan.strategy));
-    count("base meshes", mesh_kind(s.mesh));
-    count("alive tets at the end", c.mesh().num_alive_tets() < 100    ? "< 100"
-                                   : c.mesh().num_alive_tets() < 1000 ? "100..999"
-                                                                      : ">= 1000");
-}
-
 //! apply_plan must refuse `bad` and leave the mesh exactly as it was.
 void expect_refused(TetMesh& mesh, const Plan& bad, std::int32_t step, const std::string& what) {
     const TetMesh before = mesh;
@@ -43,7 +30,7 @@ void expect_refused(TetMesh& mesh, const Plan& bad, std::int32_t step, const std
                            (applied ? "returned true" : "returned false but changed the mesh"));
 }
 
-CAUTERY_PROP(Plans, AllOrNothing, 60, ()) {
+CAUTERY_PROP(Plans, AllOrNothing, 100, ()) {
     const Scenario s = *gen_scenario().as("scenario");
     Carver c = play(s);
     const auto picks = *rc::gen::container<std::vector<Pick>>(6, gen_pick(false)).as("targets");
@@ -102,6 +89,19 @@ CAUTERY_PROP(Plans, AllOrNothing, 60, ()) {
                                    std::to_string(want));
         }
     }
+}
+
+CAUTERY_PROP(Manifold, AfterEveryPlan, 80, ()) {
+    const Scenario s = *gen_scenario().as("scenario");
+    const Carver c = play(s);
+    c.check_all();
+    // What ran: the strategies of the scenario's own steps, and the kinds of base mesh.
+    for (const StepRecord& r : c.log())
+        if (!r.undo) count("strategies of the checked steps", to_string(r.plan.strategy));
+    count("base meshes", mesh_kind(s.mesh));
+    count("alive tets at the end", c.mesh().num_alive_tets() < 100    ? "< 100"
+                                   : c.mesh().num_alive_tets() < 1000 ? "100..999"
+                                                                      : ">= 1000");
 }
 
 }  // namespace

@@ -100,7 +100,7 @@ Ids random_set(Carver& c) {
     return set;
 }
 
-CAUTERY_PROP(Removability, SetTestMatchesBruteForce, 60, ()) {
+CAUTERY_PROP(Removability, SetTestMatchesBruteForce, 150, ()) {
     const Scenario s = *gen_scenario().as("scenario");
     Carver c = play(s);
     const int sets = *choice(1, 8).as("sets");
@@ -139,7 +139,7 @@ CAUTERY_PROP(Removability, SetTestMatchesBruteForce, 60, ()) {
     }
 }
 
-CAUTERY_PROP(Classification, NamesWhatBreaks, 60, ()) {
+CAUTERY_PROP(Classification, NamesWhatBreaks, 120, ()) {
     const Scenario s = *gen_scenario().as("scenario");
     Carver c = play(s);
     const ReferenceMesh& m = c.model();

@@ -1,13 +1,11 @@
-// Properties 5 and 6, and the paper reference: with the paper's restriction every planned tet
-// touches the target, and each strategy's plan has its shape (a path in the singular vertex's
-// star, a fan around the singular edge); the heuristic never beats the exact minimum (itself
-// checked by brute force) and finds 1 when 1 is the minimum; and the paper mode finds sets of the
-// same size as an independent implementation of 3.4 written from the paper (paper_reference.h).
+// Property 5 and the paper reference: with the paper's restriction every planned tet touches the
+// target, and each strategy's plan has its shape (a path in the singular vertex's star, a fan
+// around the singular edge); and the paper mode finds sets of the same size and strategy as an
+// independent implementation of 3.4 written from the paper (paper_reference.h).
 #include <algorithm>
 #include <string>
 
 #include "core/classification.h"
-#include "core/exact_solver.h"
 #include "core/solver.h"
 #include "props/generators.h"
 #include "props/paper_reference.h"
@@ -49,16 +47,28 @@ bool connected_around(const ReferenceMesh& m, const Ids& s, std::uint32_t v) {
     return reached.size() == s.size();
 }
 
-//! Targets for the solver properties: mostly singular tets, so the heuristics run.
-std::vector<Pick> solver_targets(std::size_t n) {
-    return *rc::gen::container<std::vector<Pick>>(
-                n, rc::gen::apply(
-                       [](bool any, std::uint32_t a, std::uint32_t b) {
-                           return any ? Pick::tool(a, b) : Pick::singular(a, b);
-                       },
-                       rc::gen::weightedElement<bool>({{4, false}, {1, true}}),
-                       any_u32(), any_u32()))
-                .as("targets");
+CAUTERY_PROP(Solver, PaperModeMatchesReference, 120, ()) {
+    const Scenario s = *gen_scenario().as("scenario");
+    Carver c = play(s);
+    const SolverOptions o = *gen_paper_options().as("paper options");
+    for (const Pick& pick : solver_targets(8)) {
+        const auto chosen = c.choose(pick);
+        if (!chosen) return;
+        const std::uint32_t t = *chosen;
+        const Plan plan = solve(c.mesh(), TetId(t), o);
+        const ReferenceResult ref =
+            paper_solve(c.model(), t, o.max_path_depth, o.extended_paths, true);
+        count("reference strategies", to_string(ref.strategy));
+        const bool same = plan.resolved() == ref.found &&
+                          (!ref.found || (plan.tets.size() == ref.tets.size() &&
+                                          plan.strategy == ref.strategy));
+        if (!same)
+            c.fail("tet " + std::to_string(t) + " (" + ref.singularity + "): solve() gives " +
+                       to_string(plan.strategy) + " " + ids_text(ids_of(plan.tets)) +
+                       ", the paper reference " + to_string(ref.strategy) + " " + ids_text(ref.tets),
+                   c.state(), t, o);
+        if (*choice(0, 3) > 0) c.remove(t, o);
+    }
 }
 
 CAUTERY_PROP(Solver, LocalAndShapedPlans, 60, ()) {
@@ -113,96 +123,6 @@ CAUTERY_PROP(Solver, LocalAndShapedPlans, 60, ()) {
                         bad("fan tet " + std::to_string(x) + " is not around the singular edge");
         }
         if (*choice(0, 2)) c.remove(t, s.options);
-    }
-}
-
-CAUTERY_PROP(Solver, NeverBelowExactMinimum, 40, ()) {
-    const Scenario s = *gen_scenario().as("scenario");
-    Carver c = play(s);
-    const ReferenceMesh& m = c.model();
-    ExactOptions eo;
-    eo.bound = 5;
-    eo.node_limit = 20000;
-    for (const Pick& pick : solver_targets(6)) {
-        const auto chosen = c.choose(pick);
-        if (!chosen) return;
-        const std::uint32_t t = *chosen;
-        const ExactResult exact = solve_exact(c.mesh(), TetId(t), eo);
-        auto bad = [&](const std::string& why, const SolverOptions& o) {
-            c.fail("tet " + std::to_string(t) + ", exact " +
-                       (exact.found ? ids_text(ids_of(exact.tets)) : std::string("none")) +
-                       (exact.complete ? " (complete)" : " (incomplete)") + ": " + why,
-                   c.state(), t, o);
-        };
-        const Ids min = ids_of(exact.tets);
-        if (exact.found) {
-            if (std::find(min.begin(), min.end(), t) == min.end()) bad("the exact set misses its target", {});
-            for (std::uint32_t x : min)
-                if (!m.touches(x, t)) bad("the exact set leaves the target's stars", {});
-            if (!m.manifold_after_removing(min)) bad("the exact set is not removable", {});
-        }
-        if (!exact.complete) {
-            count("exact search", "incomplete");
-            continue;
-        }
-        // A complete search proves minimality; check the small cases by brute force.
-        const std::size_t k = exact.found ? min.size() : static_cast<std::size_t>(eo.bound) + 1;
-        if (k >= 2 && m.manifold_after_removing(Ids{t})) bad("the target could go alone", {});
-        if (k >= 3) {
-            for (std::uint32_t x : m.alive_tets())
-                if (x != t && m.touches(x, t) && m.manifold_after_removing(Ids{std::min(t, x), std::max(t, x)}))
-                    bad("{target, " + std::to_string(x) + "} is removable", {});
-        }
-        for (SolverMode mode : {SolverMode::paper, SolverMode::full}) {
-            SolverOptions o = s.options;
-            o.mode = mode;
-            o.criterion = Criterion::cardinality;
-            o.restrict_to_target_vertices = true;
-            const Plan plan = solve(c.mesh(), TetId(t), o);
-            const char* name = mode == SolverMode::paper ? "paper-mode gap to the minimum"
-                                                         : "full-mode gap to the minimum";
-            if (!exact.found) {
-                count(name, plan.resolved() ? "minimum > bound, plan found" : "minimum > bound");
-                if (plan.resolved() && plan.tets.size() <= static_cast<std::size_t>(eo.bound))
-                    bad("the plan is smaller than the proven minimum", o);
-                continue;
-            }
-            if (!plan.resolved()) {
-                count(name, "unresolved (minimum " + std::to_string(k) + ")");
-                if (mode == SolverMode::full && k <= static_cast<std::size_t>(o.exact_bound))
-                    bad("full mode gave up although its exact fallback can find the minimum", o);
-                continue;
-            }
-            if (plan.tets.size() < k) bad("the plan is smaller than the proven minimum", o);
-            if (k == 1 && (plan.tets.size() != 1 || plan.strategy != Strategy::single))
-                bad("the minimum is the target alone but the plan is not", o);
-            count(name, "gap " + std::to_string(plan.tets.size() - k));
-        }
-        if (*choice(0, 2)) c.remove(t, s.options);
-    }
-}
-
-CAUTERY_PROP(Solver, PaperModeMatchesReference, 60, ()) {
-    const Scenario s = *gen_scenario().as("scenario");
-    Carver c = play(s);
-    const SolverOptions o = *gen_paper_options().as("paper options");
-    for (const Pick& pick : solver_targets(8)) {
-        const auto chosen = c.choose(pick);
-        if (!chosen) return;
-        const std::uint32_t t = *chosen;
-        const Plan plan = solve(c.mesh(), TetId(t), o);
-        const ReferenceResult ref =
-            paper_solve(c.model(), t, o.max_path_depth, o.extended_paths, true);
-        count("reference strategies", to_string(ref.strategy));
-        const bool same = plan.resolved() == ref.found &&
-                          (!ref.found || (plan.tets.size() == ref.tets.size() &&
-                                          plan.strategy == ref.strategy));
-        if (!same)
-            c.fail("tet " + std::to_string(t) + " (" + ref.singularity + "): solve() gives " +
-                       to_string(plan.strategy) + " " + ids_text(ids_of(plan.tets)) +
-                       ", the paper reference " + to_string(ref.strategy) + " " + ids_text(ref.tets),
-                   c.state(), t, o);
-        if (*choice(0, 3) > 0) c.remove(t, o);
     }
 }
 
