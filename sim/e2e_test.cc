@@ -309,6 +309,7 @@ TEST(Command, BadInputGivesAClearErrorAndNonZeroExit) {
         {{"--shape", "cube", "--save", (dir / "out.stl").string()}, 2, "use .vtk or .vtu"},
         {{"--shape", "cube", "--report", (dir / "no/such/dir/r.json").string()}, 2, "does not exist"},
         {{"--shape", "cube", "--solver", "fast"}, 2, "--solver must be full or paper"},
+        {{"--shape", "cube", "--steps", "1000000000000"}, 2, "--steps is above the limit"},
         {{"--paper", "--shape", "cube"}, 2, "--paper runs the paper's own setup"},
     };
     for (const Case& c : cases) {

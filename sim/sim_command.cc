@@ -23,6 +23,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
+constexpr std::size_t kMaxSteps = 100'000'000;
+
 std::string extension(const std::string& path) {
     std::string ext = fs::path(path).extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -55,6 +57,10 @@ void check_args(const SimArgs& a) {
     if (!a.solver.empty() && a.solver != "full" && a.solver != "paper")
         throw InputError("--solver must be full or paper (got '" + a.solver + "')", kExitBadInput);
     if (a.frame_every == 0) throw InputError("--frame-every must be at least 1", kExitBadInput);
+    if (a.steps > kMaxSteps)
+        throw InputError("--steps is above the limit of " + std::to_string(kMaxSteps) +
+                             " (28 hours of surgery at 1 kHz)",
+                         kExitBadInput);
     if (!(a.noise >= 0) || !std::isfinite(a.noise))
         throw InputError("--noise must be a non-negative number of encoder counts", kExitBadInput);
     if (a.tets > gen::kMaxTargetTets)

@@ -54,6 +54,8 @@ struct SpatialIndex::Impl {
         for (std::uint32_t i = 0; i < mesh.num_tets(); ++i)
             if (mesh.alive(TetId(i))) keys.push_back(i);
         alive_at_build = keys.size();
+        tree.reset();
+        if (keys.empty()) return;  // CGAL's tree must not be built empty: no tree, no hits
         tree = std::make_unique<Tree>(keys.begin(), keys.end(), Tree::Splitter(),
                                       Traits(CentroidMap{&centroids}));
         tree->build();
@@ -86,7 +88,7 @@ void SpatialIndex::maybe_rebuild() {
 std::vector<TetHit> SpatialIndex::within(const Point3& p, double radius) {
     maybe_rebuild();
     std::vector<TetHit> hits;
-    if (!(radius > 0)) return hits;
+    if (!(radius > 0) || !impl_->tree) return hits;
     std::vector<std::uint32_t> found;
     // A slightly larger sphere, then the exact filter in double: the boundary is ours to define.
     const Sphere query(CPoint(p.x, p.y, p.z), radius * (1 + 1e-9), 0.0, impl_->tree->traits());
@@ -107,7 +109,7 @@ std::vector<TetHit> SpatialIndex::within(const Point3& p, double radius) {
 
 TetHit SpatialIndex::nearest(const Point3& p) {
     maybe_rebuild();
-    if (mesh_.num_alive_tets() == 0 || impl_->keys.empty()) return {kNoTet, 0};
+    if (mesh_.num_alive_tets() == 0 || !impl_->tree) return {kNoTet, 0};
     Incremental search(*impl_->tree, CPoint(p.x, p.y, p.z), 0.0, true,
                        Distance(CentroidMap{&impl_->centroids}));
     for (auto it = search.begin(); it != search.end(); ++it) {

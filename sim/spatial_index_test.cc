@@ -60,6 +60,16 @@ TEST(SpatialIndex, MatchesBruteForceWhileTetsDie) {
     EXPECT_GT(index.rebuilds(), 0u) << "after " << rounds << " rounds";
 }
 
+TEST(SpatialIndex, FindsNothingOnceEveryTetIsGone) {
+    TetMesh mesh = TetMesh::build(testkit::grid_mesh(1, 1, 1));
+    SpatialIndex index(mesh);
+    EXPECT_EQ(index.within({0.5, 0.5, 0.5}, 1.0).size(), 6u);
+    for (std::uint32_t i = 0; i < mesh.num_tets(); ++i) mesh.remove(TetId(i), 0);
+    EXPECT_TRUE(index.within({0.5, 0.5, 0.5}, 1.0).empty());  // rebuilt lazily, empty
+    EXPECT_FALSE(index.nearest({0.5, 0.5, 0.5}).tet.valid());
+    EXPECT_FALSE(tissue_contact(mesh, index, {0.5, 0.5, 0.5}, {0, 0, -1}).tet.valid());
+}
+
 TEST(TissueContact, DepthIsTheShaftLengthBelowTheSurface) {
     // A 4x4x3 box: the top is z = 3. A shaft coming straight down.
     TetMesh mesh = TetMesh::build(testkit::grid_mesh(4, 4, 3));

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -57,8 +58,13 @@ void plot_surface_png(const TetMesh& mesh, const std::string& png_path, const st
             const bool exposed = mesh.raw_neighbor(t, f).valid();
             std::string& out = exposed ? cut : original;
             (exposed ? n_cut : n_original) += 1;
-            for (int k = 0; k < 3; ++k) {
-                const Point3& p = mesh.point(mesh.vertex(t, kFaceVertices[f][k]));
+            // Outward orientation (away from the tet's fourth corner), so that gnuplot's
+            // lighting shades every face the same way round.
+            std::array<Point3, 3> tri;
+            for (int k = 0; k < 3; ++k) tri[k] = mesh.point(mesh.vertex(t, kFaceVertices[f][k]));
+            if (dot(cross(tri[1] - tri[0], tri[2] - tri[0]), mesh.point(mesh.vertex(t, f)) - tri[0]) > 0)
+                std::swap(tri[1], tri[2]);
+            for (const Point3& p : tri) {
                 append(out, p.x);
                 out += ' ';
                 append(out, p.y);
@@ -87,7 +93,7 @@ void plot_surface_png(const TetMesh& mesh, const std::string& png_path, const st
           << "set output " << quoted(png_path) << "\n"
           << "set title " << quoted(title) << " noenhanced\n"
           << "set view 55, 30, 1.6\nset view equal xyz\nunset border\nunset tics\nunset key\n"
-          << "set pm3d depthorder border lc rgb '#505050' lw 0.2\n"
+          << "set pm3d depthorder border lc rgb '#9a928a' lw 0.1\n"
           << "set pm3d lighting primary 0.45 specular 0.15\n"
           << "splot " << quoted(data.string())
           << " index 0 with polygons fs solid 1.0 fc rgb '#c8c0b8'";
