@@ -24,7 +24,10 @@ struct SolverOptions {
     bool restrict_to_target_vertices = true; //!< 3.4: every planned tet contains a vertex of T
     bool extended_paths = true;              //!< 3.4.2: the extended-path heuristic
     int exact_bound = 6;                     //!< exact solver: largest set size searched
-    std::size_t exact_node_limit = 200000;   //!< exact solver: search nodes before giving up
+    //! Exact fallback: search nodes before giving up. Every success seen on carved grids took
+    //! <= 4334 nodes, while a fruitless search runs to the limit, so a failure costs ~the limit
+    //! (about 1 us a node): 5000 keeps the haptic step bounded.
+    std::size_t exact_node_limit = 5000;
 };
 
 //! \pre mesh is manifold and mesh.alive(target).
