@@ -690,6 +690,7 @@ std::size_t default_target(const std::string& shape) { return find_shape(shape).
 
 MeshData generate(const std::string& shape, std::size_t target_tets, std::uint64_t seed) {
     const ShapeInfo& info = find_shape(shape);
+    const std::lock_guard<std::recursive_mutex> hold(detail::generation_lock());  // see there
     if (target_tets > kMaxTargetTets)
         throw std::invalid_argument("target of " + std::to_string(target_tets) + " tets for '" + shape +
                                     "' is out of range (1.." + std::to_string(kMaxTargetTets) +

@@ -10,8 +10,12 @@
 // same build. The seed only perturbs the input: it moves the surface sample points of the
 // analytic shapes within their faces (up to 0.2 of a sample step; flat faces stay exactly flat),
 // places a few seeded points inside the liver (its surface is fixed), and draws the point cloud
-// of "points". TetGen itself is deterministic. Each TetGen run happens in a forked child process (Debian's TetGen 1.5.0 crashes
-// on its own error path), so calls are thread-safe and a TetGen failure is a std::runtime_error.
+// of "points". TetGen itself is deterministic.
+//
+// Each TetGen run happens in a forked child process (Debian's TetGen 1.5.0 crashes on its own
+// error path), so a TetGen failure is a std::runtime_error, never an exit or a crash. Calls are
+// thread-safe and serialized by one process-wide lock (a child forked while another thread
+// allocates can deadlock under the sanitizers' allocators; see detail::generation_lock()).
 #pragma once
 
 #include <array>

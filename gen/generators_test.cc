@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <tuple>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "core/conformal_validator.h"
@@ -479,12 +480,27 @@ TEST(Generators, TetGenFailureIsARuntimeError) {
         (void)detail::run_tetgen(plc, "pQ");
         FAIL() << "no exception";
     } catch (const std::runtime_error& e) {
-        EXPECT_NE(std::string(e.what()).find("TetGen"), std::string::npos) << e.what();
+        const std::string what = e.what();
+        EXPECT_NE(what.find("TetGen"), std::string::npos) << what;
+        EXPECT_NE(what.find("it said: "), std::string::npos) << what;  // TetGen's own words
     }
     // And the runner still works afterwards.
     plc.points.resize(8);
     plc.facets.resize(6);
     EXPECT_EQ(detail::run_tetgen(plc, "pQ").points.size(), 8u);
+}
+
+// Concurrent calls are safe (serialized) and give the same meshes as serial ones.
+TEST(Generators, ConcurrentCallsAgreeWithSerialOnes) {
+    const std::vector<std::pair<std::string, std::size_t>> jobs = {
+        {"cube", 1000}, {"torus", 1000}, {"sheet", 1000}, {"points", 1000}};
+    std::vector<MeshData> results(jobs.size());
+    std::vector<std::thread> threads;
+    for (std::size_t i = 0; i < jobs.size(); ++i)
+        threads.emplace_back([&, i] { results[i] = generate(jobs[i].first, jobs[i].second, 1); });
+    for (auto& t : threads) t.join();
+    for (std::size_t i = 0; i < jobs.size(); ++i)
+        EXPECT_TRUE(results[i] == cached(jobs[i].first, jobs[i].second, 1)) << jobs[i].first;
 }
 
 // The compiled-in surface is the boundary of data/meshes/liver.msh, as data/liver/ keeps it.

@@ -1,9 +1,11 @@
 #include "gen/tetgen_runner.h"
 
+#include <fcntl.h>
 #include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -113,11 +115,92 @@ MeshData to_mesh(const tetgenio& out) {
     return mesh;
 }
 
+// The Debian build of TetGen 1.5.0 cannot fail safely in-process: on an error it frees its memory
+// pools in terminatetetgen() and again while unwinding, so the process dies (SIGSEGV) before the
+// thrown int reaches any catch; a failed internal assert() aborts. So TetGen runs in a forked
+// child, which sends the mesh (or its error code) back through a pipe; whatever TetGen prints
+// comes back through a second pipe, for the error message.
+struct ChildResult {
+    bool waited = false;  // false if the host ignores SIGCHLD (the child was reaped for us)
+    int status = 0;
+    std::string data, text;
+};
+
+ChildResult run_child(const std::string& switches, tetgenio& in, tetgenio* background) {
+    tetgenio out;
+    ChildResult r;
+    int data_pipe[2], text_pipe[2];
+    if (pipe(data_pipe) != 0) throw std::runtime_error("TetGen runner: pipe() failed");
+    if (pipe(text_pipe) != 0) {
+        close(data_pipe[0]);
+        close(data_pipe[1]);
+        throw std::runtime_error("TetGen runner: pipe() failed");
+    }
+    std::fflush(stdout);
+    std::fflush(stderr);
+    const pid_t pid = fork();
+    if (pid < 0) {
+        for (int fd : {data_pipe[0], data_pipe[1], text_pipe[0], text_pipe[1]}) close(fd);
+        throw std::runtime_error("TetGen runner: fork() failed");
+    }
+    if (pid == 0) {  // child: never returns, never runs the parent's exit handlers
+        // Keep only our pipes: a child must not hold the write ends of pipes that other threads
+        // are waiting on (they would see no end of file until this child is gone).
+        constexpr int kDataFd = 3;
+        const int data_fd = fcntl(data_pipe[1], F_DUPFD, kDataFd + 1);  // out of the way first
+        dup2(text_pipe[1], STDOUT_FILENO);
+        dup2(text_pipe[1], STDERR_FILENO);
+        dup2(data_fd, kDataFd);
+        close_range(kDataFd + 1, ~0U, 0);
+        data_pipe[1] = kDataFd;
+        std::setvbuf(stdout, nullptr, _IONBF, 0);  // TetGen's last words must survive a crash
+        std::int64_t header[3] = {0, 0, 0};
+        MeshData mesh;
+        try {
+            std::string sw = switches;  // tetrahedralize() wants a mutable C string
+            tetrahedralize(sw.data(), &in, &out, nullptr, background);
+            mesh = to_mesh(out);
+            header[1] = static_cast<std::int64_t>(mesh.points.size());
+            header[2] = static_cast<std::int64_t>(mesh.tets.size());
+        } catch (int code) {  // what the library build throws (when it survives its own cleanup)
+            header[0] = code == 0 ? -1 : code;
+        } catch (const std::exception& e) {
+            std::printf("%s\n", e.what());
+            header[0] = 2;
+        }
+        std::fflush(stdout);
+        bool ok = write_all(data_pipe[1], header, sizeof header);
+        if (ok && header[0] == 0) {
+            ok = write_all(data_pipe[1], mesh.points.data(), mesh.points.size() * sizeof(Point3)) &&
+                 write_all(data_pipe[1], mesh.tets.data(), mesh.tets.size() * sizeof(mesh.tets[0]));
+        }
+        _exit(ok ? 0 : 3);
+    }
+    close(data_pipe[1]);
+    close(text_pipe[1]);
+    drain(data_pipe[0], text_pipe[0], r.data, r.text);
+    close(data_pipe[0]);
+    close(text_pipe[0]);
+    for (;;) {
+        if (waitpid(pid, &r.status, 0) == pid) {
+            r.waited = true;
+            break;
+        }
+        if (errno != EINTR) break;  // ECHILD: SIGCHLD ignored by the host, child reaped already
+    }
+    return r;
+}
+
 }  // namespace
 
+std::recursive_mutex& generation_lock() {
+    static std::recursive_mutex lock;
+    return lock;
+}
+
 MeshData run_tetgen(const Plc& plc, const std::string& switches, const SizeField* background) {
+    const std::lock_guard<std::recursive_mutex> hold(generation_lock());
     tetgenio in;
-    tetgenio out;
     tetgenio bg;
     in.firstnumber = 0;
     fill_points(in, plc.points);
@@ -151,71 +234,22 @@ MeshData run_tetgen(const Plc& plc, const std::string& switches, const SizeField
         for (std::size_t i = 0; i < background->sizes.size(); ++i) bg.pointmtrlist[i] = background->sizes[i];
     }
 
-    // The Debian build of TetGen 1.5.0 cannot fail safely in-process: on an error it frees its
-    // memory pools in terminatetetgen() and again while unwinding, so the process dies (SIGSEGV)
-    // before the thrown int reaches any catch; a failed internal assert() aborts. So TetGen runs in
-    // a forked child, which sends the mesh (or its error code) back through a pipe, and whatever
-    // TetGen prints comes back through a second pipe for the error message.
-    int data_pipe[2], text_pipe[2];
-    if (pipe(data_pipe) != 0) throw std::runtime_error("TetGen runner: pipe() failed");
-    if (pipe(text_pipe) != 0) {
-        close(data_pipe[0]);
-        close(data_pipe[1]);
-        throw std::runtime_error("TetGen runner: pipe() failed");
-    }
-    std::fflush(stdout);
-    std::fflush(stderr);
-    const pid_t pid = fork();
-    if (pid < 0) {
-        for (int fd : {data_pipe[0], data_pipe[1], text_pipe[0], text_pipe[1]}) close(fd);
-        throw std::runtime_error("TetGen runner: fork() failed");
-    }
-    if (pid == 0) {  // child: never returns, never runs the parent's exit handlers
-        close(data_pipe[0]);
-        close(text_pipe[0]);
-        dup2(text_pipe[1], STDOUT_FILENO);
-        dup2(text_pipe[1], STDERR_FILENO);
-        close(text_pipe[1]);
-        std::int64_t header[3] = {0, 0, 0};
-        MeshData mesh;
-        try {
-            std::string sw = switches;  // tetrahedralize() wants a mutable C string
-            tetrahedralize(sw.data(), &in, &out, nullptr, background != nullptr ? &bg : nullptr);
-            mesh = to_mesh(out);
-            header[1] = static_cast<std::int64_t>(mesh.points.size());
-            header[2] = static_cast<std::int64_t>(mesh.tets.size());
-        } catch (int code) {  // what the library build throws (when it survives its own cleanup)
-            header[0] = code == 0 ? -1 : code;
-        } catch (const std::exception& e) {
-            std::printf("%s\n", e.what());
-            header[0] = 2;
-        }
-        std::fflush(stdout);
-        bool ok = write_all(data_pipe[1], header, sizeof header);
-        if (ok && header[0] == 0) {
-            ok = write_all(data_pipe[1], mesh.points.data(), mesh.points.size() * sizeof(Point3)) &&
-                 write_all(data_pipe[1], mesh.tets.data(), mesh.tets.size() * sizeof(mesh.tets[0]));
-        }
-        _exit(ok ? 0 : 3);
-    }
-    close(data_pipe[1]);
-    close(text_pipe[1]);
-    std::string data, text;
-    drain(data_pipe[0], text_pipe[0], data, text);
-    close(data_pipe[0]);
-    close(text_pipe[0]);
-    int status = 0;
-    bool waited = false;
-    for (;;) {
-        if (waitpid(pid, &status, 0) == pid) {
-            waited = true;
-            break;
-        }
-        if (errno != EINTR) break;  // ECHILD: SIGCHLD ignored by the host, child reaped already
-    }
+    ChildResult r = run_child(switches, in, background != nullptr ? &bg : nullptr);
+    std::string& data = r.data;
+    const bool waited = r.waited;
+    const int status = r.status;
+    std::string text;
     const auto failure = [&](const std::string& what) {
         std::string message = "TetGen (switches '" + switches + "', " + std::to_string(plc.points.size()) +
                               " points, " + std::to_string(plc.facets.size()) + " facets) failed: " + what;
+        // Quiet TetGen says nothing about what went wrong: run it again, talkative, for its words.
+        text = r.text;
+        if (text.empty() && switches.find('Q') != std::string::npos) {
+            std::string loud = switches;
+            loud.erase(std::remove(loud.begin(), loud.end(), 'Q'), loud.end());
+            text = run_child(loud, in, background != nullptr ? &bg : nullptr).text;
+            if (text.size() > 1500) text = "..." + text.substr(text.size() - 1500);  // the end says it
+        }
         while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
         if (!text.empty()) message += "; it said: " + (text.size() > 2000 ? text.substr(0, 2000) + "..." : text);
         return std::runtime_error(message);

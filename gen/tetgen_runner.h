@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -30,7 +31,14 @@ struct SizeField {
 //! Output tets are positively oriented; unused points are dropped (the order of the others kept).
 //! TetGen runs in a forked child process (its error path crashes in-process, see the .cc), so a
 //! failure, a crash or a failed assert in TetGen becomes a std::runtime_error carrying what TetGen
-//! printed. Thread-safe: TetGen's use of the global rand() state stays in the child.
+//! printed. Thread-safe: runs hold generation_lock() (see there).
+//! \brief The process-wide lock that generate() holds for its whole run, and run_tetgen() for
+//! each run. A forked child inherits every lock as it was at the fork: glibc's malloc handles this,
+//! but the sanitizers' allocators (GCC 12) do not, so a child forked while another thread is
+//! inside malloc can deadlock. Generating under one lock keeps our own threads out of the way;
+//! in sanitizer builds, other threads of the host should not allocate during a generate() call.
+[[nodiscard]] std::recursive_mutex& generation_lock();
+
 [[nodiscard]] MeshData run_tetgen(const Plc& plc, const std::string& switches,
                                   const SizeField* background = nullptr);
 
