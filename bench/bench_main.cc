@@ -366,7 +366,8 @@ void attempt_latency(benchmark::State& state, const std::string& shape, const So
                         scratch.ranked.emplace_back(squared_distance(w.grid.centroid(t), tip), t);
                 std::sort(scratch.ranked.begin(), scratch.ranked.end());
                 int made = 0;
-                for (const auto& [d2, t] : scratch.ranked) {
+                for (const auto& ranked : scratch.ranked) {
+                    const TetId t = ranked.second;  // a plain variable: lambdas capture it
                     if (made == w.attempts_per_step) break;
                     if (!w.mesh.alive(t)) continue;
                     ++made;
