@@ -1,6 +1,7 @@
 #include "core/plan.h"
 
 #include <algorithm>
+#include <functional>
 
 namespace cautery {
 
@@ -19,13 +20,19 @@ const char* to_string(Strategy s) {
 
 bool apply_plan(TetMesh& mesh, const Plan& plan, std::int32_t step) {
     if (!plan.resolved() || plan.tets.empty() || step < 0) return false;
-    // Check everything before changing anything: all or nothing.
-    std::vector<TetId> sorted = plan.tets;
-    std::sort(sorted.begin(), sorted.end());
-    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) return false;
-    for (TetId t : sorted)
+    // Check everything before changing anything: all or nothing. Plans from solve() are sorted,
+    // so strictly increasing ids (no duplicates) are checked in place; others are sorted first.
+    const auto strictly_increasing = [](const std::vector<TetId>& v) {
+        return std::adjacent_find(v.begin(), v.end(), std::greater_equal<TetId>()) == v.end();
+    };
+    if (!strictly_increasing(plan.tets)) {
+        std::vector<TetId> sorted = plan.tets;
+        std::sort(sorted.begin(), sorted.end());
+        if (!strictly_increasing(sorted)) return false;
+    }
+    for (TetId t : plan.tets)
         if (t.value() >= mesh.num_tets() || !mesh.alive(t)) return false;
-    for (TetId t : sorted) mesh.remove(t, step);
+    for (TetId t : plan.tets) mesh.remove(t, step);
     return true;
 }
 

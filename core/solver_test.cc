@@ -188,7 +188,12 @@ TEST(Solver, ApplyIsAllOrNothing) {
     none.strategy = Strategy::unresolved;
     EXPECT_FALSE(apply_plan(m, none, 1));
     EXPECT_TRUE(m == before);
-    // A good plan applies whole, and undoes exactly.
+    // A good plan applies whole, in any order, and undoes exactly.
+    Plan reversed = p;
+    std::reverse(reversed.tets.begin(), reversed.tets.end());
+    EXPECT_TRUE(apply_plan(m, reversed, 4));
+    undo_plan(m, reversed);
+    EXPECT_TRUE(m == before);
     EXPECT_TRUE(apply_plan(m, p, 4));
     for (TetId x : p.tets) EXPECT_EQ(m.removed_at(x), 4);
     undo_plan(m, p);
