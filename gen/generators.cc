@@ -167,6 +167,7 @@ MeshData fit(const std::function<MeshData(double)>& run, double p0, std::size_t 
     std::vector<Trial>& history = trials != nullptr ? *trials : local;
     const double goal = std::log(static_cast<double>(target));
     double x = std::log(p0);
+    if (target < 5000) opt.max_runs = std::max(opt.max_runs, 10);  // jumpy, and runs are cheap
     if (target > 40'000) {
         FitOptions once = opt;
         once.max_runs = 1;

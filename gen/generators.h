@@ -62,12 +62,14 @@ inline constexpr double kSheetSide = 1.0;         //!< [0,1]^2 x [0, thickness];
 //! length h that sets both the surface sampling and the volume bound (0.2 h^3), the livers fit
 //! the volume bound, liver9933 its fine size, points its point count; secant steps on
 //! log(count), and for targets above 40k two cheap pilot runs (target/16, target/4) first.
-//! Measured: within +-5% from a few hundred tets up (livers +-2%), +-8% above 150k tets.
+//! Measured over seeds 1-5: within +-5% from 500 tets up (livers +-2%), and from 200 up within
+//! +-12% for the cube, sphere, cylinder, sheet and points; the fit accepts +-8% above 150k.
 //! Quality: radius-edge ratio 1.4 for the cube, sheet and livers above ~7000 tets, 2.0 for the
 //! curved shapes and smaller livers, coarser only when nothing else reaches a small target.
 //! Shapes that cannot reach a tiny target give the closest mesh they can: the torus has at
 //! least ~330 tets (its coarsest 6 x 4 lattice), the liver ~680 (its bare surface mesh, no
-//! quality bound) and nothing between ~700 and ~2000 (its quality-bounded meshes start there).
+//! quality bound) and nothing between ~700 and ~2000 (its quality-bounded meshes start there),
+//! liver9933 ~800.
 //!
 //! Shapes:
 //!  - cube: [0,1]^3.  sphere: a cube-sphere surface of radius 1.  cylinder: radius 0.25, height 1.

@@ -484,6 +484,15 @@ TEST(Generators, TetGenFailureIsARuntimeError) {
         EXPECT_NE(what.find("TetGen"), std::string::npos) << what;
         EXPECT_NE(what.find("it said: "), std::string::npos) << what;  // TetGen's own words
     }
+    // Degenerate input that TetGen may answer with no tets at all: no exception but an empty mesh
+    // or a runtime_error, and no undefined behaviour on the way (the asan preset checks that).
+    detail::Plc flat;
+    flat.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+    try {
+        const MeshData m = detail::run_tetgen(flat, "Q");
+        EXPECT_TRUE(m.tets.empty());
+    } catch (const std::runtime_error&) {
+    }
     // And the runner still works afterwards.
     plc.points.resize(8);
     plc.facets.resize(6);

@@ -268,8 +268,8 @@ MeshData run_tetgen(const Plc& plc, const std::string& switches, const SizeField
     MeshData mesh;
     mesh.points.resize(np);
     mesh.tets.resize(nt);
-    std::memcpy(mesh.points.data(), data.data() + sizeof header, point_bytes);
-    std::memcpy(mesh.tets.data(), data.data() + sizeof header + point_bytes, tet_bytes);
+    if (point_bytes > 0) std::memcpy(mesh.points.data(), data.data() + sizeof header, point_bytes);
+    if (tet_bytes > 0) std::memcpy(mesh.tets.data(), data.data() + sizeof header + point_bytes, tet_bytes);
     return mesh;
 }
 
