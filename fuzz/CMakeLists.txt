@@ -32,6 +32,11 @@ if(CAUTERY_FUZZ)
       target_compile_options(${lib} PRIVATE ${fuzz_instrument})
     endif()
   endforeach()
+  # Comparison tracing pays off in parsers (io/) but costs a third of the removal targets' time
+  # in core's tight loops over ids; core keeps edge coverage only.
+  if(TARGET cautery_core)
+    target_compile_options(cautery_core PRIVATE -fno-sanitize-coverage=trace-cmp)
+  endif()
 endif()
 
 # What the targets share: the mesh table and the removal harness (core + io, TetGen optional).
@@ -89,7 +94,7 @@ if(CAUTERY_TESTS AND NOT CAUTERY_FUZZ)
   # The checks can fail: with the solver bypassed (raw removal of each target) the harness
   # must report a broken manifold.
   add_test(NAME fuzz_replay.removal_sequence.sabotage_is_caught
-           COMMAND replay_removal_sequence ${CAUTERY_FUZZ_CORPUS}/removal_sequence/seed-cube-0-cautery.bin)
+           COMMAND replay_removal_sequence ${CAUTERY_FUZZ_CORPUS}/removal_sequence/seed-grid-sabotage.bin)
   set_tests_properties(fuzz_replay.removal_sequence.sabotage_is_caught PROPERTIES
     LABELS fuzz-replay
     ENVIRONMENT "CAUTERY_FUZZ_SABOTAGE=raw-remove;CAUTERY_FUZZ_EXIT_ON_FAILURE=1"

@@ -124,6 +124,7 @@ void query(RemovalHarness& h, TetId target, SolverOptions o, int bound, std::siz
 
 extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
     if (argc != nullptr && *argc > 0) set_program_path((*argv)[0]);
+    preload_if_asked(small_meshes());
     return 0;
 }
 

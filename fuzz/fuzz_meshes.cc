@@ -228,6 +228,13 @@ MeshData generate_family_mesh(const MeshKey& key) {
 #endif
 }
 
+void preload_if_asked(const std::vector<MeshKey>& keys) {
+    const char* env = std::getenv("CAUTERY_FUZZ_PRELOAD");
+    if (env == nullptr || *env != '1') return;
+    for (const MeshKey& k : keys) (void)fuzz_mesh(k);
+    std::fprintf(stderr, "fuzz mesh table: %zu meshes preloaded (%s)\n", keys.size(), mesh_source());
+}
+
 void set_program_path(const char* argv0) {
     if (argv0 == nullptr) return;
     std::error_code ec;

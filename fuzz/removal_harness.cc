@@ -44,7 +44,9 @@ FullCheck full_check_from_env(FullCheck fallback) {
 
 SolverOptions solver_options_from_byte(std::uint8_t b) {
     static constexpr int kDepths[4] = {10, 1, 3, 30};
-    static constexpr int kBounds[4] = {6, 0, 2, 4};
+    // Exact fallback off by default: it dominates the cost of an unresolvable tet, and
+    // differential_solver is where the exact search is exercised.
+    static constexpr int kBounds[4] = {0, 2, 4, 6};
     SolverOptions o;
     o.mode = (b & 1) ? SolverMode::paper : SolverMode::full;
     o.criterion = (b & 2) ? Criterion::volume : Criterion::cardinality;
@@ -87,7 +89,7 @@ void RemovalHarness::begin_op(std::string description) {
 void RemovalHarness::fail(const std::string& invariant, const std::string& detail) const {
     report_and_abort("invariant broken: " + invariant + "\nmesh: " + base_.name + " (" +
                      std::to_string(base_.data.tets.size()) + " tets, " + std::to_string(alive_count_) +
-                     " alive, source " + mesh_source() + ")\noperation #" + std::to_string(op_index_) +
+                     " alive; TetGen families from " + mesh_source() + ")\noperation #" + std::to_string(op_index_) +
                      ": " + op_ + "\n" + detail);
 }
 
@@ -360,15 +362,16 @@ void RemovalHarness::full_check(bool final_check) {
                 fail("to_data removed_at", "tet " + std::to_string(t) + " differs from the harness's record");
         const ManifoldReport report = check_manifold(data);
         if (!report.ok()) fail("manifold (independent validator, whole mesh)", report.summary());
-    } else if (!touched_since_full_.empty()) {
-        // Every vertex touched since the last full check, as one region.
+    } else if (final_check && !touched_since_full_.empty()) {
+        // Every vertex touched during the input, as one region. (In between, the checks after
+        // each operation have validated every vertex after its last change already.)
         std::sort(touched_since_full_.begin(), touched_since_full_.end());
         touched_since_full_.erase(std::unique(touched_since_full_.begin(), touched_since_full_.end()),
                                   touched_since_full_.end());
         if (auto r = region_problems_at(touched_since_full_); !r.empty())
             fail("manifold (independent validator, all touched regions)", r);
     }
-    touched_since_full_.clear();
+    if (final_check || full_check_ == FullCheck::whole) touched_since_full_.clear();
 }
 
 }  // namespace cautery::fuzz

@@ -21,7 +21,7 @@ namespace cautery::fuzz {
 enum class FullCheck {
     //! check_manifold on the whole mesh (to_data()): literal, O(n log n) with a large constant.
     whole,
-    //! The validator on every vertex touched since the last full check. Equivalent to `whole`
+    //! The validator on every vertex touched during the input. Equivalent to `whole`
     //! because the cached mesh passed check_manifold and a vertex's verdict depends only on its
     //! star; plus check_all_invariants and the alive flags against the harness's own record.
     region,
@@ -76,8 +76,9 @@ class RemovalHarness {
     void remove_batch(std::vector<TetId> tets);
     //! \brief Restores the last removal still applied (LIFO), then validates.
     void undo();
-    //! \brief The periodic check (see FullCheck); `final_check` adds check_all_invariants in
-    //! region mode (whole mode runs it every time).
+    //! \brief The periodic check (see FullCheck). In region mode the periodic check compares
+    //! the alive flags only, and `final_check` adds check_all_invariants and the validator on
+    //! every vertex touched during the input; whole mode runs everything every time.
     void full_check(bool final_check = false);
 
     //! \brief Whether the independent validator accepts the mesh with `tets` removed as well

@@ -28,6 +28,7 @@ enum Op : std::uint8_t { kRemoveKth, kCautery, kBatch, kSingle, kUndo, kNumOps }
 
 extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
     if (argc != nullptr && *argc > 0) set_program_path((*argv)[0]);
+    preload_if_asked(all_mesh_keys());
     return 0;
 }
 

@@ -1,6 +1,7 @@
 // A main() for the fuzz targets without libFuzzer: runs LLVMFuzzerTestOneInput on every file
 // given (directories are walked, in sorted order), so ctest replays each corpus with any
-// compiler and every past crash stays fixed. Usage: replay_TARGET FILE_OR_DIR...
+// compiler and every past crash stays fixed. Usage: replay_TARGET FILE_OR_DIR... (arguments
+// starting with '-' are libFuzzer flags and ignored).
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
 
     std::vector<fs::path> files;
     for (int i = 1; i < argc; ++i) {
+        if (argv[i][0] == '-') continue;  // libFuzzer flags (-runs=0 ...): a drop-in for fuzz_*
         const fs::path arg(argv[i]);
         std::error_code ec;
         if (fs::is_directory(arg, ec)) {

@@ -59,6 +59,12 @@ def removal_seeds(rng):
         body += single(rng.randrange(65536)) + UNDO + UNDO
         body += cautery(0, 0, 0, 255, 0x05) + UNDO
         seeds[f"seed-{FAMILIES[f]}-mixed.bin"] = header(f, 0, 1, 0) + body
+    # Removals all over a grid box (a mesh that does not depend on TetGen): with the solver
+    # bypassed (CAUTERY_FUZZ_SABOTAGE=raw-remove) this must break the manifold, which the
+    # self-test in fuzz/CMakeLists.txt checks is reported.
+    grid = FAMILIES.index("grid")
+    seeds["seed-grid-sabotage.bin"] = header(grid, 1, 0, 4) + b"".join(
+        remove_kth(7 * k, 0) for k in range(24))
     # Random programs on the 2000-tet meshes.
     for i in range(6):
         f = rng.randrange(7)
@@ -109,12 +115,46 @@ def write(target, seeds):
     print(f"{target}: {len(seeds)} seeds in {d}")
 
 
+def random_program(rng, ops):
+    body = b""
+    for _ in range(ops):
+        op = rng.randrange(5)
+        if op == 0:
+            body += remove_kth(rng.randrange(65536), rng.randrange(256))
+        elif op == 1:
+            body += cautery(*(rng.randrange(256) for _ in range(4)), rng.randrange(256))
+        elif op == 2:
+            body += batch([rng.randrange(65536) for _ in range(rng.randrange(1, 7))])
+        elif op == 3:
+            body += single(rng.randrange(65536))
+        else:
+            body += UNDO
+    return body
+
+
+def bench_inputs(rng, ops, count):
+    """Random removal programs of `ops` operations on the 2000-tet meshes (size index 2) of the
+    seven TetGen families, full check at the end only: the exec/s measurement's inputs."""
+    return {f"bench-{ops}ops-{i:04d}.bin": header(i % 7, 2, (i // 7) % 2, 7) + random_program(rng, ops)
+            for i in range(count)}
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--seed", type=int, default=4)
+    ap.add_argument("--bench", metavar="DIR", help="write exec/s measurement inputs to DIR instead")
+    ap.add_argument("--ops", type=int, default=4, help="operations per measurement input")
+    ap.add_argument("--count", type=int, default=200, help="number of measurement inputs")
     args = ap.parse_args()
     print(f"make_seeds: seed {args.seed}")
     rng = random.Random(args.seed)
+    if args.bench:
+        os.makedirs(args.bench, exist_ok=True)
+        for name, data in bench_inputs(rng, args.ops, args.count).items():
+            with open(os.path.join(args.bench, name), "wb") as f:
+                f.write(data)
+        print(f"{args.count} inputs of {args.ops} operations in {args.bench}")
+        return
     write("removal_sequence", removal_seeds(rng))
     write("differential_solver", differential_seeds(rng))
     write("tetgen_input", tetgen_seeds(rng))
