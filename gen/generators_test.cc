@@ -172,7 +172,9 @@ std::vector<std::string> mesh_problems(const MeshData& m) {
                 const auto a = std::min(m.tets[t][i], m.tets[t][j]), b = std::max(m.tets[t][i], m.tets[t][j]);
                 edge_tets[{a, b}].push_back(t);
             }
-    for (const auto& [e, ts] : edge_tets) {
+    for (const auto& entry : edge_tets) {
+        const auto& e = entry.first;
+        const auto& ts = entry.second;  // not a structured binding: lambdas capture it below
         const auto shares_face = [&](std::size_t i, std::size_t j) {
             int common = 0;
             for (auto a : m.tets[ts[i]])
