@@ -32,7 +32,8 @@ inline std::int64_t sign_extend(std::uint64_t v, std::size_t size) {
 //! \brief The float (size 4) or double (size 8) at `p`.
 inline double load_float(const char* p, std::size_t size, bool big_endian) {
     const std::uint64_t bits = load_uint(p, size, big_endian);
-    if (size == 4) return static_cast<double>(std::bit_cast<float>(static_cast<std::uint32_t>(bits)));
+    if (size == 4)
+        return static_cast<double>(std::bit_cast<float>(static_cast<std::uint32_t>(bits)));
     return std::bit_cast<double>(bits);
 }
 

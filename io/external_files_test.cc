@@ -47,11 +47,10 @@ TEST(ExternalFiles, GmshBoxInEveryGmshExport) {
         const char* format;
         std::size_t skipped;
     };
-    for (const Case& c : {Case{"gmsh_box_41.msh", "gmsh-4.1", 16},
-                          Case{"gmsh_box_41_all.msh", "gmsh-4.1", 116},
-                          Case{"gmsh_box_legacy.msh", "gmsh-legacy", 16},
-                          Case{"gmsh_box.vtk", "vtk-ascii", 16},
-                          Case{"gmsh_box.mesh", "medit", 16}}) {
+    for (const Case& c :
+         {Case{"gmsh_box_41.msh", "gmsh-4.1", 16}, Case{"gmsh_box_41_all.msh", "gmsh-4.1", 116},
+          Case{"gmsh_box_legacy.msh", "gmsh-legacy", 16}, Case{"gmsh_box.vtk", "vtk-ascii", 16},
+          Case{"gmsh_box.mesh", "medit", 16}}) {
         SCOPED_TRACE(c.file);
         const ReadResult r = external(c.file);
         EXPECT_EQ(r.format, c.format);
@@ -83,8 +82,8 @@ TEST(ExternalFiles, MeshioWritersWithRemovedAt) {
         EXPECT_EQ(r.skipped_elements, 14u);
         EXPECT_TRUE(same_mesh(r.mesh, expected));
     }
-    for (const Case& c : {Case{"meshio_box_ascii.vtk", "vtk-ascii"},
-                          Case{"meshio_box_ascii.vtu", "vtu-ascii"}}) {
+    for (const Case& c :
+         {Case{"meshio_box_ascii.vtk", "vtk-ascii"}, Case{"meshio_box_ascii.vtu", "vtu-ascii"}}) {
         SCOPED_TRACE(c.file);
         const ReadResult r = external(c.file);
         EXPECT_EQ(r.format, c.format);
@@ -101,8 +100,8 @@ TEST(ExternalFiles, MeshioWritersWithRemovedAt) {
 }
 
 TEST(ExternalFiles, MeshioCompressedVtuIsRefused) {
-    EXPECT_TRUE(fails_with([] { external("meshio_box_zlib.vtu"); }, 2,
-                           "compressed .vtu not supported"));
+    EXPECT_TRUE(
+        fails_with([] { external("meshio_box_zlib.vtu"); }, 2, "compressed .vtu not supported"));
 }
 
 TEST(ExternalFiles, TetgenCubeLinearQuadraticAndItsVtk) {

@@ -116,8 +116,8 @@ class GmshReader {
         while (true) {
             const auto tok = s_.try_token();
             if (!tok)
-                s_.fail(line, "section " + std::string(header) + " is not closed (no " + end_a +
-                                  ")");
+                s_.fail(line,
+                        "section " + std::string(header) + " is not closed (no " + end_a + ")");
             const bool end = io_detail::iequals(*tok, end_a);
             s_.skip_line();
             if (end) return;

@@ -1,10 +1,11 @@
 // Gmsh reader: the three ASCII dialects, the sections it skips, non-contiguous node ids,
 // CRLF, and its error reports (line and message) for broken files.
+#include "io/gmsh.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "io/gmsh.h"
 #include "io/mesh_io.h"
 #include "io/test_helpers.h"
 
@@ -75,10 +76,10 @@ TEST(GmshErrors, BadNumber) {
 }
 
 TEST(GmshErrors, UnknownNode) {
-    EXPECT_TRUE(fails_with(
-        reading(kHead + kFourNodes + "$Elements\n2\n1 4 2 0 1 1 2 3 4\n2 4 2 0 1 1 2 3 999\n"
-                                     "$EndElements\n"),
-        14, "element 2 references unknown node 999"));
+    EXPECT_TRUE(fails_with(reading(kHead + kFourNodes +
+                                   "$Elements\n2\n1 4 2 0 1 1 2 3 4\n2 4 2 0 1 1 2 3 999\n"
+                                   "$EndElements\n"),
+                           14, "element 2 references unknown node 999"));
 }
 
 TEST(GmshErrors, FewerNodesThanDeclared) {
@@ -105,8 +106,8 @@ TEST(GmshErrors, MissingElementsSection) {
 }
 
 TEST(GmshErrors, MissingAndExtraFields) {
-    EXPECT_TRUE(fails_with(reading(kHead + "$Nodes\n1\n1 0 0\n$EndNodes\n"), 6,
-                           "missing z coordinate"));
+    EXPECT_TRUE(
+        fails_with(reading(kHead + "$Nodes\n1\n1 0 0\n$EndNodes\n"), 6, "missing z coordinate"));
     EXPECT_TRUE(fails_with(
         reading(kHead + kFourNodes + "$Elements\n1\n1 4 2 0 1 1 2 3 4 5\n$EndElements\n"), 13,
         "unexpected '5' after tetrahedron nodes"));
@@ -120,8 +121,8 @@ TEST(GmshErrors, DuplicateAndNonPositiveNodeIds) {
 }
 
 TEST(GmshErrors, UnsupportedFormats) {
-    EXPECT_TRUE(fails_with(reading("$MeshFormat\n2.2 1 8\n"), 2,
-                           "binary .msh files are not supported"));
+    EXPECT_TRUE(
+        fails_with(reading("$MeshFormat\n2.2 1 8\n"), 2, "binary .msh files are not supported"));
     EXPECT_TRUE(fails_with(reading("$MeshFormat\n3.0 0 8\n$EndMeshFormat\n"), 2,
                            "unsupported Gmsh format version '3.0'"));
     EXPECT_TRUE(fails_with(reading("$MeshFormat\n4 0 8\n$EndMeshFormat\n"), 2,
@@ -129,8 +130,8 @@ TEST(GmshErrors, UnsupportedFormats) {
 }
 
 TEST(GmshErrors, UnclosedSectionAndStrayText) {
-    EXPECT_TRUE(fails_with(reading(kHead + "$Foo\nbar\n"), 4,
-                           "section $Foo is not closed (no $EndFoo)"));
+    EXPECT_TRUE(
+        fails_with(reading(kHead + "$Foo\nbar\n"), 4, "section $Foo is not closed (no $EndFoo)"));
     EXPECT_TRUE(fails_with(reading(kHead + "\n\nhello\n"), 6,
                            "expected a section header like $Nodes, found 'hello'"));
     EXPECT_TRUE(fails_with(reading(kFourNodes), 1, "missing $MeshFormat before $Nodes"));
@@ -138,8 +139,8 @@ TEST(GmshErrors, UnclosedSectionAndStrayText) {
 
 TEST(GmshErrors, NegativeOverflowingAndNonFiniteNumbers) {
     EXPECT_TRUE(fails_with(reading(kHead + "$Nodes\n-5\n"), 5, "negative node count '-5'"));
-    EXPECT_TRUE(fails_with(reading(kHead + "$Nodes\n1\n99999999999999999999 0 0 0\n$EndNodes\n"),
-                           6, "node id '99999999999999999999' is out of range"));
+    EXPECT_TRUE(fails_with(reading(kHead + "$Nodes\n1\n99999999999999999999 0 0 0\n$EndNodes\n"), 6,
+                           "node id '99999999999999999999' is out of range"));
     EXPECT_TRUE(fails_with(reading(kHead + "$Nodes\n1\n1 nan 0 0\n$EndNodes\n"), 6,
                            "non-finite x coordinate 'nan'"));
     EXPECT_TRUE(fails_with(reading(kHead + "$Nodes\n1\n1 1e999 0 0\n$EndNodes\n"), 6,

@@ -31,9 +31,13 @@ std::string decode(std::string_view text, bool* ok = nullptr) {
 }
 
 TEST(Base64, EncodesRfc4648Vectors) {
-    const std::pair<const char*, const char*> vectors[] = {
-        {"", ""},         {"f", "Zg=="},         {"fo", "Zm8="},        {"foo", "Zm9v"},
-        {"foob", "Zm9vYg=="}, {"fooba", "Zm9vYmE="}, {"foobar", "Zm9vYmFy"}};
+    const std::pair<const char*, const char*> vectors[] = {{"", ""},
+                                                           {"f", "Zg=="},
+                                                           {"fo", "Zm8="},
+                                                           {"foo", "Zm9v"},
+                                                           {"foob", "Zm9vYg=="},
+                                                           {"fooba", "Zm9vYmE="},
+                                                           {"foobar", "Zm9vYmFy"}};
     for (const auto& [plain, coded] : vectors) {
         std::string out;
         io_detail::base64_encode(plain, out);
@@ -78,9 +82,10 @@ TEST(Base64, FeedStopsAtRequestedSize) {
 }
 
 TEST(XmlTokenizer, EventsAttributesAndLines) {
-    XmlTokenizer x("<?xml version='1.0'?>\n<a k=\"v &amp; &lt;w&gt; &#65;&#x42;\" j = 'q'>\n"
-                   "text<!-- c -->\n<b/></a>",
-                   "x.xml");
+    XmlTokenizer x(
+        "<?xml version='1.0'?>\n<a k=\"v &amp; &lt;w&gt; &#65;&#x42;\" j = 'q'>\n"
+        "text<!-- c -->\n<b/></a>",
+        "x.xml");
     XmlEvent e = x.next();
     ASSERT_EQ(e.kind, XmlEvent::Kind::kText);  // the line break after the declaration
     e = x.next();
@@ -158,7 +163,8 @@ TEST(Scanner, BytesAndBinaryBoundaries) {
     s.end_line("head");
     EXPECT_EQ(s.bytes(3, "data"), std::string_view("\x01\n\x02", 3));
     EXPECT_EQ(s.line(), 3u);
-    EXPECT_TRUE(fails_with([&] { s.bytes(5, "data"); }, 3, "unexpected end of file in binary data"));
+    EXPECT_TRUE(
+        fails_with([&] { s.bytes(5, "data"); }, 3, "unexpected end of file in binary data"));
 }
 
 TEST(Scanner, Utf8ByteOrderMarkIsSkipped) {

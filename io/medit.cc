@@ -86,8 +86,7 @@ ReadResult read_medit(std::string_view text, const std::string& name) {
         } else if (iequals(kw, "Dimension")) {
             const std::int64_t d = s.int_token("dimension");
             if (d != 3)
-                s.fail_here("only 3-D meshes are supported (Dimension " + std::to_string(d) +
-                            ")");
+                s.fail_here("only 3-D meshes are supported (Dimension " + std::to_string(d) + ")");
         } else if (iequals(kw, "Vertices")) {
             if (have_vertices) s.fail_here("second Vertices section");
             have_vertices = true;

@@ -21,8 +21,7 @@ void check_writable(const MeshData& mesh) {
                                             std::to_string(mesh.points.size()));
     if (!mesh.removed_at.empty() && mesh.removed_at.size() != mesh.tets.size())
         throw std::invalid_argument("removed_at has " + std::to_string(mesh.removed_at.size()) +
-                                    " entries for " + std::to_string(mesh.tets.size()) +
-                                    " tets");
+                                    " entries for " + std::to_string(mesh.tets.size()) + " tets");
 }
 
 }  // namespace cautery::io_detail

@@ -112,8 +112,8 @@ void expect_contained(const Sample& s, const std::string& input, const char* wha
     }
     g_track = false;
     const std::size_t limit = 16 * input.size() + (64 << 10);
-    EXPECT_LE(g_largest.load(), limit) << s.label << " (" << what << ") allocated "
-                                       << g_largest.load() << " bytes at once";
+    EXPECT_LE(g_largest.load(), limit)
+        << s.label << " (" << what << ") allocated " << g_largest.load() << " bytes at once";
 }
 
 TEST(Robustness, SamplesAreValid) {
@@ -130,11 +130,35 @@ TEST(Robustness, EveryPrefix) {
 
 std::string mutate(std::string t, std::mt19937_64& rng) {
     static constexpr std::string_view kTokens[] = {
-        " 4294967295 ", " -1 ", " 99999999999999999999 ", " 1e308 ", " nan ", "\n", "\r\n",
-        " 0 ", "$EndNodes\n", "$Elements\n", "<", ">", "\"", "=", "&#x110000;", "AAAA", "====",
-        "</DataArray>", "<DataArray type=\"Int64\" Name=\"offsets\" format=\"binary\">",
-        " 18446744073709551615 ", " 2147483648 ", " 4000000000 ", "#", "End\n", "CELLS 9 9\n",
-        std::string_view("\0\0\0\x7f", 4), "\xff\xff\xff\xff", " 10 ", " 4 "};
+        " 4294967295 ",
+        " -1 ",
+        " 99999999999999999999 ",
+        " 1e308 ",
+        " nan ",
+        "\n",
+        "\r\n",
+        " 0 ",
+        "$EndNodes\n",
+        "$Elements\n",
+        "<",
+        ">",
+        "\"",
+        "=",
+        "&#x110000;",
+        "AAAA",
+        "====",
+        "</DataArray>",
+        "<DataArray type=\"Int64\" Name=\"offsets\" format=\"binary\">",
+        " 18446744073709551615 ",
+        " 2147483648 ",
+        " 4000000000 ",
+        "#",
+        "End\n",
+        "CELLS 9 9\n",
+        std::string_view("\0\0\0\x7f", 4),
+        "\xff\xff\xff\xff",
+        " 10 ",
+        " 4 "};
     const int ops = 1 + static_cast<int>(rng() % 3);
     for (int k = 0; k < ops; ++k) {
         const std::size_t pos = t.empty() ? 0 : rng() % (t.size() + 1);

@@ -1,14 +1,13 @@
 // Every writer, read back by its reader, gives the same MeshData: points bit for bit
 // (awkward doubles included), tets, and removed_at where the format carries it.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <stdexcept>
-
-#include <unistd.h>
 
 #include "io/mesh_io.h"
 #include "io/test_helpers.h"
@@ -118,7 +117,8 @@ TEST(RoundTrip, LiverThroughEveryWriter) {
     MeshData liver = read_mesh(data_path("meshes/liver.msh")).mesh;
     ASSERT_EQ(liver.tets.size(), 596u);
     liver.removed_at.assign(liver.tets.size(), -1);
-    for (std::size_t t = 0; t < liver.tets.size(); t += 7) liver.removed_at[t] = static_cast<int>(t);
+    for (std::size_t t = 0; t < liver.tets.size(); t += 7)
+        liver.removed_at[t] = static_cast<int>(t);
     EXPECT_TRUE(same_mesh(read_vtk(to_vtk(liver, true), "l.vtk").mesh, liver));
     EXPECT_TRUE(same_mesh(read_vtu(to_vtu(liver, true), "l.vtu").mesh, liver));
     EXPECT_TRUE(same_mesh(read_vtu(to_vtu(liver), "l.vtu").mesh, liver));
@@ -148,9 +148,9 @@ TEST_F(FileRoundTrip, WriteMeshAndReadMeshByExtension) {
         const MeshData* expected;
         const char* format;
     };
-    const Case cases[] = {{"a.vtk", &m, "vtk-ascii"},     {"a.vtu", &m, "vtu-ascii"},
-                          {"a.msh", &plain, "gmsh-2.2"},  {"a.mesh", &plain, "medit"},
-                          {"a.node", &plain, "tetgen"}, {"b.ELE", &plain, "tetgen"}};
+    const Case cases[] = {{"a.vtk", &m, "vtk-ascii"},    {"a.vtu", &m, "vtu-ascii"},
+                          {"a.msh", &plain, "gmsh-2.2"}, {"a.mesh", &plain, "medit"},
+                          {"a.node", &plain, "tetgen"},  {"b.ELE", &plain, "tetgen"}};
     for (const Case& c : cases) {
         SCOPED_TRACE(c.name);
         write_mesh(path(c.name), m);

@@ -28,14 +28,13 @@ inline ::testing::AssertionResult same_mesh(const MeshData& a, const MeshData& b
         const double pc[3] = {p.x, p.y, p.z}, qc[3] = {q.x, q.y, q.z};
         for (int k = 0; k < 3; ++k)
             if (std::bit_cast<std::uint64_t>(pc[k]) != std::bit_cast<std::uint64_t>(qc[k]))
-                return ::testing::AssertionFailure() << "point " << i << " coordinate " << k
-                                                     << ": " << pc[k] << " vs " << qc[k];
+                return ::testing::AssertionFailure()
+                       << "point " << i << " coordinate " << k << ": " << pc[k] << " vs " << qc[k];
     }
     if (a.tets != b.tets) return ::testing::AssertionFailure() << "tets differ";
     if (a.removed_at != b.removed_at)
-        return ::testing::AssertionFailure()
-               << "removed_at differs (" << a.removed_at.size() << " vs " << b.removed_at.size()
-               << " entries)";
+        return ::testing::AssertionFailure() << "removed_at differs (" << a.removed_at.size()
+                                             << " vs " << b.removed_at.size() << " entries)";
     return ::testing::AssertionSuccess();
 }
 

@@ -22,8 +22,8 @@ constexpr std::uint64_t kMaxPoints = std::numeric_limits<std::uint32_t>::max();
 // Fails if `s` holds anything after the declared records.
 void expect_no_more(Scanner& s, std::uint64_t declared, std::string_view items) {
     if (const auto tok = s.try_token())
-        s.fail_here("unexpected " + quote(*tok) + " after the " + std::to_string(declared) +
-                    " " + std::string(items) + " declared");
+        s.fail_here("unexpected " + quote(*tok) + " after the " + std::to_string(declared) + " " +
+                    std::string(items) + " declared");
 }
 
 }  // namespace

@@ -18,7 +18,8 @@ TEST(Tetgen, ZeroBasedWithAttributesMarkersAndComments) {
     EXPECT_EQ(r.format, "tetgen");
     ASSERT_EQ(r.mesh.points.size(), 9u);
     EXPECT_EQ(r.mesh.points[8], (Point3{0.5, 0.5, 0.5}));
-    EXPECT_EQ(r.mesh.tets, (std::vector<Tet>{{8, 0, 1, 2}, {8, 0, 2, 3}, {8, 4, 6, 5}, {8, 4, 7, 6}}));
+    EXPECT_EQ(r.mesh.tets,
+              (std::vector<Tet>{{8, 0, 1, 2}, {8, 0, 2, 3}, {8, 4, 6, 5}, {8, 4, 7, 6}}));
     EXPECT_EQ(r.skipped_elements, 0u);
 }
 
@@ -34,16 +35,17 @@ TEST(Tetgen, OneBasedSparseIdsShortHeadersAndTenNodeTets) {
 
 TEST(TetgenErrors, UnknownNodeDimensionAndExtraRecords) {
     const std::string node = "4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n";
-    EXPECT_TRUE(fails_with([&] { read_tetgen(node, "1 4 0\n1 0 1 2 3\n", "c.node", "c.ele"); },
-                           2, "tetrahedron 1 references unknown node 0"));
+    EXPECT_TRUE(fails_with([&] { read_tetgen(node, "1 4 0\n1 0 1 2 3\n", "c.node", "c.ele"); }, 2,
+                           "tetrahedron 1 references unknown node 0"));
     EXPECT_TRUE(fails_with([&] { read_tetgen("4 2 0 0\n", "", "c.node", "c.ele"); }, 1,
                            "dimension 2 is not supported"));
-    EXPECT_TRUE(fails_with([&] { read_tetgen(node + "5 1 1 1\n", "0\n", "c.node", "c.ele"); },
-                           6, "unexpected '5' after the 4 points declared"));
+    EXPECT_TRUE(fails_with([&] { read_tetgen(node + "5 1 1 1\n", "0\n", "c.node", "c.ele"); }, 6,
+                           "unexpected '5' after the 4 points declared"));
     EXPECT_TRUE(fails_with([&] { read_tetgen(node, "1 4 0\n1 1 2 3 4 0.5\n", "c.node", "c.ele"); },
                            2, "unexpected '0.5' after the tetrahedron"));
-    EXPECT_TRUE(fails_with([&] { read_tetgen("4000000000 3 0 0\n1 0 0 0\n", "", "h.node", "h.ele"); },
-                           1, "point count 4000000000 is more than the rest"));
+    EXPECT_TRUE(
+        fails_with([&] { read_tetgen("4000000000 3 0 0\n1 0 0 0\n", "", "h.node", "h.ele"); }, 1,
+                   "point count 4000000000 is more than the rest"));
 }
 
 TEST(TetgenErrors, ErrorsNameTheRightFile) {
@@ -85,8 +87,7 @@ TEST(MeditErrors, MissingEndUnknownKeywordBadIndexDimension) {
                            "tetrahedron 1 references unknown vertex 0 (there are 1)"));
     EXPECT_TRUE(fails_with(reading("MeshVersionFormatted 2\nDimension 2\n"), 2,
                            "only 3-D meshes are supported (Dimension 2)"));
-    EXPECT_TRUE(fails_with(reading(verts + "Triangles 1\n1 1 1\nEnd\n"), 8,
-                           "bad Triangles 'End'"));
+    EXPECT_TRUE(fails_with(reading(verts + "Triangles 1\n1 1 1\nEnd\n"), 8, "bad Triangles 'End'"));
     EXPECT_TRUE(fails_with(reading("Vertices 999999999\n0 0 0 0\nEnd\n"), 1,
                            "vertex count 999999999 is more than the rest"));
 }
@@ -94,11 +95,11 @@ TEST(MeditErrors, MissingEndUnknownKeywordBadIndexDimension) {
 TEST(ReadMesh, FileLevelErrorsAreLineZero) {
     EXPECT_TRUE(fails_with([] { read_mesh(data_path("meshes/README.md")); }, 0,
                            "unknown mesh file extension 'md'"));
-    EXPECT_TRUE(fails_with([] { read_mesh(data_path("io-tests/no_such_file.vtu")); }, 0,
-                           "cannot open"));
+    EXPECT_TRUE(
+        fails_with([] { read_mesh(data_path("io-tests/no_such_file.vtu")); }, 0, "cannot open"));
     EXPECT_TRUE(fails_with([] { read_mesh(data_path("meshes")); }, 0, "unknown mesh file"));
-    EXPECT_TRUE(fails_with([] { read_mesh(data_path("io-tests/no_such_pair.node")); }, 0,
-                           "cannot open"));
+    EXPECT_TRUE(
+        fails_with([] { read_mesh(data_path("io-tests/no_such_pair.node")); }, 0, "cannot open"));
 }
 
 TEST(ReadMesh, ExtensionIsCaseInsensitiveAndErrorsCarryThePath) {

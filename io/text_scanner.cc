@@ -95,8 +95,7 @@ bool Scanner::at_line_end() {
 
 std::string_view Scanner::take_token() {
     const std::size_t start = pos_;
-    while (pos_ < text_.size() && !is_space(text_[pos_]) &&
-           !(hash_comments_ && text_[pos_] == '#'))
+    while (pos_ < text_.size() && !is_space(text_[pos_]) && !(hash_comments_ && text_[pos_] == '#'))
         ++pos_;
     token_line_ = line_;
     return text_.substr(start, pos_ - start);
@@ -161,8 +160,8 @@ void Scanner::begin_binary(std::string_view what) {
 std::string_view Scanner::bytes(std::uint64_t n, std::string_view what) {
     if (n > remaining()) {
         fail(last_line(), "unexpected end of file in binary " + std::string(what) + " (" +
-                              std::to_string(n) + " bytes needed, " +
-                              std::to_string(remaining()) + " left)");
+                              std::to_string(n) + " bytes needed, " + std::to_string(remaining()) +
+                              " left)");
     }
     const std::string_view out = text_.substr(pos_, static_cast<std::size_t>(n));
     token_line_ = line_;
@@ -209,8 +208,7 @@ double Scanner::parse_double(std::string_view tok, std::string_view what) const 
     return v;
 }
 
-void Scanner::check_fits(std::uint64_t count, std::size_t min_bytes,
-                         std::string_view what) const {
+void Scanner::check_fits(std::uint64_t count, std::size_t min_bytes, std::string_view what) const {
     // n items of >= min_bytes each (the last one may lack its separator).
     const std::uint64_t room = (static_cast<std::uint64_t>(remaining()) + 1) / min_bytes;
     if (count > room)

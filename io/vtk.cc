@@ -93,9 +93,8 @@ class VtkReader {
             } else {
                 if (!have_points_) s_.fail_here("POINT_DATA before POINTS");
                 if (n != r_.mesh.points.size())
-                    s_.fail_here("POINT_DATA count " + std::to_string(n) +
-                                 " does not match the " + std::to_string(r_.mesh.points.size()) +
-                                 " points");
+                    s_.fail_here("POINT_DATA count " + std::to_string(n) + " does not match the " +
+                                 std::to_string(r_.mesh.points.size()) + " points");
             }
             context_ = cell ? Context::kCell : Context::kPoint;
             context_count_ = n;
@@ -125,8 +124,8 @@ class VtkReader {
     // The raw bytes of `count` binary values; checked against the input before reading.
     std::string_view binary_block(std::uint64_t count, const VtkScalarType& t,
                                   std::string_view what) {
-        const std::uint64_t nbytes = t.size == 0 ? count / 8 + (count % 8 != 0)
-                                                 : product(count, t.size, what);
+        const std::uint64_t nbytes =
+            t.size == 0 ? count / 8 + (count % 8 != 0) : product(count, t.size, what);
         if (nbytes > s_.remaining())
             s_.fail_here(std::to_string(count) + " " + std::string(what) + " values need " +
                          std::to_string(nbytes) + " bytes, but only " +
@@ -285,8 +284,7 @@ class VtkReader {
         for (std::uint64_t i = 0; i < n; ++i) {
             std::size_t line = 0;
             const std::int64_t k = next("cell", line);
-            if (k < 0)
-                s_.fail(line, "cell " + std::to_string(i) + " has a negative point count");
+            if (k < 0) s_.fail(line, "cell " + std::to_string(i) + " has a negative point count");
             if (static_cast<std::uint64_t>(k) > size - used)
                 s_.fail(line, "cell " + std::to_string(i) + " has " + std::to_string(k) +
                                   " points, more than the CELLS size " + std::to_string(size) +
@@ -318,13 +316,13 @@ class VtkReader {
             if (i > 0) cell_lines_.push_back(line);
         });
         const std::string_view tok = s_.token("CONNECTIVITY");
-        if (!iequals(tok, "CONNECTIVITY")) s_.fail_here("expected CONNECTIVITY, found " + quote(tok));
+        if (!iequals(tok, "CONNECTIVITY"))
+            s_.fail_here("expected CONNECTIVITY, found " + quote(tok));
         const VtkScalarType ct = type_of(s_.field("connectivity data type"));
         s_.end_line("the connectivity data type");
         conn_.reserve(s_.reserve_cap(nconn, 2));
-        each_int(nconn, ct, "connectivity", [&](std::uint64_t, std::int64_t v, std::size_t) {
-            conn_.push_back(v);
-        });
+        each_int(nconn, ct, "connectivity",
+                 [&](std::uint64_t, std::int64_t v, std::size_t) { conn_.push_back(v); });
         const std::uint64_t last = offsets_.empty() ? 0 : offsets_.back();
         if (last != nconn)
             s_.fail_here("the last offset " + std::to_string(last) + " does not match the " +
@@ -427,8 +425,8 @@ class VtkReader {
         } else {
             const VtkScalarType t = type_of(s_.field("data type"));
             s_.end_line("the data type");
-            const std::uint64_t per = iequals(kw, "TENSORS")    ? 9
-                                      : iequals(kw, "TENSORS6") ? 6
+            const std::uint64_t per = iequals(kw, "TENSORS")                               ? 9
+                                      : iequals(kw, "TENSORS6")                            ? 6
                                       : (iequals(kw, "VECTORS") || iequals(kw, "NORMALS")) ? 3
                                                                                            : 1;
             skip_values(product(n, per, "attribute"), t, "attribute");
@@ -452,8 +450,7 @@ class VtkReader {
             s_.end_line("the data type");
             if (context_ == Context::kCell && name == "removed_at") {
                 if (ncomp != 1) s_.fail_here("removed_at must have 1 component");
-                if (t.is_float || t.size == 0)
-                    s_.fail_here("removed_at must have an integer type");
+                if (t.is_float || t.size == 0) s_.fail_here("removed_at must have an integer type");
                 if (ntuples != context_count_)
                     s_.fail_here("removed_at has " + std::to_string(ntuples) + " values for " +
                                  std::to_string(context_count_) + " cells");
@@ -485,7 +482,8 @@ class VtkReader {
         if (!have_types_) s_.fail(s_.last_line(), "missing CELL_TYPES section");
         if (have_removed_) {
             r_.mesh.removed_at.reserve(tet_cells_.size());
-            for (const std::uint64_t c : tet_cells_) r_.mesh.removed_at.push_back(removed_cells_[c]);
+            for (const std::uint64_t c : tet_cells_)
+                r_.mesh.removed_at.push_back(removed_cells_[c]);
         }
         r_.format = binary_ ? "vtk-binary" : "vtk-ascii";
         return std::move(r_);
@@ -498,10 +496,10 @@ class VtkReader {
     Context context_ = Context::kNone;
     std::uint64_t context_count_ = 0;
     std::uint64_t num_cells_ = 0;
-    std::vector<std::uint64_t> offsets_;   // num_cells_ + 1 entries into conn_
+    std::vector<std::uint64_t> offsets_;  // num_cells_ + 1 entries into conn_
     std::vector<std::int64_t> conn_;
-    std::vector<std::size_t> cell_lines_;  // where each cell was read
-    std::vector<std::uint64_t> tet_cells_;  // the cell index of each tet
+    std::vector<std::size_t> cell_lines_;      // where each cell was read
+    std::vector<std::uint64_t> tet_cells_;     // the cell index of each tet
     std::vector<std::int32_t> removed_cells_;  // per cell
 };
 

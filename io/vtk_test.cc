@@ -1,12 +1,13 @@
 // Legacy VTK reader: ASCII and BINARY, classic and 5.x cell layouts, the data sections it
 // skips, removed_at as SCALARS or FIELD array, and its error reports.
+#include "io/vtk.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "io/mesh_io.h"
 #include "io/test_helpers.h"
-#include "io/vtk.h"
 
 namespace cautery {
 namespace {
@@ -28,7 +29,7 @@ TEST(Vtk, AsciiMixedCellsWithData) {
     ASSERT_EQ(r.mesh.points.size(), 5u);
     EXPECT_EQ(r.mesh.points[4], (Point3{1, 1, 1}));
     EXPECT_EQ(r.mesh.tets, (std::vector<Tet>{{0, 1, 2, 3}, {1, 2, 3, 4}}));
-    EXPECT_EQ(r.skipped_elements, 2u);  // a triangle and a vertex
+    EXPECT_EQ(r.skipped_elements, 2u);                                 // a triangle and a vertex
     EXPECT_EQ(r.mesh.removed_at, (std::vector<std::int32_t>{-1, 7}));  // tets only
 }
 
@@ -86,13 +87,13 @@ TEST(VtkErrors, CellsSizeMismatch) {
 
 TEST(VtkErrors, CellReferencesMissingPoint) {
     EXPECT_TRUE(fails_with(
-        reading(kHead + kPoints + "CELLS 2 10\n4 0 1 2 3\n4 0 1 2 4\nCELL_TYPES 2\n10\n10\n"),
-        9, "cell 1 references point 4, but there are 4 points"));
+        reading(kHead + kPoints + "CELLS 2 10\n4 0 1 2 3\n4 0 1 2 4\nCELL_TYPES 2\n10\n10\n"), 9,
+        "cell 1 references point 4, but there are 4 points"));
 }
 
 TEST(VtkErrors, TetraWithThreePoints) {
-    EXPECT_TRUE(fails_with(reading(kHead + kPoints + "CELLS 1 4\n3 0 1 2\nCELL_TYPES 1\n10\n"),
-                           10, "cell 0 has type 10 (tetra) but 3 points"));
+    EXPECT_TRUE(fails_with(reading(kHead + kPoints + "CELLS 1 4\n3 0 1 2\nCELL_TYPES 1\n10\n"), 10,
+                           "cell 0 has type 10 (tetra) but 3 points"));
 }
 
 TEST(VtkErrors, CellTypesMismatchOrMissing) {

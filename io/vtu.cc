@@ -63,8 +63,7 @@ class VtuReader {
         if (!saw_grid_) x_.fail(x_.line(), "missing <UnstructuredGrid>");
         if (pieces_.empty()) x_.fail(x_.line(), "no <Piece> in <UnstructuredGrid>");
         for (const PieceInfo& p : pieces_) assemble(p);
-        if (any_removed_)
-            r_.mesh.removed_at = std::move(removed_);
+        if (any_removed_) r_.mesh.removed_at = std::move(removed_);
         r_.format = any_binary_ ? "vtu-binary" : "vtu-ascii";
         return std::move(r_);
     }
@@ -97,9 +96,8 @@ class VtuReader {
                     if (stack_.empty())
                         x_.fail(ev.line, "unexpected </" + std::string(ev.name) + ">");
                     if (stack_.back() != ev.name)
-                        x_.fail(ev.line, "mismatched </" + std::string(ev.name) +
-                                             ">, expected </" + std::string(stack_.back()) +
-                                             ">");
+                        x_.fail(ev.line, "mismatched </" + std::string(ev.name) + ">, expected </" +
+                                             std::string(stack_.back()) + ">");
                     end_of(ev.name);
                     stack_.pop_back();
                     if (open_piece_ && *open_piece_ == stack_.size()) open_piece_.reset();
@@ -118,8 +116,8 @@ class VtuReader {
         const std::string* v = ev.attribute(key);
         if (v == nullptr) {
             if (required)
-                x_.fail(ev.line, "<" + std::string(ev.name) + "> lacks attribute " +
-                                     std::string(key));
+                x_.fail(ev.line,
+                        "<" + std::string(ev.name) + "> lacks attribute " + std::string(key));
             return fallback;
         }
         std::uint64_t out = 0;
@@ -135,8 +133,8 @@ class VtuReader {
         if (stack_.empty()) {
             if (root_done_) x_.fail(ev.line, "content after the root element");
             if (ev.name != "VTKFile")
-                x_.fail(ev.line, "not a VTK XML file (root element <" + std::string(ev.name) +
-                                     ">)");
+                x_.fail(ev.line,
+                        "not a VTK XML file (root element <" + std::string(ev.name) + ">)");
             vtk_file(ev);
             return;
         }
@@ -162,8 +160,8 @@ class VtuReader {
         const std::string* type = ev.attribute("type");
         if (type == nullptr) x_.fail(ev.line, "<VTKFile> lacks attribute type");
         if (*type != "UnstructuredGrid")
-            x_.fail(ev.line, "unsupported VTK XML type " + quote(*type) +
-                                 " (only UnstructuredGrid)");
+            x_.fail(ev.line,
+                    "unsupported VTK XML type " + quote(*type) + " (only UnstructuredGrid)");
         if (const std::string* c = ev.attribute("compressor"); c != nullptr && !c->empty())
             x_.fail(ev.line, "compressed .vtu not supported (compressor " + quote(*c) + ")");
         if (const std::string* bo = ev.attribute("byte_order")) {
@@ -250,9 +248,8 @@ class VtuReader {
                 const std::size_t at = dec.feed(piece.text, buffer_, bad);
                 if (bad) {
                     const std::string_view before = piece.text.substr(0, at);
-                    const std::size_t line =
-                        piece.line + static_cast<std::size_t>(
-                                         std::count(before.begin(), before.end(), '\n'));
+                    const std::size_t line = piece.line + static_cast<std::size_t>(std::count(
+                                                              before.begin(), before.end(), '\n'));
                     x_.fail(line, "invalid base64 character " + quote(piece.text.substr(at, 1)) +
                                       " in " + a.label());
                 }
@@ -261,8 +258,9 @@ class VtuReader {
             header_and_data = buffer_;
         } else {
             if (!have_appended_)
-                x_.fail(a.line, a.label() + " refers to appended data, but there is no "
-                                            "<AppendedData>");
+                x_.fail(a.line, a.label() +
+                                    " refers to appended data, but there is no "
+                                    "<AppendedData>");
             if (!a.has_offset) x_.fail(a.line, a.label() + " lacks attribute offset");
             if (a.offset > appended_.size())
                 x_.fail(a.line, a.label() + " offset " + std::to_string(a.offset) +
@@ -287,10 +285,10 @@ class VtuReader {
             } else {
                 header_and_data = from;
                 if (from.size() >= header_size_)
-                    consumed = header_size_ + static_cast<std::size_t>(std::min<std::uint64_t>(
-                                                  io_detail::load_uint(from.data(), header_size_,
-                                                                       big_endian_),
-                                                  from.size()));
+                    consumed = header_size_ +
+                               static_cast<std::size_t>(std::min<std::uint64_t>(
+                                   io_detail::load_uint(from.data(), header_size_, big_endian_),
+                                   from.size()));
             }
             // Arrays of a valid file do not share bytes; refusing overlap keeps the work and
             // the mesh linear in the size of the file.
@@ -299,15 +297,15 @@ class VtuReader {
                 x_.fail(a.line, a.label() + ": appended arrays overlap or overrun the data");
         }
         if (header_and_data.size() < header_size_)
-            x_.fail(a.line, a.label() + " is shorter than its " +
-                                std::to_string(header_size_) + "-byte header");
+            x_.fail(a.line, a.label() + " is shorter than its " + std::to_string(header_size_) +
+                                "-byte header");
         const std::uint64_t n =
             io_detail::load_uint(header_and_data.data(), header_size_, big_endian_);
         const std::string_view data = header_and_data.substr(header_size_);
         const bool inline_data = a.format == "binary";
         if (n > data.size() || (inline_data && n < data.size()))
-            x_.fail(a.line, a.label() + " header announces " + std::to_string(n) +
-                                " bytes, but " + std::to_string(data.size()) + " follow");
+            x_.fail(a.line, a.label() + " header announces " + std::to_string(n) + " bytes, but " +
+                                std::to_string(data.size()) + " follow");
         if (n != *want)
             x_.fail(a.line, a.label() + " holds " + std::to_string(n) + " bytes, expected " +
                                 std::to_string(count) + " values of " + std::to_string(t.size) +
@@ -377,8 +375,7 @@ class VtuReader {
         auto& mesh = r_.mesh;
         const std::uint64_t base = mesh.points.size();
         const std::uint64_t np = p.num_points, nc = p.num_cells;
-        if (np > kMaxPoints - base)
-            x_.fail(p.line, "too many points (" + std::to_string(np) + ")");
+        if (np > kMaxPoints - base) x_.fail(p.line, "too many points (" + std::to_string(np) + ")");
         if (np > 0 && !p.points.present)
             x_.fail(p.line, "<Piece> with " + std::to_string(np) + " points has no <Points>");
         if (p.points.present) {
@@ -409,14 +406,13 @@ class VtuReader {
         require(p.connectivity, "connectivity");
         std::vector<std::uint32_t> conn;
         conn.reserve(reserve_cap(p.connectivity, off.back()));
-        values<std::int64_t>(p.connectivity, off.back(),
-                             [&](std::uint64_t, std::int64_t v, std::size_t line) {
-                                 if (v < 0 || static_cast<std::uint64_t>(v) >= np)
-                                     x_.fail(line, "connectivity refers to point " +
-                                                       std::to_string(v) + ", but the piece has " +
-                                                       std::to_string(np) + " points");
-                                 conn.push_back(static_cast<std::uint32_t>(v + base));
-                             });
+        values<std::int64_t>(
+            p.connectivity, off.back(), [&](std::uint64_t, std::int64_t v, std::size_t line) {
+                if (v < 0 || static_cast<std::uint64_t>(v) >= np)
+                    x_.fail(line, "connectivity refers to point " + std::to_string(v) +
+                                      ", but the piece has " + std::to_string(np) + " points");
+                conn.push_back(static_cast<std::uint32_t>(v + base));
+            });
         require(p.types, "types");
         std::vector<std::uint64_t> tet_cells;
         values<std::int64_t>(p.types, nc, [&](std::uint64_t i, std::int64_t v, std::size_t line) {
@@ -441,15 +437,14 @@ class VtuReader {
             x_.fail(p.removed_at.line, "removed_at must have 1 component");
         std::vector<std::int32_t> per_cell;
         per_cell.reserve(reserve_cap(p.removed_at, nc));
-        values<std::int64_t>(p.removed_at, nc,
-                             [&](std::uint64_t i, std::int64_t v, std::size_t line) {
-                                 if (v < std::numeric_limits<std::int32_t>::min() ||
-                                     v > std::numeric_limits<std::int32_t>::max())
-                                     x_.fail(line, "removed_at value " + std::to_string(v) +
-                                                       " of cell " + std::to_string(i) +
-                                                       " does not fit in 32 bits");
-                                 per_cell.push_back(static_cast<std::int32_t>(v));
-                             });
+        values<std::int64_t>(
+            p.removed_at, nc, [&](std::uint64_t i, std::int64_t v, std::size_t line) {
+                if (v < std::numeric_limits<std::int32_t>::min() ||
+                    v > std::numeric_limits<std::int32_t>::max())
+                    x_.fail(line, "removed_at value " + std::to_string(v) + " of cell " +
+                                      std::to_string(i) + " does not fit in 32 bits");
+                per_cell.push_back(static_cast<std::int32_t>(v));
+            });
         for (const std::uint64_t c : tet_cells) removed_.push_back(per_cell[c]);
     }
 
@@ -457,7 +452,7 @@ class VtuReader {
     ReadResult r_;
     std::vector<std::string_view> stack_;
     std::vector<PieceInfo> pieces_;
-    ArrayInfo* current_ = nullptr;  // the DataArray whose text is being collected
+    ArrayInfo* current_ = nullptr;           // the DataArray whose text is being collected
     std::optional<std::size_t> open_piece_;  // stack index of the open <Piece>, if any
     bool root_done_ = false, saw_grid_ = false;
     bool big_endian_ = false;
@@ -506,7 +501,8 @@ class VtuWriter {
         io_detail::append_double(out_, d);
     }
     void value(std::int64_t v, std::size_t size, int per_line) {
-        if (binary_) return io_detail::store_uint(bytes_, static_cast<std::uint64_t>(v), size, false);
+        if (binary_)
+            return io_detail::store_uint(bytes_, static_cast<std::uint64_t>(v), size, false);
         separator(per_line);
         io_detail::append_int(out_, v);
     }

@@ -1,12 +1,13 @@
 // .vtu reader: ascii, inline base64 (both byte orders and header sizes), appended raw and
 // base64 data, several pieces, XML leniency (comments, CDATA, quoting), and errors.
+#include "io/vtu.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "io/mesh_io.h"
 #include "io/test_helpers.h"
-#include "io/vtu.h"
 
 namespace cautery {
 namespace {
@@ -137,8 +138,8 @@ TEST(VtuErrors, MalformedXml) {
                            "unterminated comment"));
     EXPECT_TRUE(fails_with(reading("<VTKFile type=\"UnstructuredGrid\">\n<Piece Number\n"), 2,
                            "expected '=' after attribute Number"));
-    EXPECT_TRUE(fails_with(reading("<html>\n</html>\n"), 1,
-                           "not a VTK XML file (root element <html>)"));
+    EXPECT_TRUE(
+        fails_with(reading("<html>\n</html>\n"), 1, "not a VTK XML file (root element <html>)"));
     EXPECT_TRUE(fails_with(reading(""), 1, "not a VTK XML file (no <VTKFile>)"));
 }
 
@@ -192,8 +193,8 @@ TEST(VtuErrors, HugeCountsWithTinyData) {
         "<Piece NumberOfPoints=\"4000000000\" NumberOfCells=\"0\">\n<Points>\n"
         "<DataArray type=\"Float64\" NumberOfComponents=\"3\">0 0 0</DataArray>\n"
         "</Points></Piece></UnstructuredGrid></VTKFile>";
-    EXPECT_TRUE(fails_with(reading(text), 5,
-                           "DataArray 'Points' has 3 values, expected 12000000000"));
+    EXPECT_TRUE(
+        fails_with(reading(text), 5, "DataArray 'Points' has 3 values, expected 12000000000"));
     const std::string binary =
         "<VTKFile type=\"UnstructuredGrid\" header_type=\"UInt64\">\n<UnstructuredGrid>\n"
         "<Piece NumberOfPoints=\"0\" NumberOfCells=\"1000000000000\">\n<Cells>\n"
@@ -225,10 +226,10 @@ TEST(VtuErrors, AppendedArraysMayNotShareData) {
     std::string piece =
         "<Piece NumberOfPoints=\"1\" NumberOfCells=\"0\"><Points><DataArray type=\"Float64\" "
         "NumberOfComponents=\"3\" format=\"appended\" offset=\"0\"/></Points></Piece>\n";
-    std::string text = "<VTKFile type=\"UnstructuredGrid\" byte_order=\"LittleEndian\">\n"
-                       "<UnstructuredGrid>\n" +
-                       piece + piece + piece +
-                       "</UnstructuredGrid>\n<AppendedData encoding=\"raw\">_";
+    std::string text =
+        "<VTKFile type=\"UnstructuredGrid\" byte_order=\"LittleEndian\">\n"
+        "<UnstructuredGrid>\n" +
+        piece + piece + piece + "</UnstructuredGrid>\n<AppendedData encoding=\"raw\">_";
     text += std::string("\x18\0\0\0", 4) + std::string(24, '\0') + "</AppendedData></VTKFile>";
     const ReadResult one = read_vtu(text.substr(0, text.find(piece) + piece.size()) +
                                         text.substr(text.find("</UnstructuredGrid>")),
