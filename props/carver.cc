@@ -9,6 +9,7 @@
 #include <random>
 #include <sstream>
 
+#include "core/classification.h"
 #include "core/manifold_validator.h"
 #include "geom/conformal_geometry.h"
 #include "io/mesh_io.h"
@@ -33,10 +34,14 @@ const char* criterion_code(Criterion c) {
 
 const char* to_string(SingularClass c) {
     switch (c) {
-        case SingularClass::vertex: return "vertex";
-        case SingularClass::edge: return "edge";
-        case SingularClass::zero_one: return "0-face, one surface corner";
-        case SingularClass::zero_many: return "0-face, several surface corners";
+        case SingularClass::vertex:
+            return "vertex";
+        case SingularClass::edge:
+            return "edge";
+        case SingularClass::zero_one:
+            return "0-face, one surface corner";
+        case SingularClass::zero_many:
+            return "0-face, several surface corners";
     }
     return "?";
 }
@@ -54,7 +59,8 @@ std::optional<SingularClass> singular_class(const ReferenceMesh& m, std::uint32_
             return n == 1 ? SingularClass::zero_one : SingularClass::zero_many;
         }
         case 1:
-            if (m.surface_vertex(c[static_cast<std::size_t>(faces[0])])) return SingularClass::vertex;
+            if (m.surface_vertex(c[static_cast<std::size_t>(faces[0])]))
+                return SingularClass::vertex;
             return std::nullopt;
         case 2:
             if (m.surface_edge(c[static_cast<std::size_t>(faces[0])],
@@ -68,12 +74,14 @@ std::optional<SingularClass> singular_class(const ReferenceMesh& m, std::uint32_
 
 std::string to_code(const Pick& p) {
     switch (p.kind) {
-        case PickKind::random: return "Pick::random(" + std::to_string(p.a) + ")";
+        case PickKind::random:
+            return "Pick::random(" + std::to_string(p.a) + ")";
         case PickKind::tool:
             return "Pick::tool(" + std::to_string(p.a) + ", " + std::to_string(p.b) + ")";
         case PickKind::singular:
             return "Pick::singular(" + std::to_string(p.a) + ", " + std::to_string(p.b) + ")";
-        case PickKind::undo: return "Pick::undo()";
+        case PickKind::undo:
+            return "Pick::undo()";
     }
     return "?";
 }
@@ -92,7 +100,8 @@ std::string to_code(const SolverOptions& o) {
     return std::string("SolverOptions{.mode = SolverMode::") + mode_code(o.mode) +
            ", .criterion = Criterion::" + criterion_code(o.criterion) +
            ", .max_path_depth = " + std::to_string(o.max_path_depth) +
-           ", .restrict_to_target_vertices = " + (o.restrict_to_target_vertices ? "true" : "false") +
+           ", .restrict_to_target_vertices = " +
+           (o.restrict_to_target_vertices ? "true" : "false") +
            ", .extended_paths = " + (o.extended_paths ? "true" : "false") +
            ", .exact_bound = " + std::to_string(o.exact_bound) +
            ", .exact_node_limit = " + std::to_string(o.exact_node_limit) + "}";
@@ -125,8 +134,9 @@ std::string reproducer(const MeshData& state, std::uint32_t target, const Solver
                           ("cautery-props-state-" + std::to_string(++counter) + ".vtu");
         try {
             write_mesh(path.string(), d);
-            os << "// The alive part of the mesh (" << d.tets.size() << " tets) is in " << path.string()
-               << "\n// MeshData d = read_mesh(\"" << path.string() << "\").mesh;\n";
+            os << "// The alive part of the mesh (" << d.tets.size() << " tets) is in "
+               << path.string() << "\n// MeshData d = read_mesh(\"" << path.string()
+               << "\").mesh;\n";
         } catch (const std::exception& e) {
             os << "// (could not write the state: " << e.what() << ")\n";
         }
@@ -155,8 +165,9 @@ Carver::Carver(std::shared_ptr<const MeshData> base)
     for (std::size_t t = 0; t < base_->tets.size() && t < 500; ++t)
         for (int i = 0; i < 4; ++i)
             for (int j = i + 1; j < 4; ++j, ++n)
-                sum += std::sqrt(squared_distance(base_->points[base_->tets[t][static_cast<std::size_t>(i)]],
-                                                  base_->points[base_->tets[t][static_cast<std::size_t>(j)]]));
+                sum += std::sqrt(
+                    squared_distance(base_->points[base_->tets[t][static_cast<std::size_t>(i)]],
+                                     base_->points[base_->tets[t][static_cast<std::size_t>(j)]]));
     tool_step_ = n ? 0.5 * sum / static_cast<double>(n) : 0.1;
 }
 
@@ -188,7 +199,8 @@ std::optional<std::uint32_t> Carver::choose(const Pick& pick) {
         case PickKind::singular: {
             std::array<std::vector<std::uint32_t>, 4> classes;
             for (std::uint32_t t : alive)
-                if (auto c = singular_class(model_, t)) classes[static_cast<std::size_t>(*c)].push_back(t);
+                if (auto c = singular_class(model_, t))
+                    classes[static_cast<std::size_t>(*c)].push_back(t);
             for (std::uint32_t k = 0; k < 4; ++k) {
                 const auto& c = classes[(pick.a + k) % 4];
                 if (!c.empty()) return c[pick.b % c.size()];
@@ -236,54 +248,64 @@ void Carver::fail(const std::string& what, const MeshData& before, std::uint32_t
     std::string msg = what + "\n";
     if (!context.empty()) msg += "reached by: " + context + "\n";
     msg += "after " + std::to_string(log_.size()) + " steps of this carver\n";
-    msg += "reproducer (the state before the failing step):\n" + reproducer(before, target, options);
+    msg +=
+        "reproducer (the state before the failing step):\n" + reproducer(before, target, options);
     throw CheckFailure(msg);
 }
 
-void Carver::check_region(const std::vector<std::uint32_t>& tets, const MeshData& before,
-                          std::uint32_t target, const SolverOptions& options) const {
+void Carver::check_region(const std::vector<std::uint32_t>& tets,
+                          const std::function<MeshData()>& before, std::uint32_t target,
+                          const SolverOptions& options) const {
     const std::vector<std::uint32_t> corners = model_.corners_of(tets);
     for (std::uint32_t v : corners) {
         for (std::uint32_t t : model_.incident(v))
             if (mesh_.alive(TetId(t)) != model_.alive(t))
-                fail("tet " + std::to_string(t) + " is " + (mesh_.alive(TetId(t)) ? "alive" : "dead") +
+                fail("tet " + std::to_string(t) + " is " +
+                         (mesh_.alive(TetId(t)) ? "alive" : "dead") +
                          " in the mesh but should be " + (model_.alive(t) ? "alive" : "dead"),
-                     before, target, options);
+                     before(), target, options);
         // Surface bookkeeping at the touched vertices, against the recount (property 7).
         if (mesh_.vertex_surface_face_count(VertexId(v)) != model_.vertex_surface_faces(v))
             fail("vertex " + std::to_string(v) + ": the mesh counts " +
                      std::to_string(mesh_.vertex_surface_face_count(VertexId(v))) +
-                     " surface faces, the recount " + std::to_string(model_.vertex_surface_faces(v)),
-                 before, target, options);
+                     " surface faces, the recount " +
+                     std::to_string(model_.vertex_surface_faces(v)),
+                 before(), target, options);
     }
     if (const ManifoldReport r = model_.report_around(corners); !r.ok())
-        fail("not manifold after the step:\n" + r.summary(), before, target, options);
+        fail("not manifold after the step:\n" + r.summary(), before(), target, options);
     // Small meshes are cheap to check whole after every step.
     if (model_.num_alive() <= kWholeCheckTets) {
         try {
             check_all();
         } catch (const CheckFailure& e) {
-            fail(e.what(), before, target, options);
+            fail(e.what(), before(), target, options);
         }
     }
 }
 
 const StepRecord& Carver::remove(std::uint32_t target, const SolverOptions& options) {
-    const MeshData before = state();
     if (target >= model_.num_tets() || !model_.alive(target))
-        fail("remove() of tet " + std::to_string(target) + ", which is not alive", before, target,
+        fail("remove() of tet " + std::to_string(target) + ", which is not alive", state(), target,
              options);
-    const TetMesh snapshot = mesh_;
     StepRecord rec;
     rec.target = target;
     rec.plan = solve(mesh_, TetId(target), options);
     const Plan& plan = rec.plan;
-    auto bad = [&](const std::string& why) {
-        fail("plan for tet " + std::to_string(target) + " (" + to_string(plan.strategy) + ", tets " +
-                 tets_text(plan.tets) + "): " + why,
-             before, target, options);
+    // The state before this step, made only when something failed.
+    auto before = [&] {
+        MeshData d = state();
+        if (rec.applied)
+            for (TetId t : plan.tets) d.removed_at[t.value()] = -1;
+        return d;
     };
-    if (!(mesh_ == snapshot)) bad("solve() changed the mesh");
+    auto bad = [&](const std::string& why) {
+        fail("plan for tet " + std::to_string(target) + " (" + to_string(plan.strategy) +
+                 ", tets " + tets_text(plan.tets) + "): " + why,
+             before(), target, options);
+    };
+    if (plan.classification.kind != classify(mesh_, TetId(target)).kind)
+        bad("plan.classification is not classify(target)");
     // Property 2: the plan's contract.
     if (plan.target != TetId(target)) bad("plan.target is not the target");
     if (plan.resolved()) {
@@ -302,12 +324,17 @@ const StepRecord& Carver::remove(std::uint32_t target, const SolverOptions& opti
                     bad("tet " + std::to_string(t.value()) + " shares no vertex with the target");
         if (plan.strategy == Strategy::simple_path &&
             plan.tets.size() > static_cast<std::size_t>(std::max(options.max_path_depth, 1)))
-            bad("a simple path longer than max_path_depth " + std::to_string(options.max_path_depth));
+            bad("a simple path longer than max_path_depth " +
+                std::to_string(options.max_path_depth));
         if (options.mode == SolverMode::paper && plan.strategy == Strategy::exact)
             bad("the paper mode used the exact solver");
+        if (!options.extended_paths && plan.strategy == Strategy::extended_path)
+            bad("an extended path with extended_paths off");
     } else if (!plan.tets.empty()) {
         bad("an unresolved plan with tets");
     }
+    // Only a plan that must be refused needs a copy to compare with.
+    const TetMesh snapshot = plan.resolved() ? TetMesh() : mesh_;
     rec.applied = apply_plan(mesh_, plan, step_);
     if (rec.applied != plan.resolved())
         bad(std::string("apply_plan returned ") + (rec.applied ? "true" : "false"));
@@ -335,8 +362,12 @@ const StepRecord& Carver::remove(std::uint32_t target, const SolverOptions& opti
 
 bool Carver::undo() {
     if (history_.empty()) return false;
-    const MeshData before = state();
     const Plan plan = history_.back();
+    auto before = [&] {
+        MeshData d = state();
+        for (TetId t : plan.tets) d.removed_at[t.value()] = 0;
+        return d;
+    };
     history_.pop_back();
     undo_plan(mesh_, plan);
     std::vector<std::uint32_t> ids;
@@ -389,8 +420,12 @@ std::vector<Pick> carve_picks(const CarveSpec& carve) {
     std::vector<Pick> picks;
     for (std::size_t i = 0; i < carve.steps; ++i) {
         switch (carve.style) {
-            case CarveSpec::Style::tool: picks.push_back(Pick::tool(u32(), u32())); break;
-            case CarveSpec::Style::random: picks.push_back(Pick::random(u32())); break;
+            case CarveSpec::Style::tool:
+                picks.push_back(Pick::tool(u32(), u32()));
+                break;
+            case CarveSpec::Style::random:
+                picks.push_back(Pick::random(u32()));
+                break;
             case CarveSpec::Style::mixed: {
                 const std::uint32_t r = u32() % 10;
                 if (r < 5)

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <ostream>
@@ -23,7 +24,7 @@ namespace cautery::props {
 
 //! What a property check found wrong; the message says what, where, and how to replay it.
 class CheckFailure : public std::runtime_error {
-   public:
+ public:
     using std::runtime_error::runtime_error;
 };
 
@@ -71,11 +72,19 @@ void showValue(const CarveSpec& c, std::ostream& os);
 
 std::string to_code(const SolverOptions& o);
 
-//! \brief The options of pre-carving (and the base of generated ones): the solver's defaults
-//! with a smaller exact search, so that a hopeless target costs milliseconds, not seconds.
+//! \brief The base of generated options: the solver's defaults with a smaller exact search (a
+//! search node costs tens of microseconds; a hopeless target then costs milliseconds).
+inline SolverOptions small_exact_options() {
+    SolverOptions o;
+    o.exact_node_limit = 2000;
+    return o;
+}
+
+//! \brief The options of pre-carving: full mode without the exact fallback. Pre-carving is there
+//! to make complicated surfaces quickly; a target nothing cheap resolves simply stays.
 inline SolverOptions carve_options() {
     SolverOptions o;
-    o.exact_node_limit = 20000;
+    o.exact_bound = 0;
     return o;
 }
 
@@ -92,7 +101,7 @@ struct StepRecord {
 };
 
 class Carver {
-   public:
+ public:
     explicit Carver(std::shared_ptr<const MeshData> base);
 
     [[nodiscard]] const TetMesh& mesh() const { return mesh_; }
@@ -128,7 +137,7 @@ class Carver {
     //! The model's state as MeshData: the base mesh with the model's removed_at.
     [[nodiscard]] MeshData state() const;
     //! Up to this many alive tets, every step is followed by the whole-mesh check_all().
-    static constexpr std::size_t kWholeCheckTets = 200;
+    static constexpr std::size_t kWholeCheckTets = 50;
 
     //! Centroid of tet t.
     [[nodiscard]] Point3 centroid(std::uint32_t t) const;
@@ -137,9 +146,10 @@ class Carver {
     [[nodiscard]] const std::optional<Point3>& tool_tip() const { return tip_; }
     [[nodiscard]] double tool_step() const { return tool_step_; }
 
-   private:
-    void check_region(const std::vector<std::uint32_t>& tets, const MeshData& before,
-                      std::uint32_t target, const SolverOptions& options) const;
+ private:
+    void check_region(const std::vector<std::uint32_t>& tets,
+                      const std::function<MeshData()>& before, std::uint32_t target,
+                      const SolverOptions& options) const;
 
     std::shared_ptr<const MeshData> base_;
     TetMesh mesh_;

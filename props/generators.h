@@ -17,15 +17,18 @@
 namespace cautery::props {
 
 //! gen/ shapes, ordered by the smallest mesh each makes (so shrinking reaches small ones).
-inline constexpr std::array<const char*, 7> kShapes = {"points",   "cube",  "sheet", "cylinder",
+inline constexpr std::array<const char*, 7> kShapes = {"points", "cube",  "sheet", "cylinder",
                                                        "sphere", "liver", "torus"};
-inline constexpr std::array<std::size_t, 10> kTargets = {5, 12, 30, 60, 120, 250, 500, 1000, 2000, 3000};
+inline constexpr std::array<std::size_t, 10> kTargets = {5,   12,  30,   60,   120,
+                                                         250, 500, 1000, 2000, 3000};
 inline constexpr std::array<std::size_t, 6> kCarveSteps = {0, 5, 15, 40, 100, 250};
 
 // rc::gen::inRange narrows its range with the size (at size 0 it gives `lo`); that is what we
 // want for magnitudes (mesh size, carving length). Choices between kinds use the whole range at
 // every size, and still shrink towards `lo`.
-inline rc::Gen<int> choice(int lo, int hi) { return rc::gen::resize(100, rc::gen::inRange(lo, hi)); }
+inline rc::Gen<int> choice(int lo, int hi) {
+    return rc::gen::resize(100, rc::gen::inRange(lo, hi));
+}
 //! Any 32-bit value at every size (rc::gen::arbitrary gives only 0 at size 0); shrinks to 0.
 inline rc::Gen<std::uint32_t> any_u32() {
     return rc::gen::resize(100, rc::gen::arbitrary<std::uint32_t>());
@@ -35,10 +38,14 @@ inline rc::Gen<MeshSpec> gen_mesh_spec() {
     return rc::gen::apply(
         [](int kind, int x, int y, int z, int shape, int target, int seed, int file) {
             if (kind < 3) return MeshSpec::grid(x, y, z);
-            if (kind < 9)
-                return MeshSpec::shape(kShapes[static_cast<std::size_t>(shape)],
-                                       kTargets[static_cast<std::size_t>(target)],
-                                       static_cast<std::uint64_t>(seed));
+            if (kind < 9) {
+                const std::string name = kShapes[static_cast<std::size_t>(shape)];
+                std::size_t tets = kTargets[static_cast<std::size_t>(target)];
+                // gen::generate("sheet", n < 30, ...) hangs (props/known_bugs.cc); a sheet has
+                // at least 25 tets anyway.
+                if (name == "sheet") tets = std::max<std::size_t>(tets, 30);
+                return MeshSpec::shape(name, tets, static_cast<std::uint64_t>(seed));
+            }
             return MeshSpec::reference(kReferenceFiles[static_cast<std::size_t>(file)]);
         },
         choice(0, 10), rc::gen::inRange(1, 5), rc::gen::inRange(1, 5), rc::gen::inRange(1, 4),
@@ -51,10 +58,11 @@ inline rc::Gen<CarveSpec> gen_carve_spec() {
     return rc::gen::apply(
         [](int steps, int seed, int style) {
             return CarveSpec{kCarveSteps[static_cast<std::size_t>(steps)],
-                             static_cast<std::uint64_t>(seed), static_cast<CarveSpec::Style>(style)};
+                             static_cast<std::uint64_t>(seed),
+                             static_cast<CarveSpec::Style>(style)};
         },
-        rc::gen::scale(1.6, rc::gen::inRange(0, static_cast<int>(kCarveSteps.size()))), choice(0, 4),
-        choice(0, 3));
+        rc::gen::scale(1.6, rc::gen::inRange(0, static_cast<int>(kCarveSteps.size()))),
+        choice(0, 4), choice(0, 3));
 }
 
 //! \brief One pick; undo only when `with_undo`.
@@ -80,7 +88,7 @@ inline rc::Gen<std::vector<Pick>> gen_picks(bool with_undo) {
 inline rc::Gen<SolverOptions> gen_options() {
     return rc::gen::apply(
         [](int mode, int criterion, int depth_cut, int extended, int restrict, int bound) {
-            SolverOptions o = carve_options();
+            SolverOptions o = small_exact_options();
             o.mode = mode < 2 ? SolverMode::full : SolverMode::paper;
             o.criterion = criterion < 4 ? Criterion::cardinality : Criterion::volume;
             o.max_path_depth = 10 - depth_cut;
@@ -96,7 +104,7 @@ inline rc::Gen<SolverOptions> gen_options() {
 inline rc::Gen<SolverOptions> gen_paper_options() {
     return rc::gen::apply(
         [](int depth_cut, bool no_extended) {
-            SolverOptions o = carve_options();
+            SolverOptions o = small_exact_options();
             o.mode = SolverMode::paper;
             o.max_path_depth = 10 - depth_cut;
             o.extended_paths = !no_extended;
@@ -108,12 +116,12 @@ inline rc::Gen<SolverOptions> gen_paper_options() {
 //! Targets for the solver properties: mostly singular tets, so the heuristics run.
 inline std::vector<Pick> solver_targets(std::size_t n) {
     return *rc::gen::container<std::vector<Pick>>(
-                n, rc::gen::apply(
-                       [](bool any, std::uint32_t a, std::uint32_t b) {
-                           return any ? Pick::tool(a, b) : Pick::singular(a, b);
-                       },
-                       rc::gen::weightedElement<bool>({{4, false}, {1, true}}),
-                       any_u32(), any_u32()))
+                n,
+                rc::gen::apply(
+                    [](bool any, std::uint32_t a, std::uint32_t b) {
+                        return any ? Pick::tool(a, b) : Pick::singular(a, b);
+                    },
+                    rc::gen::weightedElement<bool>({{4, false}, {1, true}}), any_u32(), any_u32()))
                 .as("targets");
 }
 
@@ -138,11 +146,10 @@ inline void showValue(const Scenario& s, std::ostream& os) {
 }
 
 inline rc::Gen<Scenario> gen_scenario(bool with_undo = true) {
-    return rc::gen::build<Scenario>(
-        rc::gen::set(&Scenario::mesh, gen_mesh_spec()),
-        rc::gen::set(&Scenario::carve, gen_carve_spec()),
-        rc::gen::set(&Scenario::picks, gen_picks(with_undo)),
-        rc::gen::set(&Scenario::options, gen_options()));
+    return rc::gen::build<Scenario>(rc::gen::set(&Scenario::mesh, gen_mesh_spec()),
+                                    rc::gen::set(&Scenario::carve, gen_carve_spec()),
+                                    rc::gen::set(&Scenario::picks, gen_picks(with_undo)),
+                                    rc::gen::set(&Scenario::options, gen_options()));
 }
 
 //! \brief The carved mesh of a scenario (cached), copied so the property may change it, with

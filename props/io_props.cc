@@ -1,13 +1,14 @@
 // Property 8: every writer of io/ with its reader gives the mesh back exactly: the same points
 // (bit for bit), the same tets in the same order and corner order, and removed_at where the
 // format keeps it (.vtk, .vtu). In memory for each writer variant, and through files by extension.
+#include <unistd.h>
+
 #include <bit>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <functional>
 #include <string>
-#include <unistd.h>
 
 #include "io/mesh_io.h"
 #include "props/generators.h"
@@ -25,18 +26,24 @@ struct Format {
 
 const std::vector<Format>& formats() {
     static const std::vector<Format> f = {
-        {"gmsh 2.2", false, [](const MeshData& m) { return read_gmsh(to_gmsh(m), "p.msh"); }, "gmsh-2.2"},
-        {"vtk ascii", true, [](const MeshData& m) { return read_vtk(to_vtk(m, false), "p.vtk"); }, "vtk-ascii"},
-        {"vtk binary", true, [](const MeshData& m) { return read_vtk(to_vtk(m, true), "p.vtk"); }, "vtk-binary"},
-        {"vtu ascii", true, [](const MeshData& m) { return read_vtu(to_vtu(m, false), "p.vtu"); }, "vtu-ascii"},
-        {"vtu binary", true, [](const MeshData& m) { return read_vtu(to_vtu(m, true), "p.vtu"); }, "vtu-binary"},
+        {"gmsh 2.2", false, [](const MeshData& m) { return read_gmsh(to_gmsh(m), "p.msh"); },
+         "gmsh-2.2"},
+        {"vtk ascii", true, [](const MeshData& m) { return read_vtk(to_vtk(m, false), "p.vtk"); },
+         "vtk-ascii"},
+        {"vtk binary", true, [](const MeshData& m) { return read_vtk(to_vtk(m, true), "p.vtk"); },
+         "vtk-binary"},
+        {"vtu ascii", true, [](const MeshData& m) { return read_vtu(to_vtu(m, false), "p.vtu"); },
+         "vtu-ascii"},
+        {"vtu binary", true, [](const MeshData& m) { return read_vtu(to_vtu(m, true), "p.vtu"); },
+         "vtu-binary"},
         {"tetgen", false,
          [](const MeshData& m) {
              const TetgenText t = to_tetgen(m);
              return read_tetgen(t.node, t.ele, "p.node", "p.ele");
          },
          "tetgen"},
-        {"medit", false, [](const MeshData& m) { return read_medit(to_medit(m), "p.mesh"); }, "medit"},
+        {"medit", false, [](const MeshData& m) { return read_medit(to_medit(m), "p.mesh"); },
+         "medit"},
     };
     return f;
 }
@@ -62,10 +69,11 @@ double finite_from_bits(std::uint64_t bits) {
 MeshData mesh_to_write(const Scenario& s) {
     const Carver c = play(s);
     MeshData d = *rc::gen::arbitrary<bool>().as("alive part only") ? c.mesh().alive_data()
-                                                                    : c.mesh().to_data();
+                                                                   : c.mesh().to_data();
     if (*choice(0, 3).as("coordinates (0 mesh, 1 round, 2 arbitrary bits)") == 2) {
         for (Point3& p : d.points) {
-            const auto bits = *rc::gen::resize(100, rc::gen::arbitrary<std::array<std::uint64_t, 3>>());
+            const auto bits =
+                *rc::gen::resize(100, rc::gen::arbitrary<std::array<std::uint64_t, 3>>());
             p = {finite_from_bits(bits[0]), finite_from_bits(bits[1]), finite_from_bits(bits[2])};
         }
     } else if (*choice(0, 2) == 1) {
@@ -76,19 +84,25 @@ MeshData mesh_to_write(const Scenario& s) {
 
 void expect_same(const MeshData& want, const ReadResult& got, const Format& f) {
     std::string why;
-    if (!same_bits(want.points, got.mesh.points)) why = "points differ";
-    else if (want.tets != got.mesh.tets) why = "tets differ";
-    else if (f.keeps_removed_at && want.removed_at != got.mesh.removed_at) why = "removed_at differs";
-    else if (!f.keeps_removed_at && !got.mesh.removed_at.empty()) why = "removed_at appeared";
-    else if (got.skipped_elements != 0) why = "skipped elements";
-    else if (got.format != f.reported) why = "format reported as '" + got.format + "'";
+    if (!same_bits(want.points, got.mesh.points))
+        why = "points differ";
+    else if (want.tets != got.mesh.tets)
+        why = "tets differ";
+    else if (f.keeps_removed_at && want.removed_at != got.mesh.removed_at)
+        why = "removed_at differs";
+    else if (!f.keeps_removed_at && !got.mesh.removed_at.empty())
+        why = "removed_at appeared";
+    else if (got.skipped_elements != 0)
+        why = "skipped elements";
+    else if (got.format != f.reported)
+        why = "format reported as '" + got.format + "'";
     if (!why.empty())
         throw CheckFailure(std::string(f.name) + " round trip of a mesh with " +
                            std::to_string(want.points.size()) + " points and " +
                            std::to_string(want.tets.size()) + " tets: " + why);
 }
 
-CAUTERY_PROP(RoundTrip, EveryWriterWithItsReader, 80, ()) {
+CAUTERY_PROP(RoundTrip, EveryWriterWithItsReader, 100, ()) {
     const Scenario s = *gen_scenario().as("scenario");
     const MeshData d = mesh_to_write(s);
     for (const Format& f : formats()) {
@@ -99,19 +113,19 @@ CAUTERY_PROP(RoundTrip, EveryWriterWithItsReader, 80, ()) {
     }
 }
 
-CAUTERY_PROP(RoundTrip, ThroughFilesByExtension, 15, ()) {
+CAUTERY_PROP(RoundTrip, ThroughFilesByExtension, 20, ()) {
     const Scenario s = *gen_scenario().as("scenario");
     const MeshData d = mesh_to_write(s);
-    const auto dir = std::filesystem::temp_directory_path() /
-                     ("cautery-props-io-" + std::to_string(::getpid()));
+    const auto dir =
+        std::filesystem::temp_directory_path() / ("cautery-props-io-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     struct ByExtension {
         const char* ext;
         const Format& format;
     };
     const auto& f = formats();
-    for (const ByExtension& e : {ByExtension{"msh", f[0]}, {"vtk", f[1]}, {"vtu", f[3]},
-                                 {"node", f[5]}, {"mesh", f[6]}}) {
+    for (const ByExtension& e :
+         {ByExtension{"msh", f[0]}, {"vtk", f[1]}, {"vtu", f[3]}, {"node", f[5]}, {"mesh", f[6]}}) {
         const std::string path = (dir / (std::string("m.") + e.ext)).string();
         write_mesh(path, d);
         MeshData want = d;

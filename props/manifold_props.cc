@@ -14,9 +14,12 @@ namespace {
 
 const char* mesh_kind(const MeshSpec& s) {
     switch (s.kind) {
-        case MeshSpec::Kind::grid: return "grid";
-        case MeshSpec::Kind::shape: return "gen";
-        case MeshSpec::Kind::reference: return "data/meshes";
+        case MeshSpec::Kind::grid:
+            return "grid";
+        case MeshSpec::Kind::shape:
+            return "gen";
+        case MeshSpec::Kind::reference:
+            return "data/meshes";
     }
     return "?";
 }
@@ -30,7 +33,7 @@ void expect_refused(TetMesh& mesh, const Plan& bad, std::int32_t step, const std
                            (applied ? "returned true" : "returned false but changed the mesh"));
 }
 
-CAUTERY_PROP(Plans, AllOrNothing, 100, ()) {
+CAUTERY_PROP(Plans, AllOrNothing, 150, ()) {
     const Scenario s = *gen_scenario().as("scenario");
     Carver c = play(s);
     const auto picks = *rc::gen::container<std::vector<Pick>>(6, gen_pick(false)).as("targets");
@@ -66,12 +69,13 @@ CAUTERY_PROP(Plans, AllOrNothing, 100, ()) {
                 plan.tets.size() - 1 - *rc::gen::inRange<std::size_t>(0, plan.tets.size());
             const TetMesh pristine = mesh;
             mesh.remove(plan.tets[k], c.next_step());
-            expect_refused(mesh, plan, c.next_step(), "a stale plan (tet " +
-                                                          std::to_string(plan.tets[k].value()) +
-                                                          " already dead)");
+            expect_refused(
+                mesh, plan, c.next_step(),
+                "a stale plan (tet " + std::to_string(plan.tets[k].value()) + " already dead)");
             mesh.restore(plan.tets[k]);
             if (!(mesh == pristine))
-                throw CheckFailure("remove + restore of tet " + std::to_string(plan.tets[k].value()) +
+                throw CheckFailure("remove + restore of tet " +
+                                   std::to_string(plan.tets[k].value()) +
                                    " did not give the mesh back");
         }
         // The real thing: only the plan's tets change, each stamped with the step.
@@ -91,7 +95,7 @@ CAUTERY_PROP(Plans, AllOrNothing, 100, ()) {
     }
 }
 
-CAUTERY_PROP(Manifold, AfterEveryPlan, 80, ()) {
+CAUTERY_PROP(Manifold, AfterEveryPlan, 150, ()) {
     const Scenario s = *gen_scenario().as("scenario");
     const Carver c = play(s);
     c.check_all();

@@ -21,8 +21,8 @@ std::string to_code(const MeshSpec& spec) {
             return "MeshSpec::grid(" + std::to_string(spec.nx) + ", " + std::to_string(spec.ny) +
                    ", " + std::to_string(spec.nz) + ")";
         case MeshSpec::Kind::shape:
-            return "MeshSpec::shape(\"" + spec.name + "\", " + std::to_string(spec.target) +
-                   ", " + std::to_string(spec.seed) + ")";
+            return "MeshSpec::shape(\"" + spec.name + "\", " + std::to_string(spec.target) + ", " +
+                   std::to_string(spec.seed) + ")";
         case MeshSpec::Kind::reference:
             return "MeshSpec::reference(\"" + spec.name + "\")";
     }

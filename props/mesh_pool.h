@@ -16,10 +16,10 @@ namespace cautery::props {
 struct MeshSpec {
     enum class Kind { grid, shape, reference };
     Kind kind = Kind::grid;
-    int nx = 1, ny = 1, nz = 1;   //!< grid: cells per axis (6 tets per cell)
-    std::string name;             //!< shape: a gen::shape_names() entry; reference: a file
-    std::size_t target = 0;       //!< shape: the tet count asked of gen::generate
-    std::uint64_t seed = 0;       //!< shape: gen's seed
+    int nx = 1, ny = 1, nz = 1;  //!< grid: cells per axis (6 tets per cell)
+    std::string name;            //!< shape: a gen::shape_names() entry; reference: a file
+    std::size_t target = 0;      //!< shape: the tet count asked of gen::generate
+    std::uint64_t seed = 0;      //!< shape: gen's seed
 
     static MeshSpec grid(int x, int y, int z) { return {Kind::grid, x, y, z, {}, 0, 0}; }
     static MeshSpec shape(std::string n, std::size_t tets, std::uint64_t s) {
@@ -37,8 +37,7 @@ void showValue(const MeshSpec& spec, std::ostream& os);
 
 //! The manifold meshes of data/meshes used as bases (the non-manifold ones are not).
 inline constexpr const char* kReferenceFiles[] = {"single_tetra.msh", "msh4_cube.msh",
-                                                  "cube_low_res.msh", "liver.msh",
-                                                  "cylinder.msh"};
+                                                  "cube_low_res.msh", "liver.msh", "cylinder.msh"};
 
 //! \brief The mesh of `spec`, built once per process and shared. Throws std::runtime_error
 //! naming the spec when the mesh cannot be made or is not manifold and conformal.

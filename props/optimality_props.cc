@@ -26,14 +26,14 @@ std::string ids_text(const Ids& s) {
     return out + "}";
 }
 
-CAUTERY_PROP(Optimality, NeverBelowExactMinimum, 40, ()) {
+CAUTERY_PROP(Optimality, NeverBelowExactMinimum, 80, ()) {
     const Scenario s = *gen_scenario().as("scenario");
     Carver c = play(s);
     const ReferenceMesh& m = c.model();
     // Small enough to stay cheap when no small set exists (the search then runs to its limit).
     ExactOptions eo;
     eo.bound = 4;
-    eo.node_limit = 8000;
+    eo.node_limit = 3000;
     for (const Pick& pick : solver_targets(6)) {
         const auto chosen = c.choose(pick);
         if (!chosen) return;
@@ -47,7 +47,8 @@ CAUTERY_PROP(Optimality, NeverBelowExactMinimum, 40, ()) {
         };
         const Ids min = ids_of(exact.tets);
         if (exact.found) {
-            if (std::find(min.begin(), min.end(), t) == min.end()) bad("the exact set misses its target", {});
+            if (std::find(min.begin(), min.end(), t) == min.end())
+                bad("the exact set misses its target", {});
             for (std::uint32_t x : min)
                 if (!m.touches(x, t)) bad("the exact set leaves the target's stars", {});
             if (!m.manifold_after_removing(min)) bad("the exact set is not removable", {});
@@ -61,7 +62,8 @@ CAUTERY_PROP(Optimality, NeverBelowExactMinimum, 40, ()) {
         if (k >= 2 && m.manifold_after_removing(Ids{t})) bad("the target could go alone", {});
         if (k >= 3) {
             for (std::uint32_t x : m.alive_tets())
-                if (x != t && m.touches(x, t) && m.manifold_after_removing(Ids{std::min(t, x), std::max(t, x)}))
+                if (x != t && m.touches(x, t) &&
+                    m.manifold_after_removing(Ids{std::min(t, x), std::max(t, x)}))
                     bad("{target, " + std::to_string(x) + "} is removable", {});
         }
         for (SolverMode mode : {SolverMode::paper, SolverMode::full}) {

@@ -143,7 +143,8 @@ void edge_search(const ReferenceMesh& m, std::uint32_t target, std::uint32_t a, 
             return;
         }
     const Set whole = sorted_union(left, right);
-    if (m.manifold_after_removing(whole)) out = {true, whole, Strategy::whole_adjacency, out.singularity};
+    if (m.manifold_after_removing(whole))
+        out = {true, whole, Strategy::whole_adjacency, out.singularity};
 }
 
 }  // namespace

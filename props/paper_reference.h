@@ -23,7 +23,7 @@ struct ReferenceResult {
     bool found = false;
     std::vector<std::uint32_t> tets;  //!< sorted
     Strategy strategy = Strategy::unresolved;
-    std::string singularity;          //!< "none", "vertex V", "edge (A,B)" or "multiple"
+    std::string singularity;  //!< "none", "vertex V", "edge (A,B)" or "multiple"
 };
 
 //! \brief The paper's algorithm for `target` (cardinality criterion, the paper's locality

@@ -39,7 +39,8 @@ void print_counts() {
         for (const auto& [kind, n] : bins) total += n;
         std::printf("  %s (%ld):\n", name.c_str(), total);
         for (const auto& [kind, n] : bins)
-            std::printf("    %-36s %7ld  %5.1f%%\n", kind.c_str(), n, 100.0 * static_cast<double>(n) / static_cast<double>(total));
+            std::printf("    %-36s %7ld  %5.1f%%\n", kind.c_str(), n,
+                        100.0 * static_cast<double>(n) / static_cast<double>(total));
     }
     counts().clear();
 }
@@ -67,10 +68,11 @@ rc::detail::TestParams test_params(int n) {
     static bool printed = false;
     if (!printed) {
         printed = true;
-        std::printf("props: seed %llu, case scale %g (replay: RC_PARAMS=\"seed=%llu\"; more cases: "
-                    "RC_PARAMS=\"max_success=N\" or CAUTERY_PROPS_SCALE)\n",
-                    static_cast<unsigned long long>(params.seed), case_scale(),
-                    static_cast<unsigned long long>(params.seed));
+        std::printf(
+            "props: seed %llu, case scale %g (replay: RC_PARAMS=\"seed=%llu\"; more cases: "
+            "RC_PARAMS=\"max_success=N\" or CAUTERY_PROPS_SCALE)\n",
+            static_cast<unsigned long long>(params.seed), case_scale(),
+            static_cast<unsigned long long>(params.seed));
     }
     return params;
 }

@@ -70,9 +70,9 @@ void run_property(const std::string& id, int default_cases, Property&& property)
 }  // namespace cautery::props
 
 //! \brief Defines a property as a GoogleTest test with `cases` cases by default.
-#define CAUTERY_PROP(Suite, Name, cases, ArgList)                                         \
-    void cautery_prop_##Suite##_##Name ArgList;                                           \
-    TEST(Suite, Name) {                                                                   \
+#define CAUTERY_PROP(Suite, Name, cases, ArgList)                                                \
+    void cautery_prop_##Suite##_##Name ArgList;                                                  \
+    TEST(Suite, Name) {                                                                          \
         ::cautery::props::run_property(#Suite "/" #Name, cases, &cautery_prop_##Suite##_##Name); \
-    }                                                                                     \
+    }                                                                                            \
     void cautery_prop_##Suite##_##Name ArgList

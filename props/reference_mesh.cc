@@ -29,7 +29,8 @@ ReferenceMesh::ReferenceMesh(const MeshData& base) : removed_at_(base.tets.size(
     topo->incident.resize(base.points.size());
     std::map<std::array<std::uint32_t, 3>, std::vector<std::pair<std::uint32_t, int>>> faces;
     for (std::uint32_t t = 0; t < num_tets(); ++t) {
-        if (!base.removed_at.empty() && base.removed_at[t] >= 0) removed_at_[t] = base.removed_at[t];
+        if (!base.removed_at.empty() && base.removed_at[t] >= 0)
+            removed_at_[t] = base.removed_at[t];
         for (int f = 0; f < 4; ++f) {
             const std::uint32_t v = topo->tets[t][static_cast<std::size_t>(f)];
             if (v >= topo->incident.size())
@@ -53,8 +54,8 @@ ReferenceMesh::ReferenceMesh(const MeshData& base) : removed_at_(base.tets.size(
 }
 
 std::size_t ReferenceMesh::num_alive() const {
-    return static_cast<std::size_t>(
-        std::count_if(removed_at_.begin(), removed_at_.end(), [](std::int32_t r) { return r < 0; }));
+    return static_cast<std::size_t>(std::count_if(removed_at_.begin(), removed_at_.end(),
+                                                  [](std::int32_t r) { return r < 0; }));
 }
 
 std::vector<std::uint32_t> ReferenceMesh::alive_tets() const {
@@ -108,8 +109,7 @@ bool ReferenceMesh::surface_edge(std::uint32_t a, std::uint32_t b) const {
 
 std::size_t ReferenceMesh::total_surface_faces() const {
     std::size_t n = 0;
-    for (std::uint32_t t = 0; t < num_tets(); ++t)
-        n += static_cast<std::size_t>(surface_faces(t));
+    for (std::uint32_t t = 0; t < num_tets(); ++t) n += static_cast<std::size_t>(surface_faces(t));
     return n;
 }
 

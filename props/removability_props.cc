@@ -35,7 +35,8 @@ Ids judged_tets(const Carver& c, std::size_t cap) {
     Ids out;
     const std::size_t stride = 1 + near_surface.size() / cap;
     for (std::size_t i = 0; i < near_surface.size(); i += stride) out.push_back(near_surface[i]);
-    for (std::size_t i = 0; i < inside.size() && i < 10; ++i) out.push_back(inside[i * inside.size() / 10]);
+    for (std::size_t i = 0; i < inside.size() && i < 10; ++i)
+        out.push_back(inside[i * inside.size() / 10]);
     return out;
 }
 
@@ -50,7 +51,7 @@ std::set<std::pair<std::uint32_t, std::uint32_t>> bad_edges(const ManifoldReport
     return s;
 }
 
-CAUTERY_PROP(Removability, SingleTetMatchesBruteForce, 60, ()) {
+CAUTERY_PROP(Removability, SingleTetMatchesBruteForce, 100, ()) {
     const Scenario s = *gen_scenario().as("scenario");
     const Carver c = play(s);
     for (std::uint32_t t : judged_tets(c, 150)) {
@@ -100,7 +101,7 @@ Ids random_set(Carver& c) {
     return set;
 }
 
-CAUTERY_PROP(Removability, SetTestMatchesBruteForce, 150, ()) {
+CAUTERY_PROP(Removability, SetTestMatchesBruteForce, 200, ()) {
     const Scenario s = *gen_scenario().as("scenario");
     Carver c = play(s);
     const int sets = *choice(1, 8).as("sets");
@@ -117,7 +118,8 @@ CAUTERY_PROP(Removability, SetTestMatchesBruteForce, 150, ()) {
         const std::string where = "set " + ids_text(set);
         if (fast != brute.ok())
             c.fail("is_removable_set(" + where + ") says " + (fast ? "true" : "false") +
-                       " but brute force says " + (brute.ok() ? "manifold" : "\n" + brute.summary()),
+                       " but brute force says " +
+                       (brute.ok() ? "manifold" : "\n" + brute.summary()),
                    c.state(), set.front(), s.options);
         if (detail.removable != fast)
             c.fail("test_removable_set and is_removable_set disagree on " + where, c.state(),
@@ -139,7 +141,7 @@ CAUTERY_PROP(Removability, SetTestMatchesBruteForce, 150, ()) {
     }
 }
 
-CAUTERY_PROP(Classification, NamesWhatBreaks, 120, ()) {
+CAUTERY_PROP(Classification, NamesWhatBreaks, 200, ()) {
     const Scenario s = *gen_scenario().as("scenario");
     Carver c = play(s);
     const ReferenceMesh& m = c.model();
@@ -174,7 +176,8 @@ CAUTERY_PROP(Classification, NamesWhatBreaks, 120, ()) {
             const std::uint32_t v = corners[static_cast<std::size_t>(faces[0])];
             if (cl.kind != SingularityKind::vertex || cl.vertex != VertexId(v))
                 bad("expected a vertex singularity at " + std::to_string(v));
-            if (!bv.count(v)) bad("the validator does not find vertex " + std::to_string(v) + " broken");
+            if (!bv.count(v))
+                bad("the validator does not find vertex " + std::to_string(v) + " broken");
         } else if (faces.size() == 2) {
             // The edge opposite both faces: its fan splits, and both its ends get pinched links.
             const Edge e{VertexId{corners[static_cast<std::size_t>(faces[0])]},
@@ -194,18 +197,22 @@ CAUTERY_PROP(Classification, NamesWhatBreaks, 120, ()) {
                 if (m.surface_vertex(v)) sv.insert(v);
             for (int i = 0; i < 4; ++i)
                 for (int j = i + 1; j < 4; ++j) {
-                    const auto a = std::min(corners[static_cast<std::size_t>(i)], corners[static_cast<std::size_t>(j)]);
-                    const auto b = std::max(corners[static_cast<std::size_t>(i)], corners[static_cast<std::size_t>(j)]);
+                    const auto a = std::min(corners[static_cast<std::size_t>(i)],
+                                            corners[static_cast<std::size_t>(j)]);
+                    const auto b = std::max(corners[static_cast<std::size_t>(i)],
+                                            corners[static_cast<std::size_t>(j)]);
                     if (m.surface_edge(a, b)) se.emplace(a, b);
                 }
-            if (bv != sv || be != se) bad("the validator breaks other vertices or edges than the "
-                                          "corners and edges of the tet on the surface");
+            if (bv != sv || be != se)
+                bad("the validator breaks other vertices or edges than the "
+                    "corners and edges of the tet on the surface");
             std::set<std::uint32_t> cv;
             for (VertexId v : cl.surface_vertices) cv.insert(v.value());
             std::set<std::pair<std::uint32_t, std::uint32_t>> ce;
             for (const Edge& e : cl.surface_edges) ce.emplace(e.a.value(), e.b.value());
             if (cv != sv || ce != se) bad("wrong surface_vertices or surface_edges");
-            const SingularityKind want = sv.size() == 1 ? SingularityKind::vertex : SingularityKind::multiple;
+            const SingularityKind want =
+                sv.size() == 1 ? SingularityKind::vertex : SingularityKind::multiple;
             if (cl.kind != want) bad(std::string("expected ") + to_string(want));
             if (want == SingularityKind::vertex && cl.vertex != VertexId(*sv.begin()))
                 bad("wrong singular vertex");

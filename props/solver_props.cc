@@ -47,7 +47,7 @@ bool connected_around(const ReferenceMesh& m, const Ids& s, std::uint32_t v) {
     return reached.size() == s.size();
 }
 
-CAUTERY_PROP(Solver, PaperModeMatchesReference, 120, ()) {
+CAUTERY_PROP(Solver, PaperModeMatchesReference, 200, ()) {
     const Scenario s = *gen_scenario().as("scenario");
     Carver c = play(s);
     const SolverOptions o = *gen_paper_options().as("paper options");
@@ -59,19 +59,20 @@ CAUTERY_PROP(Solver, PaperModeMatchesReference, 120, ()) {
         const ReferenceResult ref =
             paper_solve(c.model(), t, o.max_path_depth, o.extended_paths, true);
         count("reference strategies", to_string(ref.strategy));
-        const bool same = plan.resolved() == ref.found &&
-                          (!ref.found || (plan.tets.size() == ref.tets.size() &&
-                                          plan.strategy == ref.strategy));
+        const bool same =
+            plan.resolved() == ref.found &&
+            (!ref.found || (plan.tets.size() == ref.tets.size() && plan.strategy == ref.strategy));
         if (!same)
             c.fail("tet " + std::to_string(t) + " (" + ref.singularity + "): solve() gives " +
                        to_string(plan.strategy) + " " + ids_text(ids_of(plan.tets)) +
-                       ", the paper reference " + to_string(ref.strategy) + " " + ids_text(ref.tets),
+                       ", the paper reference " + to_string(ref.strategy) + " " +
+                       ids_text(ref.tets),
                    c.state(), t, o);
         if (*choice(0, 3) > 0) c.remove(t, o);
     }
 }
 
-CAUTERY_PROP(Solver, LocalAndShapedPlans, 60, ()) {
+CAUTERY_PROP(Solver, LocalAndShapedPlans, 100, ()) {
     const Scenario s = *gen_scenario().as("scenario");
     Carver c = play(s);
     const ReferenceMesh& m = c.model();
@@ -94,22 +95,29 @@ CAUTERY_PROP(Solver, LocalAndShapedPlans, 60, ()) {
                        c.state(), t, o);
             };
             for (std::uint32_t x : set)
-                if (!m.touches(x, t)) bad("tet " + std::to_string(x) + " shares no vertex with the target");
-            if (!m.manifold_after_removing(set)) bad("not removable:\n" + m.report_after_removing(set).summary());
+                if (!m.touches(x, t))
+                    bad("tet " + std::to_string(x) + " shares no vertex with the target");
+            if (!m.manifold_after_removing(set))
+                bad("not removable:\n" + m.report_after_removing(set).summary());
             const Classification& cl = plan.classification;
-            if (plan.strategy == Strategy::single && set.size() != 1) bad("a single plan of several tets");
+            if (plan.strategy == Strategy::single && set.size() != 1)
+                bad("a single plan of several tets");
             if (plan.strategy == Strategy::simple_path) {
                 const std::uint32_t v = cl.vertex.value();
                 if (cl.kind != SingularityKind::vertex && cl.kind != SingularityKind::multiple)
                     bad("a path for a tet without a vertex singularity");
                 if (cl.kind == SingularityKind::vertex) {
                     for (std::uint32_t x : set)
-                        if (!m.has(x, v)) bad("path tet " + std::to_string(x) + " misses vertex " + std::to_string(v));
-                    if (!connected_around(m, set, v)) bad("the path is not connected around its vertex");
+                        if (!m.has(x, v))
+                            bad("path tet " + std::to_string(x) + " misses vertex " +
+                                std::to_string(v));
+                    if (!connected_around(m, set, v))
+                        bad("the path is not connected around its vertex");
                     bool exits = false;
                     for (std::uint32_t x : set)
                         for (int f = 0; f < 4; ++f)
-                            exits = exits || (x != t && f != m.corner(x, v) && m.surface_face(x, f));
+                            exits =
+                                exits || (x != t && f != m.corner(x, v) && m.surface_face(x, f));
                     if (!exits) bad("the path never reaches the surface at its vertex");
                 }
                 if (set.size() > static_cast<std::size_t>(o.max_path_depth))

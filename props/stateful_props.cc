@@ -119,8 +119,9 @@ struct RemoveOne : Command {
         const Plan plan = solve(sut.mesh, TetId(*t), s0.options);
         // The long-lived mesh plans exactly as a fresh one: no state beyond the data.
         if (plan.tets != want.tets || plan.strategy != want.strategy)
-            throw CheckFailure("tet " + std::to_string(*t) + ": the mesh plans " + to_string(plan.strategy) +
-                               ", a fresh build " + to_string(want.strategy));
+            throw CheckFailure("tet " + std::to_string(*t) + ": the mesh plans " +
+                               to_string(plan.strategy) + ", a fresh build " +
+                               to_string(want.strategy));
         const bool done = apply_plan(sut.mesh, plan, s0.next_step);
         RC_ASSERT(done == plan.resolved());
         if (!done) {
@@ -152,7 +153,8 @@ struct RemoveBatch : Command {
             const Plan want = s1.remove(t);
             const Plan plan = solve(sut.mesh, TetId(t), s0.options);
             if (plan.tets != want.tets)
-                throw CheckFailure("batch: tet " + std::to_string(t) + " planned otherwise than on a fresh build");
+                throw CheckFailure("batch: tet " + std::to_string(t) +
+                                   " planned otherwise than on a fresh build");
             if (apply_plan(sut.mesh, plan, s1.next_step - 1) != plan.resolved())
                 throw CheckFailure("batch: apply_plan of tet " + std::to_string(t));
             if (plan.resolved()) {
@@ -162,7 +164,9 @@ struct RemoveBatch : Command {
         }
         expect_matches(s1, sut, touched, "batch at " + std::to_string(a));
     }
-    void show(std::ostream& os) const override { os << "RemoveBatch(" << a << ", reach " << reach << ")"; }
+    void show(std::ostream& os) const override {
+        os << "RemoveBatch(" << a << ", reach " << reach << ")";
+    }
 };
 
 struct Undo : Command {
@@ -179,7 +183,8 @@ struct Undo : Command {
         undo_plan(sut.mesh, plan);
         Model s1 = s0;
         apply(s1);
-        expect_matches(s1, sut, plan.tets, "undo of the plan for tet " + std::to_string(plan.target.value()));
+        expect_matches(s1, sut, plan.tets,
+                       "undo of the plan for tet " + std::to_string(plan.target.value()));
     }
     void show(std::ostream& os) const override { os << "Undo"; }
 };
@@ -191,10 +196,18 @@ struct SaveReload : Command {
         const MeshData d = sut.mesh.to_data();
         MeshData back;
         switch (format) {
-            case 0: back = read_vtk(to_vtk(d, false), "state.vtk").mesh; break;
-            case 1: back = read_vtk(to_vtk(d, true), "state.vtk").mesh; break;
-            case 2: back = read_vtu(to_vtu(d, false), "state.vtu").mesh; break;
-            case 3: back = read_vtu(to_vtu(d, true), "state.vtu").mesh; break;
+            case 0:
+                back = read_vtk(to_vtk(d, false), "state.vtk").mesh;
+                break;
+            case 1:
+                back = read_vtk(to_vtk(d, true), "state.vtk").mesh;
+                break;
+            case 2:
+                back = read_vtu(to_vtu(d, false), "state.vtu").mesh;
+                break;
+            case 3:
+                back = read_vtu(to_vtu(d, true), "state.vtu").mesh;
+                break;
             default: {
                 const auto path = std::filesystem::temp_directory_path() /
                                   ("cautery-props-state-" + std::to_string(::getpid()) + ".vtu");
@@ -203,14 +216,16 @@ struct SaveReload : Command {
                 std::filesystem::remove(path);
             }
         }
-        if (!(back == d)) throw CheckFailure("save and reload (format " + std::to_string(format) + ") changed the mesh");
+        if (!(back == d))
+            throw CheckFailure("save and reload (format " + std::to_string(format) +
+                               ") changed the mesh");
         sut.mesh = TetMesh::build(back);
         expect_matches(s0, sut, {}, "reload");
     }
     void show(std::ostream& os) const override { os << "SaveReload(format " << format << ")"; }
 };
 
-CAUTERY_PROP(Stateful, CommandsKeepTheModel, 40, ()) {
+CAUTERY_PROP(Stateful, CommandsKeepTheModel, 80, ()) {
     const MeshSpec spec = *gen_mesh_spec().as("mesh");
     const CarveSpec carve = *gen_carve_spec().as("carve");
     const auto carved_state = carved(spec, carve);
@@ -221,7 +236,9 @@ CAUTERY_PROP(Stateful, CommandsKeepTheModel, 40, ()) {
     s0.options = *gen_options().as("options");
     Sut sut{carved_state->mesh(), carved_state->history()};
     for (const Plan& p : sut.applied) s0.applied.push_back(p.tets);
-    rc::state::check(s0, sut, rc::state::gen::execOneOfWithArgs<RemoveOne, RemoveOne, RemoveBatch, Undo, SaveReload>());
+    rc::state::check(
+        s0, sut,
+        rc::state::gen::execOneOfWithArgs<RemoveOne, RemoveOne, RemoveBatch, Undo, SaveReload>());
     // The end state, whole: manifold and conformal.
     const MeshData d = sut.mesh.to_data();
     if (const ManifoldReport r = check_manifold(d); !r.ok())

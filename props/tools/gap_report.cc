@@ -30,7 +30,8 @@ struct Histogram {
     void print(const char* title) const {
         std::printf("  %s (%d targets)\n", title, total);
         for (const auto& [bin, n] : bins)
-            std::printf("    %-28s %6d  %5.1f%%\n", bin.c_str(), n, total ? 100.0 * n / total : 0.0);
+            std::printf("    %-28s %6d  %5.1f%%\n", bin.c_str(), n,
+                        total ? 100.0 * n / total : 0.0);
     }
 };
 
@@ -46,7 +47,8 @@ std::size_t parse_count(const char* flag, const char* text) {
     char* end = nullptr;
     const unsigned long long v = std::strtoull(text, &end, 10);
     if (end == text || *end != '\0' || v == 0) {
-        std::fprintf(stderr, "props_gap_report: %s '%s': expected a positive integer\n", flag, text);
+        std::fprintf(stderr, "props_gap_report: %s '%s': expected a positive integer\n", flag,
+                     text);
         std::exit(2);
     }
     return static_cast<std::size_t>(v);
@@ -81,20 +83,26 @@ int main(int argc, char** argv) {
             const MeshSpec spec = MeshSpec::shape(shape, 0, seed);
             Carver c(base_mesh(spec));
             c.context = to_code(spec) + " tool walk, seed " + std::to_string(seed);
-            SolverOptions paper = carve_options();
+            SolverOptions full;
+            full.exact_node_limit = 20000;
+            SolverOptions paper = full;
             paper.mode = SolverMode::paper;
-            const SolverOptions full = carve_options();
             ExactOptions eo;
             eo.bound = static_cast<int>(bound);
             Histogram paper_gaps, full_gaps;
             std::map<std::string, int> kinds;
+            // As in the paper's tables, a target met again (the tip stays near an unresolved
+            // tet) is counted once.
+            std::vector<bool> seen(c.mesh().num_tets(), false);
             const auto picks = carve_picks({steps, seed, CarveSpec::Style::tool});
             for (const Pick& p : picks) {
                 const auto t = c.choose(p);
                 if (!t) break;
                 const Classification cl = classify(c.mesh(), TetId(*t));
-                ++kinds[to_string(cl.kind)];
-                if (cl.kind != SingularityKind::none) {
+                const bool first = !seen[*t];
+                seen[*t] = true;
+                if (first) ++kinds[to_string(cl.kind)];
+                if (first && cl.kind != SingularityKind::none) {
                     const ExactResult exact = solve_exact(c.mesh(), TetId(*t), eo);
                     paper_gaps.add(gap_bin(solve(c.mesh(), TetId(*t), paper), exact));
                     full_gaps.add(gap_bin(solve(c.mesh(), TetId(*t), full), exact));
