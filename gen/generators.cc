@@ -508,6 +508,12 @@ MeshData make_torus(std::size_t target, Rng& rng) {
 // cube, with kSheetWallRows rows of points up its walls. The count goes like t / h^3 ~ 1 / h^2.
 constexpr double kSheetThicknessOverEdge = 1.6;
 constexpr int kSheetWallRows = 2;
+// Past h = 1 the sheet is one lattice cell wide and grows thicker than it is wide, and TetGen's
+// quality bound then adds tets again: the count turns up (h = 3: ~25 tets, h = 30: ~190,
+// h = 3000: ~18k), so a fit chasing a small target would climb that branch without end. With h
+// clamped here the count has a floor, the coarsest sheet (1 x 1 x 1.6, 50-60 tets), that the fit
+// settles on for any smaller target.
+constexpr double kSheetMaxEdge = 1.0;
 
 double sheet_thickness(double h) { return kSheetThicknessOverEdge * h; }
 
@@ -519,6 +525,7 @@ MeshData make_sheet(std::size_t target, Rng& rng) {
     const double h0 = std::sqrt(kSheetThicknessOverEdge / (0.066 * static_cast<double>(target)));
     return fit(
         [&](double h) {
+            h = std::min(h, kSheetMaxEdge);
             const int n = segments(kSheetSide, h, 1);
             const Plc plc = box_surface({kSheetSide, kSheetSide, sheet_thickness(h)}, {n, n, kSheetWallRows}, base);
             return run_tetgen(plc, "pQq1.4a" + number(kVolumeBoundOverEdge3 * h * h * h));

@@ -4,8 +4,12 @@
 #include "gen/generators.h"
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -288,6 +292,43 @@ TEST(Generators, TinyTargetsGiveTheClosestMeshTheShapeAllows) {
     const MeshData liver = generate("liver", 200, 3);
     expect_valid("liver", liver);
     EXPECT_LE(liver.tets.size(), 750u);
+}
+
+// Runs f in a child process (its own process group, so the TetGen child it forks dies with it);
+// true when the child exits with status 0 within `seconds`. A hang becomes a failure.
+template <class F>
+bool finishes_within(double seconds, F&& f) {
+    const pid_t pid = ::fork();
+    if (pid < 0) return false;
+    if (pid == 0) {
+        ::setpgid(0, 0);
+        ::_exit(f() ? 0 : 1);
+    }
+    ::setpgid(pid, pid);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    int status = 0;
+    while (std::chrono::steady_clock::now() < deadline) {
+        if (::waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    ::kill(-pid, SIGKILL);
+    ::waitpid(pid, &status, 0);
+    return false;
+}
+
+// Regression (found by the props generators): below the sheet's floor the fit used to follow the
+// count up a branch where the sheet grows thicker than wide, and never returned. Now a target
+// of 5 or 12 gives the coarsest sheet, quickly.
+TEST(Generators, SheetBelowItsFloorGivesTheCoarsestSheet) {
+    for (const auto& [target, seed] : {std::pair<std::size_t, std::uint64_t>{5, 0}, {12, 1}, {5, 2}}) {
+        const bool ok = finishes_within(60, [&] {
+            const MeshData m = generate("sheet", target, seed);
+            if (m.tets.empty() || m.tets.size() > 100) return false;
+            return check_conformal_combinatorial(m).ok() && check_manifold(m).ok();
+        });
+        EXPECT_TRUE(ok) << "generate(\"sheet\", " << target << ", " << seed
+                        << ") did not give a valid mesh of at most 100 tets within 60 s";
+    }
 }
 
 TEST(Generators, ZeroMeansTheDefaultSize) {

@@ -41,9 +41,6 @@ inline rc::Gen<MeshSpec> gen_mesh_spec() {
             if (kind < 9) {
                 const std::string name = kShapes[static_cast<std::size_t>(shape)];
                 std::size_t tets = kTargets[static_cast<std::size_t>(target)];
-                // gen::generate("sheet", n < 30, ...) hangs (props/known_bugs.cc); a sheet has
-                // at least 25 tets anyway.
-                if (name == "sheet") tets = std::max<std::size_t>(tets, 30);
                 return MeshSpec::shape(name, tets, static_cast<std::uint64_t>(seed));
             }
             return MeshSpec::reference(kReferenceFiles[static_cast<std::size_t>(file)]);
