@@ -164,7 +164,9 @@ void RemovalHarness::check_after_change(std::span<const TetId> tets, const char*
                                 std::to_string(alive_count_));
     if (auto e = check_local_invariants(mesh_, tets); !e.empty())
         fail("local invariants (core/invariants.h)", std::string(what) + " " + tet_list(tets) + ": " + e);
-    if (!region_checked)
+    if (!region_checked && deferred_region_ != nullptr)
+        deferred_region_->insert(deferred_region_->end(), tets.begin(), tets.end());
+    else if (!region_checked)
         if (auto r = region_problems(tets); !r.empty())
             fail("manifold (independent validator, touched region)",
                  std::string(what) + " " + tet_list(tets) + " left:\n" + r);
@@ -268,8 +270,17 @@ void RemovalHarness::cautery(const Point3& centre, double radius, const SolverOp
     }
     std::sort(hit.begin(), hit.end());
     if (hit.size() > max_tets) hit.resize(max_tets);
+    // One operation: the plans are checked one by one (plan, local invariants, alive record),
+    // the independent validator runs once over everything the step removed.
+    std::vector<TetId> removed;
+    deferred_region_ = &removed;
     for (const auto& [d2, t] : hit)
         if (alive_[t]) remove_with_solver(TetId(t), options);
+    deferred_region_ = nullptr;
+    if (!removed.empty())
+        if (auto r = region_problems(removed); !r.empty())
+            fail("manifold (independent validator, touched region)",
+                 "the cautery step's plans " + tet_list(removed) + " left:\n" + r);
 }
 
 void RemovalHarness::remove_single(TetId t) {

@@ -104,6 +104,9 @@ class RemovalHarness {
     void set_alive(TetId t, bool alive);
     //! `region_checked`: the caller already ran the validator on this region.
     void check_after_change(std::span<const TetId> tets, const char* what, bool region_checked = false);
+    //! While a cautery step runs, the region check of each plan is deferred to the end of the
+    //! step (one validator run over the union of the touched stars): set, it collects the tets.
+    std::vector<TetId>* deferred_region_ = nullptr;
     void next_epoch();
     std::string region_problems_at(const std::vector<std::uint32_t>& vertices);
     void remove_raw(std::span<const TetId> tets);

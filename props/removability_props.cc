@@ -51,6 +51,14 @@ std::set<std::pair<std::uint32_t, std::uint32_t>> bad_edges(const ManifoldReport
     return s;
 }
 
+//! Does the report say that the link of v is pinched at w?
+bool names_pinch(const ManifoldReport& r, std::uint32_t v, std::uint32_t w) {
+    const std::string what = "link vertex " + std::to_string(w) + " is pinched";
+    for (const auto& p : r.vertices)
+        if (p.vertex == v && p.why.rfind(what, 0) == 0) return true;
+    return false;
+}
+
 CAUTERY_PROP(Removability, SingleTetMatchesBruteForce, 100, ()) {
     const Scenario s = *gen_scenario().as("scenario");
     const Carver c = play(s);
@@ -188,6 +196,10 @@ CAUTERY_PROP(Classification, NamesWhatBreaks, 200, ()) {
             if (!be.count(std::pair{e.a.value(), e.b.value()}) || !bv.count(e.a.value()) ||
                 !bv.count(e.b.value()))
                 bad("the validator does not find that edge and both its ends broken");
+            // And why: the tets around (a, b) are the link triangles around b in a's link, so
+            // the split fan is a pinch of a's link at b (and of b's at a).
+            if (!names_pinch(brute, e.a.value(), e.b.value()) || !names_pinch(brute, e.b.value(), e.a.value()))
+                bad("the validator does not report each end's link pinched at the other end");
         } else if (faces.empty()) {
             // Inside the mesh: each corner on the surface gets a hole in its link, each edge on
             // the surface a split fan, and nothing else breaks.

@@ -47,7 +47,7 @@ bool connected_around(const ReferenceMesh& m, const Ids& s, std::uint32_t v) {
     return reached.size() == s.size();
 }
 
-CAUTERY_PROP(Solver, PaperModeMatchesReference, 200, ()) {
+CAUTERY_PROP(Solver, PaperModeMatchesReference, 500, ()) {
     const Scenario s = *gen_scenario().as("scenario");
     Carver c = play(s);
     const SolverOptions o = *gen_paper_options().as("paper options");
