@@ -69,7 +69,8 @@ inline constexpr double kSheetSide = 1.0;         //!< [0,1]^2 x [0, thickness];
 //! Shapes that cannot reach a tiny target give the closest mesh they can: the torus has at
 //! least ~330 tets (its coarsest 6 x 4 lattice), the liver ~680 (its bare surface mesh, no
 //! quality bound) and nothing between ~700 and ~2000 (its quality-bounded meshes start there),
-//! liver9933 ~800.
+//! liver9933 ~800, the sheet 50-60 (the 1 x 1 x 1.6 box; its edge is capped at 1, past which
+//! the count grows again).
 //!
 //! Shapes:
 //!  - cube: [0,1]^3.  sphere: a cube-sphere surface of radius 1.  cylinder: radius 0.25, height 1.
