@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
@@ -14,6 +15,9 @@
 
 #define TETLIBRARY
 #include <tetgen.h>  // a system header (-isystem): its own warnings do not fail our build
+
+// Set by the sanitizers' runtime when it is linked in (libFuzzer registers its crash dump there).
+extern "C" void __sanitizer_set_death_callback(void (*callback)(void)) __attribute__((weak));
 
 namespace cautery::gen::detail {
 
@@ -154,6 +158,10 @@ ChildResult run_child(const std::string& switches, tetgenio& in, tetgenio* backg
         close_range(kDataFd + 1, ~0U, 0);
         data_pipe[1] = kDataFd;
         std::setvbuf(stdout, nullptr, _IONBF, 0);  // TetGen's last words must survive a crash
+        // TetGen's death is reported by the parent; the host's crash handlers (a fuzzer's, which
+        // would save the current input as a "crash" of the host) must not run here.
+        for (int sig : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL}) std::signal(sig, SIG_DFL);
+        if (&__sanitizer_set_death_callback != nullptr) __sanitizer_set_death_callback(nullptr);
         std::int64_t header[3] = {0, 0, 0};
         MeshData mesh;
         try {
