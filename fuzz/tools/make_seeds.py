@@ -68,19 +68,7 @@ def removal_seeds(rng):
     # Random programs on the 2000-tet meshes.
     for i in range(6):
         f = rng.randrange(7)
-        body = b""
-        for _ in range(24):
-            op = rng.randrange(5)
-            if op == 0:
-                body += remove_kth(rng.randrange(65536), rng.randrange(256))
-            elif op == 1:
-                body += cautery(*(rng.randrange(256) for _ in range(4)), rng.randrange(256))
-            elif op == 2:
-                body += batch([rng.randrange(65536) for _ in range(rng.randrange(1, 7))])
-            elif op == 3:
-                body += single(rng.randrange(65536))
-            else:
-                body += UNDO
+        body = random_program(rng, 24)
         seeds[f"seed-random-{i}.bin"] = header(f, 2, rng.randrange(2), rng.randrange(8)) + body
     return seeds
 
