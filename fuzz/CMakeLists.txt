@@ -120,6 +120,21 @@ if(CAUTERY_FUZZ)
   target_link_options(fuzz_make_reader_seeds PRIVATE ${fuzz_tool_link})
 endif()
 
+if(CAUTERY_FUZZ AND fuzz_tool_link)
+  # The libraries are instrumented, so every other executable of the tree (the cautery command,
+  # gen_measure, ...) needs the sanitizer runtimes too, or `cmake --build --preset fuzz` fails
+  # to link them.
+  foreach(dir core io geom gen sim app)
+    get_property(dir_targets DIRECTORY ${PROJECT_SOURCE_DIR}/${dir} PROPERTY BUILDSYSTEM_TARGETS)
+    foreach(t ${dir_targets})
+      get_target_property(t_type ${t} TYPE)
+      if(t_type STREQUAL "EXECUTABLE")
+        target_link_options(${t} PRIVATE ${fuzz_tool_link})
+      endif()
+    endforeach()
+  endforeach()
+endif()
+
 add_custom_target(cautery_fuzz_all)
 foreach(name ${CAUTERY_FUZZ_TARGETS})
   if(CAUTERY_FUZZ)
