@@ -1,5 +1,5 @@
 // The independent, brute-force manifold check. Everything here is rebuilt from the raw
-// MeshData arrays with std::map / std::set / std::vector; nothing from the fast path
+// MeshData arrays with sorted std::vectors (runs of equal keys stand for map entries); nothing from the fast path
 // (TetMesh, removability, solver) is used, on purpose.
 //
 // Definitions used (see manifold_validator.h):
@@ -31,9 +31,9 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
-#include <map>
 #include <numeric>
 #include <set>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -114,26 +114,59 @@ std::string pair_text(const Pair& p) {
     return cat("(", p.first, ",", p.second, ")");
 }
 
-//! Alive tets around each vertex, straight from the arrays.
+//! Alive tets around each vertex, straight from the arrays: (vertex, tet) pairs sorted by
+//! vertex, so the tets of v are one run.
 struct Incidence {
-    std::map<std::uint32_t, std::vector<std::uint32_t>> tets_of;        //!< well-formed tets
-    std::map<std::uint32_t, std::vector<std::uint32_t>> degenerate_of;  //!< tets repeating a vertex
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> tets_of;        //!< well-formed tets
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> degenerate_of;  //!< tets repeating a vertex
+
+    //! The entries of `v` in `list` (their tets in id order; empty when v has none).
+    static std::span<const std::pair<std::uint32_t, std::uint32_t>> run(
+        const std::vector<std::pair<std::uint32_t, std::uint32_t>>& list, std::uint32_t v) {
+        const auto lo = std::lower_bound(list.begin(), list.end(), std::pair<std::uint32_t, std::uint32_t>{v, 0});
+        auto hi = lo;
+        while (hi != list.end() && hi->first == v) ++hi;
+        return {lo, hi};
+    }
+    //! The tets of `v` in `list`, in id order, as a list of their own.
+    static std::vector<std::uint32_t> tets(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& list,
+                                           std::uint32_t v) {
+        std::vector<std::uint32_t> out;
+        for (const auto& entry : run(list, v)) out.push_back(entry.second);
+        return out;
+    }
 };
 
 Incidence build_incidence(const MeshData& data) {
     Incidence inc;
+    inc.tets_of.reserve(4 * data.tets.size());
     for (std::size_t t = 0; t < data.tets.size(); ++t) {
         if (!is_alive(data, t)) continue;
         const Tet& tet = data.tets[t];
         const auto id = static_cast<std::uint32_t>(t);
         if (repeats_a_vertex(tet)) {
-            std::set<std::uint32_t> distinct(tet.begin(), tet.end());
-            for (auto v : distinct) inc.degenerate_of[v].push_back(id);
+            const std::set<std::uint32_t> corners(tet.begin(), tet.end());
+            for (auto v : corners) inc.degenerate_of.emplace_back(v, id);
         } else {
-            for (auto v : tet) inc.tets_of[v].push_back(id);
+            for (auto v : tet) inc.tets_of.emplace_back(v, id);
         }
     }
+    std::sort(inc.tets_of.begin(), inc.tets_of.end());
+    std::sort(inc.degenerate_of.begin(), inc.degenerate_of.end());
     return inc;
+}
+
+//! Groups a sorted list of (key, index) pairs into runs of equal keys: calls
+//! f(key, indices) once per key, in key order.
+template <class Key, class F>
+void for_each_run(const std::vector<std::pair<Key, std::size_t>>& sorted, std::vector<std::size_t>& buffer, F f) {
+    for (std::size_t i = 0; i < sorted.size();) {
+        std::size_t j = i;
+        buffer.clear();
+        while (j < sorted.size() && sorted[j].first == sorted[i].first) buffer.push_back(sorted[j++].second);
+        f(sorted[i].first, buffer);
+        i = j;
+    }
 }
 
 struct LinkAnalysis {
@@ -146,48 +179,77 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v, const std::vect
     LinkAnalysis out;
     if (tets.empty()) return out;
 
-    // Link triangles, with multiplicity.
-    std::map<Tri, int> tri_count;
+    // Link triangles, with multiplicity: sorted, then each run of equal triangles is one.
+    std::vector<Tri> all;
+    all.reserve(tets.size());
     for (auto t : tets) {
         Tri tri{};
         int k = 0;
         for (auto u : data.tets[t])
             if (u != v) tri[static_cast<std::size_t>(k++)] = u;
         std::sort(tri.begin(), tri.end());
-        ++tri_count[tri];
+        all.push_back(tri);
     }
-    std::vector<Tri> tris;
-    for (const auto& [tri, n] : tri_count) {
-        tris.push_back(tri);
-        if (n > 1)
-            out.problems.push_back(cat("link triangle ", tri_text(tri), " appears ", n, " times (duplicate tets)"));
+    std::sort(all.begin(), all.end());
+    std::vector<Tri> tris;  // distinct, ascending
+    for (std::size_t i = 0; i < all.size();) {
+        std::size_t j = i;
+        while (j < all.size() && all[j] == all[i]) ++j;
+        tris.push_back(all[i]);
+        if (j - i > 1)
+            out.problems.push_back(cat("link triangle ", tri_text(all[i]), " appears ", j - i,
+                                       " times (duplicate tets)"));
+        i = j;
     }
 
-    // Link edges and link vertices, each with the (distinct) triangles containing them.
-    std::map<Pair, std::vector<std::size_t>> edge_tris;
-    std::map<std::uint32_t, std::vector<std::size_t>> vertex_tris;
+    // Link edges and link vertices, each with the (distinct) triangles containing them, as
+    // sorted (simplex, triangle) lists.
+    std::vector<std::pair<Pair, std::size_t>> edge_list;
+    std::vector<std::pair<std::uint32_t, std::size_t>> vertex_list;
+    edge_list.reserve(3 * tris.size());
+    vertex_list.reserve(3 * tris.size());
     for (std::size_t i = 0; i < tris.size(); ++i) {
         const Tri& t = tris[i];
-        edge_tris[make_pair_sorted(t[0], t[1])].push_back(i);
-        edge_tris[make_pair_sorted(t[0], t[2])].push_back(i);
-        edge_tris[make_pair_sorted(t[1], t[2])].push_back(i);
-        for (auto u : t) vertex_tris[u].push_back(i);
+        edge_list.emplace_back(make_pair_sorted(t[0], t[1]), i);
+        edge_list.emplace_back(make_pair_sorted(t[0], t[2]), i);
+        edge_list.emplace_back(make_pair_sorted(t[1], t[2]), i);
+        for (auto u : t) vertex_list.emplace_back(u, i);
     }
+    std::sort(edge_list.begin(), edge_list.end());
+    std::sort(vertex_list.begin(), vertex_list.end());
+    std::vector<std::size_t> in;  // the triangles of the current run
 
     int boundary_edges = 0;
-    for (const auto& [e, in] : edge_tris) {
-        if (in.size() == 1) ++boundary_edges;
-        if (in.size() > 2)
-            out.problems.push_back(cat("link edge ", pair_text(e), " in ", in.size(), " triangles"));
-    }
+    int ne = 0;
+    UnionFind by_edge(tris.size());  // connectivity through shared edges
+    std::vector<Pair> boundary;      // edges in exactly one triangle
+    for_each_run(edge_list, in, [&](const Pair& e, const std::vector<std::size_t>& run) {
+        ++ne;
+        if (run.size() == 1) {
+            ++boundary_edges;
+            boundary.push_back(e);
+        }
+        if (run.size() > 2) out.problems.push_back(cat("link edge ", pair_text(e), " in ", run.size(), " triangles"));
+        for (std::size_t k = 1; k < run.size(); ++k) by_edge.unite(run[0], run[k]);
+    });
 
-    // Connectivity through shared edges, and (for the message only) through shared vertices.
-    UnionFind by_edge(tris.size());
-    for (const auto& [e, in] : edge_tris)
-        for (std::size_t k = 1; k < in.size(); ++k) by_edge.unite(in[0], in[k]);
+    // Connectivity through shared vertices (for the message only), and pinched link vertices:
+    // the triangles around w must form one fan, i.e. be connected through link edges that
+    // contain w. Two distinct triangles containing w share such an edge exactly when they
+    // share a second vertex.
+    int nv = 0;
     UnionFind by_vertex(tris.size());
-    for (const auto& [u, in] : vertex_tris)
-        for (std::size_t k = 1; k < in.size(); ++k) by_vertex.unite(in[0], in[k]);
+    std::vector<std::string> pinched;
+    for_each_run(vertex_list, in, [&](std::uint32_t w, const std::vector<std::size_t>& run) {
+        ++nv;
+        for (std::size_t k = 1; k < run.size(); ++k) by_vertex.unite(run[0], run[k]);
+        UnionFind fan(run.size());
+        for (std::size_t i = 0; i < run.size(); ++i)
+            for (std::size_t j = i + 1; j < run.size(); ++j)
+                if (common_count(tris[run[i]], tris[run[j]]) >= 2) fan.unite(i, j);
+        const std::size_t fans = fan.count();
+        if (fans > 1) pinched.push_back(cat("link vertex ", w, " is pinched (", fans, " fans)"));
+    });
     const std::size_t components = by_edge.count();
     const std::size_t vertex_components = by_vertex.count();
     if (components > 1) {
@@ -198,23 +260,9 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v, const std::vect
             why += cat(" (", vertex_components, " when joined at shared vertices)");
         out.problems.push_back(why);
     }
-
-    // Pinched link vertices: the triangles around w must form one fan, i.e. be connected
-    // through link edges that contain w. Two distinct triangles containing w share such an
-    // edge exactly when they share a second vertex.
-    for (const auto& [w, in] : vertex_tris) {
-        UnionFind fan(in.size());
-        for (std::size_t i = 0; i < in.size(); ++i)
-            for (std::size_t j = i + 1; j < in.size(); ++j)
-                if (common_count(tris[in[i]], tris[in[j]]) >= 2) fan.unite(i, j);
-        const std::size_t fans = fan.count();
-        if (fans > 1)
-            out.problems.push_back(cat("link vertex ", w, " is pinched (", fans, " fans)"));
-    }
+    for (auto& why : pinched) out.problems.push_back(std::move(why));
 
     // Euler characteristic of the link as a 2-complex of distinct simplices.
-    const int nv = static_cast<int>(vertex_tris.size());
-    const int ne = static_cast<int>(edge_tris.size());
     const int nf = static_cast<int>(tris.size());
     const int chi = nv - ne + nf;
     const bool has_boundary = boundary_edges > 0;
@@ -226,24 +274,30 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v, const std::vect
     // The boundary of a disk is one simple cycle: every boundary vertex on exactly two
     // boundary edges, and the boundary edges connected.
     if (has_boundary) {
-        std::map<std::uint32_t, std::size_t> index;
-        std::map<std::uint32_t, int> degree;
-        for (const auto& [e, in] : edge_tris) {
-            if (in.size() != 1) continue;
-            ++degree[e.first];
-            ++degree[e.second];
+        std::vector<std::uint32_t> ends;  // each boundary vertex once per boundary edge at it
+        for (const Pair& e : boundary) {
+            ends.push_back(e.first);
+            ends.push_back(e.second);
         }
-        for (const auto& [u, d] : degree) index.emplace(u, index.size());
-        UnionFind loops(index.size());
-        for (const auto& [e, in] : edge_tris)
-            if (in.size() == 1) loops.unite(index[e.first], index[e.second]);
+        std::sort(ends.begin(), ends.end());
+        std::vector<std::uint32_t> verts = ends;
+        verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+        auto index = [&](std::uint32_t u) {
+            return static_cast<std::size_t>(std::lower_bound(verts.begin(), verts.end(), u) - verts.begin());
+        };
+        UnionFind loops(verts.size());
+        for (const Pair& e : boundary) loops.unite(index(e.first), index(e.second));
         const std::size_t pieces = loops.count();
         std::string bad_vertex;
-        for (const auto& [u, d] : degree)
-            if (d != 2) {
-                bad_vertex = cat(", link vertex ", u, " on ", d, " boundary edges");
+        for (std::size_t i = 0; i < ends.size();) {
+            std::size_t j = i;
+            while (j < ends.size() && ends[j] == ends[i]) ++j;
+            if (j - i != 2) {
+                bad_vertex = cat(", link vertex ", ends[i], " on ", j - i, " boundary edges");
                 break;
             }
+            i = j;
+        }
         if (pieces != 1 || !bad_vertex.empty())
             out.problems.push_back(cat("link boundary is not a single cycle (", pieces,
                                        pieces == 1 ? " piece" : " pieces", bad_vertex, ")"));
@@ -272,29 +326,39 @@ void check_edge_fan(const MeshData& data, const Pair& edge, const std::vector<st
                                 cat("fan of ", tets.size(), " tets falls into ", pieces, " pieces")});
 }
 
-ManifoldReport check_vertices(const MeshData& data, const Incidence& inc, const std::set<std::uint32_t>& vertices) {
+ManifoldReport check_vertices(const MeshData& data, const Incidence& inc, const std::vector<std::uint32_t>& vertices) {
     ManifoldReport report;
-    std::map<Pair, std::vector<std::uint32_t>> edges;  // edges incident to the checked vertices
+    std::vector<Pair> edges;  // edges incident to the checked vertices
     for (auto v : vertices) {
-        if (auto it = inc.degenerate_of.find(v); it != inc.degenerate_of.end())
-            for (auto t : it->second)
-                report.vertices.push_back({v, cat("in tet ", t, ", which repeats a vertex")});
-        auto it = inc.tets_of.find(v);
-        if (it == inc.tets_of.end()) continue;
-        for (auto& why : analyse_link(data, v, it->second).problems) report.vertices.push_back({v, std::move(why)});
-        for (auto t : it->second)
+        for (const auto& entry : Incidence::run(inc.degenerate_of, v))
+            report.vertices.push_back({v, cat("in tet ", entry.second, ", which repeats a vertex")});
+        const std::vector<std::uint32_t> star = Incidence::tets(inc.tets_of, v);
+        if (star.empty()) continue;
+        for (auto& why : analyse_link(data, v, star).problems) report.vertices.push_back({v, std::move(why)});
+        for (auto t : star)
             for (auto u : data.tets[t])
-                if (u != v) edges[make_pair_sorted(v, u)];  // collect the edge; tets filled below
+                if (u != v) edges.push_back(make_pair_sorted(v, u));
     }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     // The tets of edge (a, b) are those around a that also contain b.
-    for (auto& [e, tets] : edges) {
-        for (auto t : inc.tets_of.at(e.first)) {
-            const Tet& tet = data.tets[t];
-            if (std::find(tet.begin(), tet.end(), e.second) != tet.end()) tets.push_back(t);
+    std::vector<std::uint32_t> tets;
+    for (const Pair& e : edges) {
+        tets.clear();
+        for (const auto& entry : Incidence::run(inc.tets_of, e.first)) {
+            const Tet& tet = data.tets[entry.second];
+            if (std::find(tet.begin(), tet.end(), e.second) != tet.end()) tets.push_back(entry.second);
         }
         check_edge_fan(data, e, tets, report);
     }
     return report;
+}
+
+//! Sorted, without repeats.
+std::vector<std::uint32_t> distinct(std::vector<std::uint32_t> v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+    return v;
 }
 
 }  // namespace
@@ -309,27 +373,27 @@ std::string ManifoldReport::summary() const {
 
 ManifoldReport check_manifold(const MeshData& data) {
     const Incidence inc = build_incidence(data);
-    std::set<std::uint32_t> vertices;
-    for (const auto& [v, tets] : inc.tets_of) vertices.insert(v);
-    for (const auto& [v, tets] : inc.degenerate_of) vertices.insert(v);
-    return check_vertices(data, inc, vertices);
+    std::vector<std::uint32_t> vertices;
+    for (const auto& [v, t] : inc.tets_of) vertices.push_back(v);
+    for (const auto& [v, t] : inc.degenerate_of) vertices.push_back(v);
+    return check_vertices(data, inc, distinct(std::move(vertices)));
 }
 
 ManifoldReport check_manifold_around(const MeshData& data, const std::vector<std::uint32_t>& vertices) {
     const Incidence inc = build_incidence(data);
-    return check_vertices(data, inc, std::set<std::uint32_t>(vertices.begin(), vertices.end()));
+    return check_vertices(data, inc, distinct(vertices));
 }
 
 LinkSummary describe_link(const MeshData& data, std::uint32_t vertex) {
     const Incidence inc = build_incidence(data);
-    auto it = inc.tets_of.find(vertex);
-    const bool degenerate = inc.degenerate_of.count(vertex) > 0;
-    if (it == inc.tets_of.end()) {
+    const std::vector<std::uint32_t> star = Incidence::tets(inc.tets_of, vertex);
+    const bool degenerate = !Incidence::run(inc.degenerate_of, vertex).empty();
+    if (star.empty()) {
         LinkSummary s;
         if (degenerate) s.kind = LinkKind::other;
         return s;
     }
-    LinkSummary s = analyse_link(data, vertex, it->second).summary;
+    LinkSummary s = analyse_link(data, vertex, star).summary;
     if (degenerate) s.kind = LinkKind::other;
     return s;
 }

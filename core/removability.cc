@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
+#include <utility>
+#include <vector>
 
 #include "core/tet_set.h"
 
@@ -39,22 +42,39 @@ std::array<int, 2> other_corners(int i, int j) {
     return r;
 }
 
+// Buffers the set test reuses from one call to the next (one set per thread), so that a test
+// allocates nothing once they have grown: the solver runs thousands of set tests per second.
+struct SetTestScratch {
+    std::vector<TetId> remaining;
+    std::vector<char> seen;
+    std::vector<std::size_t> stack;
+    std::vector<std::pair<VertexId, VertexId>> link_edges;
+    std::vector<VertexId> link_vertices;
+    std::vector<std::size_t> parent;
+    std::vector<Edge> edges;
+    std::vector<VertexId> vertices;
+};
+
+SetTestScratch& scratch() {
+    thread_local SetTestScratch s;
+    return s;
+}
+
 // Edge test of 3.3.2: do the tets around e that survive the removal of `set` stay connected
 // through the faces that contain e?
-bool edge_stays_connected(const TetMesh& mesh, Edge e, const TetSet& set) {
-    // The fan of a manifold mesh is small; fixed-size buffers avoid allocation.
-    std::vector<TetId> remaining;
-    remaining.reserve(16);
+bool edge_stays_connected(const TetMesh& mesh, Edge e, const TetSet& set, SetTestScratch& s) {
+    auto& remaining = s.remaining;
+    remaining.clear();
     for (TetId t : mesh.incident_tets(e.a))
         if (mesh.alive(t) && !set.contains(t) && mesh.contains(t, e.b)) remaining.push_back(t);
     if (remaining.size() <= 1) return true;
-    std::vector<char> seen(remaining.size(), 0);
-    std::vector<std::size_t> stack{0};
-    seen[0] = 1;
+    s.seen.assign(remaining.size(), 0);
+    s.stack.assign(1, 0);
+    s.seen[0] = 1;
     std::size_t reached = 1;
-    while (!stack.empty()) {
-        const TetId t = remaining[stack.back()];
-        stack.pop_back();
+    while (!s.stack.empty()) {
+        const TetId t = remaining[s.stack.back()];
+        s.stack.pop_back();
         const auto faces = other_corners(mesh.local_index(t, e.a), mesh.local_index(t, e.b));
         for (int f : faces) {
             const TetId n = mesh.neighbor(t, f);
@@ -62,10 +82,10 @@ bool edge_stays_connected(const TetMesh& mesh, Edge e, const TetSet& set) {
             const auto it = std::find(remaining.begin(), remaining.end(), n);
             if (it == remaining.end()) continue;
             const auto idx = static_cast<std::size_t>(it - remaining.begin());
-            if (!seen[idx]) {
-                seen[idx] = 1;
+            if (!s.seen[idx]) {
+                s.seen[idx] = 1;
                 ++reached;
-                stack.push_back(idx);
+                s.stack.push_back(idx);
             }
         }
     }
@@ -75,9 +95,9 @@ bool edge_stays_connected(const TetMesh& mesh, Edge e, const TetSet& set) {
 // Vertex test of 3.3.2: after removing `set`, do the surface triangles around v form at most
 // one cycle (connected through their edges at v)? Each surface triangle (v, p, q) is a link edge
 // (p, q); we count the connected components of those link edges.
-bool vertex_surface_connected(const TetMesh& mesh, VertexId v, const TetSet& set) {
-    std::vector<std::pair<VertexId, VertexId>> link_edges;
-    link_edges.reserve(32);
+bool vertex_surface_connected(const TetMesh& mesh, VertexId v, const TetSet& set, SetTestScratch& s) {
+    auto& link_edges = s.link_edges;
+    link_edges.clear();
     for (TetId t : mesh.incident_tets(v)) {
         if (!mesh.alive(t) || set.contains(t)) continue;
         const int iv = mesh.local_index(t, v);
@@ -91,15 +111,16 @@ bool vertex_surface_connected(const TetMesh& mesh, VertexId v, const TetSet& set
     }
     if (link_edges.size() <= 1) return true;  // no surface, or (impossible) a lone triangle
     // Union-find over the link vertices that appear.
-    std::vector<VertexId> verts;
-    verts.reserve(2 * link_edges.size());
+    auto& verts = s.link_vertices;
+    verts.clear();
     for (auto [p, q] : link_edges) {
         verts.push_back(p);
         verts.push_back(q);
     }
     std::sort(verts.begin(), verts.end());
     verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
-    std::vector<std::size_t> parent(verts.size());
+    auto& parent = s.parent;
+    parent.resize(verts.size());
     for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
     auto find = [&](std::size_t x) {
         while (parent[x] != x) x = parent[x] = parent[parent[x]];
@@ -124,10 +145,11 @@ bool vertex_surface_connected(const TetMesh& mesh, VertexId v, const TetSet& set
 SetTestResult run_set_test(const TetMesh& mesh, std::span<const TetId> tets, bool stop_early) {
     SetTestResult result;
     const TetSet set(tets);
-    std::vector<Edge> edges;
-    std::vector<VertexId> verts;
-    edges.reserve(6 * set.size());
-    verts.reserve(4 * set.size());
+    SetTestScratch& s = scratch();
+    auto& edges = s.edges;
+    auto& verts = s.vertices;
+    edges.clear();
+    verts.clear();
     for (TetId t : set) {
         CAUTERY_ASSERT(mesh.alive(t), "set test of a dead tet");
         const auto c = mesh.vertices(t);
@@ -142,14 +164,14 @@ SetTestResult run_set_test(const TetMesh& mesh, std::span<const TetId> tets, boo
     verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
 
     for (const Edge& e : edges) {
-        if (!edge_stays_connected(mesh, e, set)) {
+        if (!edge_stays_connected(mesh, e, set, s)) {
             result.removable = false;
             result.bad_edges.push_back(e);
             if (stop_early) return result;
         }
     }
     for (VertexId v : verts) {
-        if (!vertex_surface_connected(mesh, v, set)) {
+        if (!vertex_surface_connected(mesh, v, set, s)) {
             result.removable = false;
             result.bad_vertices.push_back(v);
             if (stop_early) return result;

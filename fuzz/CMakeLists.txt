@@ -50,7 +50,9 @@ if(CAUTERY_FUZZ_WITH_TETGEN)
   target_compile_definitions(cautery_fuzz_support PRIVATE CAUTERY_FUZZ_HAVE_TETGEN)
 endif()
 if(CAUTERY_FUZZ)
-  target_compile_options(cautery_fuzz_support PRIVATE ${fuzz_instrument})
+  # The harness's loops over every tet (k-th alive, alive flags) carry no input-derived
+  # comparisons worth tracing; traced, they were a tenth of removal_sequence's time.
+  target_compile_options(cautery_fuzz_support PRIVATE ${fuzz_instrument} -fno-sanitize-coverage=trace-cmp)
 endif()
 
 set(CAUTERY_FUZZ_TARGETS "")

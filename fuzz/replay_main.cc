@@ -1,9 +1,12 @@
 // A main() for the fuzz targets without libFuzzer: runs LLVMFuzzerTestOneInput on every file
 // given (directories are walked, in sorted order), so ctest replays each corpus with any
 // compiler and every past crash stays fixed. Usage: replay_TARGET FILE_OR_DIR... (arguments
-// starting with '-' are libFuzzer flags and ignored).
+// starting with '-' are libFuzzer flags and ignored). CAUTERY_REPLAY_REPEAT=N runs the whole
+// list N times (a throughput measurement: the summary gives inputs per CPU second).
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <ctime>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -62,22 +65,41 @@ int main(int argc, char** argv) {
         return 2;
     }
 
-    const auto start = std::chrono::steady_clock::now();
-    std::vector<std::uint8_t> bytes;
-    for (const auto& f : files) {
-        if (!read_bytes(f, bytes)) {
-            std::fprintf(stderr, "%s: cannot read\n", f.string().c_str());
+    long repeat = 1;
+    if (const char* env = std::getenv("CAUTERY_REPLAY_REPEAT"); env != nullptr) {
+        repeat = std::strtol(env, nullptr, 10);
+        if (repeat < 1) {
+            std::fprintf(stderr, "CAUTERY_REPLAY_REPEAT must be a positive count, not '%s'\n", env);
             return 2;
         }
-        // Named before it runs: if it crashes, this is the last line of the log.
-        std::fprintf(stderr, "replay %s (%zu bytes)\n", f.string().c_str(), bytes.size());
-        std::fflush(stderr);
-        // A copy sized exactly, so reads past the end are caught by the sanitizers.
-        std::vector<std::uint8_t> exact(bytes.begin(), bytes.end());
-        static std::uint8_t empty_input = 0;  // libFuzzer never passes a null pointer either
-        LLVMFuzzerTestOneInput(exact.empty() ? &empty_input : exact.data(), exact.size());
     }
+    std::vector<std::vector<std::uint8_t>> inputs(files.size());
+    for (std::size_t i = 0; i < files.size(); ++i)
+        if (!read_bytes(files[i], inputs[i])) {
+            std::fprintf(stderr, "%s: cannot read\n", files[i].string().c_str());
+            return 2;
+        }
+
+    const auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start = std::clock();
+    for (long round = 0; round < repeat; ++round)
+        for (std::size_t i = 0; i < files.size(); ++i) {
+            // Named before it runs: if it crashes, this is the last line of the log.
+            if (repeat == 1) {
+                std::fprintf(stderr, "replay %s (%zu bytes)\n", files[i].string().c_str(), inputs[i].size());
+                std::fflush(stderr);
+            }
+            // A copy sized exactly, so reads past the end are caught by the sanitizers.
+            std::vector<std::uint8_t> exact(inputs[i].begin(), inputs[i].end());
+            static std::uint8_t empty_input = 0;  // libFuzzer never passes a null pointer either
+            LLVMFuzzerTestOneInput(exact.empty() ? &empty_input : exact.data(), exact.size());
+        }
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::fprintf(stderr, "replayed %zu inputs in %.2f s: no crash\n", files.size(), s);
+    const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    const double runs = static_cast<double>(files.size()) * static_cast<double>(repeat);
+    std::fprintf(stderr, "replayed %zu inputs", files.size());
+    if (repeat > 1) std::fprintf(stderr, " x %ld", repeat);
+    std::fprintf(stderr, " in %.2f s (%.2f cpu s, %.0f inputs per cpu s): no crash\n", s, cpu,
+                 cpu > 0 ? runs / cpu : 0.0);
     return 0;
 }

@@ -50,8 +50,8 @@ MUTANTS = [
      "    for (TetId t : plan.tets) {\n        if (t.value() >= mesh.num_tets() || !mesh.alive(t)) return false;\n        mesh.remove(t, step);\n    }",
      "apply_plan checks each tet while removing: a stale plan is half applied"),
     ("09-validator-accepts-pinched-link", "core/manifold_validator.cc",
-     [("if (common_count(tris[in[i]], tris[in[j]]) >= 2) fan.unite(i, j);",
-       "if (common_count(tris[in[i]], tris[in[j]]) >= 1) fan.unite(i, j);"),
+     [("if (common_count(tris[run[i]], tris[run[j]]) >= 2) fan.unite(i, j);",
+       "if (common_count(tris[run[i]], tris[run[j]]) >= 1) fan.unite(i, j);"),
       ("if (pieces != 1 || !bad_vertex.empty())", "if (pieces != 1)")],
      "validator: triangles sharing only the pinch vertex count as one fan, and the boundary "
      "test only counts pieces, so a pinched link passes"),
