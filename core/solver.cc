@@ -7,6 +7,14 @@
 
 namespace cautery {
 
+ExactOptions fallback_exact_options(const SolverOptions& options) {
+    ExactOptions eo;
+    eo.bound = options.exact_bound;
+    eo.node_limit = options.exact_node_limit;
+    eo.restrict_to_target_vertices = options.restrict_to_target_vertices;
+    return eo;
+}
+
 Plan solve(const TetMesh& mesh, TetId target, const SolverOptions& options) {
     CAUTERY_ASSERT(mesh.alive(target), "solve() of a dead tet");
     Plan plan;
@@ -47,11 +55,7 @@ Plan solve(const TetMesh& mesh, TetId target, const SolverOptions& options) {
         return plan;
     }
     if (options.mode == SolverMode::full && options.exact_bound > 0) {
-        ExactOptions eo;
-        eo.bound = options.exact_bound;
-        eo.node_limit = options.exact_node_limit;
-        eo.restrict_to_target_vertices = options.restrict_to_target_vertices;
-        const ExactResult r = solve_exact(mesh, target, eo);
+        const ExactResult r = solve_exact(mesh, target, fallback_exact_options(options));
         plan.candidates_tested += r.nodes;
         if (r.found) {
             plan.tets = r.tets;

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 
+#include "core/exact_solver.h"
 #include "core/plan.h"
 #include "core/tet_mesh.h"
 
@@ -29,6 +30,10 @@ struct SolverOptions {
     //! (about 1 us a node): 5000 keeps the haptic step bounded.
     std::size_t exact_node_limit = 5000;
 };
+
+//! \brief The options of full mode's exact fallback (bound, node limit and restriction taken
+//! from `options`): what solve() runs when the heuristics find nothing.
+[[nodiscard]] ExactOptions fallback_exact_options(const SolverOptions& options);
 
 //! \pre mesh is manifold and mesh.alive(target).
 [[nodiscard]] Plan solve(const TetMesh& mesh, TetId target, const SolverOptions& options = {});

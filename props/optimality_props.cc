@@ -85,11 +85,7 @@ CAUTERY_PROP(Optimality, NeverBelowExactMinimum, 80, ()) {
                 // Full mode promises only what its own fallback, with its own bound and node
                 // limit, finds; the reference search above may have a larger budget.
                 if (mode == SolverMode::full && k <= static_cast<std::size_t>(o.exact_bound)) {
-                    ExactOptions fo;
-                    fo.bound = o.exact_bound;
-                    fo.node_limit = o.exact_node_limit;
-                    fo.restrict_to_target_vertices = o.restrict_to_target_vertices;
-                    if (solve_exact(c.mesh(), TetId(t), fo).found)
+                    if (solve_exact(c.mesh(), TetId(t), fallback_exact_options(o)).found)
                         bad("full mode gave up although its exact fallback finds a set", o);
                 }
                 continue;
