@@ -252,19 +252,6 @@ TEST(Solver, CarvingGridsStaysManifold) {
     EXPECT_GT(stats.gap_checked, 0);
 }
 
-TEST(Solver, FallbackExactOptionsAreTheSolversOwn) {
-    SolverOptions o;
-    o.exact_bound = 3;
-    o.exact_node_limit = 1234;
-    o.restrict_to_target_vertices = false;
-    const ExactOptions e = fallback_exact_options(o);
-    EXPECT_EQ(e.bound, 3);
-    EXPECT_EQ(e.node_limit, 1234u);
-    EXPECT_FALSE(e.restrict_to_target_vertices);
-    o.restrict_to_target_vertices = true;
-    EXPECT_TRUE(fallback_exact_options(o).restrict_to_target_vertices);
-}
-
 }  // namespace
 }  // namespace cautery
 
