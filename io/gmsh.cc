@@ -326,8 +326,9 @@ ReadResult read_gmsh(std::string_view text, const std::string& name) {
 
 std::string to_gmsh(const MeshData& mesh) {
     io_detail::check_writable(mesh);
+    const auto tets = io_detail::alive_tets(mesh);
     std::string out;
-    out.reserve(64 + mesh.points.size() * 64 + mesh.tets.size() * 48);
+    out.reserve(64 + mesh.points.size() * 64 + tets.size() * 48);
     out += "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n";
     io_detail::append_int(out, static_cast<std::int64_t>(mesh.points.size()));
     out += '\n';
@@ -341,12 +342,12 @@ std::string to_gmsh(const MeshData& mesh) {
         out += '\n';
     }
     out += "$EndNodes\n$Elements\n";
-    io_detail::append_int(out, static_cast<std::int64_t>(mesh.tets.size()));
+    io_detail::append_int(out, static_cast<std::int64_t>(tets.size()));
     out += '\n';
-    for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+    for (std::size_t t = 0; t < tets.size(); ++t) {
         io_detail::append_int(out, static_cast<std::int64_t>(t + 1));
         out += " 4 2 1 1";
-        for (const std::uint32_t v : mesh.tets[t]) {
+        for (const std::uint32_t v : tets[t]) {
             out += ' ';
             io_detail::append_int(out, static_cast<std::int64_t>(v) + 1);
         }

@@ -157,8 +157,9 @@ ReadResult read_medit(std::string_view text, const std::string& name) {
 
 std::string to_medit(const MeshData& mesh) {
     io_detail::check_writable(mesh);
+    const auto tets = io_detail::alive_tets(mesh);
     std::string out;
-    out.reserve(128 + mesh.points.size() * 64 + mesh.tets.size() * 48);
+    out.reserve(128 + mesh.points.size() * 64 + tets.size() * 48);
     out += "MeshVersionFormatted 2\nDimension 3\nVertices\n";
     io_detail::append_int(out, static_cast<std::int64_t>(mesh.points.size()));
     out += '\n';
@@ -170,9 +171,9 @@ std::string to_medit(const MeshData& mesh) {
         out += "0\n";
     }
     out += "Tetrahedra\n";
-    io_detail::append_int(out, static_cast<std::int64_t>(mesh.tets.size()));
+    io_detail::append_int(out, static_cast<std::int64_t>(tets.size()));
     out += '\n';
-    for (const auto& tet : mesh.tets) {
+    for (const auto& tet : tets) {
         for (const std::uint32_t v : tet) {
             io_detail::append_int(out, static_cast<std::int64_t>(v) + 1);
             out += ' ';

@@ -38,6 +38,14 @@ MeshData without_removed(MeshData m) {
     return m;
 }
 
+//! What a format without cell data keeps: every point, the alive tets (written by hand from
+//! awkward_mesh(): only tet 0 has removed_at < 0).
+MeshData alive_only(MeshData m) {
+    m.tets = {{0, 1, 2, 3}};
+    m.removed_at.clear();
+    return m;
+}
+
 TEST(RoundTrip, VtkAscii) {
     const MeshData m = awkward_mesh();
     const ReadResult r = read_vtk(to_vtk(m), "t.vtk");
@@ -68,27 +76,27 @@ TEST(RoundTrip, VtuBinary) {
     EXPECT_TRUE(same_mesh(r.mesh, m));
 }
 
-TEST(RoundTrip, GmshDropsRemovedAt) {
+TEST(RoundTrip, GmshWritesOnlyTheAliveTets) {
     const MeshData m = awkward_mesh();
     const ReadResult r = read_gmsh(to_gmsh(m), "t.msh");
     EXPECT_EQ(r.format, "gmsh-2.2");
     EXPECT_EQ(r.skipped_elements, 0u);
-    EXPECT_TRUE(same_mesh(r.mesh, without_removed(m)));
+    EXPECT_TRUE(same_mesh(r.mesh, alive_only(m)));
 }
 
-TEST(RoundTrip, TetgenDropsRemovedAt) {
+TEST(RoundTrip, TetgenWritesOnlyTheAliveTets) {
     const MeshData m = awkward_mesh();
     const TetgenText t = to_tetgen(m);
     const ReadResult r = read_tetgen(t.node, t.ele, "t.node", "t.ele");
     EXPECT_EQ(r.format, "tetgen");
-    EXPECT_TRUE(same_mesh(r.mesh, without_removed(m)));
+    EXPECT_TRUE(same_mesh(r.mesh, alive_only(m)));
 }
 
-TEST(RoundTrip, MeditDropsRemovedAt) {
+TEST(RoundTrip, MeditWritesOnlyTheAliveTets) {
     const MeshData m = awkward_mesh();
     const ReadResult r = read_medit(to_medit(m), "t.mesh");
     EXPECT_EQ(r.format, "medit");
-    EXPECT_TRUE(same_mesh(r.mesh, without_removed(m)));
+    EXPECT_TRUE(same_mesh(r.mesh, alive_only(m)));
 }
 
 TEST(RoundTrip, WithoutRemovedAtStaysEmpty) {
@@ -122,7 +130,12 @@ TEST(RoundTrip, LiverThroughEveryWriter) {
     EXPECT_TRUE(same_mesh(read_vtk(to_vtk(liver, true), "l.vtk").mesh, liver));
     EXPECT_TRUE(same_mesh(read_vtu(to_vtu(liver, true), "l.vtu").mesh, liver));
     EXPECT_TRUE(same_mesh(read_vtu(to_vtu(liver), "l.vtu").mesh, liver));
-    const MeshData plain = without_removed(liver);
+    // The formats without cell data keep the points and the 596 - 86 alive tets.
+    MeshData plain = without_removed(liver);
+    plain.tets.clear();
+    for (std::size_t t = 0; t < liver.tets.size(); ++t)
+        if (t % 7 != 0) plain.tets.push_back(liver.tets[t]);
+    ASSERT_EQ(plain.tets.size(), 510u);
     EXPECT_TRUE(same_mesh(read_gmsh(to_gmsh(liver), "l.msh").mesh, plain));
     EXPECT_TRUE(same_mesh(read_medit(to_medit(liver), "l.mesh").mesh, plain));
 }
@@ -142,7 +155,7 @@ class FileRoundTrip : public ::testing::Test {
 
 TEST_F(FileRoundTrip, WriteMeshAndReadMeshByExtension) {
     const MeshData m = awkward_mesh();
-    const MeshData plain = without_removed(m);
+    const MeshData plain = alive_only(m);
     struct Case {
         const char* name;
         const MeshData* expected;

@@ -103,12 +103,13 @@ TetgenText to_tetgen(const MeshData& mesh) {
         }
         t.node += '\n';
     }
-    t.ele.reserve(32 + mesh.tets.size() * 48);
-    io_detail::append_int(t.ele, static_cast<std::int64_t>(mesh.tets.size()));
+    const auto tets = io_detail::alive_tets(mesh);
+    t.ele.reserve(32 + tets.size() * 48);
+    io_detail::append_int(t.ele, static_cast<std::int64_t>(tets.size()));
     t.ele += " 4 0\n";
-    for (std::size_t i = 0; i < mesh.tets.size(); ++i) {
+    for (std::size_t i = 0; i < tets.size(); ++i) {
         io_detail::append_int(t.ele, static_cast<std::int64_t>(i + 1));
-        for (const std::uint32_t v : mesh.tets[i]) {
+        for (const std::uint32_t v : tets[i]) {
             t.ele += ' ';
             io_detail::append_int(t.ele, static_cast<std::int64_t>(v) + 1);
         }

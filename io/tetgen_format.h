@@ -24,7 +24,8 @@ struct TetgenText {
 };
 
 //! \brief The mesh as TetGen .node and .ele texts (1-based, no attributes or markers).
-//! removed_at is not stored. Throws std::invalid_argument for an inconsistent mesh.
+//! removed_at is not stored: only the alive tets are written. Throws std::invalid_argument
+//! for an inconsistent mesh.
 TetgenText to_tetgen(const MeshData& mesh);
 
 }  // namespace cautery

@@ -102,13 +102,27 @@ void expect_same(const MeshData& want, const ReadResult& got, const Format& f) {
                            std::to_string(want.tets.size()) + " tets: " + why);
 }
 
+//! What reading back a file of format `f` must give: everything, or, for a format without cell
+//! data, every point and only the alive tets (a removed tet written as a plain tet would come
+//! back to life).
+MeshData what_the_format_keeps(const MeshData& d, const Format& f) {
+    if (f.keeps_removed_at || d.removed_at.empty()) {
+        MeshData want = d;
+        if (!f.keeps_removed_at) want.removed_at.clear();
+        return want;
+    }
+    MeshData want;
+    want.points = d.points;
+    for (std::size_t t = 0; t < d.tets.size(); ++t)
+        if (d.removed_at[t] < 0) want.tets.push_back(d.tets[t]);
+    return want;
+}
+
 CAUTERY_PROP(RoundTrip, EveryWriterWithItsReader, 100, ()) {
     const Scenario s = *gen_scenario().as("scenario");
     const MeshData d = mesh_to_write(s);
     for (const Format& f : formats()) {
-        MeshData want = d;
-        if (!f.keeps_removed_at) want.removed_at.clear();
-        expect_same(want, f.round_trip(d), f);
+        expect_same(what_the_format_keeps(d, f), f.round_trip(d), f);
         count("round trips", f.name);
     }
 }
@@ -128,9 +142,7 @@ CAUTERY_PROP(RoundTrip, ThroughFilesByExtension, 20, ()) {
          {ByExtension{"msh", f[0]}, {"vtk", f[1]}, {"vtu", f[3]}, {"node", f[5]}, {"mesh", f[6]}}) {
         const std::string path = (dir / (std::string("m.") + e.ext)).string();
         write_mesh(path, d);
-        MeshData want = d;
-        if (!e.format.keeps_removed_at) want.removed_at.clear();
-        expect_same(want, read_mesh(path), e.format);
+        expect_same(what_the_format_keeps(d, e.format), read_mesh(path), e.format);
     }
     std::filesystem::remove_all(dir);
 }
