@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 #include <string>
 
 #include "core/tet_mesh.h"
@@ -60,6 +61,10 @@ struct BadCsv {
     std::size_t line;
     const char* problem;  // a piece of the expected problem text
 };
+
+// gtest prints the parameter in test listings and failures: the case, not its bytes (which
+// held pointers and changed from run to run).
+void PrintTo(const BadCsv& c, std::ostream* os) { *os << "line " << c.line << ": " << c.problem; }
 
 class GestureCsvErrors : public ::testing::TestWithParam<BadCsv> {};
 
