@@ -29,6 +29,10 @@ using gen::detail::Plc;
 
 constexpr std::uint8_t kVersion = 1;
 constexpr std::size_t kMaxCarve = 16;
+// TetGen finishes these inputs in well under a second; some invalid PLCs make its refinement
+// loop forever (corpus/tetgen_input/regression-tetgen-hang-*): those runs are stopped and
+// count as a refusal, like TetGen's own errors.
+constexpr double kTetgenSeconds = 10;
 
 enum Kind : std::uint8_t { kPoints, kBox, kPrism, kNumKinds };
 
@@ -146,7 +150,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
     MeshData mesh;
     try {
-        mesh = gen::detail::run_tetgen(plc, switches);
+        mesh = gen::detail::run_tetgen(plc, switches, nullptr, kTetgenSeconds);
     } catch (const std::runtime_error& e) {
 #ifdef CAUTERY_FUZZ_REPLAY
         std::fprintf(stderr, "  TetGen refused: %s\n", e.what());

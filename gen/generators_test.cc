@@ -542,6 +542,25 @@ TEST(Generators, TetGenFailureIsARuntimeError) {
     EXPECT_EQ(detail::run_tetgen(plc, "pQ").points.size(), 8u);
 }
 
+// A run past its time limit is stopped and reported (the fuzz target's guard against TetGen
+// inputs that never finish); without a limit the same job completes.
+TEST(Generators, TetGenPastItsTimeLimitIsStopped) {
+    detail::Plc cube;
+    for (int i = 0; i < 8; ++i) cube.points.push_back({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
+    cube.facets = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    const auto start = std::chrono::steady_clock::now();
+    try {
+        (void)detail::run_tetgen(cube, "pQq1.4a0.000002", nullptr, 0.2);  // ~3 million tets
+        FAIL() << "no exception";
+    } catch (const std::runtime_error& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("did not finish within 0.2 s"), std::string::npos) << what;
+    }
+    const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_LT(took, 60.0) << "the limit did not stop the run";
+    EXPECT_EQ(detail::run_tetgen(cube, "pQ", nullptr, 30).points.size(), 8u);
+}
+
 // Concurrent calls are safe (serialized) and give the same meshes as serial ones.
 TEST(Generators, ConcurrentCallsAgreeWithSerialOnes) {
     const std::vector<std::pair<std::string, std::size_t>> jobs = {

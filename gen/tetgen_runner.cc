@@ -2,11 +2,13 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -36,16 +38,28 @@ bool write_all(int fd, const void* buffer, std::size_t size) {
 }
 
 // Reads both pipes to their end (both at once, so that neither side can block the other).
-void drain(int data_fd, int text_fd, std::string& data, std::string& text) {
+// With a time limit (seconds > 0), gives up when it has passed: returns false then.
+bool drain(int data_fd, int text_fd, std::string& data, std::string& text, double seconds) {
+    using Clock = std::chrono::steady_clock;
+    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                             std::chrono::duration<double>(seconds > 0 ? seconds : 0));
     pollfd fds[2] = {{data_fd, POLLIN, 0}, {text_fd, POLLIN, 0}};
     std::string* sink[2] = {&data, &text};
     int open_count = 2;
     char buffer[1 << 16];
     while (open_count > 0) {
-        if (poll(fds, 2, -1) < 0) {
-            if (errno == EINTR) continue;
-            return;
+        int wait_ms = -1;
+        if (seconds > 0) {
+            const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+            if (left.count() <= 0) return false;
+            wait_ms = static_cast<int>(std::min<std::chrono::milliseconds::rep>(left.count() + 1, 1 << 30));
         }
+        const int ready = poll(fds, 2, wait_ms);
+        if (ready < 0) {
+            if (errno == EINTR) continue;
+            return true;
+        }
+        if (ready == 0) continue;  // the deadline is checked above
         for (int i = 0; i < 2; ++i) {
             if (fds[i].fd < 0 || fds[i].revents == 0) continue;
             const ssize_t n = read(fds[i].fd, buffer, sizeof buffer);
@@ -58,6 +72,7 @@ void drain(int data_fd, int text_fd, std::string& data, std::string& text) {
             }
         }
     }
+    return true;
 }
 
 std::string describe(int code) {
@@ -126,11 +141,12 @@ MeshData to_mesh(const tetgenio& out) {
 // comes back through a second pipe, for the error message.
 struct ChildResult {
     bool waited = false;  // false if the host ignores SIGCHLD (the child was reaped for us)
+    bool timed_out = false;  // the time limit passed: the child was killed
     int status = 0;
     std::string data, text;
 };
 
-ChildResult run_child(const std::string& switches, tetgenio& in, tetgenio* background) {
+ChildResult run_child(const std::string& switches, tetgenio& in, tetgenio* background, double time_limit) {
     tetgenio out;
     ChildResult r;
     int data_pipe[2], text_pipe[2];
@@ -142,12 +158,17 @@ ChildResult run_child(const std::string& switches, tetgenio& in, tetgenio* backg
     }
     std::fflush(stdout);
     std::fflush(stderr);
+    const pid_t parent = getpid();
     const pid_t pid = fork();
     if (pid < 0) {
         for (int fd : {data_pipe[0], data_pipe[1], text_pipe[0], text_pipe[1]}) close(fd);
         throw std::runtime_error("TetGen runner: fork() failed");
     }
     if (pid == 0) {  // child: never returns, never runs the parent's exit handlers
+        // Dies with its parent: a host killed mid-run (a fuzzer's timeout, Ctrl-C) must not leave
+        // TetGen running on its own (one was found still busy 17 minutes after its fuzzer).
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (getppid() != parent) _exit(4);  // the parent was gone before prctl took effect
         // Keep only our pipes: a child must not hold the write ends of pipes that other threads
         // are waiting on (they would see no end of file until this child is gone).
         constexpr int kDataFd = 3;
@@ -186,7 +207,10 @@ ChildResult run_child(const std::string& switches, tetgenio& in, tetgenio* backg
     }
     close(data_pipe[1]);
     close(text_pipe[1]);
-    drain(data_pipe[0], text_pipe[0], r.data, r.text);
+    if (!drain(data_pipe[0], text_pipe[0], r.data, r.text, time_limit)) {
+        kill(pid, SIGKILL);
+        r.timed_out = true;
+    }
     close(data_pipe[0]);
     close(text_pipe[0]);
     for (;;) {
@@ -206,7 +230,8 @@ std::recursive_mutex& generation_lock() {
     return lock;
 }
 
-MeshData run_tetgen(const Plc& plc, const std::string& switches, const SizeField* background) {
+MeshData run_tetgen(const Plc& plc, const std::string& switches, const SizeField* background,
+                    double time_limit_seconds) {
     const std::lock_guard<std::recursive_mutex> hold(generation_lock());
     tetgenio in;
     tetgenio bg;
@@ -242,7 +267,14 @@ MeshData run_tetgen(const Plc& plc, const std::string& switches, const SizeField
         for (std::size_t i = 0; i < background->sizes.size(); ++i) bg.pointmtrlist[i] = background->sizes[i];
     }
 
-    ChildResult r = run_child(switches, in, background != nullptr ? &bg : nullptr);
+    ChildResult r = run_child(switches, in, background != nullptr ? &bg : nullptr, time_limit_seconds);
+    if (r.timed_out) {
+        char limit[32];
+        std::snprintf(limit, sizeof limit, "%g", time_limit_seconds);
+        throw std::runtime_error("TetGen (switches '" + switches + "', " + std::to_string(plc.points.size()) +
+                                 " points, " + std::to_string(plc.facets.size()) +
+                                 " facets) did not finish within " + limit + " s and was stopped");
+    }
     std::string& data = r.data;
     const bool waited = r.waited;
     const int status = r.status;
@@ -255,7 +287,7 @@ MeshData run_tetgen(const Plc& plc, const std::string& switches, const SizeField
         if (text.empty() && switches.find('Q') != std::string::npos) {
             std::string loud = switches;
             loud.erase(std::remove(loud.begin(), loud.end(), 'Q'), loud.end());
-            text = run_child(loud, in, background != nullptr ? &bg : nullptr).text;
+            text = run_child(loud, in, background != nullptr ? &bg : nullptr, time_limit_seconds).text;
             if (text.size() > 1500) text = "..." + text.substr(text.size() - 1500);  // the end says it
         }
         while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();

@@ -39,7 +39,9 @@ struct SizeField {
 //! in sanitizer builds, other threads of the host should not allocate during a generate() call.
 [[nodiscard]] std::recursive_mutex& generation_lock();
 
+//! `time_limit_seconds` > 0: a TetGen run that takes longer is killed and reported as a
+//! std::runtime_error ("did not finish within ... s"); 0 waits as long as TetGen takes.
 [[nodiscard]] MeshData run_tetgen(const Plc& plc, const std::string& switches,
-                                  const SizeField* background = nullptr);
+                                  const SizeField* background = nullptr, double time_limit_seconds = 0);
 
 }  // namespace cautery::gen::detail
