@@ -30,10 +30,15 @@ done
 sources+=("$repo/fuzz/fuzz_meshes.cc" "$repo/fuzz/removal_harness.cc" "$repo/fuzz/reader_checks.cc")
 
 compile() {  # source -> object in $work, named after its folder and file
-    local src=$1 obj
+    local src=$1 obj extra=""
     obj="$work/$(basename "$(dirname "$src")")_$(basename "${src%.cc}").o"
+    # As in the CMake build: comparison tracing pays off in the parsers (io/), but in core's
+    # loops over ids and the harness's loops over every tet it only costs time.
+    if [[ "$CXXFLAGS" == *fuzzer-no-link* && ( "$src" == */core/* || "$src" == */fuzz/* ) ]]; then
+        extra="-fno-sanitize-coverage=trace-cmp"
+    fi
     # shellcheck disable=SC2086  # CXXFLAGS is a list of flags
-    $CXX $CXXFLAGS -std=c++20 -I"$repo" -c "$src" -o "$obj"
+    $CXX $CXXFLAGS $extra -std=c++20 -I"$repo" -c "$src" -o "$obj"
 }
 export -f compile
 export CXX CXXFLAGS repo work
