@@ -117,15 +117,18 @@ std::string pair_text(const Pair& p) {
 //! Alive tets around each vertex, straight from the arrays: (vertex, tet) pairs sorted by
 //! vertex, so the tets of v are one run.
 struct Incidence {
+    //! Orders (vertex, tet) entries and bare vertices by vertex, for std::equal_range.
+    struct ByVertex {
+        bool operator()(const std::pair<std::uint32_t, std::uint32_t>& e, std::uint32_t v) const { return e.first < v; }
+        bool operator()(std::uint32_t v, const std::pair<std::uint32_t, std::uint32_t>& e) const { return v < e.first; }
+    };
     std::vector<std::pair<std::uint32_t, std::uint32_t>> tets_of;        //!< well-formed tets
     std::vector<std::pair<std::uint32_t, std::uint32_t>> degenerate_of;  //!< tets repeating a vertex
 
     //! The entries of `v` in `list` (their tets in id order; empty when v has none).
     static std::span<const std::pair<std::uint32_t, std::uint32_t>> run(
         const std::vector<std::pair<std::uint32_t, std::uint32_t>>& list, std::uint32_t v) {
-        const auto lo = std::lower_bound(list.begin(), list.end(), std::pair<std::uint32_t, std::uint32_t>{v, 0});
-        auto hi = lo;
-        while (hi != list.end() && hi->first == v) ++hi;
+        const auto [lo, hi] = std::equal_range(list.begin(), list.end(), v, ByVertex{});
         return {lo, hi};
     }
     //! The tets of `v` in `list`, in id order, as a list of their own.
@@ -156,16 +159,26 @@ Incidence build_incidence(const MeshData& data) {
     return inc;
 }
 
+//! The end of the run of elements of `sorted` that have the key of sorted[i].
+template <class T, class KeyOf>
+std::size_t run_end(const std::vector<T>& sorted, std::size_t i, KeyOf key) {
+    std::size_t j = i + 1;
+    while (j < sorted.size() && key(sorted[j]) == key(sorted[i])) ++j;
+    return j;
+}
+
+const auto itself = [](const auto& x) -> const auto& { return x; };
+
 //! Groups a sorted list of (key, index) pairs into runs of equal keys: calls
 //! f(key, indices) once per key, in key order.
 template <class Key, class F>
 void for_each_run(const std::vector<std::pair<Key, std::size_t>>& sorted, std::vector<std::size_t>& buffer, F f) {
-    for (std::size_t i = 0; i < sorted.size();) {
-        std::size_t j = i;
+    const auto key = [](const std::pair<Key, std::size_t>& e) -> const Key& { return e.first; };
+    for (std::size_t i = 0, j = 0; i < sorted.size(); i = j) {
+        j = run_end(sorted, i, key);
         buffer.clear();
-        while (j < sorted.size() && sorted[j].first == sorted[i].first) buffer.push_back(sorted[j++].second);
+        for (std::size_t k = i; k < j; ++k) buffer.push_back(sorted[k].second);
         f(sorted[i].first, buffer);
-        i = j;
     }
 }
 
@@ -192,14 +205,12 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v, const std::vect
     }
     std::sort(all.begin(), all.end());
     std::vector<Tri> tris;  // distinct, ascending
-    for (std::size_t i = 0; i < all.size();) {
-        std::size_t j = i;
-        while (j < all.size() && all[j] == all[i]) ++j;
+    for (std::size_t i = 0, j = 0; i < all.size(); i = j) {
+        j = run_end(all, i, itself);
         tris.push_back(all[i]);
         if (j - i > 1)
             out.problems.push_back(cat("link triangle ", tri_text(all[i]), " appears ", j - i,
                                        " times (duplicate tets)"));
-        i = j;
     }
 
     // Link edges and link vertices, each with the (distinct) triangles containing them, as
@@ -289,14 +300,9 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v, const std::vect
         for (const Pair& e : boundary) loops.unite(index(e.first), index(e.second));
         const std::size_t pieces = loops.count();
         std::string bad_vertex;
-        for (std::size_t i = 0; i < ends.size();) {
-            std::size_t j = i;
-            while (j < ends.size() && ends[j] == ends[i]) ++j;
-            if (j - i != 2) {
-                bad_vertex = cat(", link vertex ", ends[i], " on ", j - i, " boundary edges");
-                break;
-            }
-            i = j;
+        for (std::size_t i = 0, j = 0; i < ends.size() && bad_vertex.empty(); i = j) {
+            j = run_end(ends, i, itself);
+            if (j - i != 2) bad_vertex = cat(", link vertex ", ends[i], " on ", j - i, " boundary edges");
         }
         if (pieces != 1 || !bad_vertex.empty())
             out.problems.push_back(cat("link boundary is not a single cycle (", pieces,
