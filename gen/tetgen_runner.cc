@@ -268,20 +268,19 @@ MeshData run_tetgen(const Plc& plc, const std::string& switches, const SizeField
     }
 
     ChildResult r = run_child(switches, in, background != nullptr ? &bg : nullptr, time_limit_seconds);
+    const std::string what_ran = "TetGen (switches '" + switches + "', " + std::to_string(plc.points.size()) +
+                                 " points, " + std::to_string(plc.facets.size()) + " facets)";
     if (r.timed_out) {
         char limit[32];
         std::snprintf(limit, sizeof limit, "%g", time_limit_seconds);
-        throw std::runtime_error("TetGen (switches '" + switches + "', " + std::to_string(plc.points.size()) +
-                                 " points, " + std::to_string(plc.facets.size()) +
-                                 " facets) did not finish within " + limit + " s and was stopped");
+        throw std::runtime_error(what_ran + " did not finish within " + limit + " s and was stopped");
     }
     std::string& data = r.data;
     const bool waited = r.waited;
     const int status = r.status;
     std::string text;
     const auto failure = [&](const std::string& what) {
-        std::string message = "TetGen (switches '" + switches + "', " + std::to_string(plc.points.size()) +
-                              " points, " + std::to_string(plc.facets.size()) + " facets) failed: " + what;
+        std::string message = what_ran + " failed: " + what;
         // Quiet TetGen says nothing about what went wrong: run it again, talkative, for its words.
         text = r.text;
         if (text.empty() && switches.find('Q') != std::string::npos) {
