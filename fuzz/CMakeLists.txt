@@ -110,7 +110,6 @@ if(CAUTERY_FUZZ_WITH_TETGEN)
   target_compile_definitions(fuzz_pregenerate_meshes PRIVATE CAUTERY_FUZZ_HAVE_TETGEN)
   if(CAUTERY_FUZZ)
     target_compile_options(fuzz_pregenerate_meshes PRIVATE ${fuzz_instrument})
-    target_link_options(fuzz_pregenerate_meshes PRIVATE ${fuzz_tool_link})
   endif()
 endif()
 
@@ -119,18 +118,21 @@ add_executable(fuzz_make_reader_seeds tools/make_reader_seeds.cc)
 target_link_libraries(fuzz_make_reader_seeds PRIVATE cautery::io)
 if(CAUTERY_FUZZ)
   target_compile_options(fuzz_make_reader_seeds PRIVATE ${fuzz_instrument})
-  target_link_options(fuzz_make_reader_seeds PRIVATE ${fuzz_tool_link})
 endif()
 
 if(CAUTERY_FUZZ AND fuzz_tool_link)
-  # The libraries are instrumented, so every other executable of the tree (the cautery command,
-  # gen_measure, ...) needs the sanitizer runtimes too, or `cmake --build --preset fuzz` fails
-  # to link them.
-  foreach(dir core io geom gen sim app)
-    get_property(dir_targets DIRECTORY ${PROJECT_SOURCE_DIR}/${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  # The libraries are instrumented, so every executable of the tree that is not a fuzz target
+  # (the cautery command, gen_measure, the tools above, ...) needs the sanitizer runtimes too, or
+  # `cmake --build --preset fuzz` fails to link it. The fuzz targets have them in ${fuzz_link}.
+  string(REPLACE ";" "|" fuzz_target_regex "${CAUTERY_FUZZ_TARGETS}")
+  get_property(tree_dirs DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTY SUBDIRECTORIES)
+  list(APPEND tree_dirs ${CMAKE_CURRENT_SOURCE_DIR})  # this directory is not listed until it is done
+  list(REMOVE_DUPLICATES tree_dirs)
+  foreach(dir ${tree_dirs})
+    get_property(dir_targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
     foreach(t ${dir_targets})
       get_target_property(t_type ${t} TYPE)
-      if(t_type STREQUAL "EXECUTABLE")
+      if(t_type STREQUAL "EXECUTABLE" AND NOT t MATCHES "^fuzz_(${fuzz_target_regex})$")
         target_link_options(${t} PRIVATE ${fuzz_tool_link})
       endif()
     endforeach()
