@@ -35,7 +35,8 @@ void run_check(const CheckOptions& o) {
     } else {
         std::cout << o.mesh << ": " << read.format << ", " << data.points.size() << " vertices, "
                   << data.tets.size() << (data.tets.size() == 1 ? " tet" : " tets");
-        if (read.skipped_elements) std::cout << " (" << read.skipped_elements << " other elements skipped)";
+        if (read.skipped_elements)
+            std::cout << " (" << read.skipped_elements << " other elements skipped)";
         std::cout << '\n';
         std::cout << "conformal: " << (report.conformal_ok() ? "yes" : "NO") << " ("
                   << report.conformal.problems.size() << " problems)\n";
@@ -43,8 +44,9 @@ void run_check(const CheckOptions& o) {
         if (!report.manifold_checked)
             std::cout << "NOT CHECKED (vertex index out of range)\n";
         else
-            std::cout << (report.manifold_ok() ? "yes" : "NO") << " (" << report.bad_vertices().size()
-                      << " bad vertices, " << report.bad_edges().size() << " bad edges)\n";
+            std::cout << (report.manifold_ok() ? "yes" : "NO") << " ("
+                      << report.bad_vertices().size() << " bad vertices, "
+                      << report.bad_edges().size() << " bad edges)\n";
         print_problems(std::cout, report, o.max_lines);
         std::cout << "verdict: " << report.verdict() << '\n';
     }
@@ -56,7 +58,8 @@ void run_check(const CheckOptions& o) {
 void register_check_command(CLI::App& app) {
     auto o = std::make_shared<CheckOptions>();
     CLI::App* sub = app.add_subcommand(
-        "check", "Is the mesh conformal and manifold? Prints the offending vertices, edges and tets.");
+        "check",
+        "Is the mesh conformal and manifold? Prints the offending vertices, edges and tets.");
     sub->add_option("MESH", o->mesh, "mesh file (.msh, .vtk, .vtu, .node/.ele, .mesh)")->required();
     sub->add_flag("--json", o->json, "print the full report as JSON on stdout");
     sub->add_option("--max-lines", o->max_lines, "problems printed before the count of the rest")

@@ -29,12 +29,13 @@ void run_gen(const GenOptions& o) {
         exit_with(kExitBadInput);
     }
     if (o.tets > gen::kMaxTargetTets) {
-        std::cerr << "cautery gen: --tets " << o.tets << " is above the limit of " << gen::kMaxTargetTets
-                  << '\n';
+        std::cerr << "cautery gen: --tets " << o.tets << " is above the limit of "
+                  << gen::kMaxTargetTets << '\n';
         exit_with(kExitBadInput);
     }
     std::cout << "generating " << o.shape << " (target "
-              << (o.tets ? std::to_string(o.tets) : std::to_string(gen::default_target(o.shape)) + ", the default")
+              << (o.tets ? std::to_string(o.tets)
+                         : std::to_string(gen::default_target(o.shape)) + ", the default")
               << " tets, seed " << o.seed << ")\n"
               << std::flush;
     const auto start = std::chrono::steady_clock::now();
@@ -48,21 +49,25 @@ void run_gen(const GenOptions& o) {
         std::cerr << "cautery gen: generating " << o.shape << " failed: " << e.what() << '\n';
         exit_with(kExitInternal);
     }
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     save_mesh(o.output, mesh);
-    std::cout << "wrote " << o.output << ": " << mesh.points.size() << " vertices, " << mesh.tets.size()
-              << " tets (shape " << o.shape << ", seed " << o.seed << ", " << seconds << " s)\n";
+    std::cout << "wrote " << o.output << ": " << mesh.points.size() << " vertices, "
+              << mesh.tets.size() << " tets (shape " << o.shape << ", seed " << o.seed << ", "
+              << seconds << " s)\n";
 }
 
 }  // namespace
 
 void register_gen_command(CLI::App& app) {
     auto o = std::make_shared<GenOptions>();
-    CLI::App* sub = app.add_subcommand("gen", "Generate a tetrahedral mesh of a shape with TetGen.");
+    CLI::App* sub =
+        app.add_subcommand("gen", "Generate a tetrahedral mesh of a shape with TetGen.");
     sub->add_option("SHAPE", o->shape, "the shape to mesh")
         ->required()
         ->check(CLI::IsMember(gen::shape_names()));
-    sub->add_option("--tets", o->tets, "about how many tets (0: the shape's default)")->capture_default_str();
+    sub->add_option("--tets", o->tets, "about how many tets (0: the shape's default)")
+        ->capture_default_str();
     sub->add_option("--seed", o->seed, "perturbs the input points; same seed, same mesh")
         ->capture_default_str();
     sub->add_option("-o,--output", o->output, "output file (.vtk, .vtu, .msh, .mesh, .node)")

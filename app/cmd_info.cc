@@ -40,7 +40,8 @@ void run_info(const InfoOptions& o) {
             {"components", s.components},
         };
         if (s.has_points)
-            j["bounding_box"] = {{"min", {s.lo.x, s.lo.y, s.lo.z}}, {"max", {s.hi.x, s.hi.y, s.hi.z}}};
+            j["bounding_box"] = {{"min", {s.lo.x, s.lo.y, s.lo.z}},
+                                 {"max", {s.hi.x, s.hi.y, s.hi.z}}};
         else
             j["bounding_box"] = nullptr;
         std::cout << j.dump(2) << '\n';
@@ -51,16 +52,21 @@ void run_info(const InfoOptions& o) {
               << "vertices:         " << s.points;
     if (s.used_vertices != s.points) std::cout << " (" << s.used_vertices << " used by alive tets)";
     std::cout << '\n' << "tets:             " << s.alive_tets;
-    if (s.removed_tets) std::cout << " alive, " << s.removed_tets << " removed (" << s.tets << " in the file)";
+    if (s.removed_tets)
+        std::cout << " alive, " << s.removed_tets << " removed (" << s.tets << " in the file)";
     std::cout << '\n';
-    if (s.bad_tets) std::cout << "bad tets:         " << s.bad_tets << " (vertex index out of range, ignored)\n";
+    if (s.bad_tets)
+        std::cout << "bad tets:         " << s.bad_tets
+                  << " (vertex index out of range, ignored)\n";
     std::cout << "skipped elements: " << read.skipped_elements << " (not tetrahedra)\n"
-              << "surface:          " << s.surface_faces << " faces, " << s.surface_vertices << " vertices\n";
-    if (s.overfull_faces) std::cout << "overfull faces:   " << s.overfull_faces << " (in more than two tets)\n";
+              << "surface:          " << s.surface_faces << " faces, " << s.surface_vertices
+              << " vertices\n";
+    if (s.overfull_faces)
+        std::cout << "overfull faces:   " << s.overfull_faces << " (in more than two tets)\n";
     std::cout << "components:       " << s.components << " (tets connected through faces)\n";
     if (s.has_points)
-        std::cout << "bounding box:     [" << s.lo.x << ", " << s.hi.x << "] x [" << s.lo.y << ", " << s.hi.y
-                  << "] x [" << s.lo.z << ", " << s.hi.z << "]\n";
+        std::cout << "bounding box:     [" << s.lo.x << ", " << s.hi.x << "] x [" << s.lo.y << ", "
+                  << s.hi.y << "] x [" << s.lo.z << ", " << s.hi.z << "]\n";
     else
         std::cout << "bounding box:     none (no alive tets)\n";
 }

@@ -54,7 +54,8 @@ std::string tets_list(const std::vector<TetId>& tets) {
     return join(tets, ", ", [](TetId t) { return t.value(); });
 }
 
-void print_text(const TargetResult& r, const std::vector<TargetResult>& earlier, std::int32_t base) {
+void print_text(const TargetResult& r, const std::vector<TargetResult>& earlier,
+                std::int32_t base) {
     std::cout << "target " << r.target << " (step " << r.step << "): ";
     switch (r.outcome) {
         case Outcome::already_removed:
@@ -65,9 +66,12 @@ void print_text(const TargetResult& r, const std::vector<TargetResult>& earlier,
                           << earlier[static_cast<std::size_t>(r.removed_at - base)].target << "\n";
             return;
         case Outcome::removed:
-            std::cout << "removed " << plural(r.plan.tets.size(), "tet") << " [" << tets_list(r.plan.tets) << "]\n";
+            std::cout << "removed " << plural(r.plan.tets.size(), "tet") << " ["
+                      << tets_list(r.plan.tets) << "]\n";
             break;
-        case Outcome::unresolved: std::cout << "UNRESOLVED: no removable set found, nothing removed\n"; break;
+        case Outcome::unresolved:
+            std::cout << "UNRESOLVED: no removable set found, nothing removed\n";
+            break;
     }
     std::cout << "  classification: " << describe(r.plan.classification) << '\n'
               << "  strategy: " << to_string(r.plan.strategy) << " ("
@@ -77,7 +81,9 @@ void print_text(const TargetResult& r, const std::vector<TargetResult>& earlier,
 nlohmann::json result_json(const TargetResult& r) {
     nlohmann::json j;
     if (r.outcome == Outcome::already_removed) {
-        j = {{"target", r.target}, {"removed_at", r.removed_at}, {"removed_in_input", r.removed_in_input}};
+        j = {{"target", r.target},
+             {"removed_at", r.removed_at},
+             {"removed_in_input", r.removed_in_input}};
     } else {
         j = to_json(r.plan);
     }
@@ -90,7 +96,8 @@ nlohmann::json result_json(const TargetResult& r) {
 
 void run_remove(const RemoveOptions& o) {
     if (!o.output.empty() && !writable_extension(o.output)) {
-        std::cerr << "cautery remove: " << o.output << ": unknown output format (use .vtk, .vtu, .msh, .mesh or .node/.ele)\n";
+        std::cerr << "cautery remove: " << o.output
+                  << ": unknown output format (use .vtk, .vtu, .msh, .mesh or .node/.ele)\n";
         exit_with(kExitBadInput);
     }
     ReadResult read = load_mesh(o.mesh, o.json);
@@ -100,8 +107,8 @@ void run_remove(const RemoveOptions& o) {
     for (std::int64_t id : o.targets)
         if (id < 0 || static_cast<std::uint64_t>(id) >= data.tets.size()) {
             std::cerr << "cautery remove: --tet " << id << " is out of range: " << o.mesh << " has "
-                      << data.tets.size() << " tets (ids 0 to " << static_cast<std::int64_t>(data.tets.size()) - 1
-                      << ")\n";
+                      << data.tets.size() << " tets (ids 0 to "
+                      << static_cast<std::int64_t>(data.tets.size()) - 1 << ")\n";
             exit_with(kExitBadInput);
         }
 
@@ -145,7 +152,8 @@ void run_remove(const RemoveOptions& o) {
     std::set<std::uint32_t> touched;  // vertices of removed tets, for the final check
     std::size_t removed = 0, unresolved = 0, already = 0;
     for (std::size_t i = 0; i < o.targets.size(); ++i) {
-        TargetResult r{o.targets[i], base + static_cast<std::int32_t>(i), Outcome::removed, {}, -1, false};
+        TargetResult r{o.targets[i], base + static_cast<std::int32_t>(i), Outcome::removed, {}, -1,
+                       false};
         const TetId t(static_cast<std::uint32_t>(r.target));
         if (!mesh.alive(t)) {
             r.outcome = Outcome::already_removed;
@@ -174,16 +182,18 @@ void run_remove(const RemoveOptions& o) {
     MeshData carved = mesh.to_data();
     bool verified = false;
     if (!o.no_verify && !touched.empty()) {
-        const ManifoldReport around =
-            check_manifold_around(carved, std::vector<std::uint32_t>(touched.begin(), touched.end()));
+        const ManifoldReport around = check_manifold_around(
+            carved, std::vector<std::uint32_t>(touched.begin(), touched.end()));
         if (!around.ok()) {
-            std::cerr << "cautery remove: internal error: the carved mesh is not manifold:\n" << around.summary();
+            std::cerr << "cautery remove: internal error: the carved mesh is not manifold:\n"
+                      << around.summary();
             exit_with(kExitInternal);
         }
         verified = true;
     }
 
-    if (!o.output.empty()) save_mesh(o.output, keeps_removed_at(o.output) ? carved : mesh.alive_data());
+    if (!o.output.empty())
+        save_mesh(o.output, keeps_removed_at(o.output) ? carved : mesh.alive_data());
 
     if (o.json) {
         nlohmann::json plans = nlohmann::json::array();
@@ -210,9 +220,10 @@ void run_remove(const RemoveOptions& o) {
         };
         std::cout << j.dump(2) << '\n';
     } else {
-        std::cout << "summary: " << plural(o.targets.size(), "target") << ", " << removed << " tets removed, " << already
-                  << " already removed, " << unresolved << " unresolved; " << mesh.num_alive_tets()
-                  << " tets alive" << (verified ? "; carved region checked manifold" : "") << '\n';
+        std::cout << "summary: " << plural(o.targets.size(), "target") << ", " << removed
+                  << " tets removed, " << already << " already removed, " << unresolved
+                  << " unresolved; " << mesh.num_alive_tets() << " tets alive"
+                  << (verified ? "; carved region checked manifold" : "") << '\n';
         if (!o.output.empty())
             std::cout << "wrote " << o.output
                       << (keeps_removed_at(o.output) ? " (every tet, with removed_at cell data)"
@@ -233,7 +244,8 @@ void register_remove_command(CLI::App& app) {
         ->required()
         ->delimiter(',')
         ->allow_extra_args(false);
-    sub->add_option("-o,--output", o->output, "write the carved mesh (.vtk, .vtu, .msh, .mesh, .node)");
+    sub->add_option("-o,--output", o->output,
+                    "write the carved mesh (.vtk, .vtu, .msh, .mesh, .node)");
     sub->add_flag("--json", o->json, "print the plans as JSON on stdout");
     sub->add_option("--solver", o->solver, "the published algorithm, or more (see below)")
         ->check(CLI::IsMember({"paper", "full"}))
@@ -247,18 +259,23 @@ void register_remove_command(CLI::App& app) {
     sub->add_option("--exact-bound", o->exact_bound, "full: largest set the exact fallback tries")
         ->capture_default_str()
         ->check(CLI::Range(0, 64));
-    sub->add_flag("--any-vertex", o->any_vertex, "candidates need not share a vertex with the target");
+    sub->add_flag("--any-vertex", o->any_vertex,
+                  "candidates need not share a vertex with the target");
     sub->add_flag("--no-verify", o->no_verify, "skip the final manifold check of the carved part");
-    sub->add_option("--max-lines", o->max_lines, "problems printed when refusing a mesh")->capture_default_str();
+    sub->add_option("--max-lines", o->max_lines, "problems printed when refusing a mesh")
+        ->capture_default_str();
     sub->footer(
         "Targets are solved and applied in turn: target i at step i (after any removal steps the\n"
         "file has already). A target removed by an earlier plan is reported as such.\n"
         "--solver paper: the published algorithm (3.4.2 one singular vertex, 3.4.3 one singular\n"
-        "edge); full (default): also 0-surface-face tets with several singularities, and the exact\n"
+        "edge); full (default): also 0-surface-face tets with several singularities, and the "
+        "exact\n"
         "solver when the heuristics find nothing. -o: .vtk/.vtu keep every tet, with removed_at\n"
         "cell data (-1 alive, else the step); .msh/.mesh/.node get the alive tets only.\n"
-        "Exit status: 0 every target removed, 1 the mesh is not conformal or not manifold (refused),\n"
-        "2 unreadable file, bad arguments (e.g. a tet id out of range: nothing is written) or cannot\n"
+        "Exit status: 0 every target removed, 1 the mesh is not conformal or not manifold "
+        "(refused),\n"
+        "2 unreadable file, bad arguments (e.g. a tet id out of range: nothing is written) or "
+        "cannot\n"
         "write, 3 some target unresolved (the others are applied and written), 4 internal error.");
     sub->callback([o] { run_remove(*o); });
 }

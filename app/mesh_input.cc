@@ -21,7 +21,8 @@ std::string lower_extension(const std::string& path) {
     const auto dot = path.find_last_of('.');
     if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
     std::string ext = path.substr(dot);
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     return ext;
 }
 
@@ -29,9 +30,10 @@ std::string lower_extension(const std::string& path) {
                              const std::string& message, bool json) {
     std::cerr << message << '\n';
     if (json) {
-        const nlohmann::json j = {{"file", path},
-                                  {"valid", false},
-                                  {"error", {{"file", path}, {"line", line}, {"problem", problem}}}};
+        const nlohmann::json j = {
+            {"file", path},
+            {"valid", false},
+            {"error", {{"file", path}, {"line", line}, {"problem", problem}}}};
         std::cout << j.dump(2) << '\n';
     }
     exit_with(kExitBadInput);

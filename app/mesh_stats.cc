@@ -14,7 +14,9 @@ namespace {
 
 class UnionFind {
    public:
-    explicit UnionFind(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0u); }
+    explicit UnionFind(std::size_t n) : parent_(n) {
+        std::iota(parent_.begin(), parent_.end(), 0u);
+    }
     std::uint32_t find(std::uint32_t x) {
         while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];  // path halving
         return x;
@@ -69,8 +71,9 @@ MeshStats compute_stats(const MeshData& data) {
         faces.push_back({{v[0], v[1], v[3]}, t});
         faces.push_back({{v[0], v[1], v[2]}, t});
     }
-    std::sort(faces.begin(), faces.end(),
-              [](const FaceRef& a, const FaceRef& b) { return a.key < b.key || (a.key == b.key && a.tet < b.tet); });
+    std::sort(faces.begin(), faces.end(), [](const FaceRef& a, const FaceRef& b) {
+        return a.key < b.key || (a.key == b.key && a.tet < b.tet);
+    });
 
     UnionFind components(data.tets.size());
     std::vector<char> on_surface(s.points, 0);

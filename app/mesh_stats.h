@@ -11,13 +11,13 @@
 namespace cautery::app {
 
 struct MeshStats {
-    std::size_t points = 0;            //!< every vertex of the file
-    std::size_t tets = 0;              //!< every tet of the file, removed ones included
-    std::size_t alive_tets = 0;        //!< removed_at < 0 (all when there is no removed_at)
-    std::size_t removed_tets = 0;      //!< removed_at >= 0
-    std::size_t bad_tets = 0;          //!< alive tets with a vertex index out of range (ignored below)
-    std::size_t used_vertices = 0;     //!< vertices of some alive tet
-    std::size_t surface_faces = 0;     //!< faces of exactly one alive tet
+    std::size_t points = 0;         //!< every vertex of the file
+    std::size_t tets = 0;           //!< every tet of the file, removed ones included
+    std::size_t alive_tets = 0;     //!< removed_at < 0 (all when there is no removed_at)
+    std::size_t removed_tets = 0;   //!< removed_at >= 0
+    std::size_t bad_tets = 0;       //!< alive tets with a vertex index out of range (ignored below)
+    std::size_t used_vertices = 0;  //!< vertices of some alive tet
+    std::size_t surface_faces = 0;  //!< faces of exactly one alive tet
     std::size_t surface_vertices = 0;  //!< vertices of some surface face
     std::size_t overfull_faces = 0;    //!< faces of more than two alive tets (not conformal)
     std::size_t components = 0;        //!< alive tets connected through shared faces

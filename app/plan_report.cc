@@ -9,9 +9,7 @@ namespace cautery::app {
 
 namespace {
 
-std::string edge_text(const Edge& e) {
-    return cat("(", e.a.value(), ", ", e.b.value(), ")");
-}
+std::string edge_text(const Edge& e) { return cat("(", e.a.value(), ", ", e.b.value(), ")"); }
 
 nlohmann::json edge_json(const Edge& e) { return {e.a.value(), e.b.value()}; }
 

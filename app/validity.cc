@@ -21,7 +21,8 @@ bool indices_in_range(const MeshData& data) {
 
 std::string tets_text(const std::vector<std::uint32_t>& tets) {
     if (tets.empty()) return "mesh";
-    return cat(tets.size() == 1 ? "tet " : "tets ", join(tets, ", ", [](std::uint32_t t) { return t; }));
+    return cat(tets.size() == 1 ? "tet " : "tets ",
+               join(tets, ", ", [](std::uint32_t t) { return t; }));
 }
 
 }  // namespace

@@ -58,7 +58,8 @@ void* allocate_aligned_nothrow(std::size_t n, std::align_val_t al) noexcept {
 void note_free(void* p) noexcept {
     if (p == nullptr) return;
     if (g_on.load(std::memory_order_relaxed))
-        g_live.fetch_sub(static_cast<std::int64_t>(malloc_usable_size(p)), std::memory_order_relaxed);
+        g_live.fetch_sub(static_cast<std::int64_t>(malloc_usable_size(p)),
+                         std::memory_order_relaxed);
     std::free(p);
 }
 
@@ -81,8 +82,12 @@ namespace cb = cautery::bench;
 
 void* operator new(std::size_t n) { return cb::allocate(n); }
 void* operator new[](std::size_t n) { return cb::allocate(n); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return cb::allocate_nothrow(n); }
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return cb::allocate_nothrow(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+    return cb::allocate_nothrow(n);
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
+    return cb::allocate_nothrow(n);
+}
 void* operator new(std::size_t n, std::align_val_t a) { return cb::allocate_aligned(n, a); }
 void* operator new[](std::size_t n, std::align_val_t a) { return cb::allocate_aligned(n, a); }
 void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
@@ -102,7 +107,9 @@ void operator delete(void* p, std::align_val_t) noexcept { cb::note_free(p); }
 void operator delete[](void* p, std::align_val_t) noexcept { cb::note_free(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { cb::note_free(p); }
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { cb::note_free(p); }
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { cb::note_free(p); }
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept {
+    cb::note_free(p);
+}
 void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept {
     cb::note_free(p);
 }

@@ -37,7 +37,7 @@ struct Config {
     std::vector<std::size_t> sizes{1000, 10000, 100000, 1000000};
     std::uint64_t seed = 1;
     std::string cache;
-    int latency_strokes = 64;       //!< cautery strokes timed attempt by attempt (p99.9)
+    int latency_strokes = 64;  //!< cautery strokes timed attempt by attempt (p99.9)
     //! The same in full mode, where an unresolved target can cost a second: fewer strokes
     //! (0: not measured).
     int full_latency_strokes = 16;
@@ -255,9 +255,11 @@ void solve_apply(benchmark::State& state, const std::string& shape, Outcome outc
     finish(state, w);
     state.counters["targets"] = static_cast<double>(w.batch_targets(outcome));
     state.counters["batches"] = static_cast<double>(batches.size());
-    state.counters["tets_per_call"] = calls ? static_cast<double>(removed) / static_cast<double>(calls) : 0;
+    state.counters["tets_per_call"] =
+        calls ? static_cast<double>(removed) / static_cast<double>(calls) : 0;
     // Set tests (and exact-search nodes) per call: where the time of a singular target goes.
-    state.counters["tests_per_call"] = calls ? static_cast<double>(tested) / static_cast<double>(calls) : 0;
+    state.counters["tests_per_call"] =
+        calls ? static_cast<double>(tested) / static_cast<double>(calls) : 0;
 }
 
 // The exact reference solver on the targets that are not removable alone (it changes nothing;
@@ -268,8 +270,8 @@ void exact_solver(benchmark::State& state, const std::string& shape) {
     std::vector<std::vector<TetId>> groups;
     for (std::size_t i = 0; i < w.singular_targets.size(); i += 8)
         groups.emplace_back(w.singular_targets.begin() + static_cast<std::ptrdiff_t>(i),
-                            w.singular_targets.begin() +
-                                static_cast<std::ptrdiff_t>(std::min(i + 8, w.singular_targets.size())));
+                            w.singular_targets.begin() + static_cast<std::ptrdiff_t>(std::min(
+                                                             i + 8, w.singular_targets.size())));
     std::size_t found = 0, nodes = 0, calls = 0;
     batched(
         state, groups,
@@ -284,8 +286,10 @@ void exact_solver(benchmark::State& state, const std::string& shape) {
         [](const std::vector<TetId>&) {});
     finish(state, w);
     state.counters["targets"] = static_cast<double>(w.singular_targets.size());
-    state.counters["found_fraction"] = calls ? static_cast<double>(found) / static_cast<double>(calls) : 0;
-    state.counters["nodes_per_call"] = calls ? static_cast<double>(nodes) / static_cast<double>(calls) : 0;
+    state.counters["found_fraction"] =
+        calls ? static_cast<double>(found) / static_cast<double>(calls) : 0;
+    state.counters["nodes_per_call"] =
+        calls ? static_cast<double>(nodes) / static_cast<double>(calls) : 0;
 }
 
 // One simulator step per iteration: the spatial query around the tip and up to 6 removal
@@ -339,8 +343,8 @@ void sim_step(benchmark::State& state, const std::string& shape, const SolverOpt
 // Every removal attempt of the latency strokes timed on its own (each stroke replayed from the
 // carved mesh, then restored): the latency distribution (p99.9) overall and per outcome.
 // One pass; the manual time is the mean attempt.
-void attempt_latency(benchmark::State& state, const std::string& shape, const SolverOptions& options,
-                     std::size_t strokes) {
+void attempt_latency(benchmark::State& state, const std::string& shape,
+                     const SolverOptions& options, std::size_t strokes) {
     Workload& w = workload(shape, state.range(0));
     const std::size_t paths = std::min(strokes, w.latency_paths.size());
     StepScratch scratch;
@@ -385,9 +389,12 @@ void attempt_latency(benchmark::State& state, const std::string& shape, const So
                     const double us = m.seconds * 1e6;
                     step_total += us;
                     all.push_back(us);
-                    if (plan.strategy == Strategy::single) alone.push_back(us);
-                    else if (plan.resolved()) singular.push_back(us);
-                    else unresolved.push_back(us);
+                    if (plan.strategy == Strategy::single)
+                        alone.push_back(us);
+                    else if (plan.resolved())
+                        singular.push_back(us);
+                    else
+                        unresolved.push_back(us);
                     if (ok) removed.insert(removed.end(), plan.tets.begin(), plan.tets.end());
                 }
                 total += step_total;
@@ -395,7 +402,8 @@ void attempt_latency(benchmark::State& state, const std::string& shape, const So
             }
             restore_all(w.mesh, removed);
         }
-        state.SetIterationTime(total * 1e-6 / static_cast<double>(std::max<std::size_t>(1, all.size())));
+        state.SetIterationTime(total * 1e-6 /
+                               static_cast<double>(std::max<std::size_t>(1, all.size())));
     }
     finish(state, w);
     preemption.report(state);
@@ -443,7 +451,8 @@ void baseline_global(benchmark::State& state, const std::string& shape) {
     }
     finish(state, w);
     preemption.report(state);
-    state.counters["accepted_fraction"] = calls ? static_cast<double>(accepted) / static_cast<double>(calls) : 0;
+    state.counters["accepted_fraction"] =
+        calls ? static_cast<double>(accepted) / static_cast<double>(calls) : 0;
 }
 
 // Baseline (b): remove, then the brute-force validator on the touched stars only.
@@ -473,7 +482,8 @@ void baseline_local(benchmark::State& state, const std::string& shape) {
                 }
         });
     finish(state, w);
-    state.counters["accepted_fraction"] = calls ? static_cast<double>(accepted) / static_cast<double>(calls) : 0;
+    state.counters["accepted_fraction"] =
+        calls ? static_cast<double>(accepted) / static_cast<double>(calls) : 0;
 }
 
 // Baseline (c), the floor: TetMesh::remove only (bookkeeping, no check), as SOFA carves.
@@ -562,7 +572,8 @@ void mesh_build(benchmark::State& state, const std::string& shape) {
     state.counters["allocations"] = allocations;
     state.counters["input_bytes_per_tet"] =
         static_cast<double>(w.data.points.size() * sizeof(Point3) +
-                            w.data.tets.size() * sizeof(w.data.tets[0])) / tets;
+                            w.data.tets.size() * sizeof(w.data.tets[0])) /
+        tets;
     state.counters["vertices_per_tet"] = static_cast<double>(w.data.points.size()) / tets;
 }
 
@@ -592,9 +603,9 @@ bool always(const Workload&) { return true; }
 
 void register_all(const Config& c) {
     constexpr std::array<Outcome, kOutcomeCount> outcomes = {
-        Outcome::removable,      Outcome::interior,        Outcome::simple_path,
-        Outcome::extended_path,  Outcome::half_adjacency,  Outcome::whole_adjacency,
-        Outcome::exact,          Outcome::unresolved};
+        Outcome::removable,     Outcome::interior,       Outcome::simple_path,
+        Outcome::extended_path, Outcome::half_adjacency, Outcome::whole_adjacency,
+        Outcome::exact,         Outcome::unresolved};
     auto has_batches = [](Outcome o) {
         return [o](const Workload& w) { return !w.batches[static_cast<std::size_t>(o)].empty(); };
     };
@@ -608,22 +619,26 @@ void register_all(const Config& c) {
     const Mode modes[] = {{"", SolverOptions{}, static_cast<std::size_t>(c.full_latency_strokes)},
                           {"_paper", paper, static_cast<std::size_t>(c.latency_strokes)}};
     for (const auto& shape : c.shapes) {
-        add_family("single_test/" + shape, c, shape,
-                   [shape](benchmark::State& s) { single_test(s, shape); },
-                   [](const Workload& w) { return !w.probe_targets.empty(); },
-                   benchmark::kNanosecond, false);
+        add_family(
+            "single_test/" + shape, c, shape,
+            [shape](benchmark::State& s) { single_test(s, shape); },
+            [](const Workload& w) { return !w.probe_targets.empty(); }, benchmark::kNanosecond,
+            false);
         for (Outcome o : outcomes)
-            add_family(std::string("solve_apply/") + outcome_name(o) + "/" + shape, c, shape,
-                       [shape, o](benchmark::State& s) { solve_apply(s, shape, o); },
-                       has_batches(o), benchmark::kNanosecond, true);
-        add_family("exact_solver/" + shape, c, shape,
-                   [shape](benchmark::State& s) { exact_solver(s, shape); },
-                   [](const Workload& w) { return !w.singular_targets.empty(); },
-                   benchmark::kMicrosecond, true);
+            add_family(
+                std::string("solve_apply/") + outcome_name(o) + "/" + shape, c, shape,
+                [shape, o](benchmark::State& s) { solve_apply(s, shape, o); }, has_batches(o),
+                benchmark::kNanosecond, true);
+        add_family(
+            "exact_solver/" + shape, c, shape,
+            [shape](benchmark::State& s) { exact_solver(s, shape); },
+            [](const Workload& w) { return !w.singular_targets.empty(); }, benchmark::kMicrosecond,
+            true);
         for (const auto& [label, options, strokes] : modes) {
-            add_family("sim_step" + label + "/" + shape, c, shape,
-                       [shape, options = options](benchmark::State& s) { sim_step(s, shape, options); },
-                       always, benchmark::kMicrosecond, true);
+            add_family(
+                "sim_step" + label + "/" + shape, c, shape,
+                [shape, options = options](benchmark::State& s) { sim_step(s, shape, options); },
+                always, benchmark::kMicrosecond, true);
             if (strokes == 0) continue;
             if (auto* b = add_family(
                     "attempt_latency" + label + "/" + shape, c, shape,
@@ -633,21 +648,25 @@ void register_all(const Config& c) {
                     always, benchmark::kMicrosecond, true))
                 b->Iterations(1)->Repetitions(1);  // one pass of distinct attempts is the sample
         }
-        add_family("baseline_c_floor/" + shape, c, shape,
-                   [shape](benchmark::State& s) { baseline_floor(s, shape); },
-                   has_batches(Outcome::removable), benchmark::kNanosecond, true);
-        add_family("test_then_remove/" + shape, c, shape,
-                   [shape](benchmark::State& s) { test_then_remove(s, shape); },
-                   has_batches(Outcome::removable), benchmark::kNanosecond, true);
-        add_family("baseline_b_local/" + shape, c, shape,
-                   [shape](benchmark::State& s) { baseline_local(s, shape); },
-                   has_batches(Outcome::removable), benchmark::kMicrosecond, true);
-        add_family("baseline_a_global/" + shape, c, shape,
-                   [shape](benchmark::State& s) { baseline_global(s, shape); },
-                   has_batches(Outcome::removable), benchmark::kMillisecond, true);
-        add_family("build/" + shape, c, shape,
-                   [shape](benchmark::State& s) { mesh_build(s, shape); }, always,
-                   benchmark::kMillisecond, false);
+        add_family(
+            "baseline_c_floor/" + shape, c, shape,
+            [shape](benchmark::State& s) { baseline_floor(s, shape); },
+            has_batches(Outcome::removable), benchmark::kNanosecond, true);
+        add_family(
+            "test_then_remove/" + shape, c, shape,
+            [shape](benchmark::State& s) { test_then_remove(s, shape); },
+            has_batches(Outcome::removable), benchmark::kNanosecond, true);
+        add_family(
+            "baseline_b_local/" + shape, c, shape,
+            [shape](benchmark::State& s) { baseline_local(s, shape); },
+            has_batches(Outcome::removable), benchmark::kMicrosecond, true);
+        add_family(
+            "baseline_a_global/" + shape, c, shape,
+            [shape](benchmark::State& s) { baseline_global(s, shape); },
+            has_batches(Outcome::removable), benchmark::kMillisecond, true);
+        add_family(
+            "build/" + shape, c, shape, [shape](benchmark::State& s) { mesh_build(s, shape); },
+            always, benchmark::kMillisecond, false);
     }
 }
 
@@ -686,8 +705,9 @@ int main(int argc, char** argv) {
     }
     benchmark::AddCustomContext("cautery.seed", std::to_string(config.seed));
     benchmark::AddCustomContext("cautery.cache", cache);
-    benchmark::AddCustomContext("cautery.solver", "SolverOptions{} (mode full, cardinality, "
-                                                  "path depth 10, exact bound 6)");
+    benchmark::AddCustomContext("cautery.solver",
+                                "SolverOptions{} (mode full, cardinality, "
+                                "path depth 10, exact bound 6)");
     benchmark::AddCustomContext("cautery.clock_overhead_ns", std::to_string(clock_overhead_ns()));
     register_all(config);
     benchmark::RunSpecifiedBenchmarks();

@@ -14,7 +14,8 @@ CentroidGrid::CentroidGrid(const TetMesh& mesh, double cell) : cell_(cell) {
     Point3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
     for (std::size_t t = 0; t < nt; ++t) {
         Point3 c;
-        for (VertexId v : mesh.vertices(TetId(static_cast<std::uint32_t>(t)))) c = c + mesh.point(v);
+        for (VertexId v : mesh.vertices(TetId(static_cast<std::uint32_t>(t))))
+            c = c + mesh.point(v);
         c = 0.25 * c;
         centroids_[t] = c;
         lo = {std::min(lo.x, c.x), std::min(lo.y, c.y), std::min(lo.z, c.z)};
@@ -25,9 +26,9 @@ CentroidGrid::CentroidGrid(const TetMesh& mesh, double cell) : cell_(cell) {
     const Point3 ext = hi - lo;
     const double e[3] = {ext.x, ext.y, ext.z};
     for (int a = 0; a < 3; ++a) dims_[a] = std::max(1, static_cast<int>(std::ceil(e[a] / cell_)));
-    const std::size_t cells =
-        static_cast<std::size_t>(dims_[0]) * static_cast<std::size_t>(dims_[1]) *
-        static_cast<std::size_t>(dims_[2]);
+    const std::size_t cells = static_cast<std::size_t>(dims_[0]) *
+                              static_cast<std::size_t>(dims_[1]) *
+                              static_cast<std::size_t>(dims_[2]);
     if (cells > 16 * nt + 1024)
         throw std::invalid_argument("CentroidGrid: cell size too small for the mesh extent");
     offsets_.assign(cells + 1, 0);
@@ -40,11 +41,13 @@ CentroidGrid::CentroidGrid(const TetMesh& mesh, double cell) : cell_(cell) {
     std::partial_sum(offsets_.begin(), offsets_.end(), offsets_.begin());
     tets_.resize(nt);
     std::vector<std::uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
-    for (std::size_t t = 0; t < nt; ++t) tets_[fill[cell_index[t]]++] = TetId(static_cast<std::uint32_t>(t));
+    for (std::size_t t = 0; t < nt; ++t)
+        tets_[fill[cell_index[t]]++] = TetId(static_cast<std::uint32_t>(t));
 }
 
 std::array<int, 3> CentroidGrid::cell_of(const Point3& p) const {
-    const double r[3] = {(p.x - origin_.x) / cell_, (p.y - origin_.y) / cell_, (p.z - origin_.z) / cell_};
+    const double r[3] = {(p.x - origin_.x) / cell_, (p.y - origin_.y) / cell_,
+                         (p.z - origin_.z) / cell_};
     std::array<int, 3> c{};
     for (int a = 0; a < 3; ++a) {
         // Clamp before converting: a far-away query point must not overflow the int.

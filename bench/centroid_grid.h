@@ -24,7 +24,9 @@ class CentroidGrid {
     void query(const Point3& p, double radius, std::vector<TetId>& out) const;
 
     [[nodiscard]] const Point3& centroid(TetId t) const { return centroids_[t.value()]; }
-    [[nodiscard]] std::size_t num_cells() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
+    [[nodiscard]] std::size_t num_cells() const {
+        return offsets_.empty() ? 0 : offsets_.size() - 1;
+    }
 
    private:
     [[nodiscard]] std::array<int, 3> cell_of(const Point3& p) const;

@@ -22,7 +22,8 @@ constexpr char kMagic[8] = {'C', 'A', 'U', 'T', 'B', 'N', 'C', 'H'};
 constexpr std::uint32_t kVersion = 1;
 constexpr std::size_t kHeaderBytes = 8 + 4 + 4 + 8 + 8 + 8;
 
-std::uint64_t fnv1a(const unsigned char* p, std::size_t n, std::uint64_t h = 14695981039346656037ull) {
+std::uint64_t fnv1a(const unsigned char* p, std::size_t n,
+                    std::uint64_t h = 14695981039346656037ull) {
     for (std::size_t i = 0; i < n; ++i) {
         h ^= p[i];
         h *= 1099511628211ull;
@@ -79,13 +80,13 @@ void write_cache_file(const std::string& path, const MeshData& data, double gene
         for (std::uint32_t v : t) put(out, v);
     put(out, fnv1a(out.data(), out.size()));
 
-    const std::string tmp = path + ".tmp" + std::to_string(std::chrono::steady_clock::now()
-                                                               .time_since_epoch()
-                                                               .count());
+    const std::string tmp =
+        path + ".tmp" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
     {
         std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
         if (!f) throw std::runtime_error(tmp + ": cannot open for writing");
-        f.write(reinterpret_cast<const char*>(out.data()), static_cast<std::streamsize>(out.size()));
+        f.write(reinterpret_cast<const char*>(out.data()),
+                static_cast<std::streamsize>(out.size()));
         if (!f) throw std::runtime_error(tmp + ": write failed");
     }
     std::error_code ec;
@@ -102,12 +103,14 @@ CachedMesh read_cache_file(const std::string& path) {
     const std::vector<unsigned char> in((std::istreambuf_iterator<char>(f)),
                                         std::istreambuf_iterator<char>());
     if (in.size() < kHeaderBytes + 8) fail(path, in.size(), "truncated header");
-    if (std::memcmp(in.data(), kMagic, 8) != 0) fail(path, 0, "not a cautery bench mesh (bad magic)");
+    if (std::memcmp(in.data(), kMagic, 8) != 0)
+        fail(path, 0, "not a cautery bench mesh (bad magic)");
     std::size_t at = 8;
     const auto version = get<std::uint32_t>(in, at);
     if (version != kVersion)
-        fail(path, 8, "format version " + std::to_string(version) + ", expected " +
-                          std::to_string(kVersion));
+        fail(
+            path, 8,
+            "format version " + std::to_string(version) + ", expected " + std::to_string(kVersion));
     at += 4;
     const auto np = get<std::uint64_t>(in, at);
     const auto nt = get<std::uint64_t>(in, at);
@@ -116,8 +119,9 @@ CachedMesh read_cache_file(const std::string& path) {
     // Compare counts against the size first, so a corrupt count cannot overflow the products.
     const std::uint64_t payload = in.size() - kHeaderBytes - 8;
     if (np > payload / 24 || nt > payload / 16 || 24 * np + 16 * nt != payload)
-        fail(path, 16, std::to_string(np) + " points and " + std::to_string(nt) +
-                           " tets do not match the file size " + std::to_string(in.size()));
+        fail(path, 16,
+             std::to_string(np) + " points and " + std::to_string(nt) +
+                 " tets do not match the file size " + std::to_string(in.size()));
     std::size_t end = in.size() - 8;
     std::size_t sum_at = end;
     if (get<std::uint64_t>(in, sum_at) != fnv1a(in.data(), end))
@@ -149,7 +153,8 @@ CachedMesh load_or_generate(const MeshSpec& spec, const std::string& dir) {
     }
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
-    if (ec) throw std::runtime_error(dir + ": cannot create the mesh cache directory: " + ec.message());
+    if (ec)
+        throw std::runtime_error(dir + ": cannot create the mesh cache directory: " + ec.message());
     std::fprintf(stderr, "cautery_bench: generating %s %zu (seed %llu) with TetGen...\n",
                  spec.shape.c_str(), spec.target, static_cast<unsigned long long>(spec.seed));
     const auto t0 = std::chrono::steady_clock::now();

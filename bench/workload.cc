@@ -40,8 +40,8 @@ double mesh_volume(const TetMesh& mesh) {
     double v = 0;
     for (std::size_t i = 0; i < mesh.num_tets(); ++i) {
         const auto c = mesh.vertices(TetId(static_cast<std::uint32_t>(i)));
-        v += std::abs(signed_volume(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2]),
-                                    mesh.point(c[3])));
+        v += std::abs(
+            signed_volume(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2]), mesh.point(c[3])));
     }
     return v;
 }
@@ -84,7 +84,8 @@ Stroke random_stroke(const TetMesh& mesh, const FaceList& faces, const Point3& m
     const Point3 start = (1.0 / 3.0) * (a + b + c);
     Point3 towards = middle - start;
     towards = towards - dot(towards, n) * n;
-    if (dot(towards, towards) < 1e-20) towards = cross(n, std::abs(n.x) < 0.9 ? Point3{1, 0, 0} : Point3{0, 1, 0});
+    if (dot(towards, towards) < 1e-20)
+        towards = cross(n, std::abs(n.x) < 0.9 ? Point3{1, 0, 0} : Point3{0, 1, 0});
     return {start, n, normalized(towards)};
 }
 
@@ -115,7 +116,9 @@ void ring(const TetMesh& mesh, TetId target, int depth, std::vector<std::uint32_
     }
 }
 
-bool same_plan(const Plan& a, const Plan& b) { return a.strategy == b.strategy && a.tets == b.tets; }
+bool same_plan(const Plan& a, const Plan& b) {
+    return a.strategy == b.strategy && a.tets == b.tets;
+}
 
 }  // namespace
 
@@ -148,7 +151,8 @@ int simulator_step(TetMesh& mesh, const CentroidGrid& grid, const Point3& tip, d
         if (!mesh.alive(t)) continue;  // taken by an earlier plan of this step
         ++made;
         const Plan plan = solve(mesh, t, options);
-        if (apply_plan(mesh, plan, step)) removed.insert(removed.end(), plan.tets.begin(), plan.tets.end());
+        if (apply_plan(mesh, plan, step))
+            removed.insert(removed.end(), plan.tets.begin(), plan.tets.end());
     }
     return made;
 }
@@ -199,11 +203,11 @@ std::size_t Workload::batch_targets(Outcome o) const {
 std::string Workload::describe() const {
     std::ostringstream s;
     s << data.tets.size() << " tets, " << data.points.size() << " points, TetGen "
-      << generate_seconds << " s" << (from_cache ? " (cached)" : "") << "; carved "
-      << carved_tets << " tets; spacing " << spacing << "; targets:";
+      << generate_seconds << " s" << (from_cache ? " (cached)" : "") << "; carved " << carved_tets
+      << " tets; spacing " << spacing << "; targets:";
     for (std::size_t o = 0; o < kOutcomeCount; ++o)
-        s << " " << outcome_name(static_cast<Outcome>(o)) << "=" << batch_targets(static_cast<Outcome>(o))
-          << "/" << batches[o].size();
+        s << " " << outcome_name(static_cast<Outcome>(o)) << "="
+          << batch_targets(static_cast<Outcome>(o)) << "/" << batches[o].size();
     s << "; setup " << setup_seconds << " s";
     return s.str();
 }
@@ -315,7 +319,8 @@ Workload make_workload(const MeshSpec& spec, CachedMesh cached, const WorkloadOp
         if (!full(o)) found[index_of(o)].emplace_back(t, std::move(plan));
     }
     // Interior tets: removable alone, far from any surface.
-    for (std::size_t tries = 0; tries < 50 * options.max_targets && !full(Outcome::interior); ++tries) {
+    for (std::size_t tries = 0; tries < 50 * options.max_targets && !full(Outcome::interior);
+         ++tries) {
         const TetId t(static_cast<std::uint32_t>(rng.below(w.mesh.num_tets())));
         if (pooled[t.value()] || !w.mesh.alive(t) || touches_surface(w.mesh, t)) continue;
         pooled[t.value()] = 1;

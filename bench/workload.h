@@ -1,7 +1,7 @@
 // What the benchmarks run on: a cached TetGen mesh, carved by a simulated cautery so that it has
-// a cut surface like in surgery (cautery strokes), with targets of each solver outcome picked from it, grouped in
-// batches that do not interact (so a batch can be removed, timed, and restored as a whole), and
-// the tip path of the simulator-step benchmark. Everything random follows one seed.
+// a cut surface like in surgery (cautery strokes), with targets of each solver outcome picked from
+// it, grouped in batches that do not interact (so a batch can be removed, timed, and restored as a
+// whole), and the tip path of the simulator-step benchmark. Everything random follows one seed.
 #pragma once
 
 #include <array>
@@ -58,29 +58,29 @@ inline constexpr std::size_t kOutcomeCount = 8;
 
 struct WorkloadOptions {
     std::uint64_t seed = 1;
-    std::size_t max_targets = 256;   //!< per outcome
-    std::size_t batch_size = 32;     //!< targets removed together between restores
+    std::size_t max_targets = 256;       //!< per outcome
+    std::size_t batch_size = 32;         //!< targets removed together between restores
     std::size_t max_candidates = 30000;  //!< tets solved while looking for targets
-    std::size_t max_full_solves = 16;  //!< full-mode solves (slow) while looking for targets
-    int carve_strokes = 4;           //!< cautery strokes of the carving prelude
-    int carve_steps = 4;             //!< steps per carving stroke
-    int sim_steps = 8;               //!< timed steps per stroke (continuing each carving stroke)
-    int latency_strokes = 64;        //!< strokes of the latency benchmark (distinct attempts)
+    std::size_t max_full_solves = 16;    //!< full-mode solves (slow) while looking for targets
+    int carve_strokes = 4;               //!< cautery strokes of the carving prelude
+    int carve_steps = 4;                 //!< steps per carving stroke
+    int sim_steps = 8;         //!< timed steps per stroke (continuing each carving stroke)
+    int latency_strokes = 64;  //!< strokes of the latency benchmark (distinct attempts)
     //! Per step the tip sweeps sideways and digs, in units of the tet spacing.
     double sweep_per_step = 0.6;
     double dig_per_step = 0.15;
-    double tip_radius = 1.75;        //!< in units of the tet spacing
-    int attempts_per_step = 6;       //!< the paper: "5 or 6" tets tested per step
+    double tip_radius = 1.75;   //!< in units of the tet spacing
+    int attempts_per_step = 6;  //!< the paper: "5 or 6" tets tested per step
 };
 
 struct Workload {
     MeshSpec spec;
     double generate_seconds = 0;
     bool from_cache = false;
-    MeshData data;        //!< the mesh as generated, for the build benchmark
-    TetMesh mesh;         //!< carved; every benchmark leaves it exactly as it found it
-    MeshData mesh_data;   //!< mesh.to_data(), for the brute-force baselines
-    double spacing = 0;   //!< cbrt(volume / tets): the typical tet size
+    MeshData data;       //!< the mesh as generated, for the build benchmark
+    TetMesh mesh;        //!< carved; every benchmark leaves it exactly as it found it
+    MeshData mesh_data;  //!< mesh.to_data(), for the brute-force baselines
+    double spacing = 0;  //!< cbrt(volume / tets): the typical tet size
     double tip_radius = 0;
     CentroidGrid grid;
     std::size_t carved_tets = 0;  //!< removed by the carving prelude

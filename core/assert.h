@@ -8,9 +8,9 @@
 #ifdef NDEBUG
 #define CAUTERY_ASSERT(cond, msg) ((void)0)
 #else
-#define CAUTERY_ASSERT(cond, msg)                                                          \
-    ((cond) ? (void)0                                                                      \
-            : (std::fprintf(stderr, "%s:%d: precondition failed: %s (%s)\n", __FILE__,     \
-                            __LINE__, #cond, msg),                                         \
+#define CAUTERY_ASSERT(cond, msg)                                                                \
+    ((cond) ? (void)0                                                                            \
+            : (std::fprintf(stderr, "%s:%d: precondition failed: %s (%s)\n", __FILE__, __LINE__, \
+                            #cond, msg),                                                         \
                std::abort()))
 #endif

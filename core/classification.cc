@@ -30,8 +30,7 @@ Classification classify(const TetMesh& mesh, TetId t) {
             c.kind = SingularityKind::edge;
             c.edge = Edge(mesh.vertex(t, faces[0]), mesh.vertex(t, faces[1]));
             return c;
-        default:
-            break;
+        default: break;
     }
     // No surface face, yet some corner is on the surface (else 3.3.1 would allow removal).
     const auto v = mesh.vertices(t);

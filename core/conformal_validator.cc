@@ -11,8 +11,8 @@
 #include "core/conformal_validator.h"
 
 #include <algorithm>
-#include <concepts>
 #include <array>
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -71,7 +71,8 @@ ConformalReport check_conformal_combinatorial(const MeshData& data) {
     ConformalReport report;
     if (!data.removed_at.empty() && data.removed_at.size() != data.tets.size())
         report.problems.push_back({{},
-                                   cat("removed_at has ", data.removed_at.size(), " entries for ", data.tets.size(), " tets")});
+                                   cat("removed_at has ", data.removed_at.size(), " entries for ",
+                                       data.tets.size(), " tets")});
 
     std::map<std::array<std::uint32_t, 4>, std::vector<std::uint32_t>> by_vertex_set;
     std::map<std::array<std::uint32_t, 3>, std::vector<std::uint32_t>> by_face;
@@ -82,8 +83,9 @@ ConformalReport check_conformal_combinatorial(const MeshData& data) {
         bool well_formed = true;
         for (auto v : tet)
             if (v >= data.points.size()) {
-                report.problems.push_back({{id},
-                                           cat("vertex index ", v, " out of range (", data.points.size(), " points)")});
+                report.problems.push_back(
+                    {{id},
+                     cat("vertex index ", v, " out of range (", data.points.size(), " points)")});
                 well_formed = false;
             }
         auto sorted = tet;
@@ -105,7 +107,8 @@ ConformalReport check_conformal_combinatorial(const MeshData& data) {
     }
     for (const auto& [vs, tets] : by_vertex_set)
         if (tets.size() > 1)
-            report.problems.push_back({tets, cat("duplicate tets: ", tets.size(), " tets with vertices ", list_text(vs))});
+            report.problems.push_back({tets, cat("duplicate tets: ", tets.size(),
+                                                 " tets with vertices ", list_text(vs))});
     for (const auto& [face, tets] : by_face)
         if (tets.size() > 2)
             report.problems.push_back(

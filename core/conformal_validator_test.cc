@@ -16,7 +16,8 @@ using Tet = std::array<std::uint32_t, 4>;
 
 MeshData with_points(std::uint32_t n, std::vector<Tet> tets) {
     MeshData d;
-    for (std::uint32_t i = 0; i < n; ++i) d.points.push_back({double(i), double(i % 2), double(i % 3)});
+    for (std::uint32_t i = 0; i < n; ++i)
+        d.points.push_back({double(i), double(i % 2), double(i % 3)});
     d.tets = std::move(tets);
     return d;
 }
@@ -31,23 +32,28 @@ const ConformalProblem* find(const ConformalReport& r, const std::string& why_pa
 TEST(conformal_validator, GoodMeshesPass) {
     EXPECT_TRUE(check_conformal_combinatorial(MeshData{}).ok());
     EXPECT_TRUE(check_conformal_combinatorial(with_points(4, {{0, 1, 2, 3}})).ok());
-    const MeshData cube = with_points(8, {{0, 1, 2, 4}, {3, 1, 2, 7}, {5, 1, 4, 7}, {6, 2, 4, 7}, {1, 2, 4, 7}});
+    const MeshData cube =
+        with_points(8, {{0, 1, 2, 4}, {3, 1, 2, 7}, {5, 1, 4, 7}, {6, 2, 4, 7}, {1, 2, 4, 7}});
     const ConformalReport r = check_conformal_combinatorial(cube);
     EXPECT_TRUE(r.ok()) << r.summary();
     EXPECT_EQ(r.summary(), "");
     // Sharing only an edge or a vertex is conformal (just not manifold).
-    EXPECT_TRUE(check_conformal_combinatorial(with_points(7, {{0, 1, 2, 3}, {0, 1, 4, 5}, {0, 6, 4, 5}})).ok());
+    EXPECT_TRUE(
+        check_conformal_combinatorial(with_points(7, {{0, 1, 2, 3}, {0, 1, 4, 5}, {0, 6, 4, 5}}))
+            .ok());
 }
 
 TEST(conformal_validator, VertexIndexOutOfRange) {
-    const ConformalReport r = check_conformal_combinatorial(with_points(5, {{0, 1, 2, 3}, {0, 1, 2, 5}}));
+    const ConformalReport r =
+        check_conformal_combinatorial(with_points(5, {{0, 1, 2, 3}, {0, 1, 2, 5}}));
     ASSERT_EQ(r.problems.size(), 1u) << r.summary();
     EXPECT_EQ(r.problems[0].tets, (std::vector<std::uint32_t>{1}));
     EXPECT_EQ(r.problems[0].why, "vertex index 5 out of range (5 points)");
 }
 
 TEST(conformal_validator, RepeatedVertex) {
-    const ConformalReport r = check_conformal_combinatorial(with_points(4, {{0, 1, 2, 3}, {2, 1, 2, 3}}));
+    const ConformalReport r =
+        check_conformal_combinatorial(with_points(4, {{0, 1, 2, 3}, {2, 1, 2, 3}}));
     ASSERT_EQ(r.problems.size(), 1u) << r.summary();
     EXPECT_EQ(r.problems[0].tets, (std::vector<std::uint32_t>{1}));
     EXPECT_EQ(r.problems[0].why, "repeated vertex 2");
@@ -57,8 +63,8 @@ TEST(conformal_validator, RepeatedVertex) {
 }
 
 TEST(conformal_validator, DuplicateTetsInAnyOrder) {
-    const ConformalReport r =
-        check_conformal_combinatorial(with_points(6, {{0, 1, 2, 3}, {1, 2, 3, 4}, {3, 0, 2, 1}, {5, 1, 2, 3}}));
+    const ConformalReport r = check_conformal_combinatorial(
+        with_points(6, {{0, 1, 2, 3}, {1, 2, 3, 4}, {3, 0, 2, 1}, {5, 1, 2, 3}}));
     ASSERT_FALSE(r.ok());
     const ConformalProblem* dup = find(r, "duplicate");
     ASSERT_NE(dup, nullptr) << r.summary();
@@ -67,15 +73,18 @@ TEST(conformal_validator, DuplicateTetsInAnyOrder) {
 }
 
 TEST(conformal_validator, FaceInThreeTets) {
-    const ConformalReport r = check_conformal_combinatorial(with_points(6, {{0, 1, 2, 3}, {1, 2, 0, 4}, {5, 2, 1, 0}}));
+    const ConformalReport r =
+        check_conformal_combinatorial(with_points(6, {{0, 1, 2, 3}, {1, 2, 0, 4}, {5, 2, 1, 0}}));
     ASSERT_EQ(r.problems.size(), 1u) << r.summary();
     EXPECT_EQ(r.problems[0].tets, (std::vector<std::uint32_t>{0, 1, 2}));
     EXPECT_EQ(r.problems[0].why, "face (0,1,2) in 3 tets");
 }
 
 TEST(conformal_validator, OnlyAliveTetsCount) {
-    MeshData d = with_points(6, {{0, 1, 2, 3}, {1, 2, 0, 4}, {5, 2, 1, 0}, {3, 2, 1, 0}, {0, 0, 1, 2}});
-    EXPECT_EQ(check_conformal_combinatorial(d).problems.size(), 3u) << check_conformal_combinatorial(d).summary();
+    MeshData d =
+        with_points(6, {{0, 1, 2, 3}, {1, 2, 0, 4}, {5, 2, 1, 0}, {3, 2, 1, 0}, {0, 0, 1, 2}});
+    EXPECT_EQ(check_conformal_combinatorial(d).problems.size(), 3u)
+        << check_conformal_combinatorial(d).summary();
     d.removed_at = {-1, -1, 2, 0, 1};
     const ConformalReport r = check_conformal_combinatorial(d);
     EXPECT_TRUE(r.ok()) << r.summary();

@@ -28,8 +28,8 @@ std::vector<TetId> walk_fan(const TetMesh& mesh, TetId start, int exit_corner, E
 
 }  // namespace
 
-void solve_edge_singularity(const TetMesh& mesh, TetId target, Edge e,
-                            const SolverOptions& options, BestCandidate& best) {
+void solve_edge_singularity(const TetMesh& mesh, TetId target, Edge e, const SolverOptions& options,
+                            BestCandidate& best) {
     const int ia = mesh.local_index(target, e.a);
     const int ib = mesh.local_index(target, e.b);
     CAUTERY_ASSERT(ia >= 0 && ib >= 0, "edge is not an edge of the target");

@@ -8,7 +8,7 @@
 namespace cautery {
 
 //! \pre e is an edge of target and the target is not at either end of e's fan.
-void solve_edge_singularity(const TetMesh& mesh, TetId target, Edge e,
-                            const SolverOptions& options, BestCandidate& best);
+void solve_edge_singularity(const TetMesh& mesh, TetId target, Edge e, const SolverOptions& options,
+                            BestCandidate& best);
 
 }  // namespace cautery

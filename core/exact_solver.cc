@@ -16,7 +16,10 @@ namespace {
 class ExactSearch {
    public:
     ExactSearch(const TetMesh& mesh, TetId target, const ExactOptions& options)
-        : mesh_(mesh), target_(target), options_(options), target_vertices_(mesh.vertices(target)) {}
+        : mesh_(mesh),
+          target_(target),
+          options_(options),
+          target_vertices_(mesh.vertices(target)) {}
 
     ExactResult run() {
         ExactResult result;

@@ -10,9 +10,9 @@
 namespace cautery {
 
 struct ExactOptions {
-    int bound = 6;                          //!< largest set size searched
-    std::size_t node_limit = 200000;        //!< search nodes before giving up
-    bool restrict_to_target_vertices = true;//!< search the stars of the target's vertices only
+    int bound = 6;                            //!< largest set size searched
+    std::size_t node_limit = 200000;          //!< search nodes before giving up
+    bool restrict_to_target_vertices = true;  //!< search the stars of the target's vertices only
 };
 
 struct ExactResult {

@@ -31,8 +31,8 @@ std::string check_vertex_count(const TetMesh& mesh, VertexId v) {
     }
     if (count != mesh.vertex_surface_face_count(v))
         return "vertex " + std::to_string(v.value()) + ": surface counter " +
-               std::to_string(mesh.vertex_surface_face_count(v)) + " but " +
-               std::to_string(count) + " surface faces around it";
+               std::to_string(mesh.vertex_surface_face_count(v)) + " but " + std::to_string(count) +
+               " surface faces around it";
     return {};
 }
 
@@ -41,7 +41,8 @@ std::string check_vertex_count(const TetMesh& mesh, VertexId v) {
 std::string check_local_invariants(const TetMesh& mesh, std::span<const TetId> tets) {
     std::vector<VertexId> verts;
     for (TetId t : tets) {
-        if (t.value() >= mesh.num_tets()) return "tet id " + std::to_string(t.value()) + " out of range";
+        if (t.value() >= mesh.num_tets())
+            return "tet id " + std::to_string(t.value()) + " out of range";
         if (auto e = check_tet_links(mesh, t); !e.empty()) return e;
         for (VertexId v : mesh.vertices(t)) verts.push_back(v);
     }

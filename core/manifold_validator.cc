@@ -1,6 +1,6 @@
 // The independent, brute-force manifold check. Everything here is rebuilt from the raw
-// MeshData arrays with sorted std::vectors (runs of equal keys stand for map entries); nothing from the fast path
-// (TetMesh, removability, solver) is used, on purpose.
+// MeshData arrays with sorted std::vectors (runs of equal keys stand for map entries); nothing from
+// the fast path (TetMesh, removability, solver) is used, on purpose.
 //
 // Definitions used (see manifold_validator.h):
 //  * A tet is alive when removed_at is empty, or shorter than the tet list (missing entries
@@ -27,8 +27,8 @@
 #include "core/manifold_validator.h"
 
 #include <algorithm>
-#include <concepts>
 #include <array>
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
 #include <numeric>
@@ -42,7 +42,7 @@ namespace cautery {
 namespace {
 
 using Tet = std::array<std::uint32_t, 4>;
-using Tri = std::array<std::uint32_t, 3>;                // sorted ascending
+using Tri = std::array<std::uint32_t, 3>;              // sorted ascending
 using Pair = std::pair<std::uint32_t, std::uint32_t>;  // first < second
 
 //! Concatenates strings, C strings and integers (built by appending, which also keeps GCC 12's
@@ -107,23 +107,24 @@ int common_count(const std::array<std::uint32_t, N>& x, const std::array<std::ui
     return n;
 }
 
-std::string tri_text(const Tri& t) {
-    return cat("(", t[0], ",", t[1], ",", t[2], ")");
-}
-std::string pair_text(const Pair& p) {
-    return cat("(", p.first, ",", p.second, ")");
-}
+std::string tri_text(const Tri& t) { return cat("(", t[0], ",", t[1], ",", t[2], ")"); }
+std::string pair_text(const Pair& p) { return cat("(", p.first, ",", p.second, ")"); }
 
 //! Alive tets around each vertex, straight from the arrays: (vertex, tet) pairs sorted by
 //! vertex, so the tets of v are one run.
 struct Incidence {
     //! Orders (vertex, tet) entries and bare vertices by vertex, for std::equal_range.
     struct ByVertex {
-        bool operator()(const std::pair<std::uint32_t, std::uint32_t>& e, std::uint32_t v) const { return e.first < v; }
-        bool operator()(std::uint32_t v, const std::pair<std::uint32_t, std::uint32_t>& e) const { return v < e.first; }
+        bool operator()(const std::pair<std::uint32_t, std::uint32_t>& e, std::uint32_t v) const {
+            return e.first < v;
+        }
+        bool operator()(std::uint32_t v, const std::pair<std::uint32_t, std::uint32_t>& e) const {
+            return v < e.first;
+        }
     };
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> tets_of;        //!< well-formed tets
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> degenerate_of;  //!< tets repeating a vertex
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> tets_of;  //!< well-formed tets
+    std::vector<std::pair<std::uint32_t, std::uint32_t>>
+        degenerate_of;  //!< tets repeating a vertex
 
     //! The entries of `v` in `list` (their tets in id order; empty when v has none).
     static std::span<const std::pair<std::uint32_t, std::uint32_t>> run(
@@ -132,8 +133,8 @@ struct Incidence {
         return {lo, hi};
     }
     //! The tets of `v` in `list`, in id order, as a list of their own.
-    static std::vector<std::uint32_t> tets(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& list,
-                                           std::uint32_t v) {
+    static std::vector<std::uint32_t> tets(
+        const std::vector<std::pair<std::uint32_t, std::uint32_t>>& list, std::uint32_t v) {
         std::vector<std::uint32_t> out;
         for (const auto& entry : run(list, v)) out.push_back(entry.second);
         return out;
@@ -172,7 +173,8 @@ const auto itself = [](const auto& x) -> const auto& { return x; };
 //! Groups a sorted list of (key, index) pairs into runs of equal keys: calls
 //! f(key, indices) once per key, in key order.
 template <class Key, class F>
-void for_each_run(const std::vector<std::pair<Key, std::size_t>>& sorted, std::vector<std::size_t>& buffer, F f) {
+void for_each_run(const std::vector<std::pair<Key, std::size_t>>& sorted,
+                  std::vector<std::size_t>& buffer, F f) {
     const auto key = [](const std::pair<Key, std::size_t>& e) -> const Key& { return e.first; };
     for (std::size_t i = 0, j = 0; i < sorted.size(); i = j) {
         j = run_end(sorted, i, key);
@@ -188,7 +190,8 @@ struct LinkAnalysis {
 };
 
 //! Builds the link of v from its (well-formed, alive) tets and checks it.
-LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v, const std::vector<std::uint32_t>& tets) {
+LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v,
+                          const std::vector<std::uint32_t>& tets) {
     LinkAnalysis out;
     if (tets.empty()) return out;
 
@@ -240,7 +243,9 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v, const std::vect
             ++boundary_edges;
             boundary.push_back(e);
         }
-        if (run.size() > 2) out.problems.push_back(cat("link edge ", pair_text(e), " in ", run.size(), " triangles"));
+        if (run.size() > 2)
+            out.problems.push_back(
+                cat("link edge ", pair_text(e), " in ", run.size(), " triangles"));
         for (std::size_t k = 1; k < run.size(); ++k) by_edge.unite(run[0], run[k]);
     });
 
@@ -294,7 +299,8 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v, const std::vect
         std::vector<std::uint32_t> verts = ends;
         verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
         auto index = [&](std::uint32_t u) {
-            return static_cast<std::size_t>(std::lower_bound(verts.begin(), verts.end(), u) - verts.begin());
+            return static_cast<std::size_t>(std::lower_bound(verts.begin(), verts.end(), u) -
+                                            verts.begin());
         };
         UnionFind loops(verts.size());
         for (const Pair& e : boundary) loops.unite(index(e.first), index(e.second));
@@ -302,7 +308,8 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v, const std::vect
         std::string bad_vertex;
         for (std::size_t i = 0, j = 0; i < ends.size() && bad_vertex.empty(); i = j) {
             j = run_end(ends, i, itself);
-            if (j - i != 2) bad_vertex = cat(", link vertex ", ends[i], " on ", j - i, " boundary edges");
+            if (j - i != 2)
+                bad_vertex = cat(", link vertex ", ends[i], " on ", j - i, " boundary edges");
         }
         if (pieces != 1 || !bad_vertex.empty())
             out.problems.push_back(cat("link boundary is not a single cycle (", pieces,
@@ -314,7 +321,9 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v, const std::vect
     out.summary.triangles = nf;
     out.summary.boundary_edges = boundary_edges;
     out.summary.components = static_cast<int>(components);
-    out.summary.kind = !out.problems.empty() ? LinkKind::other : has_boundary ? LinkKind::disk : LinkKind::sphere;
+    out.summary.kind = !out.problems.empty() ? LinkKind::other
+                       : has_boundary        ? LinkKind::disk
+                                             : LinkKind::sphere;
     return out;
 }
 
@@ -328,19 +337,23 @@ void check_edge_fan(const MeshData& data, const Pair& edge, const std::vector<st
             if (common_count(data.tets[tets[i]], data.tets[tets[j]]) >= 3) fan.unite(i, j);
     const std::size_t pieces = fan.count();
     if (pieces > 1)
-        report.edges.push_back({edge.first, edge.second,
-                                cat("fan of ", tets.size(), " tets falls into ", pieces, " pieces")});
+        report.edges.push_back(
+            {edge.first, edge.second,
+             cat("fan of ", tets.size(), " tets falls into ", pieces, " pieces")});
 }
 
-ManifoldReport check_vertices(const MeshData& data, const Incidence& inc, const std::vector<std::uint32_t>& vertices) {
+ManifoldReport check_vertices(const MeshData& data, const Incidence& inc,
+                              const std::vector<std::uint32_t>& vertices) {
     ManifoldReport report;
     std::vector<Pair> edges;  // edges incident to the checked vertices
     for (auto v : vertices) {
         for (const auto& entry : Incidence::run(inc.degenerate_of, v))
-            report.vertices.push_back({v, cat("in tet ", entry.second, ", which repeats a vertex")});
+            report.vertices.push_back(
+                {v, cat("in tet ", entry.second, ", which repeats a vertex")});
         const std::vector<std::uint32_t> star = Incidence::tets(inc.tets_of, v);
         if (star.empty()) continue;
-        for (auto& why : analyse_link(data, v, star).problems) report.vertices.push_back({v, std::move(why)});
+        for (auto& why : analyse_link(data, v, star).problems)
+            report.vertices.push_back({v, std::move(why)});
         for (auto t : star)
             for (auto u : data.tets[t])
                 if (u != v) edges.push_back(make_pair_sorted(v, u));
@@ -353,7 +366,8 @@ ManifoldReport check_vertices(const MeshData& data, const Incidence& inc, const 
         tets.clear();
         for (const auto& entry : Incidence::run(inc.tets_of, e.first)) {
             const Tet& tet = data.tets[entry.second];
-            if (std::find(tet.begin(), tet.end(), e.second) != tet.end()) tets.push_back(entry.second);
+            if (std::find(tet.begin(), tet.end(), e.second) != tet.end())
+                tets.push_back(entry.second);
         }
         check_edge_fan(data, e, tets, report);
     }
@@ -372,8 +386,7 @@ std::vector<std::uint32_t> distinct(std::vector<std::uint32_t> v) {
 std::string ManifoldReport::summary() const {
     std::string s;
     for (const auto& p : vertices) s += cat("vertex ", p.vertex, ": ", p.why, "\n");
-    for (const auto& p : edges)
-        s += cat("edge (", p.a, ",", p.b, "): ", p.why, "\n");
+    for (const auto& p : edges) s += cat("edge (", p.a, ",", p.b, "): ", p.why, "\n");
     return s;
 }
 
@@ -385,7 +398,8 @@ ManifoldReport check_manifold(const MeshData& data) {
     return check_vertices(data, inc, distinct(std::move(vertices)));
 }
 
-ManifoldReport check_manifold_around(const MeshData& data, const std::vector<std::uint32_t>& vertices) {
+ManifoldReport check_manifold_around(const MeshData& data,
+                                     const std::vector<std::uint32_t>& vertices) {
     const Incidence inc = build_incidence(data);
     return check_vertices(data, inc, distinct(vertices));
 }

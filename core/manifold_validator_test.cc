@@ -21,7 +21,8 @@ MeshData from_tets(std::vector<Tet> tets) {
     std::uint32_t n = 0;
     for (const auto& t : tets)
         for (auto v : t) n = std::max(n, v + 1);
-    for (std::uint32_t i = 0; i < n; ++i) d.points.push_back({double(i), double(i * i % 7), double(i % 3)});
+    for (std::uint32_t i = 0; i < n; ++i)
+        d.points.push_back({double(i), double(i * i % 7), double(i % 3)});
     d.tets = std::move(tets);
     return d;
 }
@@ -100,7 +101,8 @@ bool vertex_reported(const ManifoldReport& r, std::uint32_t v, const std::string
         return p.vertex == v && p.why.find(why_part) != std::string::npos;
     });
 }
-bool edge_reported(const ManifoldReport& r, std::uint32_t a, std::uint32_t b, const std::string& why_part = "") {
+bool edge_reported(const ManifoldReport& r, std::uint32_t a, std::uint32_t b,
+                   const std::string& why_part = "") {
     return std::any_of(r.edges.begin(), r.edges.end(), [&](const EdgeProblem& p) {
         return p.a == a && p.b == b && p.why.find(why_part) != std::string::npos;
     });
@@ -155,7 +157,8 @@ TEST(manifold_validator, TwoTetsSharingOnlyAnEdge) {
     ASSERT_EQ(r.edges.size(), 1u) << r.summary();
     EXPECT_TRUE(edge_reported(r, 0, 1, "fan of 2 tets falls into 2 pieces")) << r.summary();
     // Each end vertex has a link of two triangles touching only at the other end.
-    EXPECT_TRUE(vertex_reported(r, 0, "link has 2 components (touching only at vertices)")) << r.summary();
+    EXPECT_TRUE(vertex_reported(r, 0, "link has 2 components (touching only at vertices)"))
+        << r.summary();
     EXPECT_TRUE(vertex_reported(r, 1, "link has 2 components")) << r.summary();
     EXPECT_TRUE(vertex_reported(r, 0, "link vertex 1 is pinched")) << r.summary();
     EXPECT_TRUE(vertex_reported(r, 1, "link vertex 0 is pinched")) << r.summary();
@@ -176,7 +179,8 @@ TEST(manifold_validator, TwoTetsSharingOnlyAVertex) {
     // Two disjoint disks: Euler characteristic 2, which must not pass for a sphere.
     EXPECT_EQ(describe_link(d, 0).euler(), 2);
     EXPECT_EQ(describe_link(d, 0).kind, LinkKind::other);
-    EXPECT_TRUE(vertex_reported(r, 0, "link Euler characteristic 2 (expected 1 for a disk)")) << r.summary();
+    EXPECT_TRUE(vertex_reported(r, 0, "link Euler characteristic 2 (expected 1 for a disk)"))
+        << r.summary();
 }
 
 TEST(manifold_validator, FiveTetCube) {
@@ -191,7 +195,8 @@ TEST(manifold_validator, SixTetCube) {
     ASSERT_EQ(g.data.tets.size(), 6u);
     const ManifoldReport r = check_manifold(g.data);
     EXPECT_TRUE(r.ok()) << r.summary();
-    for (std::uint32_t v = 0; v < 8; ++v) EXPECT_EQ(describe_link(g.data, v).kind, LinkKind::disk) << v;
+    for (std::uint32_t v = 0; v < 8; ++v)
+        EXPECT_EQ(describe_link(g.data, v).kind, LinkKind::disk) << v;
 }
 
 TEST(manifold_validator, SubdividedCubeCentreHasSphereLink) {
@@ -234,14 +239,16 @@ TEST(manifold_validator, RemovingAnInnerTetLeavesACavity) {
     std::optional<std::uint32_t> inner;
     for (std::uint32_t t = 0; t < g.data.tets.size() && !inner; ++t) {
         const Tet& tet = g.data.tets[t];
-        if (std::none_of(tet.begin(), tet.end(), [&](std::uint32_t v) { return g.on_surface(v); })) inner = t;
+        if (std::none_of(tet.begin(), tet.end(), [&](std::uint32_t v) { return g.on_surface(v); }))
+            inner = t;
     }
     ASSERT_TRUE(inner.has_value());
     EXPECT_EQ(describe_link(g.data, g.data.tets[*inner][0]).kind, LinkKind::sphere);
     kill(g.data, *inner);
     const ManifoldReport r = check_manifold(g.data);
     EXPECT_TRUE(r.ok()) << r.summary();
-    for (auto v : g.data.tets[*inner]) EXPECT_EQ(describe_link(g.data, v).kind, LinkKind::disk) << v;
+    for (auto v : g.data.tets[*inner])
+        EXPECT_EQ(describe_link(g.data, v).kind, LinkKind::disk) << v;
 }
 
 TEST(manifold_validator, RemovingATetTouchingTheSurfaceAtOneVertexPinchesIt) {
@@ -250,7 +257,8 @@ TEST(manifold_validator, RemovingATetTouchingTheSurfaceAtOneVertexPinchesIt) {
     std::uint32_t pinched = 0;
     for (std::uint32_t t = 0; t < g.data.tets.size() && !found; ++t) {
         const Tet& tet = g.data.tets[t];
-        const auto n = std::count_if(tet.begin(), tet.end(), [&](std::uint32_t v) { return g.on_surface(v); });
+        const auto n =
+            std::count_if(tet.begin(), tet.end(), [&](std::uint32_t v) { return g.on_surface(v); });
         if (n != 1) continue;
         found = t;
         for (auto v : tet)
@@ -265,7 +273,8 @@ TEST(manifold_validator, RemovingATetTouchingTheSurfaceAtOneVertexPinchesIt) {
     EXPECT_TRUE(r.edges.empty()) << r.summary();
     // The disk link loses an interior triangle: an annulus.
     EXPECT_TRUE(vertex_reported(r, pinched, "link Euler characteristic 0")) << r.summary();
-    EXPECT_TRUE(vertex_reported(r, pinched, "link boundary is not a single cycle (2 pieces)")) << r.summary();
+    EXPECT_TRUE(vertex_reported(r, pinched, "link boundary is not a single cycle (2 pieces)"))
+        << r.summary();
     EXPECT_EQ(describe_link(g.data, pinched).euler(), 0);
     EXPECT_EQ(describe_link(g.data, pinched).kind, LinkKind::other);
     // The touched-region check sees it too, and only there.
@@ -273,7 +282,8 @@ TEST(manifold_validator, RemovingATetTouchingTheSurfaceAtOneVertexPinchesIt) {
     std::vector<std::uint32_t> others;
     for (auto v : g.data.tets[*found])
         if (v != pinched) others.push_back(v);
-    EXPECT_TRUE(check_manifold_around(g.data, others).ok()) << check_manifold_around(g.data, others).summary();
+    EXPECT_TRUE(check_manifold_around(g.data, others).ok())
+        << check_manifold_around(g.data, others).summary();
 }
 
 TEST(manifold_validator, RemovingATetWithASurfaceEdgeButNoSurfaceFaceSplitsTheEdge) {
@@ -315,8 +325,10 @@ TEST(manifold_validator, ConeOverAnAnnulusHasAnAnnulusLink) {
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(reported_vertices(r), (std::vector<std::uint32_t>{0})) << r.summary();
     EXPECT_TRUE(r.edges.empty()) << r.summary();
-    EXPECT_TRUE(vertex_reported(r, 0, "link Euler characteristic 0 (expected 1 for a disk)")) << r.summary();
-    EXPECT_TRUE(vertex_reported(r, 0, "link boundary is not a single cycle (2 pieces)")) << r.summary();
+    EXPECT_TRUE(vertex_reported(r, 0, "link Euler characteristic 0 (expected 1 for a disk)"))
+        << r.summary();
+    EXPECT_TRUE(vertex_reported(r, 0, "link boundary is not a single cycle (2 pieces)"))
+        << r.summary();
     EXPECT_FALSE(vertex_reported(r, 0, "components")) << r.summary();
     EXPECT_FALSE(vertex_reported(r, 0, "pinched")) << r.summary();
     const LinkSummary s = describe_link(d, 0);
@@ -354,8 +366,9 @@ TEST(manifold_validator, ConeOverATorusFailsOnlyTheEulerCheck) {
 
 TEST(manifold_validator, ConeOverAProjectivePlaneFailsOnlyTheEulerCheck) {
     // The 6-vertex projective plane: closed, connected, unpinched, chi = 1.
-    const std::vector<std::array<std::uint32_t, 3>> rp2 = {{1, 2, 3}, {1, 3, 4}, {1, 4, 5}, {1, 5, 6}, {1, 6, 2},
-                                                           {2, 3, 5}, {3, 4, 6}, {4, 5, 2}, {5, 6, 3}, {6, 2, 4}};
+    const std::vector<std::array<std::uint32_t, 3>> rp2 = {
+        {1, 2, 3}, {1, 3, 4}, {1, 4, 5}, {1, 5, 6}, {1, 6, 2},
+        {2, 3, 5}, {3, 4, 6}, {4, 5, 2}, {5, 6, 3}, {6, 2, 4}};
     const MeshData d = cone(rp2, 0);
     const ManifoldReport r = check_manifold(d);
     ASSERT_EQ(r.vertices.size(), 1u) << r.summary();
@@ -418,7 +431,8 @@ TEST(manifold_validator, OnlyAliveTetsCount) {
 TEST(manifold_validator, AroundChecksOnlyTheListedVerticesAndTheirEdges) {
     const MeshData d = from_tets({{0, 1, 2, 3}, {4, 1, 5, 0}});
     EXPECT_TRUE(check_manifold_around(d, {}).ok());
-    EXPECT_TRUE(check_manifold_around(d, {2, 3, 4, 5}).ok()) << check_manifold_around(d, {2, 3, 4, 5}).summary();
+    EXPECT_TRUE(check_manifold_around(d, {2, 3, 4, 5}).ok())
+        << check_manifold_around(d, {2, 3, 4, 5}).summary();
     EXPECT_TRUE(check_manifold_around(d, {99}).ok());
 
     const ManifoldReport r0 = check_manifold_around(d, {0});
@@ -439,7 +453,8 @@ TEST(manifold_validator, SummaryHasOneLinePerProblem) {
     const ManifoldReport r = check_manifold(d);
     const std::string s = r.summary();
     ASSERT_FALSE(r.ok());
-    EXPECT_EQ(static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')), r.vertices.size() + r.edges.size());
+    EXPECT_EQ(static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')),
+              r.vertices.size() + r.edges.size());
     EXPECT_NE(s.find("vertex 0: link has 2 components"), std::string::npos) << s;
     EXPECT_NE(s.find("edge (0,1): fan of 2 tets falls into 2 pieces"), std::string::npos) << s;
 }

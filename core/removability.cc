@@ -21,13 +21,11 @@ bool is_removable(const TetMesh& mesh, TetId t) {
             for (int i = 0; i < 4; ++i)
                 if (mesh.is_surface_vertex(mesh.vertex(t, i))) return false;
             return true;
-        case 1:
-            return !mesh.is_surface_vertex(mesh.vertex(t, faces[0]));
+        case 1: return !mesh.is_surface_vertex(mesh.vertex(t, faces[0]));
         case 2:
             // Face f is opposite corner f, so the edge opposite both faces joins corners f0, f1.
             return !mesh.is_surface_edge(Edge(mesh.vertex(t, faces[0]), mesh.vertex(t, faces[1])));
-        default:
-            return true;
+        default: return true;
     }
 }
 
@@ -95,7 +93,8 @@ bool edge_stays_connected(const TetMesh& mesh, Edge e, const TetSet& set, SetTes
 // Vertex test of 3.3.2: after removing `set`, do the surface triangles around v form at most
 // one cycle (connected through their edges at v)? Each surface triangle (v, p, q) is a link edge
 // (p, q); we count the connected components of those link edges.
-bool vertex_surface_connected(const TetMesh& mesh, VertexId v, const TetSet& set, SetTestScratch& s) {
+bool vertex_surface_connected(const TetMesh& mesh, VertexId v, const TetSet& set,
+                              SetTestScratch& s) {
     auto& link_edges = s.link_edges;
     link_edges.clear();
     for (TetId t : mesh.incident_tets(v)) {

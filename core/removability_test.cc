@@ -41,7 +41,8 @@ TEST(SingleTetTest, AgreesWithBruteForceInEveryCase) {
     // (surface faces, verdict) -> times seen
     std::map<std::pair<int, bool>, int> seen;
     for (unsigned seed = 1; seed <= 6; ++seed) {
-        const TetMesh m = carved_grid(4, 3, 2 + static_cast<int>(seed % 2), seed, 10 * static_cast<int>(seed - 1));
+        const TetMesh m = carved_grid(4, 3, 2 + static_cast<int>(seed % 2), seed,
+                                      10 * static_cast<int>(seed - 1));
         ASSERT_TRUE(check_manifold(m.to_data()).ok());
         for (std::uint32_t i = 0; i < m.num_tets(); ++i) {
             const TetId t(i);
@@ -87,8 +88,9 @@ TEST(SetTest, AgreesWithBruteForceOnRandomSets) {
             const std::size_t want = 2 + rng() % 5;
             for (int guard = 0; guard < 50 && set.size() < want; ++guard) {
                 const TetId from = set[rng() % set.size()];
-                const TetId n = (trial % 5 == 0) ? TetId(static_cast<std::uint32_t>(rng() % m.num_tets()))
-                                                 : m.neighbor(from, static_cast<int>(rng() % 4));
+                const TetId n = (trial % 5 == 0)
+                                    ? TetId(static_cast<std::uint32_t>(rng() % m.num_tets()))
+                                    : m.neighbor(from, static_cast<int>(rng() % 4));
                 if (n.valid() && m.alive(n) && std::find(set.begin(), set.end(), n) == set.end())
                     set.push_back(n);
             }

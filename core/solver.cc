@@ -45,8 +45,7 @@ Plan solve(const TetMesh& mesh, TetId target, const SolverOptions& options) {
                     solve_vertex_singularity(mesh, target, v, options, best);
             }
             break;
-        case SingularityKind::none:
-            break;
+        case SingularityKind::none: break;
     }
     plan.candidates_tested = best.tested();
     if (best.best()) {

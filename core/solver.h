@@ -21,10 +21,10 @@ enum class SolverMode { paper, full };
 struct SolverOptions {
     SolverMode mode = SolverMode::full;
     Criterion criterion = Criterion::cardinality;
-    int max_path_depth = 10;                 //!< 3.4.2: BFS depth limit, in tets
-    bool restrict_to_target_vertices = true; //!< 3.4: every planned tet contains a vertex of T
-    bool extended_paths = true;              //!< 3.4.2: the extended-path heuristic
-    int exact_bound = 6;                     //!< exact solver: largest set size searched
+    int max_path_depth = 10;                  //!< 3.4.2: BFS depth limit, in tets
+    bool restrict_to_target_vertices = true;  //!< 3.4: every planned tet contains a vertex of T
+    bool extended_paths = true;               //!< 3.4.2: the extended-path heuristic
+    int exact_bound = 6;                      //!< exact solver: largest set size searched
     //! Exact fallback: search nodes before giving up. Every success seen on carved grids took
     //! <= 4334 nodes, while a fruitless search runs to the limit, so a failure costs ~the limit
     //! (about 1 us a node): 5000 keeps the haptic step bounded.

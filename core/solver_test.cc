@@ -79,7 +79,8 @@ TEST(Solver, VertexSingularityFigure2) {
     const ManifoldReport naive = validate_after(m, one);
     ASSERT_FALSE(naive.ok());
     bool names_vertex = false;
-    for (const auto& vp : naive.vertices) names_vertex = names_vertex || vp.vertex == bottom_centre.value();
+    for (const auto& vp : naive.vertices)
+        names_vertex = names_vertex || vp.vertex == bottom_centre.value();
     EXPECT_TRUE(names_vertex) << naive.summary();
 
     for (SolverMode mode : {SolverMode::paper, SolverMode::full}) {
@@ -159,8 +160,8 @@ TEST(Solver, ZeroSurfaceFaceCases) {
     ASSERT_EQ(c2.kind, SingularityKind::multiple);
     EXPECT_EQ(c2.surface_vertices.size(), 2u);
     ASSERT_EQ(c2.surface_edges.size(), 1u);
-    EXPECT_EQ(c2.surface_edges[0], Edge(VertexId(grid_vertex(3, 3, 0, 1, 1)),
-                                        VertexId(grid_vertex(3, 3, 0, 2, 1))));
+    EXPECT_EQ(c2.surface_edges[0],
+              Edge(VertexId(grid_vertex(3, 3, 0, 1, 1)), VertexId(grid_vertex(3, 3, 0, 2, 1))));
     SolverOptions paper;
     paper.mode = SolverMode::paper;
     EXPECT_FALSE(solve(m, along_edge, paper).resolved());
@@ -248,7 +249,9 @@ TEST(Solver, CarvingGridsStaysManifold) {
     }
     EXPECT_GT(stats.strategies[Strategy::single], 0);
     EXPECT_GT(stats.strategies[Strategy::simple_path], 0);
-    EXPECT_GT(stats.strategies[Strategy::half_adjacency] + stats.strategies[Strategy::whole_adjacency], 0);
+    EXPECT_GT(
+        stats.strategies[Strategy::half_adjacency] + stats.strategies[Strategy::whole_adjacency],
+        0);
     EXPECT_GT(stats.gap_checked, 0);
 }
 

@@ -41,7 +41,8 @@ TetMesh TetMesh::build(const MeshData& data) {
                                          std::to_string(tv[i]) + " repeated");
             m.tet_vertices_[4 * t + i] = VertexId(tv[i]);
         }
-        if (!data.removed_at.empty() && data.removed_at[t] >= 0) m.removed_at_[t] = data.removed_at[t];
+        if (!data.removed_at.empty() && data.removed_at[t] >= 0)
+            m.removed_at_[t] = data.removed_at[t];
     }
 
     // Vertex -> tet incidence, CSR by counting sort.
@@ -51,7 +52,8 @@ TetMesh TetMesh::build(const MeshData& data) {
                      m.incidence_offsets_.begin());
     m.incidence_.resize(4 * nt);
     {
-        std::vector<std::uint32_t> fill(m.incidence_offsets_.begin(), m.incidence_offsets_.end() - 1);
+        std::vector<std::uint32_t> fill(m.incidence_offsets_.begin(),
+                                        m.incidence_offsets_.end() - 1);
         for (std::size_t t = 0; t < nt; ++t)
             for (int i = 0; i < 4; ++i)
                 m.incidence_[fill[m.tet_vertices_[4 * t + i].value()]++] =

@@ -140,9 +140,9 @@ class TetMesh {
     void add_tet_surface(TetId t, int face, int delta);
 
     std::vector<Point3> points_;
-    std::vector<VertexId> tet_vertices_;         // 4 per tet
-    std::vector<TetId> neighbors_;               // 4 per tet, as built
-    std::vector<std::int32_t> removed_at_;       // kAlive or the removal stamp
+    std::vector<VertexId> tet_vertices_;            // 4 per tet
+    std::vector<TetId> neighbors_;                  // 4 per tet, as built
+    std::vector<std::int32_t> removed_at_;          // kAlive or the removal stamp
     std::vector<std::uint32_t> incidence_offsets_;  // CSR, num_vertices + 1
     std::vector<TetId> incidence_;
     std::vector<std::uint32_t> vertex_surface_faces_;

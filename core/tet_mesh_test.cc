@@ -105,7 +105,7 @@ TEST(TetMesh, SurfaceEdgeQuery) {
     const TetMesh m = TetMesh::build(grid_mesh(2, 2, 2));
     auto v = [](int x, int y, int z) { return VertexId(testkit::grid_vertex(2, 2, x, y, z)); };
     EXPECT_TRUE(m.is_surface_edge(Edge(v(0, 0, 0), v(1, 0, 0))));
-    EXPECT_TRUE(m.is_surface_edge(Edge(v(1, 1, 0), v(2, 2, 0))));  // a diagonal on the bottom
+    EXPECT_TRUE(m.is_surface_edge(Edge(v(1, 1, 0), v(2, 2, 0))));   // a diagonal on the bottom
     EXPECT_FALSE(m.is_surface_edge(Edge(v(1, 1, 1), v(2, 2, 2))));  // from the centre
     EXPECT_FALSE(m.is_surface_edge(Edge(v(1, 0, 0), v(1, 1, 1))));  // surface to centre
 }

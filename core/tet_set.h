@@ -52,8 +52,8 @@ inline double set_volume(const TetMesh& mesh, const TetSet& set) {
     double v = 0;
     for (TetId t : set) {
         const auto c = mesh.vertices(t);
-        v += std::abs(signed_volume(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2]),
-                                    mesh.point(c[3])));
+        v += std::abs(
+            signed_volume(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2]), mesh.point(c[3])));
     }
     return v;
 }

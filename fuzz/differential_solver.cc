@@ -86,7 +86,8 @@ void query(RemovalHarness& h, TetId target, SolverOptions o, int bound, std::siz
             h.fail("exact: sorted distinct tets", where);
         if (!std::binary_search(ex.tets.begin(), ex.tets.end(), target))
             h.fail("exact: the set contains the target", where);
-        if (ex.tets.size() > static_cast<std::size_t>(bound)) h.fail("exact: the set fits the bound", where);
+        if (ex.tets.size() > static_cast<std::size_t>(bound))
+            h.fail("exact: the set fits the bound", where);
         for (TetId t : ex.tets) {
             if (!h.mesh().alive(t)) h.fail("exact: the set is alive", where);
             if (eo.restrict_to_target_vertices && !shares_vertex(data, t, target))
@@ -106,11 +107,12 @@ void query(RemovalHarness& h, TetId target, SolverOptions o, int bound, std::siz
         h.fail("heuristic never smaller than the exact minimum", where);
     if (plan.resolved() && !ex.found && ex.complete &&
         plan.tets.size() <= static_cast<std::size_t>(bound)) {
-        const bool in_space =
-            !eo.restrict_to_target_vertices ||
-            std::all_of(plan.tets.begin(), plan.tets.end(), [&](TetId t) { return shares_vertex(data, t, target); });
+        const bool in_space = !eo.restrict_to_target_vertices ||
+                              std::all_of(plan.tets.begin(), plan.tets.end(),
+                                          [&](TetId t) { return shares_vertex(data, t, target); });
         if (in_space)
-            h.fail("a complete exact search that finds nothing rules out the heuristic's plan", where);
+            h.fail("a complete exact search that finds nothing rules out the heuristic's plan",
+                   where);
     }
     if (o.mode == SolverMode::full && bound > 0 && ex.found && !plan.resolved())
         h.fail("full mode resolves whatever its exact fallback can", where);
@@ -150,7 +152,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const bool apply = (b & 0x80) != 0;
         const TetId t = h.kth_alive(k);
         if (!t.valid()) break;
-        h.begin_op("query alive tet #" + std::to_string(k) + " (tet " + std::to_string(t.value()) + ")");
+        h.begin_op("query alive tet #" + std::to_string(k) + " (tet " + std::to_string(t.value()) +
+                   ")");
         query(h, t, o, bound, limit);
         if (apply) (void)h.remove_with_solver(t, o);
     }

@@ -64,10 +64,18 @@ MeshData grid_for(const MeshKey& key) {
     std::uint64_t state = 0xC0FFEEULL + key.size;
     for (std::size_t i = m.tets.size(); i > 1; --i)
         std::swap(m.tets[i - 1], m.tets[splitmix(state) % i]);
-    constexpr std::array<std::array<int, 4>, 12> kEven = {{{0, 1, 2, 3}, {0, 2, 3, 1}, {0, 3, 1, 2},
-                                                            {1, 0, 3, 2}, {1, 2, 0, 3}, {1, 3, 2, 0},
-                                                            {2, 0, 1, 3}, {2, 1, 3, 0}, {2, 3, 0, 1},
-                                                            {3, 0, 2, 1}, {3, 1, 0, 2}, {3, 2, 1, 0}}};
+    constexpr std::array<std::array<int, 4>, 12> kEven = {{{0, 1, 2, 3},
+                                                           {0, 2, 3, 1},
+                                                           {0, 3, 1, 2},
+                                                           {1, 0, 3, 2},
+                                                           {1, 2, 0, 3},
+                                                           {1, 3, 2, 0},
+                                                           {2, 0, 1, 3},
+                                                           {2, 1, 3, 0},
+                                                           {2, 3, 0, 1},
+                                                           {3, 0, 2, 1},
+                                                           {3, 1, 0, 2},
+                                                           {3, 2, 1, 0}}};
     for (auto& t : m.tets) {
         const auto& p = kEven[splitmix(state) % kEven.size()];
         t = {t[p[0]], t[p[1]], t[p[2]], t[p[3]]};
@@ -142,8 +150,8 @@ std::string MeshKey::name() const {
 
 const std::vector<std::string>& family_names() {
     static const std::vector<std::string> names = [] {
-        std::vector<std::string> n = {"cube", "sphere", "cylinder", "sheet", "torus", "liver", "points",
-                                      "grid"};
+        std::vector<std::string> n = {"cube",  "sphere", "cylinder", "sheet",
+                                      "torus", "liver",  "points",   "grid"};
         for (const auto& r : kRefFiles) n.emplace_back(r.family);
         return n;
     }();
@@ -204,7 +212,8 @@ FuzzMesh make_fuzz_mesh(MeshData data, std::string name) {
 
     fm.tets_of_vertex.resize(fm.data.points.size());
     for (std::size_t t = 0; t < fm.data.tets.size(); ++t)
-        for (auto v : fm.data.tets[t]) fm.tets_of_vertex[v].push_back(static_cast<std::uint32_t>(t));
+        for (auto v : fm.data.tets[t])
+            fm.tets_of_vertex[v].push_back(static_cast<std::uint32_t>(t));
     fm.lo = fm.hi = fm.data.points.front();
     for (const Point3& p : fm.data.points) {
         fm.lo = {std::min(fm.lo.x, p.x), std::min(fm.lo.y, p.y), std::min(fm.lo.z, p.z)};
@@ -232,7 +241,8 @@ void preload_if_asked(const std::vector<MeshKey>& keys) {
     const char* env = std::getenv("CAUTERY_FUZZ_PRELOAD");
     if (env == nullptr || *env != '1') return;
     for (const MeshKey& k : keys) (void)fuzz_mesh(k);
-    std::fprintf(stderr, "fuzz mesh table: %zu meshes preloaded (%s)\n", keys.size(), mesh_source());
+    std::fprintf(stderr, "fuzz mesh table: %zu meshes preloaded (%s)\n", keys.size(),
+                 mesh_source());
 }
 
 void set_program_path(const char* argv0) {

@@ -14,13 +14,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string name = "input.mesh";
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     ReadResult r;
-    if (!fuzz::run_reader(reader, [&] { return read_medit(text, name); }, {{name, text}}, r)) return 0;
+    if (!fuzz::run_reader(
+            reader, [&] { return read_medit(text, name); }, {{name, text}}, r))
+        return 0;
     fuzz::check_read_result(reader, r, {"medit"});
 
     const std::string again_text = to_medit(r.mesh);
     ReadResult again;
-    if (!fuzz::run_reader(reader, [&] { return read_medit(again_text, "again.mesh"); },
-                          {{"again.mesh", again_text}}, again))
+    if (!fuzz::run_reader(
+            reader, [&] { return read_medit(again_text, "again.mesh"); },
+            {{"again.mesh", again_text}}, again))
         fuzz::reader_fail(reader, "rejects what to_medit wrote from its own result");
     fuzz::check_round_trip(reader, "to_medit", r.mesh, again.mesh, false);
     return 0;

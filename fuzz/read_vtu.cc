@@ -14,15 +14,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string name = "input.vtu";
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     ReadResult r;
-    if (!fuzz::run_reader(reader, [&] { return read_vtu(text, name); }, {{name, text}}, r)) return 0;
+    if (!fuzz::run_reader(
+            reader, [&] { return read_vtu(text, name); }, {{name, text}}, r))
+        return 0;
     fuzz::check_read_result(reader, r, {"vtu-ascii", "vtu-binary"});
 
     for (const bool binary : {false, true}) {
         const std::string how = binary ? "to_vtu binary" : "to_vtu ascii";
         const std::string again_text = to_vtu(r.mesh, binary);
         ReadResult again;
-        if (!fuzz::run_reader(reader, [&] { return read_vtu(again_text, "again.vtu"); },
-                              {{"again.vtu", again_text}}, again))
+        if (!fuzz::run_reader(
+                reader, [&] { return read_vtu(again_text, "again.vtu"); },
+                {{"again.vtu", again_text}}, again))
             fuzz::reader_fail(reader, "rejects what " + how + " wrote from its own result");
         fuzz::check_round_trip(reader, how, r.mesh, again.mesh, true);
     }

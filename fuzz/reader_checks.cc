@@ -23,9 +23,12 @@ void check_parse_error(const std::string& reader, const ParseError& e,
     const auto it = std::find_if(files.begin(), files.end(),
                                  [&](const auto& f) { return f.first == e.file(); });
     if (it == files.end())
-        reader_fail(reader, "ParseError names file '" + e.file() + "', not the one read: " + e.what());
-    if (e.problem().empty()) reader_fail(reader, std::string("ParseError without a problem: ") + e.what());
-    const std::size_t lines = 1 + static_cast<std::size_t>(std::count(it->second.begin(), it->second.end(), '\n'));
+        reader_fail(reader,
+                    "ParseError names file '" + e.file() + "', not the one read: " + e.what());
+    if (e.problem().empty())
+        reader_fail(reader, std::string("ParseError without a problem: ") + e.what());
+    const std::size_t lines =
+        1 + static_cast<std::size_t>(std::count(it->second.begin(), it->second.end(), '\n'));
     if (e.line() > lines)
         reader_fail(reader, "ParseError at line " + std::to_string(e.line()) + " of a text with " +
                                 std::to_string(lines) + " lines: " + e.what());
@@ -47,11 +50,12 @@ void check_read_result(const std::string& reader, const ReadResult& r,
     for (std::size_t t = 0; t < m.tets.size(); ++t)
         for (auto v : m.tets[t])
             if (v >= m.points.size())
-                reader_fail(reader, "tet " + std::to_string(t) + " uses vertex " + std::to_string(v) +
-                                        " of " + std::to_string(m.points.size()));
+                reader_fail(reader, "tet " + std::to_string(t) + " uses vertex " +
+                                        std::to_string(v) + " of " +
+                                        std::to_string(m.points.size()));
     if (!m.removed_at.empty() && m.removed_at.size() != m.tets.size())
-        reader_fail(reader, "removed_at has " + std::to_string(m.removed_at.size()) + " entries for " +
-                                std::to_string(m.tets.size()) + " tets");
+        reader_fail(reader, "removed_at has " + std::to_string(m.removed_at.size()) +
+                                " entries for " + std::to_string(m.tets.size()) + " tets");
     try {
         const TetMesh mesh = TetMesh::build(m);
         if (auto e = check_all_invariants(mesh); !e.empty())
@@ -65,7 +69,8 @@ void check_round_trip(const std::string& reader, const std::string& how, const M
                       const MeshData& again, bool keeps_removed_at) {
     if (again.points != original.points)
         reader_fail(reader, how + ": points differ after the round trip");
-    if (again.tets != original.tets) reader_fail(reader, how + ": tets differ after the round trip");
+    if (again.tets != original.tets)
+        reader_fail(reader, how + ": tets differ after the round trip");
     if (keeps_removed_at && again.removed_at != original.removed_at)
         reader_fail(reader, how + ": removed_at differs after the round trip");
 }
@@ -79,7 +84,8 @@ bool run_reader(const std::string& reader, const std::function<ReadResult()>& re
     } catch (const ParseError& e) {
         check_parse_error(reader, e, files);
     } catch (const std::exception& e) {
-        reader_fail(reader, std::string("threw ") + typeid(e).name() + " instead of ParseError: " + e.what());
+        reader_fail(reader, std::string("threw ") + typeid(e).name() +
+                                " instead of ParseError: " + e.what());
     } catch (...) {
         reader_fail(reader, "threw a non-standard exception");
     }

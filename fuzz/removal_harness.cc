@@ -88,16 +88,18 @@ void RemovalHarness::begin_op(std::string description) {
 
 void RemovalHarness::fail(const std::string& invariant, const std::string& detail) const {
     report_and_abort("invariant broken: " + invariant + "\nmesh: " + base_.name + " (" +
-                     std::to_string(base_.data.tets.size()) + " tets, " + std::to_string(alive_count_) +
-                     " alive; TetGen families from " + mesh_source() + ")\noperation #" + std::to_string(op_index_) +
-                     ": " + op_ + "\n" + detail);
+                     std::to_string(base_.data.tets.size()) + " tets, " +
+                     std::to_string(alive_count_) + " alive; TetGen families from " +
+                     mesh_source() + ")\noperation #" + std::to_string(op_index_) + ": " + op_ +
+                     "\n" + detail);
 }
 
 std::string RemovalHarness::summary() const {
     return base_.name + ": " + std::to_string(op_index_) + " operations, " +
            std::to_string(base_.data.tets.size() - alive_count_) + " of " +
-           std::to_string(base_.data.tets.size()) + " tets removed, " + std::to_string(unresolved_) +
-           " unresolved solves, " + std::to_string(applied_.size()) + " removals in effect";
+           std::to_string(base_.data.tets.size()) + " tets removed, " +
+           std::to_string(unresolved_) + " unresolved solves, " + std::to_string(applied_.size()) +
+           " removals in effect";
 }
 
 TetId RemovalHarness::kth_alive(std::size_t k) const {
@@ -111,8 +113,8 @@ TetId RemovalHarness::kth_alive(std::size_t k) const {
 void RemovalHarness::set_alive(TetId t, bool alive) {
     char& a = alive_[t.value()];
     if (static_cast<bool>(a) == alive)
-        fail("harness record", "tet " + std::to_string(t.value()) + " is already " +
-                                   (alive ? "alive" : "dead"));
+        fail("harness record",
+             "tet " + std::to_string(t.value()) + " is already " + (alive ? "alive" : "dead"));
     a = alive ? 1 : 0;
     alive_count_ = alive ? alive_count_ + 1 : alive_count_ - 1;
 }
@@ -155,15 +157,16 @@ void RemovalHarness::check_after_change(std::span<const TetId> tets, const char*
                                         bool region_checked) {
     for (TetId t : tets)
         if (mesh_.alive(t) != static_cast<bool>(alive_[t.value()]))
-            fail("alive flags", std::string(what) + ": TetMesh says tet " + std::to_string(t.value()) +
-                                    " is " + (mesh_.alive(t) ? "alive" : "dead") +
-                                    ", the harness says otherwise");
+            fail("alive flags",
+                 std::string(what) + ": TetMesh says tet " + std::to_string(t.value()) + " is " +
+                     (mesh_.alive(t) ? "alive" : "dead") + ", the harness says otherwise");
     if (mesh_.num_alive_tets() != alive_count_)
         fail("alive count", std::string(what) + ": TetMesh counts " +
                                 std::to_string(mesh_.num_alive_tets()) + ", the harness " +
                                 std::to_string(alive_count_));
     if (auto e = check_local_invariants(mesh_, tets); !e.empty())
-        fail("local invariants (core/invariants.h)", std::string(what) + " " + tet_list(tets) + ": " + e);
+        fail("local invariants (core/invariants.h)",
+             std::string(what) + " " + tet_list(tets) + ": " + e);
     if (!region_checked && deferred_region_ != nullptr)
         deferred_region_->insert(deferred_region_->end(), tets.begin(), tets.end());
     else if (!region_checked)
@@ -195,9 +198,9 @@ void RemovalHarness::check_plan(const Plan& plan, TetId target, const SolverOpti
     if (plan.target != target) fail("plan target", where);
     const bool single_ok = is_removable(mesh_, target);
     if ((plan.classification.kind == SingularityKind::none) != single_ok)
-        fail("classification agrees with 3.3.1", where + ": classified " +
-                                                      to_string(plan.classification.kind) +
-                                                      ", is_removable " + (single_ok ? "yes" : "no"));
+        fail("classification agrees with 3.3.1",
+             where + ": classified " + to_string(plan.classification.kind) + ", is_removable " +
+                 (single_ok ? "yes" : "no"));
     if (!plan.resolved()) {
         if (!plan.tets.empty()) fail("unresolved plan is empty", where);
         if (single_ok) fail("a removable tet is resolved", where);
@@ -221,15 +224,15 @@ void RemovalHarness::check_plan(const Plan& plan, TetId target, const SolverOpti
             });
             if (!near)
                 fail("plan restricted to the target's vertices (3.4)",
-                     where + ": tet " + std::to_string(t.value()) + " shares no vertex with the target");
+                     where + ": tet " + std::to_string(t.value()) +
+                         " shares no vertex with the target");
         }
     }
     if (options.mode == SolverMode::paper && plan.strategy == Strategy::exact)
         fail("paper mode never uses the exact solver", where);
     if (plan.strategy == Strategy::single && (plan.tets.size() != 1 || !single_ok))
         fail("a 'single' plan is the removable target alone", where);
-    if (!is_removable_set(mesh_, plan.tets))
-        fail("plan passes the 3.3.2 set test", where);
+    if (!is_removable_set(mesh_, plan.tets)) fail("plan passes the 3.3.2 set test", where);
 }
 
 Plan RemovalHarness::remove_with_solver(TetId target, const SolverOptions& options) {
@@ -288,14 +291,17 @@ void RemovalHarness::remove_single(TetId t) {
     const TetId one[1] = {t};
     remove_raw(one);
     if (auto e = check_local_invariants(mesh_, one); !e.empty())
-        fail("local invariants (core/invariants.h)", "single removal of " + std::to_string(t.value()) + ": " + e);
+        fail("local invariants (core/invariants.h)",
+             "single removal of " + std::to_string(t.value()) + ": " + e);
     const std::string verdict = region_problems(one);
     if (removable && !verdict.empty())
         fail("3.3.1 is_removable agrees with the validator",
-             "is_removable(" + std::to_string(t.value()) + ") = yes, but the removal leaves:\n" + verdict);
+             "is_removable(" + std::to_string(t.value()) + ") = yes, but the removal leaves:\n" +
+                 verdict);
     if (!removable && verdict.empty())
         fail("3.3.1 is_removable agrees with the validator",
-             "is_removable(" + std::to_string(t.value()) + ") = no, but the validator accepts the removal");
+             "is_removable(" + std::to_string(t.value()) +
+                 ") = no, but the validator accepts the removal");
     if (removable) {
         check_after_change(one, "single removal", true);
         applied_.push_back({t});
@@ -350,14 +356,16 @@ bool RemovalHarness::validator_accepts_removal(std::span<const TetId> tets) {
     const bool ok = region_problems(tets).empty();
     restore_raw(tets);
     if (auto e = check_local_invariants(mesh_, tets); !e.empty())
-        fail("local invariants (core/invariants.h)", "after a trial removal of " + tet_list(tets) + ": " + e);
+        fail("local invariants (core/invariants.h)",
+             "after a trial removal of " + tet_list(tets) + ": " + e);
     return ok;
 }
 
 void RemovalHarness::full_check(bool final_check) {
     for (std::size_t t = 0; t < alive_.size(); ++t)
         if (mesh_.alive(TetId(static_cast<std::uint32_t>(t))) != static_cast<bool>(alive_[t]))
-            fail("alive flags", "full check: tet " + std::to_string(t) + " differs from the harness's record");
+            fail("alive flags",
+                 "full check: tet " + std::to_string(t) + " differs from the harness's record");
     if (mesh_.num_alive_tets() != alive_count_) fail("alive count", "full check");
     // O(n); in region mode the local checks after each operation already covered every
     // touched tet, so the whole-mesh pass runs once, at the end.
@@ -370,15 +378,17 @@ void RemovalHarness::full_check(bool final_check) {
             fail("to_data keeps every tet", "full check");
         for (std::size_t t = 0; t < alive_.size(); ++t)
             if ((data.removed_at[t] < 0) != static_cast<bool>(alive_[t]))
-                fail("to_data removed_at", "tet " + std::to_string(t) + " differs from the harness's record");
+                fail("to_data removed_at",
+                     "tet " + std::to_string(t) + " differs from the harness's record");
         const ManifoldReport report = check_manifold(data);
         if (!report.ok()) fail("manifold (independent validator, whole mesh)", report.summary());
     } else if (final_check && !touched_since_full_.empty()) {
         // Every vertex touched during the input, as one region. (In between, the checks after
         // each operation have validated every vertex after its last change already.)
         std::sort(touched_since_full_.begin(), touched_since_full_.end());
-        touched_since_full_.erase(std::unique(touched_since_full_.begin(), touched_since_full_.end()),
-                                  touched_since_full_.end());
+        touched_since_full_.erase(
+            std::unique(touched_since_full_.begin(), touched_since_full_.end()),
+            touched_since_full_.end());
         if (auto r = region_problems_at(touched_since_full_); !r.empty())
             fail("manifold (independent validator, all touched regions)", r);
     }

@@ -103,7 +103,8 @@ class RemovalHarness {
    private:
     void set_alive(TetId t, bool alive);
     //! `region_checked`: the caller already ran the validator on this region.
-    void check_after_change(std::span<const TetId> tets, const char* what, bool region_checked = false);
+    void check_after_change(std::span<const TetId> tets, const char* what,
+                            bool region_checked = false);
     //! While a cautery step runs, the region check of each plan is deferred to the end of the
     //! step (one validator run over the union of the touched stars): set, it collects the tets.
     std::vector<TetId>* deferred_region_ = nullptr;
@@ -119,8 +120,8 @@ class RemovalHarness {
     std::size_t alive_count_ = 0;
     std::vector<std::vector<TetId>> applied_;  // removals still in effect, for undo (LIFO)
     std::vector<std::uint32_t> touched_since_full_;
-    MeshData scratch_;                      // the region handed to the validator
-    std::vector<std::uint32_t> tet_mark_;   // dedupe stamps for tets and vertices
+    MeshData scratch_;                     // the region handed to the validator
+    std::vector<std::uint32_t> tet_mark_;  // dedupe stamps for tets and vertices
     std::vector<std::uint32_t> vertex_mark_;
     std::uint32_t epoch_ = 0;
     std::int32_t step_ = 0;

@@ -18,8 +18,8 @@ using namespace cautery;
 using namespace cautery::fuzz;
 
 constexpr std::uint8_t kVersion = 1;
-constexpr std::size_t kMaxOps = 48;            // longer inputs are cut: each op costs
-constexpr std::size_t kMaxCauteryTets = 24;    // tets one cautery step may target
+constexpr std::size_t kMaxOps = 48;          // longer inputs are cut: each op costs
+constexpr std::size_t kMaxCauteryTets = 24;  // tets one cautery step may target
 constexpr std::size_t kMaxBatch = 6;
 
 enum Op : std::uint8_t { kRemoveKth, kCautery, kBatch, kSingle, kUndo, kNumOps };
@@ -60,7 +60,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                 const Point3 c{base.lo.x + fx * d.x, base.lo.y + fy * d.y, base.lo.z + fz * d.z};
                 const double r = fr * 0.25 * std::sqrt(dot(d, d));
                 h.begin_op("cautery at (" + std::to_string(c.x) + "," + std::to_string(c.y) + "," +
-                           std::to_string(c.z) + ") radius " + std::to_string(r) + " with " + describe(o));
+                           std::to_string(c.z) + ") radius " + std::to_string(r) + " with " +
+                           describe(o));
                 h.cautery(c, r, o, kMaxCauteryTets);
                 break;
             }

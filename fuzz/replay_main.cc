@@ -5,10 +5,10 @@
 // list N times (a throughput measurement: the summary gives inputs per CPU second).
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
-#include <ctime>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -49,7 +49,8 @@ int main(int argc, char** argv) {
             for (const auto& e : fs::recursive_directory_iterator(arg, ec))
                 if (e.is_regular_file()) files.push_back(e.path());
             if (ec) {
-                std::fprintf(stderr, "%s: cannot walk directory: %s\n", argv[i], ec.message().c_str());
+                std::fprintf(stderr, "%s: cannot walk directory: %s\n", argv[i],
+                             ec.message().c_str());
                 return 2;
             }
         } else if (fs::is_regular_file(arg, ec)) {
@@ -86,7 +87,8 @@ int main(int argc, char** argv) {
         for (std::size_t i = 0; i < files.size(); ++i) {
             // Named before it runs: if it crashes, this is the last line of the log.
             if (repeat == 1) {
-                std::fprintf(stderr, "replay %s (%zu bytes)\n", files[i].string().c_str(), inputs[i].size());
+                std::fprintf(stderr, "replay %s (%zu bytes)\n", files[i].string().c_str(),
+                             inputs[i].size());
                 std::fflush(stderr);
             }
             // A copy sized exactly, so reads past the end are caught by the sanitizers.
@@ -94,7 +96,8 @@ int main(int argc, char** argv) {
             static std::uint8_t empty_input = 0;  // libFuzzer never passes a null pointer either
             LLVMFuzzerTestOneInput(exact.empty() ? &empty_input : exact.data(), exact.size());
         }
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     const double runs = static_cast<double>(files.size()) * static_cast<double>(repeat);
     std::fprintf(stderr, "replayed %zu inputs", files.size());

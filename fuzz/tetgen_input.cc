@@ -56,7 +56,8 @@ Plc box_input(ByteReader& in, bool coarse) {
                  sz = 0.1 + 0.9 * in.u8() / 255.0;
     for (int k = 0; k < 8; ++k)
         plc.points.push_back({(k & 1) ? sx : 0.0, (k & 2) ? sy : 0.0, (k & 4) ? sz : 0.0});
-    plc.facets = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    plc.facets = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                  {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
     const std::size_t interior = in.u8() % 30;
     for (std::size_t i = 0; i < interior; ++i) {
         const double x = 0.05 + 0.9 * coord(in, coarse), y = 0.05 + 0.9 * coord(in, coarse),
@@ -84,7 +85,8 @@ Plc prism_input(ByteReader& in, bool coarse, bool twist) {
     for (int level = 0; level < 2; ++level)
         for (std::size_t i = 0; i < k; ++i) {
             const double a = angle[i] + (level ? turn : 0.0);
-            plc.points.push_back({radius[i] * std::cos(a), radius[i] * std::sin(a), level ? h : 0.0});
+            plc.points.push_back(
+                {radius[i] * std::cos(a), radius[i] * std::sin(a), level ? h : 0.0});
         }
     std::vector<std::uint32_t> bottom, top;
     for (std::size_t i = 0; i < k; ++i) {
@@ -94,7 +96,8 @@ Plc prism_input(ByteReader& in, bool coarse, bool twist) {
     plc.facets = {bottom, top};
     for (std::size_t i = 0; i < k; ++i) {
         const auto a = static_cast<std::uint32_t>(i), b = static_cast<std::uint32_t>((i + 1) % k);
-        plc.facets.push_back({a, b, b + static_cast<std::uint32_t>(k), a + static_cast<std::uint32_t>(k)});
+        plc.facets.push_back(
+            {a, b, b + static_cast<std::uint32_t>(k), a + static_cast<std::uint32_t>(k)});
     }
     // Interior points well inside the star's kernel (a disc of radius min_r * cos(pi / k) / 2).
     const std::size_t interior = in.u8() % 20;
@@ -118,8 +121,8 @@ double bbox_volume(const std::vector<Point3>& pts) {
 
 [[noreturn]] void die(const std::string& what, const std::string& switches, const Plc& plc) {
     report_and_abort("tetgen_input: " + what + "\nswitches '" + switches + "', " +
-                     std::to_string(plc.points.size()) + " points, " + std::to_string(plc.facets.size()) +
-                     " facets");
+                     std::to_string(plc.points.size()) + " points, " +
+                     std::to_string(plc.facets.size()) + " facets");
 }
 
 }  // namespace

@@ -70,7 +70,7 @@ double edge_for_volume(double v) { return std::cbrt(6.0 * std::numbers::sqrt2 * 
 struct FitOptions {
     double tolerance = 0.05;  // stop when |n / target - 1| <= tolerance
     int max_runs = 6;
-    double exponent = 1.0;    // first guess of -dy/dx
+    double exponent = 1.0;  // first guess of -dy/dx
 };
 
 struct Trial {
@@ -107,8 +107,10 @@ double next_x(const std::vector<Trial>& history, double goal, double exponent) {
     }
     double step = std::clamp((goal - extreme.y) / slope, -std::log(16.0), std::log(16.0));
     // Always move on by at least 5% of p: on a plateau the slope says nothing.
-    if (need_more) step = std::min(step, -0.05);
-    else step = std::max(step, 0.05);
+    if (need_more)
+        step = std::min(step, -0.05);
+    else
+        step = std::max(step, 0.05);
     return extreme.x + step;
 }
 
@@ -121,8 +123,9 @@ MeshData fit_count(const std::function<MeshData(double)>& run, double x, std::si
         MeshData mesh = run(std::exp(x));
         const double y = std::log(static_cast<double>(std::max<std::size_t>(mesh.tets.size(), 1)));
         history.push_back({x, y});
-        if (trace()) std::fprintf(stderr, "[gen] fit run %d: p=%.6g -> %zu tets (target %zu)\n", run_index,
-                                  std::exp(x), mesh.tets.size(), target);
+        if (trace())
+            std::fprintf(stderr, "[gen] fit run %d: p=%.6g -> %zu tets (target %zu)\n", run_index,
+                         std::exp(x), mesh.tets.size(), target);
         const double err = std::abs(y - goal);
         if (err < best_err) {
             best_err = err;
@@ -139,12 +142,15 @@ MeshData fit_count(const std::function<MeshData(double)>& run, double x, std::si
 // does not fit (A <= 0, or no crossing).
 std::optional<double> two_term_x(const Trial& t1, const Trial& t2, double goal, double e) {
     const double p1 = std::exp(t1.x), p2 = std::exp(t2.x), n1 = std::exp(t1.y), n2 = std::exp(t2.y);
-    const double a11 = std::pow(p1, -e), a12 = std::pow(p1, 1 - e), a21 = std::pow(p2, -e), a22 = std::pow(p2, 1 - e);
+    const double a11 = std::pow(p1, -e), a12 = std::pow(p1, 1 - e), a21 = std::pow(p2, -e),
+                 a22 = std::pow(p2, 1 - e);
     const double det = a11 * a22 - a12 * a21;
     if (std::abs(det) < 1e-300) return std::nullopt;
     const double A = (n1 * a22 - a12 * n2) / det, B = (a11 * n2 - a21 * n1) / det;
     if (!(A > 0)) return std::nullopt;
-    const auto f = [&](double x) { return std::log(A * std::exp(-e * x) + B * std::exp((1 - e) * x)) - goal; };
+    const auto f = [&](double x) {
+        return std::log(A * std::exp(-e * x) + B * std::exp((1 - e) * x)) - goal;
+    };
     const Trial& nearest = std::abs(t1.y - goal) < std::abs(t2.y - goal) ? t1 : t2;
     double lo = nearest.x - 8, hi = nearest.x + 8;  // f(lo) > 0 > f(hi) when the model crosses
     const double flo = f(lo), fhi = f(hi);
@@ -161,8 +167,8 @@ std::optional<double> two_term_x(const Trial& t1, const Trial& t2, double goal, 
 // Fits `target` starting from p0. Large targets first take one run at target / 16 and one at
 // target / 4 (together a third of a full-size run), fit the two-term model through them and start
 // the full-size runs where it predicts the target: typically one full-size run is enough.
-MeshData fit(const std::function<MeshData(double)>& run, double p0, std::size_t target, FitOptions opt,
-             std::vector<Trial>* trials = nullptr) {
+MeshData fit(const std::function<MeshData(double)>& run, double p0, std::size_t target,
+             FitOptions opt, std::vector<Trial>* trials = nullptr) {
     std::vector<Trial> local;
     std::vector<Trial>& history = trials != nullptr ? *trials : local;
     const double goal = std::log(static_cast<double>(target));
@@ -172,8 +178,10 @@ MeshData fit(const std::function<MeshData(double)>& run, double p0, std::size_t 
         FitOptions once = opt;
         once.max_runs = 1;
         (void)fit_count(run, x + std::log(16.0) / opt.exponent, target / 16, once, history);
-        (void)fit_count(run, next_x(history, goal - std::log(4.0), opt.exponent), target / 4, once, history);
-        x = two_term_x(history[0], history[1], goal, opt.exponent).value_or(next_x(history, goal, opt.exponent));
+        (void)fit_count(run, next_x(history, goal - std::log(4.0), opt.exponent), target / 4, once,
+                        history);
+        x = two_term_x(history[0], history[1], goal, opt.exponent)
+                .value_or(next_x(history, goal, opt.exponent));
         if (target > 150'000) {  // each run is costly: accept a wider band, fewer runs
             opt.tolerance = std::max(opt.tolerance, 0.08);
             opt.max_runs = 3;
@@ -263,8 +271,9 @@ MeshData mesh_fixed_plc(const Plc& plc, double volume, std::size_t target) {
         // Without a volume bound: the fewest tets this quality allows.
         MeshData coarsest = run_tetgen(plc, std::string("pQ") + quality);
         const double n_min = static_cast<double>(coarsest.tets.size());
-        if (trace()) std::fprintf(stderr, "[gen] %zu points, %zu facets, pQ%s: %zu tets\n", plc.points.size(),
-                                  plc.facets.size(), quality, coarsest.tets.size());
+        if (trace())
+            std::fprintf(stderr, "[gen] %zu points, %zu facets, pQ%s: %zu tets\n",
+                         plc.points.size(), plc.facets.size(), quality, coarsest.tets.size());
         if (std::abs(n_min / t - 1.0) <= opt.tolerance) return coarsest;
         if (n_min > t || *quality == '\0') {
             if (!closest || distance(coarsest) < distance(*closest)) closest = std::move(coarsest);
@@ -273,7 +282,9 @@ MeshData mesh_fixed_plc(const Plc& plc, double volume, std::size_t target) {
         // Measured on the liver: n ~ n_min + 6 volume / a (its features keep tets well below a).
         const double a0 = 6.0 * volume / (t - n_min);
         return fit(
-            [&](double a) { return run_tetgen(plc, std::string("pQ") + quality + "a" + number(a)); },
+            [&](double a) {
+                return run_tetgen(plc, std::string("pQ") + quality + "a" + number(a));
+            },
             a0, target, opt);
     }
     return std::move(*closest);
@@ -309,13 +320,17 @@ MeshData mesh_sampled(const std::function<Plc(double)>& surface, double volume, 
         // h_s sets the surface lattice, h the volume bound.
         const auto run = [&](double h_s, double h) {
             const Plc plc = surface(h_s);
-            return run_tetgen(plc, std::string("pQ") + quality + "a" + number(kVolumeBoundOverEdge3 * h * h * h));
+            return run_tetgen(
+                plc, std::string("pQ") + quality + "a" + number(kVolumeBoundOverEdge3 * h * h * h));
         };
         if (target < 5000) {
             MeshData coarsest = run(1e3 * h0, 1e3 * h0);
-            if (trace()) std::fprintf(stderr, "[gen] coarsest lattice, %s: %zu tets\n", quality, coarsest.tets.size());
+            if (trace())
+                std::fprintf(stderr, "[gen] coarsest lattice, %s: %zu tets\n", quality,
+                             coarsest.tets.size());
             if (static_cast<double>(coarsest.tets.size()) > t * (1 + opt.tolerance)) {
-                if (!closest || coarsest.tets.size() < closest->tets.size()) closest = std::move(coarsest);
+                if (!closest || coarsest.tets.size() < closest->tets.size())
+                    closest = std::move(coarsest);
                 continue;
             }
         }
@@ -348,12 +363,14 @@ int segments(double length, double h, int at_least) {
 // lattice point on it (once per point, index order of first use) and emits two triangles per
 // lattice square, outward.
 template <class VertexFn>
-std::vector<std::vector<std::uint32_t>> lattice_box_surface(std::array<int, 3> n, VertexFn&& vertex) {
+std::vector<std::vector<std::uint32_t>> lattice_box_surface(std::array<int, 3> n,
+                                                            VertexFn&& vertex) {
     std::unordered_map<std::uint64_t, std::uint32_t> index;
     std::uint32_t next = 0;
     const auto id = [&](std::array<int, 3> l) {
         const std::uint64_t key = (static_cast<std::uint64_t>(l[0]) << 42) |
-                                  (static_cast<std::uint64_t>(l[1]) << 21) | static_cast<std::uint64_t>(l[2]);
+                                  (static_cast<std::uint64_t>(l[1]) << 21) |
+                                  static_cast<std::uint64_t>(l[2]);
         auto [it, fresh] = index.try_emplace(key, next);
         if (fresh) {
             vertex(l);
@@ -376,7 +393,8 @@ std::vector<std::vector<std::uint32_t>> lattice_box_surface(std::array<int, 3> n
                         l[va] = j + dj;
                         return id(l);
                     };
-                    const std::uint32_t p00 = at(0, 0), p10 = at(1, 0), p11 = at(1, 1), p01 = at(0, 1);
+                    const std::uint32_t p00 = at(0, 0), p10 = at(1, 0), p11 = at(1, 1),
+                                        p01 = at(0, 1);
                     if ((i + j) % 2 == 0) {  // alternate the diagonals
                         facets.push_back({p00, p10, p11});
                         facets.push_back({p00, p11, p01});
@@ -424,10 +442,11 @@ Plc sphere_surface(int n, Rng rng) {
     Plc plc;
     plc.facets = lattice_box_surface({n, n, n}, [&](std::array<int, 3> l) {
         double c[3];
-        for (int k = 0; k < 3; ++k) c[k] = std::tan((2.0 * jittered(l[k], n, rng) / n - 1.0) * kPi / 4);
+        for (int k = 0; k < 3; ++k)
+            c[k] = std::tan((2.0 * jittered(l[k], n, rng) / n - 1.0) * kPi / 4);
         const double len = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
-        plc.points.push_back({kSphereRadius * c[0] / len, kSphereRadius * c[1] / len,
-                              kSphereRadius * c[2] / len});
+        plc.points.push_back(
+            {kSphereRadius * c[0] / len, kSphereRadius * c[1] / len, kSphereRadius * c[2] / len});
     });
     return plc;
 }
@@ -436,8 +455,9 @@ MeshData make_sphere(std::size_t target, Rng& rng) {
     const Rng base = rng;
     const double volume = 4.0 / 3.0 * kPi * std::pow(kSphereRadius, 3);
     // A cube face spans a quarter circle (pi/2 R) on the sphere: n = pi R / (2 h).
-    return mesh_sampled([&](double h) { return sphere_surface(segments(kPi * kSphereRadius / 2, h, 2), base); },
-                        volume, target, 0.03, kCurvedLadder);
+    return mesh_sampled(
+        [&](double h) { return sphere_surface(segments(kPi * kSphereRadius / 2, h, 2), base); },
+        volume, target, 0.03, kCurvedLadder);
 }
 
 // Closed cylinder: side triangulated on an nt x nz grid (the seed turns every point by up to
@@ -472,7 +492,8 @@ Plc cylinder_surface(double h, Rng rng) {
 MeshData make_cylinder(std::size_t target, Rng& rng) {
     const Rng base = rng;
     const double volume = kPi * kCylinderRadius * kCylinderRadius * kCylinderHeight;
-    return mesh_sampled([&](double h) { return cylinder_surface(h, base); }, volume, target, 0.03, kCurvedLadder);
+    return mesh_sampled([&](double h) { return cylinder_surface(h, base); }, volume, target, 0.03,
+                        kCurvedLadder);
 }
 
 // Torus around z: nu x nv parameter grid, the seed moves every point by up to +-kJitter of a step
@@ -489,7 +510,9 @@ Plc torus_surface(double h, Rng rng) {
             const double rho = R + r * std::cos(ph);
             plc.points.push_back({rho * std::cos(th), rho * std::sin(th), r * std::sin(ph)});
         }
-    const auto id = [nu, nv](int i, int j) { return static_cast<std::uint32_t>((i % nu) * nv + (j % nv)); };
+    const auto id = [nu, nv](int i, int j) {
+        return static_cast<std::uint32_t>((i % nu) * nv + (j % nv));
+    };
     for (int i = 0; i < nu; ++i)
         for (int j = 0; j < nv; ++j) {  // (d/dtheta) x (d/dphi) is the outward normal
             plc.facets.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
@@ -501,7 +524,8 @@ Plc torus_surface(double h, Rng rng) {
 MeshData make_torus(std::size_t target, Rng& rng) {
     const Rng base = rng;
     const double volume = 2 * kPi * kPi * kTorusMajorRadius * kTorusMinorRadius * kTorusMinorRadius;
-    return mesh_sampled([&](double h) { return torus_surface(h, base); }, volume, target, 0.02, kCurvedLadder);
+    return mesh_sampled([&](double h) { return torus_surface(h, base); }, volume, target, 0.02,
+                        kCurvedLadder);
 }
 
 // The sheet [0,1]^2 x [0, t] with t = kSheetThicknessOverEdge * h: the same lattice box as the
@@ -527,7 +551,8 @@ MeshData make_sheet(std::size_t target, Rng& rng) {
         [&](double h) {
             h = std::min(h, kSheetMaxEdge);
             const int n = segments(kSheetSide, h, 1);
-            const Plc plc = box_surface({kSheetSide, kSheetSide, sheet_thickness(h)}, {n, n, kSheetWallRows}, base);
+            const Plc plc = box_surface({kSheetSide, kSheetSide, sheet_thickness(h)},
+                                        {n, n, kSheetWallRows}, base);
             return run_tetgen(plc, "pQq1.4a" + number(kVolumeBoundOverEdge3 * h * h * h));
         },
         std::min(h0, 0.25), target, opt);
@@ -570,12 +595,14 @@ double liver_volume() {
     return v;
 }
 
-double point_triangle_distance2(const Point3& p, const Point3& a, const Point3& b, const Point3& c) {
+double point_triangle_distance2(const Point3& p, const Point3& a, const Point3& b,
+                                const Point3& c) {
     const Point3 ab = b - a, ac = c - a, ap = p - a;
     const Point3 n = cross(ab, ac);
     const double nn = dot(n, n);
     // Inside the prism over the triangle: the plane distance.
-    const double u = dot(cross(p - b, c - b), n), v = dot(cross(p - c, a - c), n), w = dot(cross(ap, ab), n);
+    const double u = dot(cross(p - b, c - b), n), v = dot(cross(p - c, a - c), n),
+                 w = dot(cross(ap, ab), n);
     if (nn > 0 && u >= 0 && v >= 0 && w >= 0) {
         const double d = dot(ap, n);
         return d * d / nn;
@@ -594,14 +621,16 @@ bool inside_liver(const Surface& s, const Point3& p, double margin) {
     double solid = 0;
     for (const auto& t : s.triangles) {
         const Point3 a = s.points[t[0]] - p, b = s.points[t[1]] - p, c = s.points[t[2]] - p;
-        const double la = std::sqrt(dot(a, a)), lb = std::sqrt(dot(b, b)), lc = std::sqrt(dot(c, c));
+        const double la = std::sqrt(dot(a, a)), lb = std::sqrt(dot(b, b)),
+                     lc = std::sqrt(dot(c, c));
         const double num = dot(a, cross(b, c));
         const double den = la * lb * lc + dot(a, b) * lc + dot(b, c) * la + dot(c, a) * lb;
         solid += 2 * std::atan2(num, den);
     }
     if (solid < 2 * kPi) return false;  // winding number below 1/2
     for (const auto& t : s.triangles)
-        if (point_triangle_distance2(p, s.points[t[0]], s.points[t[1]], s.points[t[2]]) < margin * margin)
+        if (point_triangle_distance2(p, s.points[t[0]], s.points[t[1]], s.points[t[2]]) <
+            margin * margin)
             return false;
     return true;
 }
@@ -621,8 +650,9 @@ void add_liver_points(Plc& plc, std::size_t count, double spacing, Rng& rng) {
         lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
         hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
     }
-    add_interior_points(plc, count, spacing, lo, hi,
-                        [&s, spacing](const Point3& p) { return inside_liver(s, p, spacing); }, rng);
+    add_interior_points(
+        plc, count, spacing, lo, hi,
+        [&s, spacing](const Point3& p) { return inside_liver(s, p, spacing); }, rng);
 }
 
 MeshData make_liver(std::size_t target, Rng& rng) {
@@ -654,7 +684,8 @@ MeshData make_liver_refined(std::size_t target, Rng& rng) {
         [&](double fine) {
             field.sizes.clear();
             for (double d : distance) {
-                const double f = std::clamp((d - kLiverRefinedRadius) / kLiverRefinedTransition, 0.0, 1.0);
+                const double f =
+                    std::clamp((d - kLiverRefinedRadius) / kLiverRefinedTransition, 0.0, 1.0);
                 field.sizes.push_back(fine + (kLiverCoarseSize - fine) * f);
             }
             return run_tetgen(plc, "pQq2.0m", &field);
@@ -671,11 +702,16 @@ struct ShapeInfo {
 };
 
 constexpr ShapeInfo kShapes[] = {
-    {"cube", 10'000, make_cube},          {"sphere", 10'000, make_sphere},
-    {"cylinder", 10'000, make_cylinder},  {"sheet", 10'000, make_sheet},
-    {"torus", 10'000, make_torus},        {"liver", 3970, make_liver},
-    {"liver3970", 3970, make_liver},      {"liver8454", 8454, make_liver},
-    {"liver9933", 9933, make_liver_refined}, {"points", 10'000, make_points},
+    {"cube", 10'000, make_cube},
+    {"sphere", 10'000, make_sphere},
+    {"cylinder", 10'000, make_cylinder},
+    {"sheet", 10'000, make_sheet},
+    {"torus", 10'000, make_torus},
+    {"liver", 3970, make_liver},
+    {"liver3970", 3970, make_liver},
+    {"liver8454", 8454, make_liver},
+    {"liver9933", 9933, make_liver_refined},
+    {"points", 10'000, make_points},
 };
 
 const ShapeInfo& find_shape(const std::string& shape) {
@@ -700,11 +736,12 @@ MeshData generate(const std::string& shape, std::size_t target_tets, std::uint64
     const ShapeInfo& info = find_shape(shape);
     const std::lock_guard<std::recursive_mutex> hold(detail::generation_lock());  // see there
     if (target_tets > kMaxTargetTets)
-        throw std::invalid_argument("target of " + std::to_string(target_tets) + " tets for '" + shape +
-                                    "' is out of range (1.." + std::to_string(kMaxTargetTets) +
-                                    ", or 0 for the default)");
+        throw std::invalid_argument("target of " + std::to_string(target_tets) + " tets for '" +
+                                    shape + "' is out of range (1.." +
+                                    std::to_string(kMaxTargetTets) + ", or 0 for the default)");
     const std::size_t target = target_tets == 0 ? info.default_target : target_tets;
-    Rng rng(mix_seed(seed, shape == "liver3970" || shape == "liver8454" ? std::string("liver") : shape));
+    Rng rng(mix_seed(seed,
+                     shape == "liver3970" || shape == "liver8454" ? std::string("liver") : shape));
     return info.make(target, rng);
 }
 
@@ -774,7 +811,8 @@ double mean_edge_hops_across(const MeshData& mesh, double x0, double x1, double 
     std::size_t count = 0;
     for (std::uint32_t v = 0; v < mesh.points.size(); ++v) {
         const Point3& p = mesh.points[v];
-        if (p.z == zmin && p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1 && dist[v] != UINT32_MAX) {
+        if (p.z == zmin && p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1 &&
+            dist[v] != UINT32_MAX) {
             sum += dist[v];
             ++count;
         }

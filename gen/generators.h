@@ -41,12 +41,13 @@ inline constexpr double kLiverRefinedRadius = 2.5;
 inline constexpr double kLiverRefinedTransition = 1.0;
 
 //! Geometry of the fixed shapes, for callers that want to aim at them.
-inline constexpr double kCylinderRadius = 0.25;  //!< axis = z, base at z = 0 (like data/meshes/cylinder.msh)
+inline constexpr double kCylinderRadius =
+    0.25;  //!< axis = z, base at z = 0 (like data/meshes/cylinder.msh)
 inline constexpr double kCylinderHeight = 1.0;
 inline constexpr double kTorusMajorRadius = 1.0;  //!< around the z axis, centred at the origin
 inline constexpr double kTorusMinorRadius = 0.35;
-inline constexpr double kSphereRadius = 1.0;      //!< centred at the origin
-inline constexpr double kSheetSide = 1.0;         //!< [0,1]^2 x [0, thickness]; thickness from the target
+inline constexpr double kSphereRadius = 1.0;  //!< centred at the origin
+inline constexpr double kSheetSide = 1.0;  //!< [0,1]^2 x [0, thickness]; thickness from the target
 
 //! \brief cube, sphere, cylinder, sheet, torus, liver, liver3970, liver8454, liver9933, points.
 [[nodiscard]] std::vector<std::string> shape_names();
@@ -90,12 +91,14 @@ inline constexpr double kSheetSide = 1.0;         //!< [0,1]^2 x [0, thickness];
 //!
 //! \throws std::invalid_argument for an unknown shape (the message lists the known ones) or a
 //! target above kMaxTargetTets. \throws std::runtime_error when TetGen fails (or crashes).
-[[nodiscard]] MeshData generate(const std::string& shape, std::size_t target_tets, std::uint64_t seed);
+[[nodiscard]] MeshData generate(const std::string& shape, std::size_t target_tets,
+                                std::uint64_t seed);
 
 //! \brief A triangulated closed surface.
 struct Surface {
     std::vector<Point3> points;
-    std::vector<std::array<std::uint32_t, 3>> triangles;  //!< outward (counter-clockwise seen from outside)
+    std::vector<std::array<std::uint32_t, 3>>
+        triangles;  //!< outward (counter-clockwise seen from outside)
 };
 
 //! \brief The liver surface the liver shapes are meshed from: the 140 vertices and 276 boundary

@@ -17,9 +17,9 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
-#include <tuple>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "core/conformal_validator.h"
@@ -105,7 +105,8 @@ std::vector<std::string> mesh_problems(const MeshData& m) {
             complain("tet " + std::to_string(t) + " has a bad or repeated vertex");
             continue;
         }
-        const double vol = signed_volume(m.points[v[0]], m.points[v[1]], m.points[v[2]], m.points[v[3]]);
+        const double vol =
+            signed_volume(m.points[v[0]], m.points[v[1]], m.points[v[2]], m.points[v[3]]);
         if (!(vol > 0)) complain("tet " + std::to_string(t) + " has volume " + std::to_string(vol));
         volume += vol;
         for (auto x : v) star[x].push_back(t);
@@ -160,7 +161,8 @@ std::vector<std::string> mesh_problems(const MeshData& m) {
         for (auto w : verts) {  // the link triangles around w must form one fan
             std::vector<std::size_t> around;
             for (std::size_t i = 0; i < link.size(); ++i)
-                if (std::find(link[i].begin(), link[i].end(), w) != link[i].end()) around.push_back(i);
+                if (std::find(link[i].begin(), link[i].end(), w) != link[i].end())
+                    around.push_back(i);
             const int fans = components(around.size(), [&](std::size_t i, std::size_t j) {
                 return shares_edge(around[i], around[j]);
             });
@@ -173,7 +175,8 @@ std::vector<std::string> mesh_problems(const MeshData& m) {
     for (std::uint32_t t = 0; t < m.tets.size(); ++t)
         for (int i = 0; i < 4; ++i)
             for (int j = i + 1; j < 4; ++j) {
-                const auto a = std::min(m.tets[t][i], m.tets[t][j]), b = std::max(m.tets[t][i], m.tets[t][j]);
+                const auto a = std::min(m.tets[t][i], m.tets[t][j]),
+                           b = std::max(m.tets[t][i], m.tets[t][j]);
                 edge_tets[{a, b}].push_back(t);
             }
     for (const auto& entry : edge_tets) {
@@ -187,8 +190,9 @@ std::vector<std::string> mesh_problems(const MeshData& m) {
         };
         const int fans = components(ts.size(), shares_face);
         if (fans != 1)
-            complain("edge " + std::to_string(e.first) + "-" + std::to_string(e.second) + ": fan of " +
-                     std::to_string(ts.size()) + " tets falls into " + std::to_string(fans) + " pieces");
+            complain("edge " + std::to_string(e.first) + "-" + std::to_string(e.second) +
+                     ": fan of " + std::to_string(ts.size()) + " tets falls into " +
+                     std::to_string(fans) + " pieces");
     }
 
     // Filling: the tets' volume equals the volume enclosed by the boundary faces.
@@ -217,12 +221,14 @@ long surface_euler(const MeshData& m) {
             verts.insert(f[i]);
             edges.insert({std::min(f[i], f[(i + 1) % 3]), std::max(f[i], f[(i + 1) % 3])});
         }
-    return static_cast<long>(verts.size()) - static_cast<long>(edges.size()) + static_cast<long>(faces.size());
+    return static_cast<long>(verts.size()) - static_cast<long>(edges.size()) +
+           static_cast<long>(faces.size());
 }
 
 double total_volume(const MeshData& m) {
     double v = 0;
-    for (const auto& t : m.tets) v += signed_volume(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]);
+    for (const auto& t : m.tets)
+        v += signed_volume(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]);
     return v;
 }
 
@@ -230,11 +236,13 @@ void expect_valid(const std::string& what, const MeshData& m) {
     ASSERT_FALSE(m.tets.empty()) << what;
     EXPECT_TRUE(m.removed_at.empty()) << what;
     const std::vector<std::string> problems = mesh_problems(m);
-    EXPECT_TRUE(problems.empty()) << what << " is not a manifold conformal mesh:\n" << join(problems);
+    EXPECT_TRUE(problems.empty()) << what << " is not a manifold conformal mesh:\n"
+                                  << join(problems);
     const ManifoldReport manifold = check_manifold(m);
     EXPECT_TRUE(manifold.ok()) << what << ": check_manifold says\n" << manifold.summary();
     const ConformalReport conformal = check_conformal_combinatorial(m);
-    EXPECT_TRUE(conformal.ok()) << what << ": check_conformal_combinatorial says\n" << conformal.summary();
+    EXPECT_TRUE(conformal.ok()) << what << ": check_conformal_combinatorial says\n"
+                                << conformal.summary();
     TetMesh mesh;
     ASSERT_NO_THROW(mesh = TetMesh::build(m)) << what;
     EXPECT_EQ(mesh.num_alive_tets(), m.tets.size()) << what;
@@ -258,8 +266,9 @@ void expect_near(const std::string& what, std::size_t n, std::size_t target, dou
 // ---------------------------------------------------------------------------------------------
 
 TEST(Generators, ShapeNames) {
-    const std::vector<std::string> expected = {"cube",  "sphere", "cylinder",  "sheet",     "torus",
-                                               "liver", "liver3970", "liver8454", "liver9933", "points"};
+    const std::vector<std::string> expected = {"cube",      "sphere", "cylinder",  "sheet",
+                                               "torus",     "liver",  "liver3970", "liver8454",
+                                               "liver9933", "points"};
     EXPECT_EQ(shape_names(), expected);
 }
 
@@ -308,7 +317,8 @@ bool finishes_within(double seconds, F&& f) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     int status = 0;
     while (std::chrono::steady_clock::now() < deadline) {
-        if (::waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+        if (::waitpid(pid, &status, WNOHANG) == pid)
+            return WIFEXITED(status) && WEXITSTATUS(status) == 0;
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     ::kill(-pid, SIGKILL);
@@ -320,7 +330,8 @@ bool finishes_within(double seconds, F&& f) {
 // count up a branch where the sheet grows thicker than wide, and never returned. Now a target
 // of 5 or 12 gives the coarsest sheet, quickly.
 TEST(Generators, SheetBelowItsFloorGivesTheCoarsestSheet) {
-    for (const auto& [target, seed] : {std::pair<std::size_t, std::uint64_t>{5, 0}, {12, 1}, {5, 2}}) {
+    for (const auto& [target, seed] :
+         {std::pair<std::size_t, std::uint64_t>{5, 0}, {12, 1}, {5, 2}}) {
         const bool ok = finishes_within(60, [&] {
             const MeshData m = generate("sheet", target, seed);
             if (m.tets.empty() || m.tets.size() > 100) return false;
@@ -348,7 +359,8 @@ TEST(Generators, Deterministic) {  // one shape per code path, against the meshe
 }
 
 TEST(Generators, TheSeedChangesTheMesh) {
-    for (const std::string shape : {"cube", "sphere", "cylinder", "sheet", "torus", "points", "liver"}) {
+    for (const std::string shape :
+         {"cube", "sphere", "cylinder", "sheet", "torus", "points", "liver"}) {
         const std::size_t target = shape == "liver" ? 2500 : 1000;
         const MeshData& a = cached(shape, target, 1);
         const MeshData& b = cached(shape, target, 2);
@@ -378,7 +390,8 @@ TEST(Generators, ShapesHaveTheirVolumes) {
     EXPECT_GT(sphere, 0.9 * 4.0 / 3.0 * pi);
     const double torus = total_volume(cached("torus", 3000, 1));
     EXPECT_LT(torus, 2 * pi * pi * kTorusMajorRadius * kTorusMinorRadius * kTorusMinorRadius);
-    EXPECT_GT(torus, 0.75 * 2 * pi * pi * kTorusMajorRadius * kTorusMinorRadius * kTorusMinorRadius);
+    EXPECT_GT(torus,
+              0.75 * 2 * pi * pi * kTorusMajorRadius * kTorusMinorRadius * kTorusMinorRadius);
     const double cylinder = total_volume(cached("cylinder", 3000, 1));
     EXPECT_LT(cylinder, pi * kCylinderRadius * kCylinderRadius * kCylinderHeight);
     EXPECT_GT(cylinder, 0.9 * pi * kCylinderRadius * kCylinderRadius * kCylinderHeight);
@@ -415,7 +428,9 @@ TEST(Generators, SheetIsTwoTetsThick) {
             for (auto v : f) on_surface[v] = 1;
         std::size_t touching = 0;
         for (const auto& t : m.tets)
-            touching += (on_surface[t[0]] || on_surface[t[1]] || on_surface[t[2]] || on_surface[t[3]]) ? 1 : 0;
+            touching +=
+                (on_surface[t[0]] || on_surface[t[1]] || on_surface[t[2]] || on_surface[t[3]]) ? 1
+                                                                                               : 0;
         EXPECT_GT(static_cast<double>(touching), 0.97 * static_cast<double>(m.tets.size()));
         const double crossed = mean_tets_crossed(m, 0.1, 0.9, 0.1, 0.9, 50, 3);
         EXPECT_GT(crossed, 5.0);
@@ -430,7 +445,9 @@ TEST(Generators, MeanTetsCrossedCountsAStackOfCubes) {
     for (int z = 0; z <= 2; ++z)
         for (int y = 0; y <= 1; ++y)
             for (int x = 0; x <= 1; ++x) m.points.push_back({double(x), double(y), double(z)});
-    const auto id = [](int x, int y, int z) { return static_cast<std::uint32_t>(x + 2 * y + 4 * z); };
+    const auto id = [](int x, int y, int z) {
+        return static_cast<std::uint32_t>(x + 2 * y + 4 * z);
+    };
     for (int z = 0; z < 2; ++z) {
         const std::array<std::array<int, 3>, 6> orders = {
             {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};
@@ -454,7 +471,8 @@ TEST(Generators, MeanTetsCrossedCountsAStackOfCubes) {
 
 // The paper's livers: meshes 3 and 4 (uniform) and 5 (refined inside a ball).
 TEST(Generators, LiversHaveThePapersSizes) {
-    const std::pair<const char*, std::size_t> livers[] = {{"liver3970", 3970}, {"liver8454", 8454}, {"liver9933", 9933}};
+    const std::pair<const char*, std::size_t> livers[] = {
+        {"liver3970", 3970}, {"liver8454", 8454}, {"liver9933", 9933}};
     for (const auto& [name, count] : livers) {
         const MeshData& m = cached(name, 0, 1);
         expect_valid(name, m);
@@ -470,7 +488,8 @@ TEST(Generators, Liver9933IsFineInsideTheBallAndCoarseOutside) {
     std::size_t nin = 0, nout = 0;
     for (const auto& t : m.tets) {
         const Point3 c = 0.25 * (m.points[t[0]] + m.points[t[1]] + m.points[t[2]] + m.points[t[3]]);
-        const double v = signed_volume(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]);
+        const double v =
+            signed_volume(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]);
         if (squared_distance(c, kLiverRefinedCentre) < kLiverRefinedRadius * kLiverRefinedRadius) {
             vin += v;
             ++nin;
@@ -499,7 +518,8 @@ TEST(Generators, UnknownShapeThrowsNamingIt) {
     } catch (const std::invalid_argument& e) {
         const std::string what = e.what();
         EXPECT_NE(what.find("dodecahedron"), std::string::npos) << what;
-        for (const std::string& name : shape_names()) EXPECT_NE(what.find(name), std::string::npos) << what;
+        for (const std::string& name : shape_names())
+            EXPECT_NE(what.find(name), std::string::npos) << what;
     }
     EXPECT_THROW((void)default_target("dodecahedron"), std::invalid_argument);
 }
@@ -514,10 +534,15 @@ TEST(Generators, AbsurdSizesThrow) {
 TEST(Generators, TetGenFailureIsARuntimeError) {
     detail::Plc plc;  // two unit cubes, the second shifted by half: their faces cross
     for (double s : {0.0, 0.5})
-        for (int i = 0; i < 8; ++i) plc.points.push_back({(i & 1) + s, ((i >> 1) & 1) + s, ((i >> 2) & 1) + s});
+        for (int i = 0; i < 8; ++i)
+            plc.points.push_back({(i & 1) + s, ((i >> 1) & 1) + s, ((i >> 2) & 1) + s});
     for (std::uint32_t o : {0u, 8u})
-        for (const auto& f : std::vector<std::vector<std::uint32_t>>{
-                 {0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}})
+        for (const auto& f : std::vector<std::vector<std::uint32_t>>{{0, 2, 3, 1},
+                                                                     {4, 5, 7, 6},
+                                                                     {0, 1, 5, 4},
+                                                                     {2, 6, 7, 3},
+                                                                     {0, 4, 6, 2},
+                                                                     {1, 3, 7, 5}})
             plc.facets.push_back({f[0] + o, f[1] + o, f[2] + o, f[3] + o});
     try {
         (void)detail::run_tetgen(plc, "pQ");
@@ -546,8 +571,10 @@ TEST(Generators, TetGenFailureIsARuntimeError) {
 // inputs that never finish); without a limit the same job completes.
 TEST(Generators, TetGenPastItsTimeLimitIsStopped) {
     detail::Plc cube;
-    for (int i = 0; i < 8; ++i) cube.points.push_back({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
-    cube.facets = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    for (int i = 0; i < 8; ++i)
+        cube.points.push_back({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
+    cube.facets = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                   {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
     const auto start = std::chrono::steady_clock::now();
     try {
         (void)detail::run_tetgen(cube, "pQq1.4a0.000002", nullptr, 0.2);  // ~3 million tets
@@ -556,7 +583,8 @@ TEST(Generators, TetGenPastItsTimeLimitIsStopped) {
         const std::string what = e.what();
         EXPECT_NE(what.find("did not finish within 0.2 s"), std::string::npos) << what;
     }
-    const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double took =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_LT(took, 60.0) << "the limit did not stop the run";
     EXPECT_EQ(detail::run_tetgen(cube, "pQ", nullptr, 30).points.size(), 8u);
 }
@@ -623,11 +651,13 @@ TEST(Generators, LiverSurfaceIsTheBoundaryOfLiverMsh) {
         std::sort(p.begin(), p.end(), [](const Point3& u, const Point3& v) {
             return std::tie(u.x, u.y, u.z) < std::tie(v.x, v.y, v.z);
         });
-        return std::array<double, 9>{p[0].x, p[0].y, p[0].z, p[1].x, p[1].y, p[1].z, p[2].x, p[2].y, p[2].z};
+        return std::array<double, 9>{p[0].x, p[0].y, p[0].z, p[1].x, p[1].y,
+                                     p[1].z, p[2].x, p[2].y, p[2].z};
     };
     for (const auto& [f, c] : count)
         if (c == 1) expected.insert(key(nodes[f[0]], nodes[f[1]], nodes[f[2]]));
-    for (const auto& t : s.triangles) got.insert(key(s.points[t[0]], s.points[t[1]], s.points[t[2]]));
+    for (const auto& t : s.triangles)
+        got.insert(key(s.points[t[0]], s.points[t[1]], s.points[t[2]]));
     EXPECT_EQ(got, expected);
 
     // Outward and consistently oriented: every directed edge once, positive enclosed volume.
@@ -676,7 +706,8 @@ TEST(Generators, TheCheckerRejectsBadMeshes) {
     two.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, {0, -1, 0}, {0, 0, -1}};
     two.tets = {{0, 1, 2, 3}, {0, 4, 6, 5}};
     for (auto& t : two.tets)
-        if (signed_volume(two.points[t[0]], two.points[t[1]], two.points[t[2]], two.points[t[3]]) < 0)
+        if (signed_volume(two.points[t[0]], two.points[t[1]], two.points[t[2]], two.points[t[3]]) <
+            0)
             std::swap(t[2], t[3]);
     EXPECT_FALSE(mesh_problems(two).empty());
 
@@ -684,7 +715,8 @@ TEST(Generators, TheCheckerRejectsBadMeshes) {
     bowtie.points = {{0, 0, 0}, {0, 0, 1}, {1, 0, 0.5}, {1, 1, 0.5}, {-1, 0, 0.5}, {-1, -1, 0.5}};
     bowtie.tets = {{0, 1, 2, 3}, {0, 1, 4, 5}};
     for (auto& t : bowtie.tets)
-        if (signed_volume(bowtie.points[t[0]], bowtie.points[t[1]], bowtie.points[t[2]], bowtie.points[t[3]]) < 0)
+        if (signed_volume(bowtie.points[t[0]], bowtie.points[t[1]], bowtie.points[t[2]],
+                          bowtie.points[t[3]]) < 0)
             std::swap(t[2], t[3]);
     EXPECT_FALSE(mesh_problems(bowtie).empty());
 

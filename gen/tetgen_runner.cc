@@ -41,8 +41,9 @@ bool write_all(int fd, const void* buffer, std::size_t size) {
 // With a time limit (seconds > 0), gives up when it has passed: returns false then.
 bool drain(int data_fd, int text_fd, std::string& data, std::string& text, double seconds) {
     using Clock = std::chrono::steady_clock;
-    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                             std::chrono::duration<double>(seconds > 0 ? seconds : 0));
+    const auto deadline =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                           std::chrono::duration<double>(seconds > 0 ? seconds : 0));
     pollfd fds[2] = {{data_fd, POLLIN, 0}, {text_fd, POLLIN, 0}};
     std::string* sink[2] = {&data, &text};
     int open_count = 2;
@@ -50,9 +51,11 @@ bool drain(int data_fd, int text_fd, std::string& data, std::string& text, doubl
     while (open_count > 0) {
         int wait_ms = -1;
         if (seconds > 0) {
-            const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+            const auto left =
+                std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
             if (left.count() <= 0) return false;
-            wait_ms = static_cast<int>(std::min<std::chrono::milliseconds::rep>(left.count() + 1, 1 << 30));
+            wait_ms = static_cast<int>(
+                std::min<std::chrono::milliseconds::rep>(left.count() + 1, 1 << 30));
         }
         const int ready = poll(fds, 2, wait_ms);
         if (ready < 0) {
@@ -126,9 +129,11 @@ MeshData to_mesh(const tetgenio& out) {
     for (std::size_t t = 0; t < nt; ++t) {
         std::array<std::uint32_t, 4> tet{};
         for (int i = 0; i < 4; ++i)
-            tet[i] = remap[static_cast<std::size_t>(out.tetrahedronlist[4 * t + i] - out.firstnumber)];
+            tet[i] =
+                remap[static_cast<std::size_t>(out.tetrahedronlist[4 * t + i] - out.firstnumber)];
         const auto& p = mesh.points;
-        if (signed_volume(p[tet[0]], p[tet[1]], p[tet[2]], p[tet[3]]) < 0) std::swap(tet[2], tet[3]);
+        if (signed_volume(p[tet[0]], p[tet[1]], p[tet[2]], p[tet[3]]) < 0)
+            std::swap(tet[2], tet[3]);
         mesh.tets[t] = tet;
     }
     return mesh;
@@ -140,13 +145,14 @@ MeshData to_mesh(const tetgenio& out) {
 // child, which sends the mesh (or its error code) back through a pipe; whatever TetGen prints
 // comes back through a second pipe, for the error message.
 struct ChildResult {
-    bool waited = false;  // false if the host ignores SIGCHLD (the child was reaped for us)
+    bool waited = false;     // false if the host ignores SIGCHLD (the child was reaped for us)
     bool timed_out = false;  // the time limit passed: the child was killed
     int status = 0;
     std::string data, text;
 };
 
-ChildResult run_child(const std::string& switches, tetgenio& in, tetgenio* background, double time_limit) {
+ChildResult run_child(const std::string& switches, tetgenio& in, tetgenio* background,
+                      double time_limit) {
     tetgenio out;
     ChildResult r;
     int data_pipe[2], text_pipe[2];
@@ -250,7 +256,8 @@ MeshData run_tetgen(const Plc& plc, const std::string& switches, const SizeField
             const auto& verts = plc.facets[f];
             poly.numberofvertices = static_cast<int>(verts.size());
             poly.vertexlist = new int[verts.size()];
-            for (std::size_t k = 0; k < verts.size(); ++k) poly.vertexlist[k] = static_cast<int>(verts[k]);
+            for (std::size_t k = 0; k < verts.size(); ++k)
+                poly.vertexlist[k] = static_cast<int>(verts[k]);
         }
     }
     if (background != nullptr) {
@@ -264,16 +271,20 @@ MeshData run_tetgen(const Plc& plc, const std::string& switches, const SizeField
                 bg.tetrahedronlist[4 * t + i] = static_cast<int>(background->mesh.tets[t][i]);
         bg.numberofpointmtrs = 1;
         bg.pointmtrlist = new double[background->sizes.size()];
-        for (std::size_t i = 0; i < background->sizes.size(); ++i) bg.pointmtrlist[i] = background->sizes[i];
+        for (std::size_t i = 0; i < background->sizes.size(); ++i)
+            bg.pointmtrlist[i] = background->sizes[i];
     }
 
-    ChildResult r = run_child(switches, in, background != nullptr ? &bg : nullptr, time_limit_seconds);
-    const std::string what_ran = "TetGen (switches '" + switches + "', " + std::to_string(plc.points.size()) +
-                                 " points, " + std::to_string(plc.facets.size()) + " facets)";
+    ChildResult r =
+        run_child(switches, in, background != nullptr ? &bg : nullptr, time_limit_seconds);
+    const std::string what_ran = "TetGen (switches '" + switches + "', " +
+                                 std::to_string(plc.points.size()) + " points, " +
+                                 std::to_string(plc.facets.size()) + " facets)";
     if (r.timed_out) {
         char limit[32];
         std::snprintf(limit, sizeof limit, "%g", time_limit_seconds);
-        throw std::runtime_error(what_ran + " did not finish within " + limit + " s and was stopped");
+        throw std::runtime_error(what_ran + " did not finish within " + limit +
+                                 " s and was stopped");
     }
     std::string& data = r.data;
     const bool waited = r.waited;
@@ -286,16 +297,20 @@ MeshData run_tetgen(const Plc& plc, const std::string& switches, const SizeField
         if (text.empty() && switches.find('Q') != std::string::npos) {
             std::string loud = switches;
             loud.erase(std::remove(loud.begin(), loud.end(), 'Q'), loud.end());
-            text = run_child(loud, in, background != nullptr ? &bg : nullptr, time_limit_seconds).text;
-            if (text.size() > 1500) text = "..." + text.substr(text.size() - 1500);  // the end says it
+            text =
+                run_child(loud, in, background != nullptr ? &bg : nullptr, time_limit_seconds).text;
+            if (text.size() > 1500)
+                text = "..." + text.substr(text.size() - 1500);  // the end says it
         }
         while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-        if (!text.empty()) message += "; it said: " + (text.size() > 2000 ? text.substr(0, 2000) + "..." : text);
+        if (!text.empty())
+            message += "; it said: " + (text.size() > 2000 ? text.substr(0, 2000) + "..." : text);
         return std::runtime_error(message);
     };
     std::int64_t header[3] = {0, 0, 0};
     if (data.size() >= sizeof header) std::memcpy(header, data.data(), sizeof header);
-    if (data.size() >= sizeof header && header[0] != 0) throw failure(describe(static_cast<int>(header[0])));
+    if (data.size() >= sizeof header && header[0] != 0)
+        throw failure(describe(static_cast<int>(header[0])));
     if (waited && WIFSIGNALED(status))
         throw failure("it crashed (signal " + std::to_string(WTERMSIG(status)) + ")");
     if ((waited && (!WIFEXITED(status) || WEXITSTATUS(status) != 0)) || data.size() < sizeof header)
@@ -308,7 +323,8 @@ MeshData run_tetgen(const Plc& plc, const std::string& switches, const SizeField
     mesh.points.resize(np);
     mesh.tets.resize(nt);
     if (point_bytes > 0) std::memcpy(mesh.points.data(), data.data() + sizeof header, point_bytes);
-    if (tet_bytes > 0) std::memcpy(mesh.tets.data(), data.data() + sizeof header + point_bytes, tet_bytes);
+    if (tet_bytes > 0)
+        std::memcpy(mesh.tets.data(), data.data() + sizeof header + point_bytes, tet_bytes);
     return mesh;
 }
 

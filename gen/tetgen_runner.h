@@ -42,6 +42,7 @@ struct SizeField {
 //! `time_limit_seconds` > 0: a TetGen run that takes longer is killed and reported as a
 //! std::runtime_error ("did not finish within ... s"); 0 waits as long as TetGen takes.
 [[nodiscard]] MeshData run_tetgen(const Plc& plc, const std::string& switches,
-                                  const SizeField* background = nullptr, double time_limit_seconds = 0);
+                                  const SizeField* background = nullptr,
+                                  double time_limit_seconds = 0);
 
 }  // namespace cautery::gen::detail

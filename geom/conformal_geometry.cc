@@ -22,7 +22,9 @@ namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 
-bool finite(const Point3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+bool finite(const Point3& p) {
+    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
 
 Kernel::Point_3 to_cgal(const Point3& p) { return {p.x, p.y, p.z}; }
 
@@ -86,7 +88,8 @@ GeometryReport check_geometry(const MeshData& data) {
         if (!is_alive(data, t)) continue;
         const auto id = static_cast<std::uint32_t>(t);
         const auto& tet = data.tets[t];
-        if (std::any_of(tet.begin(), tet.end(), [&](std::uint32_t v) { return v >= data.points.size(); }))
+        if (std::any_of(tet.begin(), tet.end(),
+                        [&](std::uint32_t v) { return v >= data.points.size(); }))
             continue;  // the combinatorial check reports it
         bool evaluable = true;
         for (auto v : tet)
@@ -103,11 +106,12 @@ GeometryReport check_geometry(const MeshData& data) {
         auto sorted = tet;
         std::sort(sorted.begin(), sorted.end());
         const bool repeats = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
-        const int sign = orientation_sign(data.points[tet[0]], data.points[tet[1]], data.points[tet[2]],
-                                          data.points[tet[3]]);
+        const int sign = orientation_sign(data.points[tet[0]], data.points[tet[1]],
+                                          data.points[tet[2]], data.points[tet[3]]);
         if (sign == 0) {
-            report.problems.push_back(
-                {{id}, repeats ? "zero volume (repeated vertex)" : "zero volume (its four points are coplanar)"});
+            report.problems.push_back({{id},
+                                       repeats ? "zero volume (repeated vertex)"
+                                               : "zero volume (its four points are coplanar)"});
             flat.insert(id);
         }
         if (repeats) continue;
@@ -133,7 +137,8 @@ GeometryReport check_geometry(const MeshData& data) {
         const int o1 = orientation_sign(a, b, c, data.points[s1.opposite]);
         // Neither is zero here: a zero would make that tet flat, and flat tets were skipped.
         if (o0 * o1 < 0) continue;
-        const std::pair<std::uint32_t, std::uint32_t> key{std::min(s0.tet, s1.tet), std::max(s0.tet, s1.tet)};
+        const std::pair<std::uint32_t, std::uint32_t> key{std::min(s0.tet, s1.tet),
+                                                          std::max(s0.tet, s1.tet)};
         if (!reported.insert(key).second) continue;
         std::string why = "on the same side of their shared face ";
         why += face_text(face);

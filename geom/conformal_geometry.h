@@ -18,7 +18,8 @@ namespace cautery {
 //! positive side of the plane through a, b, c (the same sign convention as signed_volume()),
 //! -1 on the negative side, 0 when the four points are exactly coplanar. The coordinates are
 //! taken as the exact values of their doubles. Precondition: all coordinates are finite.
-[[nodiscard]] int orientation_sign(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
+[[nodiscard]] int orientation_sign(const Point3& a, const Point3& b, const Point3& c,
+                                   const Point3& d);
 
 struct GeometryReport {
     std::vector<ConformalProblem> problems;  //!< tets involved and the reason

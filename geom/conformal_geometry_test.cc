@@ -38,7 +38,8 @@ std::array<Point3, 4> near_coplanar(std::int64_t m, std::int64_t delta, std::int
     auto p = [&](std::int64_t x, std::int64_t y, std::int64_t z) {
         return Point3{double(x + shift), double(y + shift), double(z + shift)};
     };
-    return {p(0, 0, 0), p(1, m, m * m), p(1, m + 1, (m + 1) * (m + 1)), p(1, m + 2, (m + 2) * (m + 2) + delta)};
+    return {p(0, 0, 0), p(1, m, m * m), p(1, m + 1, (m + 1) * (m + 1)),
+            p(1, m + 2, (m + 2) * (m + 2) + delta)};
 }
 
 MeshData mesh(std::vector<Point3> points, std::vector<Tet> tets) {
@@ -51,7 +52,9 @@ MeshData mesh(std::vector<Point3> points, std::vector<Tet> tets) {
 //! n x n x n unit cubes, 6 Kuhn tets each; vertex (i,j,k) is i + (n+1)*(j + (n+1)*k).
 MeshData kuhn_grid(int n) {
     MeshData d;
-    auto id = [n](int i, int j, int k) { return static_cast<std::uint32_t>(i + (n + 1) * (j + (n + 1) * k)); };
+    auto id = [n](int i, int j, int k) {
+        return static_cast<std::uint32_t>(i + (n + 1) * (j + (n + 1) * k));
+    };
     for (int k = 0; k <= n; ++k)
         for (int j = 0; j <= n; ++j)
             for (int i = 0; i <= n; ++i) d.points.push_back({double(i), double(j), double(k)});
@@ -73,7 +76,8 @@ MeshData kuhn_grid(int n) {
     return d;
 }
 
-bool has_problem(const GeometryReport& r, const std::vector<std::uint32_t>& tets, const std::string& why_part) {
+bool has_problem(const GeometryReport& r, const std::vector<std::uint32_t>& tets,
+                 const std::string& why_part) {
     return std::any_of(r.problems.begin(), r.problems.end(), [&](const ConformalProblem& p) {
         return p.tets == tets && p.why.find(why_part) != std::string::npos;
     });
@@ -89,8 +93,8 @@ TEST(Orientation, SignConventionMatchesSignedVolume) {
     std::mt19937 rng(12345);
     std::uniform_real_distribution<double> u(-1, 1);
     for (int i = 0; i < 1000; ++i) {
-        const Point3 a{u(rng), u(rng), u(rng)}, b{u(rng), u(rng), u(rng)}, c{u(rng), u(rng), u(rng)},
-            d{u(rng), u(rng), u(rng)};
+        const Point3 a{u(rng), u(rng), u(rng)}, b{u(rng), u(rng), u(rng)},
+            c{u(rng), u(rng), u(rng)}, d{u(rng), u(rng), u(rng)};
         const double v = signed_volume(a, b, c, d);
         if (std::abs(v) < 1e-6) continue;
         ASSERT_EQ(orientation_sign(a, b, c, d), sign_of(v)) << i;
@@ -116,7 +120,8 @@ TEST(Orientation, NearlyCoplanarIntegerPointsAreJudgedExactly) {
 
 TEST(Orientation, AgreesWithInt128OnRandomNearDegenerateCases) {
     std::mt19937_64 rng(7);
-    std::uniform_int_distribution<std::int64_t> ms(1 << 18, 1 << 20), deltas(-6, 2), shifts(-(1 << 30), 1 << 30);
+    std::uniform_int_distribution<std::int64_t> ms(1 << 18, 1 << 20), deltas(-6, 2),
+        shifts(-(1 << 30), 1 << 30);
     int naive_wrong = 0;
     for (int i = 0; i < 2000; ++i) {
         const auto p = near_coplanar(ms(rng), deltas(rng), shifts(rng));
@@ -140,11 +145,13 @@ TEST(Orientation, TinyVolumesOnATiltedPlane) {
     // decimal coordinates that doubles cannot hold exactly, the true value is ~1e-17 or exactly
     // zero, and the floating-point evaluation is wrong in sign for several of these.
     const Point3 a{1, 0, 0}, b{0, 1, 0}, c{0, 0, 1};
-    const std::vector<Point3> ds = {{0.1, 0.2, 0.7}, {0.7, 0.2, 0.1}, {0.3, 0.3, 0.4}, {0.1, 0.1, 0.8},
-                                    {0.2, 0.3, 0.5}, {0.6, 0.3, 0.1}, {0.5, 0.25, 0.25}};
+    const std::vector<Point3> ds = {{0.1, 0.2, 0.7},  {0.7, 0.2, 0.1}, {0.3, 0.3, 0.4},
+                                    {0.1, 0.1, 0.8},  {0.2, 0.3, 0.5}, {0.6, 0.3, 0.1},
+                                    {0.5, 0.25, 0.25}};
     int naive_wrong = 0;
     for (const auto& d : ds) {
-        const std::int64_t exact = fixed56(d.x) + fixed56(d.y) + fixed56(d.z) - (std::int64_t{1} << 56);
+        const std::int64_t exact =
+            fixed56(d.x) + fixed56(d.y) + fixed56(d.z) - (std::int64_t{1} << 56);
         const int expected = (exact > 0) - (exact < 0);
         EXPECT_EQ(orientation_sign(a, b, c, d), expected) << d.x << " " << d.y << " " << d.z;
         if (sign_of(signed_volume(a, b, c, d)) != expected) ++naive_wrong;
@@ -158,10 +165,12 @@ TEST(Orientation, TinyVolumesOnATiltedPlane) {
 
 TEST(Orientation, NonFiniteCoordinatesThrow) {
     const Point3 o{0, 0, 0}, x{1, 0, 0}, y{0, 1, 0};
-    EXPECT_THROW((void)orientation_sign(o, x, y, Point3{0, 0, std::numeric_limits<double>::quiet_NaN()}),
-                 std::invalid_argument);
-    EXPECT_THROW((void)orientation_sign(o, x, y, Point3{std::numeric_limits<double>::infinity(), 0, 1}),
-                 std::invalid_argument);
+    EXPECT_THROW(
+        (void)orientation_sign(o, x, y, Point3{0, 0, std::numeric_limits<double>::quiet_NaN()}),
+        std::invalid_argument);
+    EXPECT_THROW(
+        (void)orientation_sign(o, x, y, Point3{std::numeric_limits<double>::infinity(), 0, 1}),
+        std::invalid_argument);
 }
 
 TEST(Geometry, FlatTetIsReported) {
@@ -186,13 +195,15 @@ TEST(Geometry, NearlyFlatTetsAreJudgedExactly) {
     EXPECT_TRUE(rt.ok()) << rt.summary();
 
     const GeometryReport tilted =
-        check_geometry(mesh({{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.3, 0.3, 0.4}, {0.1, 0.2, 0.7}}, {{0, 1, 2, 3}, {0, 1, 2, 4}}));
+        check_geometry(mesh({{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.3, 0.3, 0.4}, {0.1, 0.2, 0.7}},
+                            {{0, 1, 2, 3}, {0, 1, 2, 4}}));
     ASSERT_EQ(tilted.problems.size(), 1u) << tilted.summary();
     EXPECT_TRUE(has_problem(tilted, {0}, "zero volume")) << tilted.summary();
 }
 
 TEST(Geometry, ProperTwoTetMeshPasses) {
-    const MeshData d = mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.3, 0.3, -1}}, {{0, 1, 2, 3}, {2, 1, 0, 4}});
+    const MeshData d = mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.3, 0.3, -1}},
+                            {{0, 1, 2, 3}, {2, 1, 0, 4}});
     const GeometryReport r = check_geometry(d);
     EXPECT_TRUE(r.ok()) << r.summary();
     EXPECT_TRUE(is_conformal(d)) << conformal_summary(d);
@@ -201,10 +212,12 @@ TEST(Geometry, ProperTwoTetMeshPasses) {
 
 TEST(Geometry, FoldedTwoTetMeshIsReported) {
     // Both opposite vertices above the shared face (0, 1, 2).
-    MeshData d = mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.2, 0.2, 0.5}}, {{0, 1, 2, 3}, {2, 1, 0, 4}});
+    MeshData d = mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.2, 0.2, 0.5}},
+                      {{0, 1, 2, 3}, {2, 1, 0, 4}});
     const GeometryReport r = check_geometry(d);
     ASSERT_EQ(r.problems.size(), 1u) << r.summary();
-    EXPECT_TRUE(has_problem(r, {0, 1}, "on the same side of their shared face (0,1,2)")) << r.summary();
+    EXPECT_TRUE(has_problem(r, {0, 1}, "on the same side of their shared face (0,1,2)"))
+        << r.summary();
     EXPECT_FALSE(is_conformal(d));
     // Each tet alone is fine; with one removed there is no inner face left.
     d.removed_at = {-1, 4};
@@ -213,7 +226,8 @@ TEST(Geometry, FoldedTwoTetMeshIsReported) {
 }
 
 TEST(Geometry, OppositeVertexExactlyOnTheFacePlaneIsAFlatTet) {
-    const MeshData d = mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {2, 2, 0}}, {{0, 1, 2, 3}, {2, 1, 0, 4}});
+    const MeshData d =
+        mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {2, 2, 0}}, {{0, 1, 2, 3}, {2, 1, 0, 4}});
     const GeometryReport r = check_geometry(d);
     ASSERT_EQ(r.problems.size(), 1u) << r.summary();
     EXPECT_TRUE(has_problem(r, {1}, "zero volume")) << r.summary();
@@ -226,8 +240,9 @@ TEST(Geometry, SubdividedCubesPass) {
         EXPECT_TRUE(r.ok()) << n << "\n" << r.summary();
         EXPECT_TRUE(is_conformal(d)) << conformal_summary(d);
     }
-    const MeshData five = mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}},
-                               {{0, 1, 2, 4}, {3, 1, 2, 7}, {5, 1, 4, 7}, {6, 2, 4, 7}, {1, 2, 4, 7}});
+    const MeshData five = mesh(
+        {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}},
+        {{0, 1, 2, 4}, {3, 1, 2, 7}, {5, 1, 4, 7}, {6, 2, 4, 7}, {1, 2, 4, 7}});
     EXPECT_TRUE(is_conformal(five)) << conformal_summary(five);
 }
 
@@ -251,7 +266,8 @@ TEST(Geometry, MovingTheCentreVertexOutsideFoldsTheMesh) {
 }
 
 TEST(Geometry, MalformedInputIsHandled) {
-    MeshData d = mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 1, 2, 3}, {0, 1, 2, 7}, {0, 0, 1, 2}});
+    MeshData d = mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}},
+                      {{0, 1, 2, 3}, {0, 1, 2, 7}, {0, 0, 1, 2}});
     GeometryReport r = check_geometry(d);
     ASSERT_EQ(r.problems.size(), 1u) << r.summary();  // the out-of-range tet is not judged here
     EXPECT_TRUE(has_problem(r, {2}, "zero volume (repeated vertex)")) << r.summary();
@@ -268,11 +284,13 @@ TEST(Geometry, MalformedInputIsHandled) {
 
 TEST(Geometry, CombinatorialProblemsMakeItNonConformal) {
     // Three tets on one face: geometry alone does not judge that face; the combination does.
-    const MeshData d = mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.2, 0.2, -1}, {0.1, 0.1, 2}},
-                            {{0, 1, 2, 3}, {2, 1, 0, 4}, {0, 1, 2, 5}});
+    const MeshData d =
+        mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.2, 0.2, -1}, {0.1, 0.1, 2}},
+             {{0, 1, 2, 3}, {2, 1, 0, 4}, {0, 1, 2, 5}});
     EXPECT_TRUE(check_geometry(d).ok()) << check_geometry(d).summary();
     EXPECT_FALSE(is_conformal(d));
-    EXPECT_NE(conformal_summary(d).find("face (0,1,2) in 3 tets"), std::string::npos) << conformal_summary(d);
+    EXPECT_NE(conformal_summary(d).find("face (0,1,2) in 3 tets"), std::string::npos)
+        << conformal_summary(d);
 }
 
 }  // namespace

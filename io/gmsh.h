@@ -18,8 +18,9 @@ namespace cautery {
 ReadResult read_gmsh(std::string_view text, const std::string& name);
 
 //! \brief The mesh as a Gmsh 2.2 ASCII file (1-based node ids; tets as type 4 with physical
-//! and elementary tag 1). removed_at is not stored: only the alive tets are written. Throws std::invalid_argument for an
-//! inconsistent mesh (index out of range, non-finite point, removed_at of the wrong size).
+//! and elementary tag 1). removed_at is not stored: only the alive tets are written. Throws
+//! std::invalid_argument for an inconsistent mesh (index out of range, non-finite point, removed_at
+//! of the wrong size).
 std::string to_gmsh(const MeshData& mesh);
 
 }  // namespace cautery

@@ -16,8 +16,8 @@ namespace cautery {
 //! ParseError.
 ReadResult read_medit(std::string_view text, const std::string& name);
 
-//! \brief The mesh as an ASCII MEDIT file (references 0). removed_at is not stored: only the alive tets are written.
-//! Throws std::invalid_argument for an inconsistent mesh.
+//! \brief The mesh as an ASCII MEDIT file (references 0). removed_at is not stored: only the alive
+//! tets are written. Throws std::invalid_argument for an inconsistent mesh.
 std::string to_medit(const MeshData& mesh);
 
 }  // namespace cautery

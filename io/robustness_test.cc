@@ -166,12 +166,8 @@ std::string mutate(std::string t, std::mt19937_64& rng) {
             case 0:
                 if (!t.empty()) t[pos % t.size()] = static_cast<char>(rng() & 0xff);
                 break;
-            case 1:
-                t.erase(pos, 1 + rng() % 8);
-                break;
-            case 2:
-                t.insert(pos, std::string(kTokens[rng() % std::size(kTokens)]));
-                break;
+            case 1: t.erase(pos, 1 + rng() % 8); break;
+            case 2: t.insert(pos, std::string(kTokens[rng() % std::size(kTokens)])); break;
             case 3: {
                 const std::size_t len = rng() % 32;
                 t.insert(pos, t.substr(pos, len));

@@ -34,14 +34,10 @@ const char* criterion_code(Criterion c) {
 
 const char* to_string(SingularClass c) {
     switch (c) {
-        case SingularClass::vertex:
-            return "vertex";
-        case SingularClass::edge:
-            return "edge";
-        case SingularClass::zero_one:
-            return "0-face, one surface corner";
-        case SingularClass::zero_many:
-            return "0-face, several surface corners";
+        case SingularClass::vertex: return "vertex";
+        case SingularClass::edge: return "edge";
+        case SingularClass::zero_one: return "0-face, one surface corner";
+        case SingularClass::zero_many: return "0-face, several surface corners";
     }
     return "?";
 }
@@ -67,21 +63,18 @@ std::optional<SingularClass> singular_class(const ReferenceMesh& m, std::uint32_
                                c[static_cast<std::size_t>(faces[1])]))
                 return SingularClass::edge;
             return std::nullopt;
-        default:
-            return std::nullopt;
+        default: return std::nullopt;
     }
 }
 
 std::string to_code(const Pick& p) {
     switch (p.kind) {
-        case PickKind::random:
-            return "Pick::random(" + std::to_string(p.a) + ")";
+        case PickKind::random: return "Pick::random(" + std::to_string(p.a) + ")";
         case PickKind::tool:
             return "Pick::tool(" + std::to_string(p.a) + ", " + std::to_string(p.b) + ")";
         case PickKind::singular:
             return "Pick::singular(" + std::to_string(p.a) + ", " + std::to_string(p.b) + ")";
-        case PickKind::undo:
-            return "Pick::undo()";
+        case PickKind::undo: return "Pick::undo()";
     }
     return "?";
 }
@@ -194,8 +187,7 @@ std::optional<std::uint32_t> Carver::choose(const Pick& pick) {
     const std::vector<std::uint32_t> alive = model_.alive_tets();
     if (alive.empty() || pick.kind == PickKind::undo) return std::nullopt;
     switch (pick.kind) {
-        case PickKind::random:
-            return alive[pick.a % alive.size()];
+        case PickKind::random: return alive[pick.a % alive.size()];
         case PickKind::singular: {
             std::array<std::vector<std::uint32_t>, 4> classes;
             for (std::uint32_t t : alive)
@@ -231,8 +223,7 @@ std::optional<std::uint32_t> Carver::choose(const Pick& pick) {
             if (best_d2 > 4 * tool_step_ * tool_step_) tip_ = centroid(best);
             return best;
         }
-        case PickKind::undo:
-            break;
+        case PickKind::undo: break;
     }
     return std::nullopt;
 }
@@ -420,12 +411,8 @@ std::vector<Pick> carve_picks(const CarveSpec& carve) {
     std::vector<Pick> picks;
     for (std::size_t i = 0; i < carve.steps; ++i) {
         switch (carve.style) {
-            case CarveSpec::Style::tool:
-                picks.push_back(Pick::tool(u32(), u32()));
-                break;
-            case CarveSpec::Style::random:
-                picks.push_back(Pick::random(u32()));
-                break;
+            case CarveSpec::Style::tool: picks.push_back(Pick::tool(u32(), u32())); break;
+            case CarveSpec::Style::random: picks.push_back(Pick::random(u32())); break;
             case CarveSpec::Style::mixed: {
                 const std::uint32_t r = u32() % 10;
                 if (r < 5)

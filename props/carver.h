@@ -24,7 +24,7 @@ namespace cautery::props {
 
 //! What a property check found wrong; the message says what, where, and how to replay it.
 class CheckFailure : public std::runtime_error {
- public:
+   public:
     using std::runtime_error::runtime_error;
 };
 
@@ -101,7 +101,7 @@ struct StepRecord {
 };
 
 class Carver {
- public:
+   public:
     explicit Carver(std::shared_ptr<const MeshData> base);
 
     [[nodiscard]] const TetMesh& mesh() const { return mesh_; }
@@ -146,7 +146,7 @@ class Carver {
     [[nodiscard]] const std::optional<Point3>& tool_tip() const { return tip_; }
     [[nodiscard]] double tool_step() const { return tool_step_; }
 
- private:
+   private:
     void check_region(const std::vector<std::uint32_t>& tets,
                       const std::function<MeshData()>& before, std::uint32_t target,
                       const SolverOptions& options) const;

@@ -14,12 +14,9 @@ namespace {
 
 const char* mesh_kind(const MeshSpec& s) {
     switch (s.kind) {
-        case MeshSpec::Kind::grid:
-            return "grid";
-        case MeshSpec::Kind::shape:
-            return "gen";
-        case MeshSpec::Kind::reference:
-            return "data/meshes";
+        case MeshSpec::Kind::grid: return "grid";
+        case MeshSpec::Kind::shape: return "gen";
+        case MeshSpec::Kind::reference: return "data/meshes";
     }
     return "?";
 }

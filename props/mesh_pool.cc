@@ -23,8 +23,7 @@ std::string to_code(const MeshSpec& spec) {
         case MeshSpec::Kind::shape:
             return "MeshSpec::shape(\"" + spec.name + "\", " + std::to_string(spec.target) + ", " +
                    std::to_string(spec.seed) + ")";
-        case MeshSpec::Kind::reference:
-            return "MeshSpec::reference(\"" + spec.name + "\")";
+        case MeshSpec::Kind::reference: return "MeshSpec::reference(\"" + spec.name + "\")";
     }
     return "?";
 }
@@ -38,15 +37,9 @@ std::string data_mesh_path(const std::string& file) {
 MeshData make_mesh(const MeshSpec& spec) {
     MeshData m;
     switch (spec.kind) {
-        case MeshSpec::Kind::grid:
-            m = testkit::grid_mesh(spec.nx, spec.ny, spec.nz);
-            break;
-        case MeshSpec::Kind::shape:
-            m = gen::generate(spec.name, spec.target, spec.seed);
-            break;
-        case MeshSpec::Kind::reference:
-            m = read_mesh(data_mesh_path(spec.name)).mesh;
-            break;
+        case MeshSpec::Kind::grid: m = testkit::grid_mesh(spec.nx, spec.ny, spec.nz); break;
+        case MeshSpec::Kind::shape: m = gen::generate(spec.name, spec.target, spec.seed); break;
+        case MeshSpec::Kind::reference: m = read_mesh(data_mesh_path(spec.name)).mesh; break;
     }
     // A base mesh has every tet alive.
     m.removed_at.clear();

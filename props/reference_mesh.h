@@ -19,7 +19,7 @@ inline constexpr std::uint32_t kNone = 0xffffffffu;
 //! \brief Independent adjacency and surface of `base`, with its own alive flags.
 //! Face f of a tet is the face opposite its corner f (the order stored in MeshData).
 class ReferenceMesh {
- public:
+   public:
     ReferenceMesh() = default;
     //! \brief Pairs faces by their sorted vertex triples. Tets dead in base.removed_at start
     //! dead. \pre no face in more than two tets, vertex indices in range.
@@ -80,7 +80,7 @@ class ReferenceMesh {
     //! Does t share a corner with u?
     [[nodiscard]] bool touches(std::uint32_t t, std::uint32_t u) const;
 
- private:
+   private:
     // The parts that never change are shared between copies (carved states are copied a lot).
     struct Topology {
         std::vector<std::array<std::uint32_t, 4>> tets;

@@ -198,7 +198,8 @@ CAUTERY_PROP(Classification, NamesWhatBreaks, 200, ()) {
                 bad("the validator does not find that edge and both its ends broken");
             // And why: the tets around (a, b) are the link triangles around b in a's link, so
             // the split fan is a pinch of a's link at b (and of b's at a).
-            if (!names_pinch(brute, e.a.value(), e.b.value()) || !names_pinch(brute, e.b.value(), e.a.value()))
+            if (!names_pinch(brute, e.a.value(), e.b.value()) ||
+                !names_pinch(brute, e.b.value(), e.a.value()))
                 bad("the validator does not report each end's link pinched at the other end");
         } else if (faces.empty()) {
             // Inside the mesh: each corner on the surface gets a hole in its link, each edge on

@@ -196,18 +196,10 @@ struct SaveReload : Command {
         const MeshData d = sut.mesh.to_data();
         MeshData back;
         switch (format) {
-            case 0:
-                back = read_vtk(to_vtk(d, false), "state.vtk").mesh;
-                break;
-            case 1:
-                back = read_vtk(to_vtk(d, true), "state.vtk").mesh;
-                break;
-            case 2:
-                back = read_vtu(to_vtu(d, false), "state.vtu").mesh;
-                break;
-            case 3:
-                back = read_vtu(to_vtu(d, true), "state.vtu").mesh;
-                break;
+            case 0: back = read_vtk(to_vtk(d, false), "state.vtk").mesh; break;
+            case 1: back = read_vtk(to_vtk(d, true), "state.vtk").mesh; break;
+            case 2: back = read_vtu(to_vtu(d, false), "state.vtu").mesh; break;
+            case 3: back = read_vtu(to_vtu(d, true), "state.vtu").mesh; break;
             default: {
                 const auto path = std::filesystem::temp_directory_path() /
                                   ("cautery-props-state-" + std::to_string(::getpid()) + ".vtu");

@@ -86,7 +86,8 @@ TEST(SimulatedDevice, NoiseIsSeeded) {
     o.seed = 6;
     SimulatedDevice c(ramp(), o);
     SimulatedDevice quiet(ramp(), options());
-    const auto ra = all_readings(a), rb = all_readings(b), rc = all_readings(c), rq = all_readings(quiet);
+    const auto ra = all_readings(a), rb = all_readings(b), rc = all_readings(c),
+               rq = all_readings(quiet);
     EXPECT_EQ(ra, rb);
     EXPECT_NE(ra, rc);
     EXPECT_NE(ra, rq);

@@ -43,12 +43,15 @@ std::size_t gesture_steps() {
 }
 
 fs::path tmp_dir() {
-    const fs::path d = fs::path(CAUTERY_TEST_TMP) / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    const fs::path d = fs::path(CAUTERY_TEST_TMP) /
+                       ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::create_directories(d);
     return d;
 }
 
-std::string data_file(const std::string& name) { return std::string(CAUTERY_DATA_DIR) + "/meshes/" + name; }
+std::string data_file(const std::string& name) {
+    return std::string(CAUTERY_DATA_DIR) + "/meshes/" + name;
+}
 
 //! Meshes are generated once per process.
 const MeshData& paper_mesh(const std::string& shape) {
@@ -126,7 +129,8 @@ TEST_P(EveryGesture, StaysManifoldAndConformalAfterEveryStep) {
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperMeshes, EveryGesture,
-                         ::testing::Values("cylinder", "sheet", "liver3970", "liver8454", "liver9933"));
+                         ::testing::Values("cylinder", "sheet", "liver3970", "liver8454",
+                                           "liver9933"));
 INSTANTIATE_TEST_SUITE_P(ReferenceMeshes, EveryGesture,
                          ::testing::Values("liver.msh", "cylinder.msh", "cube_low_res.msh",
                                            "msh4_cube.msh", "single_tetra.msh"),
@@ -241,9 +245,10 @@ TEST(Locality, OnlyTargetsInTheRadiusAndPlanTetsInTheirStars) {
             EXPECT_TRUE(std::find(p.tets.begin(), p.tets.end(), p.target) != p.tets.end());
             for (TetId t : p.tets) {
                 const auto& x = in.tets[t.value()];
-                EXPECT_TRUE(std::any_of(x.begin(), x.end(), [&](std::uint32_t v) {
-                    return target_vertices.count(v) > 0;
-                })) << "tet " << t.value() << " of the plan for " << p.target.value()
+                EXPECT_TRUE(
+                    std::any_of(x.begin(), x.end(),
+                                [&](std::uint32_t v) { return target_vertices.count(v) > 0; }))
+                    << "tet " << t.value() << " of the plan for " << p.target.value()
                     << " is outside the stars of its vertices";
                 EXPECT_TRUE(planned.emplace(t.value(), p.step).second) << "tet removed twice";
             }
@@ -290,7 +295,8 @@ Outcome run_cli(const std::vector<std::string>& args) {
 TEST(Command, BadInputGivesAClearErrorAndNonZeroExit) {
     const fs::path dir = tmp_dir();
     {
-        std::ofstream(dir / "bad.csv") << "time,pitch,yaw,insertion,roll,pedal\n0,0,0,1,0,0\n0.001,0,zero,1,0,0\n";
+        std::ofstream(dir / "bad.csv")
+            << "time,pitch,yaw,insertion,roll,pedal\n0,0,0,1,0,0\n0.001,0,zero,1,0,0\n";
     }
     struct Case {
         std::vector<std::string> args;
@@ -301,13 +307,17 @@ TEST(Command, BadInputGivesAClearErrorAndNonZeroExit) {
         {{"--mesh", (dir / "missing.msh").string()}, 2, "missing.msh:0: cannot open"},
         {{"--mesh", data_file("6_tetra_bad.msh")}, 1, "not a manifold mesh"},
         {{"--mesh", data_file("Armadillo_Tetra_4406.vtu")}, 1, "not a manifold mesh"},
-        {{"--shape", "cube", "--gesture", (dir / "bad.csv").string()}, 2, "bad.csv:3: yaw: 'zero' is not a number"},
+        {{"--shape", "cube", "--gesture", (dir / "bad.csv").string()},
+         2,
+         "bad.csv:3: yaw: 'zero' is not a number"},
         {{"--shape", "cube", "--gesture", "twirl"}, 2, "neither a built-in gesture"},
         {{"--shape", "cube", "--radius", "0"}, 2, "--radius must be a positive number"},
         {{"--shape", "cube", "--radius", "-0.5"}, 2, "--radius must be a positive number"},
         {{"--shape", "dodecahedron"}, 2, "unknown shape"},
         {{"--shape", "cube", "--save", (dir / "out.stl").string()}, 2, "use .vtk or .vtu"},
-        {{"--shape", "cube", "--report", (dir / "no/such/dir/r.json").string()}, 2, "does not exist"},
+        {{"--shape", "cube", "--report", (dir / "no/such/dir/r.json").string()},
+         2,
+         "does not exist"},
         {{"--shape", "cube", "--solver", "fast"}, 2, "--solver must be full or paper"},
         {{"--shape", "cube", "--steps", "1000000000000"}, 2, "--steps is above the limit"},
         {{"--paper", "--shape", "cube"}, 2, "--paper runs the paper's own setup"},
@@ -328,11 +338,11 @@ TEST(Command, BadInputGivesAClearErrorAndNonZeroExit) {
 TEST(Command, WritesTheReportTheMeshTheFramesThePictureAndTheRecording) {
     const fs::path dir = tmp_dir();
     const std::string steps = CAUTERY_E2E_LIGHT ? "600" : "2000";
-    const Outcome o = run_cli({"--mesh", data_file("liver.msh"), "--gesture", "sweep", "--steps", steps,
-                               "--validate", "--report", (dir / "r.json").string(), "--save",
+    const Outcome o = run_cli({"--mesh", data_file("liver.msh"), "--gesture", "sweep", "--steps",
+                               steps, "--validate", "--report", (dir / "r.json").string(), "--save",
                                (dir / "carved.vtu").string(), "--frames", (dir / "frames").string(),
-                               "--frame-every", "200", "--png", (dir / "cut.png").string(), "--record",
-                               (dir / "session.csv").string()});
+                               "--frame-every", "200", "--png", (dir / "cut.png").string(),
+                               "--record", (dir / "session.csv").string()});
     ASSERT_EQ(o.code, 0) << o.err;
     EXPECT_NE(o.out.find("seed 1"), std::string::npos) << "the seed must be printed";
     EXPECT_NE(o.out.find("Importance of the algorithm"), std::string::npos);
@@ -342,13 +352,17 @@ TEST(Command, WritesTheReportTheMeshTheFramesThePictureAndTheRecording) {
     const nlohmann::json j = nlohmann::json::parse(rj);
     EXPECT_EQ(j["manifold_after_every_step"], true);
     ASSERT_TRUE(j["operations"].is_number());
-    const double sum = j["importance"]["removable"].get<double>() + j["importance"]["vertex_problems"].get<double>() +
-                       j["importance"]["edge_problems"].get<double>() + j["importance"]["other_problems"].get<double>();
+    const double sum = j["importance"]["removable"].get<double>() +
+                       j["importance"]["vertex_problems"].get<double>() +
+                       j["importance"]["edge_problems"].get<double>() +
+                       j["importance"]["other_problems"].get<double>();
     EXPECT_NEAR(sum, 1.0, 1e-9);
 
     const MeshData carved = read_mesh((dir / "carved.vtu").string()).mesh;
     ASSERT_EQ(carved.removed_at.size(), carved.tets.size());
-    EXPECT_GT(std::count_if(carved.removed_at.begin(), carved.removed_at.end(), [](int s) { return s >= 0; }), 0);
+    EXPECT_GT(std::count_if(carved.removed_at.begin(), carved.removed_at.end(),
+                            [](int s) { return s >= 0; }),
+              0);
     EXPECT_TRUE(check_manifold(carved).ok());
 
     std::size_t frames = 0;
@@ -364,8 +378,9 @@ TEST(Command, WritesTheReportTheMeshTheFramesThePictureAndTheRecording) {
     EXPECT_EQ(std::string(magic + 1, 3), "PNG");
 
     // The recording replays to the same carved mesh.
-    const Outcome again = run_cli({"--mesh", data_file("liver.msh"), "--gesture", (dir / "session.csv").string(),
-                                   "--save", (dir / "again.vtu").string()});
+    const Outcome again =
+        run_cli({"--mesh", data_file("liver.msh"), "--gesture", (dir / "session.csv").string(),
+                 "--save", (dir / "again.vtu").string()});
     ASSERT_EQ(again.code, 0) << again.err;
     EXPECT_EQ(read_mesh((dir / "again.vtu").string()).mesh, carved);
 }

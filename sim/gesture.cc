@@ -106,9 +106,8 @@ Gesture sweep(const Scene& s, std::size_t steps, double rate_hz) {
     const double end = std::max(1e-9, static_cast<double>(steps) / rate_hz);
     return sample("sweep", steps, rate_hz, [&](double t) {
         const double f = std::clamp(t / end, 0.0, 1.0);
-        return state_for(s, {s.work_centre.x - half + 2 * half * f, s.work_centre.y,
-                             0.5 * s.radius, true},
-                         t);
+        return state_for(
+            s, {s.work_centre.x - half + 2 * half * f, s.work_centre.y, 0.5 * s.radius, true}, t);
     });
 }
 
@@ -160,7 +159,8 @@ class Strokes {
         const Point3 dir = s.aim(s.work_centre.x, s.work_centre.y);
         const auto hits = s.ray_hits(dir);
         const double thickness = hits ? (*hits)[1] - (*hits)[0] : 8 * s.radius;
-        passes_ = std::clamp(static_cast<int>(std::ceil(thickness / (kDepthStep * s.radius))), 3, 8);
+        passes_ =
+            std::clamp(static_cast<int>(std::ceil(thickness / (kDepthStep * s.radius))), 3, 8);
     }
 
     DeviceState at(double t) const {
@@ -170,15 +170,15 @@ class Strokes {
         const Stroke a = stroke(k);
         if (local <= kStroke) {
             const double f = local / kStroke;
-            return state_for(s_, {a.x0 + f * (a.x1 - a.x0), a.y0 + f * (a.y1 - a.y0), a.depth, true},
-                             t);
+            return state_for(
+                s_, {a.x0 + f * (a.x1 - a.x0), a.y0 + f * (a.y1 - a.y0), a.depth, true}, t);
         }
         // Pedal up: lift the tip and move it to the next stroke's start.
         const Stroke b = stroke(k + 1);
         const double f = (local - kStroke) / kGap;
         const double lift = -2 * s_.radius;
-        const double depth = f < 0.5 ? a.depth + (lift - a.depth) * 2 * f
-                                     : lift + (b.depth - lift) * (2 * f - 1);
+        const double depth =
+            f < 0.5 ? a.depth + (lift - a.depth) * 2 * f : lift + (b.depth - lift) * (2 * f - 1);
         return state_for(s_, {a.x1 + f * (b.x0 - a.x1), a.y1 + f * (b.y0 - a.y1), depth, false}, t);
     }
 
@@ -192,7 +192,8 @@ class Strokes {
     Stroke stroke(std::uint64_t k) const {
         // Each stroke draws from its own stream, so any stroke can be computed on its own.
         Random rng(seed_ ^ (0x5851f42d4c957f2dULL * (k + 1)));
-        const auto per_line = static_cast<std::uint64_t>(per_pass_) * static_cast<std::uint64_t>(passes_);
+        const auto per_line =
+            static_cast<std::uint64_t>(per_pass_) * static_cast<std::uint64_t>(passes_);
         const std::uint64_t line = k / per_line;
         const auto pass = static_cast<int>((k % per_line) / static_cast<std::uint64_t>(per_pass_));
         int idx = static_cast<int>(k % static_cast<std::uint64_t>(per_pass_));
@@ -206,7 +207,8 @@ class Strokes {
         // Around the point, half a radius at most; roughly along the line (within 30 degrees).
         const double rho = 0.5 * s_.radius * std::sqrt(rng.uniform());
         const double phi = rng.uniform(0, 2 * std::numbers::pi);
-        const double theta = rng.uniform(-1, 1) * std::numbers::pi / 6 + (rng.chance(0.5) ? std::numbers::pi : 0.0);
+        const double theta =
+            rng.uniform(-1, 1) * std::numbers::pi / 6 + (rng.chance(0.5) ? std::numbers::pi : 0.0);
         const double half = 0.5 * s_.radius * rng.uniform(3, 6);
         const double mx = cx + rho * std::cos(phi), my = cy + rho * std::sin(phi);
         return {mx - half * std::cos(theta), my - half * std::sin(theta),
@@ -229,7 +231,8 @@ Gesture random_gesture(const Scene& s, std::size_t steps, double rate_hz, std::u
     Random rng(seed);
     const double reach = 0.3 * lateral_size(s);
     auto random_aim = [&] {
-        const double rho = reach * std::sqrt(rng.uniform()), phi = rng.uniform(0, 2 * std::numbers::pi);
+        const double rho = reach * std::sqrt(rng.uniform()),
+                     phi = rng.uniform(0, 2 * std::numbers::pi);
         return Aim{s.work_centre.x + rho * std::cos(phi), s.work_centre.y + rho * std::sin(phi),
                    rng.uniform(-1, 3) * s.radius, rng.chance(0.8)};
     };
@@ -256,8 +259,8 @@ Gesture random_gesture(const Scene& s, std::size_t steps, double rate_hz, std::u
 
 }  // namespace
 
-Gesture make_gesture(const std::string& name, const Scene& scene, std::size_t steps,
-                     double rate_hz, std::uint64_t seed) {
+Gesture make_gesture(const std::string& name, const Scene& scene, std::size_t steps, double rate_hz,
+                     std::uint64_t seed) {
     if (!(rate_hz > 0)) throw std::invalid_argument("the device rate must be positive");
     if (name == "sweep") return sweep(scene, steps, rate_hz);
     if (name == "plunge") return plunge(scene, steps, rate_hz);
@@ -279,7 +282,8 @@ namespace {
 
 std::string_view trim(std::string_view s) {
     while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+    while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+        s.remove_suffix(1);
     return s;
 }
 
@@ -351,12 +355,14 @@ Gesture parse_gesture_csv(std::string_view text, const std::string& name) {
         if (v[0] < 0) throw ParseError(name, line_no, "time must not be negative");
         if (v[3] < 0) throw ParseError(name, line_no, "insertion must not be negative");
         if (!g.samples.empty() && !(v[0] > g.samples.back().time))
-            throw ParseError(name, line_no, "time " + std::string(fields[0]) +
-                                                " does not increase (times must increase strictly)");
+            throw ParseError(name, line_no,
+                             "time " + std::string(fields[0]) +
+                                 " does not increase (times must increase strictly)");
         g.samples.push_back({v[0], v[1], v[2], v[3], v[4], fields[5] == "1"});
     }
-    if (!header) throw ParseError(name, std::max<std::size_t>(1, last_line),
-                                  "empty: expected the header '" + std::string(kGestureCsvHeader) + "'");
+    if (!header)
+        throw ParseError(name, std::max<std::size_t>(1, last_line),
+                         "empty: expected the header '" + std::string(kGestureCsvHeader) + "'");
     if (g.samples.empty()) throw ParseError(name, last_line, "no samples after the header");
     return g;
 }

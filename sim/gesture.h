@@ -37,11 +37,11 @@ struct Gesture {
 //!    side of the organ (it pierces it);
 //!  - scrape: a zigzag over a square patch around the work centre, a third of a radius deep;
 //!  - strokes: the paper's repeated small incisions: short strokes (3 to 6 radii, 150 ms,
-//!    pedal down, within 30 degrees of the line, seeded) around points along an incision line, the pedal up and
-//!    the tip lifted between strokes; each pass along the line goes 0.4 radii deeper, and after
-//!    3 to 8 passes (enough to pierce an organ a few radii thick) a new line is started beside
-//!    the others, so the groove widens; after 8 lines a side it starts again, deeper. The line
-//!    is half the organ's width long, 24 radii at most;
+//!    pedal down, within 30 degrees of the line, seeded) around points along an incision line, the
+//!    pedal up and the tip lifted between strokes; each pass along the line goes 0.4 radii deeper,
+//!    and after 3 to 8 passes (enough to pierce an organ a few radii thick) a new line is started
+//!    beside the others, so the groove widens; after 8 lines a side it starts again, deeper. The
+//!    line is half the organ's width long, 24 radii at most;
 //!  - random: seeded segments of random aim, depth (-1 to 3 radii) and pedal.
 //! Depths are measured along the shaft from where it enters the surface of the scene.
 //! \throws std::invalid_argument for an unknown name.

@@ -27,7 +27,7 @@ TEST(Gesture, SampleTimesGiveTheSamplesAndInterpolateBetween) {
     EXPECT_DOUBLE_EQ(mid.yaw, 0.1);
     EXPECT_DOUBLE_EQ(mid.insertion, 1.5);
     EXPECT_DOUBLE_EQ(mid.roll, 0.25);
-    EXPECT_FALSE(mid.pedal);  // the earlier sample's pedal
+    EXPECT_FALSE(mid.pedal);               // the earlier sample's pedal
     EXPECT_EQ(g.at(5.0).insertion, 3.0);   // after the end: the last sample holds
     EXPECT_EQ(g.at(-1.0).insertion, 1.0);  // before the start: the first
 }
@@ -48,7 +48,8 @@ TEST(GestureCsv, RoundTripIsExact) {
 
 TEST(GestureCsv, AcceptsCommentsBlankLinesSpacesAndCrlf) {
     const Gesture g = parse_gesture_csv(
-        "# recorded by hand\r\n time, pitch, yaw, insertion, roll, pedal\r\n\r\n0, 0.5, -0.5, 2, 0, 1\r\n"
+        "# recorded by hand\r\n time, pitch, yaw, insertion, roll, pedal\r\n\r\n0, 0.5, -0.5, 2, "
+        "0, 1\r\n"
         "# pause\n0.5,0,0,1.5,0,0\n",
         "hand.csv");
     ASSERT_EQ(g.samples.size(), 2u);
@@ -82,7 +83,6 @@ TEST_P(GestureCsvErrors, NameTheFileTheLineAndTheProblem) {
     }
 }
 
-
 INSTANTIATE_TEST_SUITE_P(
     Cases, GestureCsvErrors,
     ::testing::Values(
@@ -91,15 +91,20 @@ INSTANTIATE_TEST_SUITE_P(
         BadCsv{"time,pitch,yaw,insertion,roll,pedal\n", 1, "no samples"},
         BadCsv{"time,pitch,yaw,insertion,roll,pedal\n0,0,0,1,0,0\n0.1,0,0,1,0\n", 3, "found 5"},
         BadCsv{"time,pitch,yaw,insertion,roll,pedal\n0,0,0,1,0,0,7\n", 2, "found 7"},
-        BadCsv{"time,pitch,yaw,insertion,roll,pedal\n0,abc,0,1,0,0\n", 2, "pitch: 'abc' is not a number"},
+        BadCsv{"time,pitch,yaw,insertion,roll,pedal\n0,abc,0,1,0,0\n", 2,
+               "pitch: 'abc' is not a number"},
         BadCsv{"time,pitch,yaw,insertion,roll,pedal\n0,0,0,1.5x,0,0\n", 2, "insertion"},
         BadCsv{"time,pitch,yaw,insertion,roll,pedal\n0,0,,1,0,0\n", 2, "yaw"},
         BadCsv{"time,pitch,yaw,insertion,roll,pedal\n0,inf,0,1,0,0\n", 2, "not finite"},
         BadCsv{"time,pitch,yaw,insertion,roll,pedal\n0,0,0,1,0,2\n", 2, "pedal must be 0 or 1"},
-        BadCsv{"time,pitch,yaw,insertion,roll,pedal\n0.2,0,0,1,0,0\n0.1,0,0,1,0,0\n", 3, "does not increase"},
-        BadCsv{"time,pitch,yaw,insertion,roll,pedal\n0.2,0,0,1,0,0\n0.2,0,0,1,0,0\n", 3, "does not increase"},
-        BadCsv{"time,pitch,yaw,insertion,roll,pedal\n-1,0,0,1,0,0\n", 2, "time must not be negative"},
-        BadCsv{"time,pitch,yaw,insertion,roll,pedal\n0,0,0,-1,0,0\n", 2, "insertion must not be negative"}));
+        BadCsv{"time,pitch,yaw,insertion,roll,pedal\n0.2,0,0,1,0,0\n0.1,0,0,1,0,0\n", 3,
+               "does not increase"},
+        BadCsv{"time,pitch,yaw,insertion,roll,pedal\n0.2,0,0,1,0,0\n0.2,0,0,1,0,0\n", 3,
+               "does not increase"},
+        BadCsv{"time,pitch,yaw,insertion,roll,pedal\n-1,0,0,1,0,0\n", 2,
+               "time must not be negative"},
+        BadCsv{"time,pitch,yaw,insertion,roll,pedal\n0,0,0,-1,0,0\n", 2,
+               "insertion must not be negative"}));
 
 TEST(GestureCsv, UnreadableFileIsLineZero) {
     try {
@@ -164,7 +169,8 @@ TEST(BuiltinGestures, UnknownNameListsTheKnownOnes) {
         (void)make_gesture("twirl", box_scene(), 10, 1000, 1);
         FAIL();
     } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("sweep, plunge, scrape, strokes, random"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("sweep, plunge, scrape, strokes, random"),
+                  std::string::npos);
     }
 }
 

@@ -74,11 +74,20 @@ Report make_report(const RunLog& log, const std::string& name, const std::string
     }
     const std::size_t n = r.operations, problems = vertex + edge + other;
     r.importance = {ratio(removable, n), ratio(vertex, n), ratio(edge, n), ratio(other, n)};
-    r.vertex = {vertex, ratio(v_simple, vertex), ratio(v_extended, vertex), ratio(v_exact, vertex),
-                ratio(v_unres, vertex), mean(v_card, vertex - v_unres)};
-    r.edge = {edge, ratio(e_half, edge), ratio(e_whole, edge), ratio(e_exact, edge),
-              ratio(e_unres, edge), mean(e_card, edge - e_unres)};
-    r.other = {other, ratio(other - o_unres, other), ratio(o_unres, other), mean(o_card, other - o_unres)};
+    r.vertex = {vertex,
+                ratio(v_simple, vertex),
+                ratio(v_extended, vertex),
+                ratio(v_exact, vertex),
+                ratio(v_unres, vertex),
+                mean(v_card, vertex - v_unres)};
+    r.edge = {edge,
+              ratio(e_half, edge),
+              ratio(e_whole, edge),
+              ratio(e_exact, edge),
+              ratio(e_unres, edge),
+              mean(e_card, edge - e_unres)};
+    r.other = {other, ratio(other - o_unres, other), ratio(o_unres, other),
+               mean(o_card, other - o_unres)};
     const std::size_t problems_unres = v_unres + e_unres + o_unres;
     r.global = {ratio(unresolved, n), mean(card, n - unresolved), ratio(problems_unres, problems),
                 mean(problems_card, problems - problems_unres)};
@@ -209,27 +218,27 @@ std::vector<std::string> importance_cells(const Report& r) {
 }
 std::vector<std::string> vertex_cells(const Report& r) {
     return {count(r.vertex.count), pct(r.vertex.simple_path), pct(r.vertex.extended_path),
-            pct(r.vertex.exact), pct(r.vertex.unresolved), num(r.vertex.mean_cardinality)};
+            pct(r.vertex.exact),   pct(r.vertex.unresolved),  num(r.vertex.mean_cardinality)};
 }
 std::vector<std::string> edge_cells(const Report& r) {
     return {count(r.edge.count), pct(r.edge.half_adjacency), pct(r.edge.whole_adjacency),
-            pct(r.edge.exact), pct(r.edge.unresolved), num(r.edge.mean_cardinality)};
+            pct(r.edge.exact),   pct(r.edge.unresolved),     num(r.edge.mean_cardinality)};
 }
 std::vector<std::string> other_cells(const Report& r) {
     return {count(r.other.count), pct(r.other.resolved), pct(r.other.unresolved),
             num(r.other.mean_cardinality)};
 }
 std::vector<std::string> global_cells(const Report& r) {
-    return {pct(r.global.unsolved), num(r.global.mean_cardinality, 2), pct(r.global.problems_unsolved),
-            num(r.global.problems_mean_cardinality, 2)};
+    return {pct(r.global.unsolved), num(r.global.mean_cardinality, 2),
+            pct(r.global.problems_unsolved), num(r.global.problems_mean_cardinality, 2)};
 }
 
 const std::vector<std::string> kImportance{"operations", "removable", "pbs. on vertices",
                                            "pbs. on edges", "other pbs."};
-const std::vector<std::string> kVertex{"problems", "simple path", "extended path", "exact",
-                                       "non resolved", "average card."};
-const std::vector<std::string> kEdge{"problems", "half adjacency", "whole adjacency", "exact",
-                                     "non resolved", "average card."};
+const std::vector<std::string> kVertex{"problems", "simple path",  "extended path",
+                                       "exact",    "non resolved", "average card."};
+const std::vector<std::string> kEdge{"problems", "half adjacency", "whole adjacency",
+                                     "exact",    "non resolved",   "average card."};
 const std::vector<std::string> kOther{"problems", "resolved", "non resolved", "average card."};
 const std::vector<std::string> kGlobal{"non solved", "average card.", "pbs. non solved",
                                        "pbs. average card."};
@@ -241,11 +250,11 @@ std::vector<std::string> join(std::vector<std::string> a, const std::vector<std:
 
 void print_context(std::ostream& out, const Report& r) {
     char buf[256];
-    std::snprintf(buf, sizeof buf,
-                  "  %zu steps, %zu tets removed, max penalty force %.3g; %zu operations unresolved "
-                  "at first attempt, %zu retries, %zu of those targets solved then\n",
-                  r.steps, r.removed_tets, r.max_force, r.first_unresolved, r.retries,
-                  r.retries_resolved);
+    std::snprintf(
+        buf, sizeof buf,
+        "  %zu steps, %zu tets removed, max penalty force %.3g; %zu operations unresolved "
+        "at first attempt, %zu retries, %zu of those targets solved then\n",
+        r.steps, r.removed_tets, r.max_force, r.first_unresolved, r.retries, r.retries_resolved);
     out << buf;
     out << "  step time: p50 " << num(r.step_time_us.p50) << " us, p99 " << num(r.step_time_us.p99)
         << " us, max " << num(r.step_time_us.max) << " us; manifold after every step: "
@@ -296,35 +305,43 @@ void print_paper_comparison(std::ostream& out, std::span<const std::vector<Repor
         }
         t.print(out);
     };
-    section("Importance of the algorithm", kImportance,
-            [](const PaperRow& p) {
-                return std::vector<std::string>{count(static_cast<std::size_t>(p.operations)),
-                                                pct(p.removable), pct(p.vertex_problems),
-                                                pct(p.edge_problems), "-"};
-            },
-            importance_cells);
-    section("Algorithm on the vertices", kVertex,
-            [](const PaperRow& p) {
-                return std::vector<std::string>{"-", pct(p.simple_path), pct(p.extended_path), "-",
-                                                pct(p.vertex_unresolved), num(p.vertex_cardinality)};
-            },
-            vertex_cells);
-    section("Algorithm on the edges", kEdge,
-            [](const PaperRow& p) {
-                return std::vector<std::string>{"-", pct(p.half_adjacency), pct(p.whole_adjacency),
-                                                "-", pct(p.edge_unresolved), num(p.edge_cardinality)};
-            },
-            edge_cells);
-    section("Other problems (no surface face; not in the paper)", kOther,
-            [](const PaperRow&) { return std::vector<std::string>{"-", "-", "-", "-"}; },
-            other_cells);
-    section("Global figures (general, then problems only)", kGlobal,
-            [](const PaperRow& p) {
-                return std::vector<std::string>{pct(p.unsolved), num(p.mean_cardinality, 2),
-                                                pct(p.problems_unsolved),
-                                                num(p.problems_mean_cardinality, 2)};
-            },
-            global_cells);
+    section(
+        "Importance of the algorithm", kImportance,
+        [](const PaperRow& p) {
+            return std::vector<std::string>{count(static_cast<std::size_t>(p.operations)),
+                                            pct(p.removable), pct(p.vertex_problems),
+                                            pct(p.edge_problems), "-"};
+        },
+        importance_cells);
+    section(
+        "Algorithm on the vertices", kVertex,
+        [](const PaperRow& p) {
+            return std::vector<std::string>{
+                "-", pct(p.simple_path),       pct(p.extended_path),
+                "-", pct(p.vertex_unresolved), num(p.vertex_cardinality)};
+        },
+        vertex_cells);
+    section(
+        "Algorithm on the edges", kEdge,
+        [](const PaperRow& p) {
+            return std::vector<std::string>{"-", pct(p.half_adjacency),  pct(p.whole_adjacency),
+                                            "-", pct(p.edge_unresolved), num(p.edge_cardinality)};
+        },
+        edge_cells);
+    section(
+        "Other problems (no surface face; not in the paper)", kOther,
+        [](const PaperRow&) {
+            return std::vector<std::string>{"-", "-", "-", "-"};
+        },
+        other_cells);
+    section(
+        "Global figures (general, then problems only)", kGlobal,
+        [](const PaperRow& p) {
+            return std::vector<std::string>{pct(p.unsolved), num(p.mean_cardinality, 2),
+                                            pct(p.problems_unsolved),
+                                            num(p.problems_mean_cardinality, 2)};
+        },
+        global_cells);
     out << "\nRuns\n";
     for (const auto& per_mesh : ours)
         for (const Report& r : per_mesh) {

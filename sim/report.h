@@ -62,12 +62,14 @@ struct Report {
     } step_time_us;
     std::optional<bool> manifold_after_every_step;
     // Context, printed but not part of the paper's tables.
-    std::size_t steps = 0, removed_tets = 0, first_unresolved = 0, retries = 0, retries_resolved = 0;
+    std::size_t steps = 0, removed_tets = 0, first_unresolved = 0, retries = 0,
+                retries_resolved = 0;
     double max_force = 0;
 };
 
 //! \brief The tables of one run.
-[[nodiscard]] Report make_report(const RunLog& log, const std::string& name, const std::string& solver);
+[[nodiscard]] Report make_report(const RunLog& log, const std::string& name,
+                                 const std::string& solver);
 
 //! \brief The JSON object of one report: `operations`, `importance`, `vertex`, `edge`, `other`,
 //! `global`, `step_time_us`, `manifold_after_every_step`; with `name` and `solver` first when
@@ -80,8 +82,7 @@ struct Report {
 void print_report(std::ostream& out, const Report& report);
 //! \brief Our tables beside the paper's: for each of the paper's meshes, the paper's row and
 //! ours for each solver. `ours[i]` holds the reports of paper mesh i (any number of solvers).
-void print_paper_comparison(std::ostream& out,
-                            std::span<const std::vector<Report>> ours);
+void print_paper_comparison(std::ostream& out, std::span<const std::vector<Report>> ours);
 //! \brief The definitions above, for people (printed under the tables).
 void print_definitions(std::ostream& out);
 

@@ -85,7 +85,8 @@ TEST(Report, JsonHasTheIssuesKeys) {
         EXPECT_TRUE(j["vertex"][k].is_number()) << k;
     for (const char* k : {"half_adjacency", "whole_adjacency", "unresolved", "mean_cardinality"})
         EXPECT_TRUE(j["edge"][k].is_number()) << k;
-    for (const char* k : {"unsolved", "mean_cardinality", "problems_unsolved", "problems_mean_cardinality"})
+    for (const char* k :
+         {"unsolved", "mean_cardinality", "problems_unsolved", "problems_mean_cardinality"})
         EXPECT_TRUE(j["global"][k].is_number()) << k;
     for (const char* k : {"p50", "p99", "max"}) EXPECT_TRUE(j["step_time_us"][k].is_number()) << k;
     EXPECT_EQ(j["manifold_after_every_step"], true);

@@ -43,7 +43,7 @@ const char* to_string(SolverMode mode) { return mode == SolverMode::paper ? "pap
 
 MeshData load_input(const RunSpec& spec) {
     MeshData data;
-    const std::string name = spec.mesh_data          ? input_name(spec)
+    const std::string name = spec.mesh_data           ? input_name(spec)
                              : spec.mesh_file.empty() ? "shape " + spec.shape
                                                       : spec.mesh_file;
     if (spec.mesh_data) {
@@ -67,23 +67,26 @@ MeshData load_input(const RunSpec& spec) {
             throw InputError("generating " + spec.shape + " failed: " + e.what(), kExitInternal);
         }
     }
-    if (data.tets.empty()) throw InputError(name + ": the mesh has no tetrahedron", kExitInvalidMesh);
+    if (data.tets.empty())
+        throw InputError(name + ": the mesh has no tetrahedron", kExitInvalidMesh);
     const ConformalReport combinatorial = check_conformal_combinatorial(data);
     if (!combinatorial.ok())
-        throw InputError(name + ": not a conformal mesh:\n" + first_lines(combinatorial.summary(), 8),
-                         kExitInvalidMesh);
+        throw InputError(
+            name + ": not a conformal mesh:\n" + first_lines(combinatorial.summary(), 8),
+            kExitInvalidMesh);
     const ManifoldReport manifold = check_manifold(data);
     if (!manifold.ok())
-        throw InputError(name + ": not a manifold mesh (" + std::to_string(manifold.vertices.size()) +
-                             " vertex and " + std::to_string(manifold.edges.size()) +
+        throw InputError(name + ": not a manifold mesh (" +
+                             std::to_string(manifold.vertices.size()) + " vertex and " +
+                             std::to_string(manifold.edges.size()) +
                              " edge problems); the simulator needs a manifold mesh:\n" +
                              first_lines(manifold.summary(), 8),
                          kExitInvalidMesh);
     const GeometryReport geometry = check_geometry(data);
     if (!geometry.ok())
-        throw InputError(name + ": not a conformal mesh (geometry):\n" +
-                             first_lines(geometry.summary(), 8),
-                         kExitInvalidMesh);
+        throw InputError(
+            name + ": not a conformal mesh (geometry):\n" + first_lines(geometry.summary(), 8),
+            kExitInvalidMesh);
     return data;
 }
 
@@ -156,7 +159,8 @@ RunSpec default_scenario() {
 }
 
 RunSpec paper_scenario(std::size_t mesh, SolverMode solver, std::uint64_t seed) {
-    static const char* const kShapes[] = {"cylinder", "sheet", "liver3970", "liver8454", "liver9933"};
+    static const char* const kShapes[] = {"cylinder", "sheet", "liver3970", "liver8454",
+                                          "liver9933"};
     RunSpec s;
     s.shape = kShapes[mesh];
     s.name = s.shape;

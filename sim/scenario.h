@@ -15,8 +15,8 @@
 #include "core/mesh_data.h"
 #include "core/solver.h"
 #include "core/tet_mesh.h"
-#include "sim/report.h"
 #include "sim/gesture.h"
+#include "sim/report.h"
 #include "sim/scene.h"
 #include "sim/simulator.h"
 
@@ -39,20 +39,20 @@ class InputError : public std::runtime_error {
 };
 
 struct RunSpec {
-    std::string name;              //!< for the report (default: the file or shape name)
+    std::string name;                   //!< for the report (default: the file or shape name)
     std::optional<MeshData> mesh_data;  //!< the mesh itself, when set (checked like a file)
-    std::string mesh_file;         //!< a mesh file, or empty to generate `shape`
-    std::string shape = "liver";   //!< gen/ shape when no file is given
-    std::size_t tets = 0;          //!< gen/ target (0: the shape's default)
-    std::string gesture = "strokes";  //!< a built-in gesture name, or a CSV file
-    std::size_t steps = 0;         //!< 0: kDefaultSteps for built-in gestures, all of a CSV
-    std::uint64_t seed = 1;        //!< the mesh (gen/), the gesture and the noise
-    double radius = 0;             //!< 0: default_radius(); else must be > 0
+    std::string mesh_file;              //!< a mesh file, or empty to generate `shape`
+    std::string shape = "liver";        //!< gen/ shape when no file is given
+    std::size_t tets = 0;               //!< gen/ target (0: the shape's default)
+    std::string gesture = "strokes";    //!< a built-in gesture name, or a CSV file
+    std::size_t steps = 0;              //!< 0: kDefaultSteps for built-in gestures, all of a CSV
+    std::uint64_t seed = 1;             //!< the mesh (gen/), the gesture and the noise
+    double radius = 0;                  //!< 0: default_radius(); else must be > 0
     std::optional<Point3> work_centre;
     std::size_t max_operations = 0;
     SolverMode solver = SolverMode::full;
     bool validate = false;
-    double noise_counts = 0;       //!< encoder noise (ignored for a CSV gesture: replays exactly)
+    double noise_counts = 0;  //!< encoder noise (ignored for a CSV gesture: replays exactly)
     bool record_readings = false;
     bool record_plans = false;
 };

@@ -55,8 +55,8 @@ double default_radius(const TetMesh& mesh) {
         const TetId t(i);
         if (!mesh.alive(t)) continue;
         const auto v = mesh.vertices(t);
-        volumes.push_back(std::abs(signed_volume(mesh.point(v[0]), mesh.point(v[1]),
-                                                 mesh.point(v[2]), mesh.point(v[3]))));
+        volumes.push_back(std::abs(
+            signed_volume(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3]))));
     }
     if (volumes.empty()) throw std::invalid_argument("the mesh has no tetrahedron");
     auto mid = volumes.begin() + static_cast<std::ptrdiff_t>(volumes.size() / 2);

@@ -17,11 +17,11 @@ namespace cautery::sim {
 inline constexpr double kDefaultBallTets = 10.0;
 
 struct Scene {
-    Point3 lo, hi;          //!< bounding box of the alive tets
-    double diagonal = 0;    //!< |hi - lo|
-    Trocar trocar;          //!< above the box: origin = (centre x, centre y, hi.z + diagonal)
-    Point3 work_centre;     //!< where gestures aim (x, y used; z = the box's top)
-    double radius = 0;      //!< cautery radius, mesh units
+    Point3 lo, hi;             //!< bounding box of the alive tets
+    double diagonal = 0;       //!< |hi - lo|
+    Trocar trocar;             //!< above the box: origin = (centre x, centre y, hi.z + diagonal)
+    Point3 work_centre;        //!< where gestures aim (x, y used; z = the box's top)
+    double radius = 0;         //!< cautery radius, mesh units
     double insertion_max = 0;  //!< the device's insertion range: [0, insertion_max]
     //! The surface triangles of the mesh when the scene was made.
     std::vector<std::array<Point3, 3>> surface;

@@ -37,8 +37,9 @@ void check_output(const std::string& flag, const std::string& path) {
     const fs::path parent = fs::path(path).parent_path();
     std::error_code ec;
     if (!parent.empty() && !fs::is_directory(parent, ec))
-        throw InputError(flag + " " + path + ": the directory " + parent.string() + " does not exist",
-                         kExitBadInput);
+        throw InputError(
+            flag + " " + path + ": the directory " + parent.string() + " does not exist",
+            kExitBadInput);
 }
 
 void write_text(const std::string& path, const std::string& text) {
@@ -67,8 +68,9 @@ void check_args(const SimArgs& a) {
         throw InputError("--tets is above the limit of " + std::to_string(gen::kMaxTargetTets),
                          kExitBadInput);
     if (!a.save.empty() && extension(a.save) != ".vtk" && extension(a.save) != ".vtu")
-        throw InputError("--save " + a.save + ": use .vtk or .vtu (they keep the removal step per tet)",
-                         kExitBadInput);
+        throw InputError(
+            "--save " + a.save + ": use .vtk or .vtu (they keep the removal step per tet)",
+            kExitBadInput);
     if (!a.png.empty() && extension(a.png) != ".png")
         throw InputError("--png " + a.png + ": the file name must end in .png", kExitBadInput);
     check_output("--report", a.report);
@@ -77,7 +79,9 @@ void check_args(const SimArgs& a) {
     check_output("--record", a.record);
 }
 
-SolverMode solver_of(const std::string& s) { return s == "paper" ? SolverMode::paper : SolverMode::full; }
+SolverMode solver_of(const std::string& s) {
+    return s == "paper" ? SolverMode::paper : SolverMode::full;
+}
 
 std::string describe(const RunSpec& s, const Scene& scene, const RunResult& r) {
     char buf[512];
@@ -162,7 +166,8 @@ int run_single(const SimArgs& a, std::ostream& out, std::ostream& err) {
         } catch (const std::exception& e) {
             throw InputError(std::string("--save: ") + e.what(), kExitBadInput);
         }
-        out << "wrote " << a.save << " (cell data removed_at: the step that removed each tet, -1 alive)\n";
+        out << "wrote " << a.save
+            << " (cell data removed_at: the step that removed each tet, -1 alive)\n";
     }
     if (!a.frames.empty()) out << "wrote " << frame << " frames to " << a.frames << "\n";
     if (!a.record.empty()) {
@@ -175,14 +180,16 @@ int run_single(const SimArgs& a, std::ostream& out, std::ostream& err) {
     }
     if (!a.png.empty()) {
         try {
-            plot_surface_png(r.mesh, a.png, r.report.name + " after " + spec.gesture + " (cut in red)");
+            plot_surface_png(r.mesh, a.png,
+                             r.report.name + " after " + spec.gesture + " (cut in red)");
         } catch (const std::exception& e) {
             throw InputError(std::string("--png: ") + e.what(), kExitBadInput);
         }
         out << "wrote " << a.png << "\n";
     }
     if (r.log.manifold_after_every_step == false) {
-        err << "cautery sim: internal error: validation failed " << r.log.validation_failure << "\n";
+        err << "cautery sim: internal error: validation failed " << r.log.validation_failure
+            << "\n";
         return kExitInternal;
     }
     return 0;
@@ -192,12 +199,15 @@ int run_paper(const SimArgs& a, std::ostream& out, std::ostream& err) {
     if (!a.mesh.empty() || !a.shape.empty() || !a.gesture.empty() || a.steps > 0 || a.radius ||
         !a.save.empty() || !a.frames.empty() || !a.png.empty() || !a.record.empty() ||
         a.operations > 0 || a.noise > 0)
-        throw InputError("--paper runs the paper's own setup; it takes only --seed, --solver, "
-                         "--report and --validate",
-                         kExitBadInput);
+        throw InputError(
+            "--paper runs the paper's own setup; it takes only --seed, --solver, "
+            "--report and --validate",
+            kExitBadInput);
     std::vector<SolverMode> solvers;
-    if (a.solver.empty()) solvers = {SolverMode::paper, SolverMode::full};
-    else solvers = {solver_of(a.solver)};
+    if (a.solver.empty())
+        solvers = {SolverMode::paper, SolverMode::full};
+    else
+        solvers = {solver_of(a.solver)};
     out << "cautery sim --paper: the paper's five meshes, strokes, the paper's operation counts, "
            "seed "
         << a.seed << "\n"
@@ -211,8 +221,8 @@ int run_paper(const SimArgs& a, std::ostream& out, std::ostream& err) {
             RunSpec spec = paper_scenario(i, mode, a.seed);
             spec.mesh_data = mesh;
             spec.validate = a.validate;
-            Progress progress("sim --paper " + spec.name + " " + to_string(mode), spec.max_operations,
-                              "operations");
+            Progress progress("sim --paper " + spec.name + " " + to_string(mode),
+                              spec.max_operations, "operations");
             RunResult r = run_spec(spec, [&](const Simulator& sim) {
                 progress.update(sim.log().operations.size(), sim.log().operations.size());
             });
@@ -221,8 +231,8 @@ int run_paper(const SimArgs& a, std::ostream& out, std::ostream& err) {
             std::snprintf(buf, sizeof buf,
                           "  %s (%zu tets), solver %s: %zu operations in %zu steps, radius %.4g, "
                           "%.2f s\n",
-                          spec.name.c_str(), r.input.tets.size(), to_string(mode), r.report.operations,
-                          r.log.steps, r.scene.radius, r.seconds);
+                          spec.name.c_str(), r.input.tets.size(), to_string(mode),
+                          r.report.operations, r.log.steps, r.scene.radius, r.seconds);
             out << buf << std::flush;
             if (r.log.manifold_after_every_step == false) {
                 err << "cautery sim: internal error: " << spec.name << ": validation failed "
@@ -245,24 +255,29 @@ int run_paper(const SimArgs& a, std::ostream& out, std::ostream& err) {
 }  // namespace
 
 void add_sim_flags(CLI::App& cmd, SimArgs& a) {
-    auto* mesh = cmd.add_option("--mesh", a.mesh, "Mesh file to carve (.msh .vtk .vtu .mesh .node)");
+    auto* mesh =
+        cmd.add_option("--mesh", a.mesh, "Mesh file to carve (.msh .vtk .vtu .mesh .node)");
     auto* shape = cmd.add_option("--shape", a.shape,
                                  "Generated shape instead: cube, sphere, cylinder, sheet, torus, "
                                  "liver, liver3970, liver8454, liver9933, points");
     mesh->excludes(shape);
-    cmd.add_option("--tets", a.tets, "Tets of the generated shape (default: the shape's)")->needs(shape);
-    cmd.add_option("--gesture", a.gesture,
-                   "sweep, plunge, scrape, strokes (default), random, or a CSV file of timed device "
-                   "states (time,pitch,yaw,insertion,roll,pedal)");
+    cmd.add_option("--tets", a.tets, "Tets of the generated shape (default: the shape's)")
+        ->needs(shape);
+    cmd.add_option(
+        "--gesture", a.gesture,
+        "sweep, plunge, scrape, strokes (default), random, or a CSV file of timed device "
+        "states (time,pitch,yaw,insertion,roll,pedal)");
     cmd.add_option("--steps", a.steps,
                    "Simulation steps at 1 kHz (default 8000; all of a CSV; 30000 for the default "
                    "scenario)");
-    cmd.add_option("--seed", a.seed, "Seed of the generated mesh, the gesture and the noise (default 1)");
+    cmd.add_option("--seed", a.seed,
+                   "Seed of the generated mesh, the gesture and the noise (default 1)");
     cmd.add_option("--radius", a.radius,
                    "Cautery radius in mesh units (default: a ball holding ~10 median tets)");
     cmd.add_option("--report", a.report, "Write the tables as JSON to this file");
     cmd.add_option("--save", a.save, "Write the carved mesh (.vtk/.vtu, removal step per tet)");
-    cmd.add_option("--frames", a.frames, "Write a .vtu frame of the alive tets every N steps into DIR");
+    cmd.add_option("--frames", a.frames,
+                   "Write a .vtu frame of the alive tets every N steps into DIR");
     cmd.add_option("--frame-every", a.frame_every, "Steps between frames (default 100)");
     cmd.add_option("--png", a.png, "Draw the carved surface with gnuplot into this PNG");
     cmd.add_option("--record", a.record,

@@ -19,24 +19,24 @@ namespace cautery::sim {
 
 //! \brief The flags of `cautery sim`, parsed.
 struct SimArgs {
-    std::string mesh;                //!< --mesh FILE
-    std::string shape;               //!< --shape NAME
-    std::size_t tets = 0;            //!< --tets N (with --shape)
-    std::string gesture;             //!< --gesture NAME|FILE (default strokes)
-    std::size_t steps = 0;           //!< --steps N (0: the default)
-    std::uint64_t seed = 1;          //!< --seed S
-    std::optional<double> radius;    //!< --radius R
-    std::string report;              //!< --report FILE.json
-    std::string save;                //!< --save FILE (.vtk/.vtu)
-    std::string frames;              //!< --frames DIR
-    std::size_t frame_every = 100;   //!< --frame-every N
-    std::string png;                 //!< --png FILE
-    std::string record;              //!< --record FILE.csv
-    bool validate = false;           //!< --validate
-    std::string solver;              //!< --solver full|paper (default full; --paper: both)
-    bool paper = false;              //!< --paper
-    double noise = 0;                //!< --noise COUNTS
-    std::size_t operations = 0;      //!< --operations N (stop after N operations)
+    std::string mesh;               //!< --mesh FILE
+    std::string shape;              //!< --shape NAME
+    std::size_t tets = 0;           //!< --tets N (with --shape)
+    std::string gesture;            //!< --gesture NAME|FILE (default strokes)
+    std::size_t steps = 0;          //!< --steps N (0: the default)
+    std::uint64_t seed = 1;         //!< --seed S
+    std::optional<double> radius;   //!< --radius R
+    std::string report;             //!< --report FILE.json
+    std::string save;               //!< --save FILE (.vtk/.vtu)
+    std::string frames;             //!< --frames DIR
+    std::size_t frame_every = 100;  //!< --frame-every N
+    std::string png;                //!< --png FILE
+    std::string record;             //!< --record FILE.csv
+    bool validate = false;          //!< --validate
+    std::string solver;             //!< --solver full|paper (default full; --paper: both)
+    bool paper = false;             //!< --paper
+    double noise = 0;               //!< --noise COUNTS
+    std::size_t operations = 0;     //!< --operations N (stop after N operations)
 };
 
 //! \brief Adds the flags of `cautery sim` to `cmd`, filling `args`.

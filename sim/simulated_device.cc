@@ -11,7 +11,8 @@ SimulatedDevice::SimulatedDevice(Gesture gesture, const DeviceOptions& options)
     if (!(options_.rate_hz > 0)) throw std::invalid_argument("the device rate must be positive");
     if (gesture_.samples.empty()) throw std::invalid_argument("the gesture has no sample");
     // Readings at k / rate for every k with k / rate <= the last sample's time.
-    length_ = static_cast<std::size_t>(std::floor(gesture_.duration() * options_.rate_hz + 1e-6)) + 1;
+    length_ =
+        static_cast<std::size_t>(std::floor(gesture_.duration() * options_.rate_hz + 1e-6)) + 1;
 }
 
 double SimulatedDevice::quantize(double x, double quantum) {
@@ -27,11 +28,12 @@ bool SimulatedDevice::read(DeviceState& out) {
     DeviceState s = gesture_.at(t);
     const DeviceLimits& l = options_.limits;
     auto limit = [](double x, double lo, double hi) { return std::clamp(x, lo, hi); };
-    s.pitch = limit(quantize(limit(s.pitch, -l.pitch, l.pitch), options_.angle_quantum), -l.pitch, l.pitch);
+    s.pitch = limit(quantize(limit(s.pitch, -l.pitch, l.pitch), options_.angle_quantum), -l.pitch,
+                    l.pitch);
     s.yaw = limit(quantize(limit(s.yaw, -l.yaw, l.yaw), options_.angle_quantum), -l.yaw, l.yaw);
-    s.insertion = limit(quantize(limit(s.insertion, l.insertion_min, l.insertion_max),
-                                 options_.insertion_quantum),
-                        l.insertion_min, l.insertion_max);
+    s.insertion = limit(
+        quantize(limit(s.insertion, l.insertion_min, l.insertion_max), options_.insertion_quantum),
+        l.insertion_min, l.insertion_max);
     s.roll = quantize(s.roll, options_.angle_quantum);
     s.time = t;
     out = s;

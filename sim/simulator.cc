@@ -11,8 +11,7 @@
 
 namespace cautery::sim {
 
-Simulator::Simulator(TetMesh& mesh, Device& device, const Trocar& trocar,
-                     const SimOptions& options)
+Simulator::Simulator(TetMesh& mesh, Device& device, const Trocar& trocar, const SimOptions& options)
     : mesh_(mesh),
       device_(device),
       trocar_(trocar),
@@ -24,7 +23,8 @@ Simulator::Simulator(TetMesh& mesh, Device& device, const Trocar& trocar,
     if (options_.validate) {
         log_.manifold_after_every_step = true;
         const ManifoldReport r = check_manifold(mesh_.to_data());
-        if (!r.ok()) fail_validation("before the first step: not manifold:\n" + r.summary());
+        if (!r.ok())
+            fail_validation("before the first step: not manifold:\n" + r.summary());
         else if (const std::string c = conformal_summary(mesh_.to_data()); !c.empty())
             fail_validation("before the first step: not conformal:\n" + c);
     }
@@ -100,7 +100,8 @@ bool Simulator::step() {
         for (const TetHit& hit : index_.within(tip_, options_.radius)) {
             if (options_.max_operations > 0 && log_.operations.size() >= options_.max_operations)
                 break;
-            if (mesh_.alive(hit.tet)) attempt(hit.tet, removed);  // an earlier plan may have taken it
+            if (mesh_.alive(hit.tet))
+                attempt(hit.tet, removed);  // an earlier plan may have taken it
         }
     }
     const Contact contact = tissue_contact(mesh_, index_, tip_, shaft);
@@ -111,7 +112,8 @@ bool Simulator::step() {
     if (!removed.empty()) {
         const std::string broken = check_local_invariants(mesh_, removed);
         if (!broken.empty())
-            throw SimulationError("step " + std::to_string(step_) + ": invariants broken: " + broken);
+            throw SimulationError("step " + std::to_string(step_) +
+                                  ": invariants broken: " + broken);
     }
     const auto t1 = std::chrono::steady_clock::now();
     log_.step_time_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
@@ -144,7 +146,8 @@ void Simulator::validate_step(const std::vector<TetId>& removed) {
             around.tets.push_back(tet);
     }
     const ManifoldReport r = check_manifold_around(around, vertices);
-    if (!r.ok()) fail_validation("after step " + std::to_string(step_) + ": not manifold:\n" + r.summary());
+    if (!r.ok())
+        fail_validation("after step " + std::to_string(step_) + ": not manifold:\n" + r.summary());
 }
 
 void Simulator::fail_validation(const std::string& what) {

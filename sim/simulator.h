@@ -31,17 +31,17 @@ class SimulationError : public std::runtime_error {
 };
 
 struct SimOptions {
-    double radius = 0;                //!< cautery radius, mesh units; must be > 0
-    std::size_t max_steps = 0;        //!< 0: until the device's session ends
-    std::size_t max_operations = 0;   //!< 0: no limit; else stop once this many are counted
+    double radius = 0;               //!< cautery radius, mesh units; must be > 0
+    std::size_t max_steps = 0;       //!< 0: until the device's session ends
+    std::size_t max_operations = 0;  //!< 0: no limit; else stop once this many are counted
     SolverOptions solver;
     //! Run the independent validator (core/manifold_validator.h) after every step that removed
     //! something, the full check at the start and the end, and geom's conformality check at
     //! the start and the end.
     bool validate = false;
-    double stiffness = 1.0;           //!< penalty force per mesh unit of depth
-    bool record_readings = false;     //!< keep every device reading (to write a gesture CSV)
-    bool record_plans = false;        //!< keep every applied plan with the tip (for tests)
+    double stiffness = 1.0;        //!< penalty force per mesh unit of depth
+    bool record_readings = false;  //!< keep every device reading (to write a gesture CSV)
+    bool record_plans = false;     //!< keep every applied plan with the tip (for tests)
 };
 
 //! \brief One counted operation: an attempt at removing a given target tet. A target left
@@ -68,7 +68,7 @@ struct AppliedPlan {
 
 struct RunLog {
     std::vector<Operation> operations;
-    std::size_t steps = 0;             //!< steps run
+    std::size_t steps = 0;  //!< steps run
     std::size_t removed_tets = 0;
     std::size_t first_unresolved = 0;  //!< operations left unresolved by their first attempt
     std::size_t retries = 0;           //!< attempts at targets already counted as unresolved
@@ -77,9 +77,9 @@ struct RunLog {
     double max_force = 0;
     //! nullopt without validation; else whether every check passed.
     std::optional<bool> manifold_after_every_step;
-    std::string validation_failure;    //!< the first failed check, when there was one
-    std::vector<DeviceState> readings; //!< when record_readings
-    std::vector<AppliedPlan> plans;    //!< when record_plans
+    std::string validation_failure;     //!< the first failed check, when there was one
+    std::vector<DeviceState> readings;  //!< when record_readings
+    std::vector<AppliedPlan> plans;     //!< when record_plans
 };
 
 //! \brief Runs the loop on `mesh` (which it carves) with readings from `device`.

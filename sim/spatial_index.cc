@@ -32,7 +32,8 @@ using BaseTraits = CGAL::Search_traits_3<Kernel>;
 using Traits = CGAL::Search_traits_adapter<std::uint32_t, CentroidMap, BaseTraits>;
 using Tree = CGAL::Kd_tree<Traits>;
 using Sphere = CGAL::Fuzzy_sphere<Traits>;
-using Distance = CGAL::Distance_adapter<std::uint32_t, CentroidMap, CGAL::Euclidean_distance<BaseTraits>>;
+using Distance =
+    CGAL::Distance_adapter<std::uint32_t, CentroidMap, CGAL::Euclidean_distance<BaseTraits>>;
 using Incremental = CGAL::Orthogonal_incremental_neighbor_search<Traits, Distance>;
 
 }  // namespace
@@ -81,7 +82,8 @@ void SpatialIndex::rebuild() {
 void SpatialIndex::maybe_rebuild() {
     // Removal only: the tets of the tree that died are alive_at_build - alive now.
     const std::size_t alive = mesh_.num_alive_tets();
-    if (alive < impl_->alive_at_build && 2 * (impl_->alive_at_build - alive) > impl_->alive_at_build)
+    if (alive < impl_->alive_at_build &&
+        2 * (impl_->alive_at_build - alive) > impl_->alive_at_build)
         rebuild();
 }
 

@@ -50,7 +50,8 @@ TEST(SpatialIndex, MatchesBruteForceWhileTetsDie) {
             const auto all = brute_within(mesh, p, 100);
             ASSERT_FALSE(all.empty());
             ASSERT_TRUE(n.tet.valid());
-            EXPECT_NEAR(n.distance, std::sqrt(squared_distance(centroid(mesh, all.front()), p)), 1e-12);
+            EXPECT_NEAR(n.distance, std::sqrt(squared_distance(centroid(mesh, all.front()), p)),
+                        1e-12);
         }
         // Kill a tenth of what is alive (the index need not stay manifold-relevant here).
         for (std::uint32_t i = 0; i < mesh.num_tets(); ++i)
@@ -93,7 +94,8 @@ TEST(TissueContact, DepthIsTheShaftLengthBelowTheSurface) {
     EXPECT_NEAR(f.x, -2.0, 1e-9);  // pushes back up the shaft, stiffness * depth
     EXPECT_NEAR(f.z, 2.0, 1e-9);
     // Carve the cell under the tip: the tip is then in the cavity, outside the tissue.
-    for (int k = 0; k < 6; ++k) mesh.remove(TetId(testkit::grid_cell_first_tet(4, 4, 1, 2, 2) + k), 0);
+    for (int k = 0; k < 6; ++k)
+        mesh.remove(TetId(testkit::grid_cell_first_tet(4, 4, 1, 2, 2) + k), 0);
     const Contact cavity = tissue_contact(mesh, index, {1.3, 2.1, 2.25}, down);
     EXPECT_FALSE(cavity.tet.valid());
 }

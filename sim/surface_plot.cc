@@ -35,8 +35,8 @@ std::string quoted(const std::string& s) {
 int run_gnuplot(const std::string& script_path) {
     const char* argv[] = {"gnuplot", script_path.c_str(), nullptr};
     pid_t pid = 0;
-    const int rc = posix_spawnp(&pid, "gnuplot", nullptr, nullptr, const_cast<char* const*>(argv),
-                                environ);
+    const int rc =
+        posix_spawnp(&pid, "gnuplot", nullptr, nullptr, const_cast<char* const*>(argv), environ);
     if (rc != 0) return -rc;
     int status = 0;
     while (waitpid(pid, &status, 0) < 0)
@@ -62,7 +62,8 @@ void plot_surface_png(const TetMesh& mesh, const std::string& png_path, const st
             // lighting shades every face the same way round.
             std::array<Point3, 3> tri;
             for (int k = 0; k < 3; ++k) tri[k] = mesh.point(mesh.vertex(t, kFaceVertices[f][k]));
-            if (dot(cross(tri[1] - tri[0], tri[2] - tri[0]), mesh.point(mesh.vertex(t, f)) - tri[0]) > 0)
+            if (dot(cross(tri[1] - tri[0], tri[2] - tri[0]),
+                    mesh.point(mesh.vertex(t, f)) - tri[0]) > 0)
                 std::swap(tri[1], tri[2]);
             for (const Point3& p : tri) {
                 append(out, p.x);
@@ -82,7 +83,8 @@ void plot_surface_png(const TetMesh& mesh, const std::string& png_path, const st
     const fs::path dir = fs::temp_directory_path(ec) /
                          ("cautery-plot-" + std::to_string(static_cast<long>(::getpid())));
     fs::create_directories(dir, ec);
-    if (ec) throw std::runtime_error(png_path + ": cannot make a temporary directory: " + ec.message());
+    if (ec)
+        throw std::runtime_error(png_path + ": cannot make a temporary directory: " + ec.message());
     const fs::path data = dir / "surface.dat", script = dir / "plot.gp";
     {
         std::ofstream d(data);
@@ -98,16 +100,21 @@ void plot_surface_png(const TetMesh& mesh, const std::string& png_path, const st
           << "splot " << quoted(data.string())
           << " index 0 with polygons fs solid 1.0 fc rgb '#c8c0b8'";
         if (n_cut > 0)
-            g << ", " << quoted(data.string()) << " index 1 with polygons fs solid 1.0 fc rgb '#e02818'";
+            g << ", " << quoted(data.string())
+              << " index 1 with polygons fs solid 1.0 fc rgb '#e02818'";
         g << "\n";
-        if (!d || !g) throw std::runtime_error(png_path + ": cannot write the gnuplot input in " + dir.string());
+        if (!d || !g)
+            throw std::runtime_error(png_path + ": cannot write the gnuplot input in " +
+                                     dir.string());
     }
     const int rc = run_gnuplot(script.string());
     fs::remove_all(dir, ec);
     if (rc < 0)
         throw std::runtime_error(png_path + ": cannot run gnuplot (" + std::strerror(-rc) +
                                  "); install it (Debian: gnuplot-nox)");
-    if (rc != 0) throw std::runtime_error(png_path + ": gnuplot failed (exit status " + std::to_string(rc) + ")");
+    if (rc != 0)
+        throw std::runtime_error(png_path + ": gnuplot failed (exit status " + std::to_string(rc) +
+                                 ")");
     if (!fs::exists(png_path, ec)) throw std::runtime_error(png_path + ": gnuplot wrote no file");
 }
 

@@ -36,9 +36,9 @@ Exit exit_of(const TetMesh& mesh, TetId t, const Point3& q, const Point3& dir) {
 }
 
 struct WalkEnd {
-    TetId tet = kNoTet;   //!< the tet where the walk stopped (inside), or the last one left
+    TetId tet = kNoTet;  //!< the tet where the walk stopped (inside), or the last one left
     double travelled = 0;
-    bool left = false;    //!< the walk left the tissue before `length`
+    bool left = false;  //!< the walk left the tissue before `length`
 };
 
 //! Walks from q (inside alive tet t) along dir for `length`, or until it leaves the tissue.

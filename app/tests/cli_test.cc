@@ -87,14 +87,17 @@ Outcome cautery(const std::vector<std::string>& args) {
     if (status != -1 && WIFEXITED(status))
         r.code = WEXITSTATUS(status);
     else
-        ADD_FAILURE() << "cautery did not exit normally (status " << status << "): " << cmd << "\n" << r.err;
+        ADD_FAILURE() << "cautery did not exit normally (status " << status << "): " << cmd << "\n"
+                      << r.err;
     // A sanitizer report is a failure whatever the exit code says.
     EXPECT_EQ(r.err.find("Sanitizer"), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find("runtime error:"), std::string::npos) << r.err;
     return r;
 }
 
-bool contains(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
+bool contains(const std::string& text, const std::string& what) {
+    return text.find(what) != std::string::npos;
+}
 
 //! "  vertex V: ", how check starts the line of a bad vertex.
 std::string vertex_line(std::uint32_t v) {
@@ -189,7 +192,8 @@ TEST_P(CliReferenceMesh, CheckGivesTheDocumentedVerdict) {
     const Reference& ref = GetParam();
     const Outcome r = cautery({"check", kMeshes + ref.file});
     EXPECT_EQ(r.code, ref.manifold ? 0 : 1) << r.out << r.err;
-    EXPECT_TRUE(contains(r.out, ref.manifold ? "verdict: valid" : "verdict: not manifold")) << r.out;
+    EXPECT_TRUE(contains(r.out, ref.manifold ? "verdict: valid" : "verdict: not manifold"))
+        << r.out;
     EXPECT_TRUE(contains(r.out, std::to_string(ref.vertices) + " vertices")) << r.out;
 }
 
@@ -263,8 +267,13 @@ TEST(CliCheck, TextIsCappedButJsonListsEveryProblem) {
     for (int k = 0; k < 25; ++k) {
         const double x = 10.0 * k;
         const auto base = static_cast<std::uint32_t>(d.points.size());
-        d.points.insert(d.points.end(), {{x, 0, 0}, {x + 1, 0, 0}, {x, 1, 0}, {x, 0, 1},
-                                         {x - 1, 0, 0}, {x, -1, 0}, {x, 0, -1}});
+        d.points.insert(d.points.end(), {{x, 0, 0},
+                                         {x + 1, 0, 0},
+                                         {x, 1, 0},
+                                         {x, 0, 1},
+                                         {x - 1, 0, 0},
+                                         {x, -1, 0},
+                                         {x, 0, -1}});
         d.tets.push_back({base, base + 1, base + 2, base + 3});
         d.tets.push_back({base, base + 4, base + 5, base + 6});
     }
@@ -311,8 +320,9 @@ TEST(CliCheck, MissingFileIsUnreadable) {
 
 TEST(CliCheck, GarbageIsUnreadableWithFileAndLine) {
     const fs::path file = scratch() / "garbage.msh";
-    std::ofstream(file) << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n3\n1 0 0 0\n2 zero 0 0\n3 0 1 0\n"
-                           "$EndNodes\n$Elements\n0\n$EndElements\n";
+    std::ofstream(file)
+        << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n3\n1 0 0 0\n2 zero 0 0\n3 0 1 0\n"
+           "$EndNodes\n$Elements\n0\n$EndElements\n";
     const Outcome r = cautery({"check", file.string()});
     EXPECT_EQ(r.code, 2);
     EXPECT_TRUE(contains(r.err, file.string() + ":7: ")) << r.err;  // the bad node is on line 7
@@ -358,7 +368,8 @@ class CliGenShape : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(CliGenShape, RoundTripIsValid) {
     const fs::path file = scratch() / (std::string(GetParam()) + ".vtu");
-    const Outcome g = cautery({"gen", GetParam(), "--tets", "400", "--seed", "7", "-o", file.string()});
+    const Outcome g =
+        cautery({"gen", GetParam(), "--tets", "400", "--seed", "7", "-o", file.string()});
     ASSERT_EQ(g.code, 0) << g.out << g.err;
     EXPECT_TRUE(contains(g.out, "seed 7")) << g.out;
     ASSERT_TRUE(fs::exists(file));
@@ -371,13 +382,17 @@ TEST_P(CliGenShape, RoundTripIsValid) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, CliGenShape,
-                         ::testing::Values("cube", "sphere", "cylinder", "sheet", "torus", "liver", "points"),
+                         ::testing::Values("cube", "sphere", "cylinder", "sheet", "torus", "liver",
+                                           "points"),
                          [](const auto& info) { return std::string(info.param); });
 
 TEST(CliGen, SameSeedSameFile) {
     const fs::path dir = scratch();
     for (const char* name : {"a.msh", "b.msh"})
-        ASSERT_EQ(cautery({"gen", "torus", "--tets", "600", "--seed", "42", "-o", (dir / name).string()}).code, 0);
+        ASSERT_EQ(
+            cautery({"gen", "torus", "--tets", "600", "--seed", "42", "-o", (dir / name).string()})
+                .code,
+            0);
     EXPECT_EQ(slurp(dir / "a.msh"), slurp(dir / "b.msh"));
 }
 
@@ -400,7 +415,8 @@ TEST(CliGen, BadArgumentsExitTwo) {
     EXPECT_TRUE(contains(ext.err, "x.stl")) << ext.err;
     EXPECT_EQ(cautery({"gen", "cube"}).code, 2);  // no -o
     EXPECT_EQ(cautery({"gen", "cube", "--tets", "many", "-o", (dir / "x.vtu").string()}).code, 2);
-    EXPECT_EQ(cautery({"gen", "cube", "--tets", "100000000000", "-o", (dir / "x.vtu").string()}).code, 2);
+    EXPECT_EQ(
+        cautery({"gen", "cube", "--tets", "100000000000", "-o", (dir / "x.vtu").string()}).code, 2);
     EXPECT_EQ(cautery({"gen", "cube", "-o", (dir / "no" / "such" / "dir.vtu").string()}).code, 2);
     EXPECT_FALSE(fs::exists(dir / "x.vtu"));
 }
@@ -429,7 +445,8 @@ TEST(CliRemove, PlansAreAppliedAndTheOutputIsValid) {
         EXPECT_EQ(p.at("step").get<std::int32_t>(), static_cast<std::int32_t>(i));
         const std::string status = p.at("status").get<std::string>();
         if (status == "already_removed") {
-            EXPECT_TRUE(expected_step.count(target)) << "target " << target << " was not removed before";
+            EXPECT_TRUE(expected_step.count(target))
+                << "target " << target << " was not removed before";
             continue;
         }
         ASSERT_EQ(status, "removed") << p.dump();
@@ -445,7 +462,8 @@ TEST(CliRemove, PlansAreAppliedAndTheOutputIsValid) {
     }
     for (std::uint32_t t = 0; t < 596; ++t) {
         const auto it = expected_step.find(t);
-        EXPECT_EQ(carved.mesh.removed_at[t], it == expected_step.end() ? -1 : it->second) << "tet " << t;
+        EXPECT_EQ(carved.mesh.removed_at[t], it == expected_step.end() ? -1 : it->second)
+            << "tet " << t;
     }
     EXPECT_EQ(j.at("alive_tets").get<std::size_t>(), 596 - expected_step.size());
     expect_valid_mesh_file(out.string());
@@ -456,7 +474,8 @@ TEST(CliRemove, TextShowsEachPlan) {
     const Outcome r = cautery({"remove", kMeshes + "liver.msh", "--tet", "3,3", "--tet", "100"});
     ASSERT_EQ(r.code, 0) << r.out << r.err;
     EXPECT_EQ(lines_starting(r.out, "target 3 (step 0): removed ").size(), 1u) << r.out;
-    EXPECT_EQ(lines_starting(r.out, "target 3 (step 1): already removed at step 0").size(), 1u) << r.out;
+    EXPECT_EQ(lines_starting(r.out, "target 3 (step 1): already removed at step 0").size(), 1u)
+        << r.out;
     EXPECT_EQ(lines_starting(r.out, "target 100 (step 2): ").size(), 1u) << r.out;
     EXPECT_EQ(lines_starting(r.out, "  classification: ").size(), 2u) << r.out;
     EXPECT_EQ(lines_starting(r.out, "  strategy: ").size(), 2u) << r.out;
@@ -464,7 +483,8 @@ TEST(CliRemove, TextShowsEachPlan) {
 
 TEST(CliRemove, AliveOnlyFormatsGetTheAliveTets) {
     const fs::path out = scratch() / "carved.msh";
-    const Outcome r = cautery({"remove", kMeshes + "liver.msh", "--tet", "0,7,42", "--json", "-o", out.string()});
+    const Outcome r =
+        cautery({"remove", kMeshes + "liver.msh", "--tet", "0,7,42", "--json", "-o", out.string()});
     ASSERT_EQ(r.code, 0) << r.err;
     const json j = parse_json(r.out);
     const ReadResult carved = read_mesh(out.string());
@@ -478,8 +498,9 @@ TEST(CliRemove, EverySolverAndCriterionKeepsTheMeshValid) {
     for (const char* solver : {"paper", "full"})
         for (const char* criterion : {"cardinality", "volume"}) {
             const fs::path out = dir / (std::string(solver) + "-" + criterion + ".vtk");
-            const Outcome r = cautery({"remove", kMeshes + "cylinder.msh", "--tet", "1,50,200,1000,2000", "--solver",
-                                   solver, "--criterion", criterion, "--json", "-o", out.string()});
+            const Outcome r = cautery({"remove", kMeshes + "cylinder.msh", "--tet",
+                                       "1,50,200,1000,2000", "--solver", solver, "--criterion",
+                                       criterion, "--json", "-o", out.string()});
             ASSERT_TRUE(r.code == 0 || r.code == 3) << solver << " " << criterion << "\n" << r.err;
             const json j = parse_json(r.out);
             EXPECT_EQ(j.at("solver").at("mode").get<std::string>(), solver);
@@ -503,8 +524,8 @@ TEST(CliRemove, UnresolvedTargetExitsThreeAndKeepsTheRest) {
     const fs::path out = dir / "out.vtu";
     write_mesh(in.string(), d);
 
-    const Outcome r = cautery({"remove", in.string(), "--tet", "70", "--tet", "0", "--tet", "71", "--json", "-o",
-                           out.string()});
+    const Outcome r = cautery({"remove", in.string(), "--tet", "70", "--tet", "0", "--tet", "71",
+                               "--json", "-o", out.string()});
     EXPECT_EQ(r.code, 3) << r.out << r.err;
     const json j = parse_json(r.out);
     ASSERT_EQ(j.at("plans").size(), 3u);
@@ -530,13 +551,15 @@ TEST(CliRemove, UnresolvedTargetExitsThreeAndKeepsTheRest) {
 
 TEST(CliRemove, RefusesANonManifoldMesh) {
     const fs::path out = scratch() / "out.vtu";
-    const Outcome r = cautery({"remove", kMeshes + "6_tetra_bad.msh", "--tet", "0", "-o", out.string()});
+    const Outcome r =
+        cautery({"remove", kMeshes + "6_tetra_bad.msh", "--tet", "0", "-o", out.string()});
     EXPECT_EQ(r.code, 1);
     EXPECT_TRUE(contains(r.err, "not manifold")) << r.err;
     EXPECT_TRUE(contains(r.err, "vertex 10: ")) << r.err;
     EXPECT_FALSE(fs::exists(out));
 
-    const Outcome arm = cautery({"remove", kMeshes + "Armadillo_Tetra_4406.vtu", "--tet", "0", "--json"});
+    const Outcome arm =
+        cautery({"remove", kMeshes + "Armadillo_Tetra_4406.vtu", "--tet", "0", "--json"});
     EXPECT_EQ(arm.code, 1);
     const json j = parse_json(arm.out);
     EXPECT_EQ(j.at("refused"), true);
@@ -546,7 +569,8 @@ TEST(CliRemove, RefusesANonManifoldMesh) {
 TEST(CliRemove, OutOfRangeIdExitsTwoAndWritesNothing) {
     const fs::path out = scratch() / "out.vtu";
     for (const char* id : {"596", "-1", "4000000000"}) {
-        const Outcome r = cautery({"remove", kMeshes + "liver.msh", "--tet", "1", "--tet", id, "-o", out.string()});
+        const Outcome r = cautery(
+            {"remove", kMeshes + "liver.msh", "--tet", "1", "--tet", id, "-o", out.string()});
         EXPECT_EQ(r.code, 2) << id << "\n" << r.out << r.err;
         EXPECT_TRUE(contains(r.err, "out of range")) << r.err;
         EXPECT_FALSE(fs::exists(out)) << id;
@@ -562,10 +586,14 @@ TEST(CliRemove, BadInputsExitTwo) {
     const Outcome g = cautery({"remove", garbage.string(), "--tet", "0"});
     EXPECT_EQ(g.code, 2);
     EXPECT_TRUE(contains(g.err, garbage.string() + ":")) << g.err;
-    EXPECT_EQ(cautery({"remove", kMeshes + "liver.msh"}).code, 2);                          // no --tet
-    EXPECT_EQ(cautery({"remove", kMeshes + "liver.msh", "--tet", "x"}).code, 2);            // not a number
-    EXPECT_EQ(cautery({"remove", kMeshes + "liver.msh", "--tet", "1", "--solver", "magic"}).code, 2);
-    EXPECT_EQ(cautery({"remove", kMeshes + "liver.msh", "--tet", "1", "-o", (dir / "o.stl").string()}).code, 2);
+    EXPECT_EQ(cautery({"remove", kMeshes + "liver.msh"}).code, 2);                // no --tet
+    EXPECT_EQ(cautery({"remove", kMeshes + "liver.msh", "--tet", "x"}).code, 2);  // not a number
+    EXPECT_EQ(cautery({"remove", kMeshes + "liver.msh", "--tet", "1", "--solver", "magic"}).code,
+              2);
+    EXPECT_EQ(
+        cautery({"remove", kMeshes + "liver.msh", "--tet", "1", "-o", (dir / "o.stl").string()})
+            .code,
+        2);
     EXPECT_FALSE(fs::exists(dir / "o.stl"));
 }
 

@@ -34,7 +34,8 @@ std::string with_count(const std::string& text, const std::string& count) {
         std::size_t end = text.find('\n', start);
         if (end == std::string::npos) end = text.size();
         const std::string line = text.substr(start, end - start);
-        const bool number = !line.empty() && line.find_first_not_of("0123456789\r") == std::string::npos;
+        const bool number =
+            !line.empty() && line.find_first_not_of("0123456789\r") == std::string::npos;
         if (number) return text.substr(0, start) + count + text.substr(end);
         start = end + 1;
     }
@@ -49,7 +50,8 @@ std::string without_middle_line(const std::string& text) {
 }
 
 // Seeds and their variants for one target; small files only get variants.
-void add(std::map<std::string, std::string>& seeds, const std::string& name, const std::string& text) {
+void add(std::map<std::string, std::string>& seeds, const std::string& name,
+         const std::string& text) {
     seeds[name] = text;
     if (text.size() > 40000) return;
     seeds[name + ".cut-third"] = text.substr(0, text.size() / 3);
@@ -111,7 +113,8 @@ int main(int argc, char** argv) {
             const TetgenText tg = to_tetgen(m);
             add(targets["read_tetgen"], n + ".to_tetgen", tg.node + std::string(1, '\0') + tg.ele);
             m.removed_at.assign(m.tets.size(), -1);
-            for (std::size_t t = 0; t < m.tets.size(); t += 3) m.removed_at[t] = static_cast<std::int32_t>(t);
+            for (std::size_t t = 0; t < m.tets.size(); t += 3)
+                m.removed_at[t] = static_cast<std::int32_t>(t);
             for (const bool binary : {false, true}) {
                 const std::string b = binary ? ".binary" : ".ascii";
                 add(targets["read_vtk"], n + ".to_vtk" + b, to_vtk(m, binary));

@@ -25,11 +25,13 @@ int main(int argc, char** argv) {
             const MeshData mesh = fuzz::generate_family_mesh(key);
             write_mesh(path, mesh);
             // Read it back: the file must give exactly the generated mesh.
-            if (read_mesh(path).mesh.tets != mesh.tets || read_mesh(path).mesh.points != mesh.points) {
+            if (read_mesh(path).mesh.tets != mesh.tets ||
+                read_mesh(path).mesh.points != mesh.points) {
                 std::fprintf(stderr, "%s: does not read back to the same mesh\n", path.c_str());
                 return 1;
             }
-            std::printf("%s: %zu points, %zu tets\n", path.c_str(), mesh.points.size(), mesh.tets.size());
+            std::printf("%s: %zu points, %zu tets\n", path.c_str(), mesh.points.size(),
+                        mesh.tets.size());
             ++written;
         } catch (const std::exception& e) {
             std::fprintf(stderr, "%s: %s\n", path.c_str(), e.what());

@@ -36,10 +36,12 @@ int main(int argc, char** argv) {
     const cautery::MeshData mesh = cautery::gen::generate(shape, target, seed);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double cpu = cpu_seconds() - c0;
-    std::printf("%s target %zu seed %llu: %zu tets, %zu points; wall %.3f s (%.0f tets/s), cpu %.3f s (%.0f tets/s)\n",
-                shape.c_str(), target, static_cast<unsigned long long>(seed), mesh.tets.size(),
-                mesh.points.size(), s, static_cast<double>(mesh.tets.size()) / s, cpu,
-                static_cast<double>(mesh.tets.size()) / cpu);
+    std::printf(
+        "%s target %zu seed %llu: %zu tets, %zu points; wall %.3f s (%.0f tets/s), cpu %.3f s "
+        "(%.0f tets/s)\n",
+        shape.c_str(), target, static_cast<unsigned long long>(seed), mesh.tets.size(),
+        mesh.points.size(), s, static_cast<double>(mesh.tets.size()) / s, cpu,
+        static_cast<double>(mesh.tets.size()) / cpu);
     if (shape == "liver9933") {
         std::size_t inside = 0;
         double vin = 0, vall = 0;
@@ -54,9 +56,11 @@ int main(int argc, char** argv) {
                 vin += v;
             }
         }
-        std::printf("  refined ball: %zu tets (%.0f%%) in %.0f%% of the volume; mean tet volume inside %.4g, outside %.4g\n",
-                    inside, 100.0 * inside / mesh.tets.size(), 100.0 * vin / vall, vin / inside,
-                    (vall - vin) / (mesh.tets.size() - inside));
+        std::printf(
+            "  refined ball: %zu tets (%.0f%%) in %.0f%% of the volume; mean tet volume inside "
+            "%.4g, outside %.4g\n",
+            inside, 100.0 * inside / mesh.tets.size(), 100.0 * vin / vall, vin / inside,
+            (vall - vin) / (mesh.tets.size() - inside));
     }
     if (shape == "sheet") {
         double zmax = 0;
@@ -95,9 +99,11 @@ int main(int argc, char** argv) {
         const double n = static_cast<double>(mesh.tets.size());
         const double hops = cautery::gen::mean_edge_hops_across(mesh, 0.1, 0.9, 0.1, 0.9);
         std::printf("  edges from the bottom face to the top face: %.2f on average\n", hops);
-        std::printf("  thickness %.5f; line normal to the sheet crosses %.2f tets on average;\n"
-                    "  tets with a boundary vertex %.1f%%, with a boundary face %.1f%%; interior vertices %zu\n",
-                    zmax, layers, 100.0 * touch_vertex / n, 100.0 * touch_face / n, interior_vertices);
+        std::printf(
+            "  thickness %.5f; line normal to the sheet crosses %.2f tets on average;\n"
+            "  tets with a boundary vertex %.1f%%, with a boundary face %.1f%%; interior vertices "
+            "%zu\n",
+            zmax, layers, 100.0 * touch_vertex / n, 100.0 * touch_face / n, interior_vertices);
     }
     return 0;
 }
