@@ -34,6 +34,7 @@
 #include <numeric>
 #include <set>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -141,11 +142,12 @@ struct Incidence {
     }
 };
 
-Incidence build_incidence(const MeshData& data) {
+//! The incidence of the alive tets of `data` for which keep(t) holds.
+template <class Keep>
+Incidence build_incidence(const MeshData& data, Keep keep) {
     Incidence inc;
-    inc.tets_of.reserve(4 * data.tets.size());
     for (std::size_t t = 0; t < data.tets.size(); ++t) {
-        if (!is_alive(data, t)) continue;
+        if (!is_alive(data, t) || !keep(t)) continue;
         const Tet& tet = data.tets[t];
         const auto id = static_cast<std::uint32_t>(t);
         if (repeats_a_vertex(tet)) {
@@ -158,6 +160,10 @@ Incidence build_incidence(const MeshData& data) {
     std::sort(inc.tets_of.begin(), inc.tets_of.end());
     std::sort(inc.degenerate_of.begin(), inc.degenerate_of.end());
     return inc;
+}
+
+Incidence build_incidence(const MeshData& data) {
+    return build_incidence(data, [](std::size_t) { return true; });
 }
 
 //! The end of the run of elements of `sorted` that have the key of sorted[i].
@@ -402,6 +408,31 @@ ManifoldReport check_manifold_around(const MeshData& data,
                                      const std::vector<std::uint32_t>& vertices) {
     const Incidence inc = build_incidence(data);
     return check_vertices(data, inc, distinct(vertices));
+}
+
+ManifoldReport check_manifold_after(const MeshData& data, std::span<const std::uint32_t> changed) {
+    std::vector<std::uint32_t> vertices;
+    for (const auto t : changed) {
+        if (t >= data.tets.size())
+            throw std::out_of_range(cat("check_manifold_after: tet ", t, " of ", data.tets.size()));
+        for (const auto v : data.tets[t]) vertices.push_back(v);
+    }
+    vertices = distinct(std::move(vertices));
+    if (vertices.empty()) return {};
+    // The region: the alive tets with a corner among `vertices` (marks for labels that index
+    // points, a binary search for any other label), in their original ids.
+    std::vector<char> marked(data.points.size(), 0);
+    for (const auto v : vertices)
+        if (v < marked.size()) marked[v] = 1;
+    const auto touched = [&](std::uint32_t v) {
+        return v < marked.size() ? marked[v] != 0
+                                 : std::binary_search(vertices.begin(), vertices.end(), v);
+    };
+    const Incidence inc = build_incidence(data, [&](std::size_t t) {
+        const Tet& tet = data.tets[t];
+        return touched(tet[0]) || touched(tet[1]) || touched(tet[2]) || touched(tet[3]);
+    });
+    return check_vertices(data, inc, vertices);
 }
 
 LinkSummary describe_link(const MeshData& data, std::uint32_t vertex) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -60,5 +61,14 @@ struct LinkSummary {
 //! (the "touched region" after a removal).
 [[nodiscard]] ManifoldReport check_manifold_around(const MeshData& data,
                                                    const std::vector<std::uint32_t>& vertices);
+
+//! \brief The check a caller runs after changing some tets (removing them, or restoring them):
+//! the links of the corners of the `changed` tets and the fans of the edges at those corners,
+//! on the alive tets of `data` that touch them. `data` holds the mesh after the change (its
+//! removed_at says which tets are dead); nothing else can have changed, so this equals
+//! check_manifold(data) on a mesh that was manifold before. Cost: one pass over data.tets plus
+//! the region. \throws std::out_of_range for a changed tet id not in data.tets.
+[[nodiscard]] ManifoldReport check_manifold_after(const MeshData& data,
+                                                  std::span<const std::uint32_t> changed);
 
 }  // namespace cautery

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -446,6 +447,39 @@ TEST(manifold_validator, AroundChecksOnlyTheListedVerticesAndTheirEdges) {
     const ManifoldReport both = check_manifold_around(d, {1, 0});
     const ManifoldReport all = check_manifold(d);
     EXPECT_EQ(both.summary(), all.summary());
+}
+
+TEST(manifold_validator, AfterAChangeEqualsTheWholeCheckOnEveryRemovalOfAGrid) {
+    // Every single removal from a 3x3x3 grid, judged both ways: the region check after the
+    // change must give the whole check's verdict and problems (the grid is manifold before).
+    const Grid g = make_grid(3);
+    std::size_t broken = 0;
+    for (std::uint32_t t = 0; t < g.data.tets.size(); ++t) {
+        MeshData d = g.data;
+        d.removed_at.assign(d.tets.size(), -1);
+        d.removed_at[t] = 0;
+        const std::uint32_t changed[] = {t};
+        const ManifoldReport after = check_manifold_after(d, changed);
+        const ManifoldReport whole = check_manifold(d);
+        ASSERT_EQ(after.summary(), whole.summary()) << "tet " << t;
+        broken += whole.ok() ? 0 : 1;
+        // Restoring it is a change too: the region check sees the manifold grid again.
+        d.removed_at[t] = -1;
+        EXPECT_TRUE(check_manifold_after(d, changed).ok()) << "tet " << t;
+    }
+    EXPECT_GT(broken, 0u);  // some single removals do break the grid: the check can fail
+}
+
+TEST(manifold_validator, AfterAChangeLooksOnlyAtTheChangedTetsCorners) {
+    // Two tets sharing only vertex 0 and edge (0, 1): broken at 0 and 1, fine elsewhere.
+    const MeshData d = from_tets({{0, 1, 2, 3}, {4, 1, 5, 0}, {6, 7, 8, 9}});
+    const std::uint32_t far[] = {2};
+    EXPECT_TRUE(check_manifold_after(d, far).ok());
+    const std::uint32_t near[] = {0};
+    EXPECT_EQ(check_manifold_after(d, near).summary(), check_manifold(d).summary());
+    EXPECT_TRUE(check_manifold_after(d, {}).ok());
+    const std::uint32_t bad[] = {3};
+    EXPECT_THROW((void)check_manifold_after(d, bad), std::out_of_range);
 }
 
 TEST(manifold_validator, SummaryHasOneLinePerProblem) {
