@@ -1,7 +1,6 @@
 # sim: the surgery simulator (a simulated Laparoscopic Impulse Engine, the fixed-step cautery
 # loop, the paper's tables) and the `cautery sim` subcommand the app links in; its unit tests and
 # its end-to-end tests (ctest label e2e).
-find_package(CGAL REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
@@ -10,17 +9,16 @@ list(FILTER CAUTERY_SIM_SOURCES EXCLUDE REGEX "_test\\.cc$")
 add_library(cautery_sim ${CAUTERY_SIM_SOURCES})
 add_library(cautery::sim ALIAS cautery_sim)
 target_include_directories(cautery_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-# CGAL (the kd-tree) stays private: no public header includes it.
 target_link_libraries(cautery_sim
   PUBLIC cautery::core cautery::io cautery::geom cautery::gen CLI11::CLI11
-  PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json)
 target_compile_features(cautery_sim PUBLIC cxx_std_20)
 
 if(CAUTERY_TESTS)
   add_executable(sim_tests
     ${CMAKE_CURRENT_SOURCE_DIR}/gesture_test.cc
     ${CMAKE_CURRENT_SOURCE_DIR}/device_test.cc
-    ${CMAKE_CURRENT_SOURCE_DIR}/spatial_index_test.cc
+    ${CMAKE_CURRENT_SOURCE_DIR}/tissue_contact_test.cc
     ${CMAKE_CURRENT_SOURCE_DIR}/report_test.cc)
   target_link_libraries(sim_tests PRIVATE cautery::sim nlohmann_json::nlohmann_json GTest::gtest_main)
   gtest_discover_tests(sim_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

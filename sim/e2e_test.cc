@@ -22,11 +22,11 @@
 #include "core/removability.h"
 #include "gen/generators.h"
 #include "geom/conformal_geometry.h"
+#include "geom/near_tip.h"
 #include "io/mesh_io.h"
 #include "sim/scenario.h"
 #include "sim/sim_command.h"
 #include "sim/simulated_device.h"
-#include "sim/spatial_index.h"
 
 #ifndef CAUTERY_E2E_LIGHT
 #define CAUTERY_E2E_LIGHT 0
@@ -199,7 +199,7 @@ TEST(Plunge, PiercesTheThinSheet) {
 
     // The same tip path with one-by-one removal (3.3.1 only) cannot pierce it.
     TetMesh naive = TetMesh::build(r.input);
-    SpatialIndex index(naive);
+    NearTipIndex index(naive);
     DeviceOptions options;
     options.insertion_quantum = r.scene.diagonal * 1e-5;
     options.limits.insertion_max = r.scene.insertion_max;
@@ -209,7 +209,7 @@ TEST(Plunge, PiercesTheThinSheet) {
     std::size_t removed = 0;
     while (device.read(s)) {
         if (s.pedal)
-            for (const TetHit& h : index.within(r.scene.trocar.tip(s), r.scene.radius))
+            for (const TetHit& h : index.within(r.scene.trocar.tip(s), r.scene.radius, naive))
                 if (naive.alive(h.tet) && is_removable(naive, h.tet)) {
                     naive.remove(h.tet, step);
                     ++removed;

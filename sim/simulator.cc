@@ -97,7 +97,8 @@ bool Simulator::step() {
 
     std::vector<TetId> removed;
     if (reading_.pedal) {
-        for (const TetHit& hit : index_.within(tip_, options_.radius)) {
+        index_.rebuild_if_mostly_dead(mesh_);
+        for (const TetHit& hit : index_.within(tip_, options_.radius, mesh_)) {
             if (options_.max_operations > 0 && log_.operations.size() >= options_.max_operations)
                 break;
             if (mesh_.alive(hit.tet))

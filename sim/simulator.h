@@ -18,8 +18,8 @@
 #include "core/plan.h"
 #include "core/solver.h"
 #include "core/tet_mesh.h"
+#include "geom/near_tip.h"
 #include "sim/device.h"
-#include "sim/spatial_index.h"
 #include "sim/trocar.h"
 
 namespace cautery::sim {
@@ -114,7 +114,7 @@ class Simulator {
     Device& device_;
     Trocar trocar_;
     SimOptions options_;
-    SpatialIndex index_;
+    NearTipIndex index_;
     RunLog log_;
     DeviceState reading_;
     Point3 tip_;

@@ -6,7 +6,7 @@
 
 #include "core/geometry.h"
 #include "core/tet_mesh.h"
-#include "sim/spatial_index.h"
+#include "geom/near_tip.h"
 
 namespace cautery::sim {
 
@@ -19,8 +19,8 @@ struct Contact {
 //! walk leaves the tissue first, the tip counts as outside (exact for convex regions, an
 //! approximation in a carved cavity, which is enough for a penalty force). `shaft` is the unit
 //! direction from the trocar to the tip.
-[[nodiscard]] Contact tissue_contact(const TetMesh& mesh, SpatialIndex& index, const Point3& tip,
-                                     const Point3& shaft);
+[[nodiscard]] Contact tissue_contact(const TetMesh& mesh, const NearTipIndex& index,
+                                     const Point3& tip, const Point3& shaft);
 
 //! \brief -stiffness * depth * shaft.
 [[nodiscard]] Point3 penalty_force(const Contact& contact, const Point3& shaft, double stiffness);

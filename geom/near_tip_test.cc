@@ -1,0 +1,116 @@
+// The near-tip query against a brute-force scan written here (every tet, the centroid, the
+// squared distance, sorted by (squared distance, id)), before and while tets die, with lazy
+// rebuilds, with the caller's own liveness, and on the ties of a Kuhn grid.
+#include "geom/near_tip.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "testkit/grid_mesh.h"
+
+namespace cautery {
+namespace {
+
+template <class Alive>
+std::vector<TetId> brute_within(const MeshData& d, const Point3& p, double r, Alive alive) {
+    std::vector<std::pair<double, std::uint32_t>> hits;
+    for (std::uint32_t i = 0; i < d.tets.size(); ++i) {
+        if (!alive(i)) continue;
+        const auto& v = d.tets[i];
+        const Point3 c =
+            0.25 * (d.points[v[0]] + d.points[v[1]] + d.points[v[2]] + d.points[v[3]]);
+        const double d2 = squared_distance(c, p);
+        if (d2 <= r * r) hits.emplace_back(d2, i);
+    }
+    std::sort(hits.begin(), hits.end());
+    std::vector<TetId> out;
+    for (const auto& h : hits) out.push_back(TetId(h.second));
+    return out;
+}
+
+std::vector<TetId> ids(const std::vector<TetHit>& hits) {
+    std::vector<TetId> out;
+    for (const TetHit& h : hits) out.push_back(h.tet);
+    return out;
+}
+
+// Query points on and off the lattice (cell centres, vertices, edge midpoints: many ties) and
+// radii across one to several cells.
+std::vector<Point3> probes() {
+    std::vector<Point3> p;
+    for (int i = -1; i <= 13; ++i)
+        for (int j = -1; j <= 9; j += 2)
+            for (int k = -1; k <= 7; k += 3) p.push_back({0.5 * i, 0.5 * j + 0.25 * (i % 2), 0.5 * k});
+    return p;
+}
+
+TEST(NearTip, MatchesBruteForceWhileTetsDie) {
+    const MeshData data = testkit::grid_mesh(6, 5, 4);
+    TetMesh mesh = TetMesh::build(data);
+    NearTipIndex index(mesh);
+    const auto points = probes();
+    std::size_t round = 0, checked = 0;
+    while (mesh.num_alive_tets() > 20) {
+        index.rebuild_if_mostly_dead(mesh);
+        EXPECT_LE(2 * (index.indexed() - mesh.num_alive_tets()), index.indexed());
+        for (std::size_t q = 0; q < points.size(); ++q) {
+            const Point3& p = points[q];
+            const double r = 0.3 + 0.45 * static_cast<double>((q + round) % 5);
+            const auto alive = [&](std::uint32_t t) { return mesh.alive(TetId(t)); };
+            const std::vector<TetHit> got = index.within(p, r, mesh);
+            ASSERT_EQ(ids(got), brute_within(data, p, r, alive)) << "round " << round << " query " << q;
+            for (const TetHit& h : got)
+                EXPECT_DOUBLE_EQ(h.distance, std::sqrt(squared_distance(tet_centroid(mesh, h.tet), p)));
+            const auto all = brute_within(data, p, 1e9, alive);
+            const TetHit n = index.nearest(p, mesh);
+            ASSERT_FALSE(all.empty());
+            EXPECT_EQ(n.tet, all.front()) << "round " << round << " query " << q;
+            ++checked;
+        }
+        // Kill about a tenth of what is alive (the query does not need a manifold mesh).
+        for (std::uint32_t i = 0; i < mesh.num_tets(); ++i)
+            if (mesh.alive(TetId(i)) && (i * 7919u + round * 104729u) % 10 == 0)
+                mesh.remove(TetId(i), 0);
+        ++round;
+    }
+    EXPECT_GT(index.rebuilds(), 0u) << "after " << round << " rounds";
+    EXPECT_GT(checked, 1000u);
+}
+
+TEST(NearTip, TheCallersOwnLivenessAndMeshData) {
+    MeshData data = testkit::grid_mesh(4, 3, 3);
+    data.removed_at.assign(data.tets.size(), -1);
+    for (std::uint32_t t = 0; t < data.tets.size(); t += 3) data.removed_at[t] = 0;
+    NearTipIndex index(data);
+    EXPECT_EQ(index.indexed(), data.tets.size() - (data.tets.size() + 2) / 3);
+    std::vector<char> alive(data.tets.size(), 1);
+    for (std::uint32_t t = 0; t < data.tets.size(); ++t) alive[t] = data.removed_at[t] < 0;
+    for (std::uint32_t t = 1; t < data.tets.size(); t += 5) alive[t] = 0;  // the caller's removals
+    const auto is_alive = [&](std::uint32_t t) { return alive[t] != 0; };
+    std::vector<TetHit> out{{TetId(0), 42}};  // replaced, not appended to
+    for (const Point3& p : probes()) {
+        index.within(p, 1.1, [&](TetId t) { return alive[t.value()] != 0; }, out);
+        EXPECT_EQ(ids(out), brute_within(data, p, 1.1, is_alive));
+    }
+    EXPECT_EQ(tet_centroid(data, 7).x, index.centroid(TetId(7)).x);
+}
+
+TEST(NearTip, NothingForNoRadiusOrNoTet) {
+    TetMesh mesh = TetMesh::build(testkit::grid_mesh(1, 1, 1));
+    NearTipIndex index(mesh);
+    EXPECT_EQ(index.within({0.5, 0.5, 0.5}, 1.0, mesh).size(), 6u);
+    EXPECT_TRUE(index.within({0.5, 0.5, 0.5}, 0.0, mesh).empty());
+    EXPECT_TRUE(index.within({0.5, 0.5, 0.5}, -1.0, mesh).empty());
+    for (std::uint32_t i = 0; i < mesh.num_tets(); ++i) mesh.remove(TetId(i), 0);
+    EXPECT_TRUE(index.within({0.5, 0.5, 0.5}, 1.0, mesh).empty());
+    EXPECT_FALSE(index.nearest({0.5, 0.5, 0.5}, mesh).tet.valid());
+    EXPECT_TRUE(index.rebuild_if_mostly_dead(mesh));
+    EXPECT_EQ(index.indexed(), 0u);
+    EXPECT_TRUE(index.within({0.5, 0.5, 0.5}, 1.0, mesh).empty());
+    EXPECT_FALSE(index.nearest({0.5, 0.5, 0.5}, mesh).tet.valid());
+}
+
+}  // namespace
+}  // namespace cautery
