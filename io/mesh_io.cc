@@ -1,20 +1,13 @@
 // read_mesh / write_mesh: file access and dispatch by extension.
 #include "io/mesh_io.h"
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <memory>
 #include <stdexcept>
+
+#include "io/file.h"
 
 namespace cautery {
 
 namespace {
-
-struct FileCloser {
-    void operator()(std::FILE* f) const { std::fclose(f); }
-};
-using File = std::unique_ptr<std::FILE, FileCloser>;
 
 // The extension (without the dot, lower case) and the path without it.
 std::pair<std::string, std::string> split_extension(const std::string& path) {
@@ -27,31 +20,7 @@ std::pair<std::string, std::string> split_extension(const std::string& path) {
     return {ext, path.substr(0, dot)};
 }
 
-void write_file(const std::string& path, const std::string& bytes) {
-    File f(std::fopen(path.c_str(), "wb"));
-    if (!f) throw std::runtime_error(path + ": cannot write (" + std::strerror(errno) + ")");
-    if (std::fwrite(bytes.data(), 1, bytes.size(), f.get()) != bytes.size() ||
-        std::fflush(f.get()) != 0)
-        throw std::runtime_error(path + ": cannot write (" + std::strerror(errno) + ")");
-}
-
 }  // namespace
-
-std::string read_file(const std::string& path) {
-    errno = 0;
-    File f(std::fopen(path.c_str(), "rb"));
-    if (!f) throw ParseError(path, 0, std::string("cannot open (") + std::strerror(errno) + ")");
-    std::string out;
-    char buf[1 << 16];
-    for (;;) {
-        const std::size_t n = std::fread(buf, 1, sizeof buf, f.get());
-        out.append(buf, n);
-        if (n < sizeof buf) break;
-    }
-    if (std::ferror(f.get()))
-        throw ParseError(path, 0, std::string("cannot open (") + std::strerror(errno) + ")");
-    return out;
-}
 
 ReadResult read_mesh(const std::string& path) {
     const auto [ext, stem] = split_extension(path);
@@ -76,9 +45,8 @@ void write_mesh(const std::string& path, const MeshData& mesh) {
     if (ext == "mesh") return write_file(path, to_medit(mesh));
     if (ext == "node" || ext == "ele") {
         const TetgenText t = to_tetgen(mesh);
-        write_file(stem + ".node", t.node);
-        write_file(stem + ".ele", t.ele);
-        return;
+        const FileContent pair[] = {{stem + ".node", t.node}, {stem + ".ele", t.ele}};
+        return write_files(pair);
     }
     throw std::invalid_argument(path + ": unknown mesh file extension '" + ext +
                                 "' (expected .vtk, .vtu, .msh, .mesh, .node or .ele)");

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/mesh_data.h"
+#include "io/file.h"
 #include "io/gmsh.h"
 #include "io/medit.h"
 #include "io/parse_error.h"
@@ -24,7 +25,9 @@ ReadResult read_mesh(const std::string& path);
 //! \brief Writes `mesh` to `path`, by its extension: .vtk (ASCII legacy), .vtu (ASCII XML),
 //! .msh (Gmsh 2.2), .mesh (MEDIT), .node or .ele (writes both x.node and x.ele). .vtk and .vtu
 //! keep removed_at as cell data. Throws std::invalid_argument for an unknown extension or an
-//! inconsistent mesh, std::runtime_error when the file cannot be written.
+//! inconsistent mesh, WriteError (a std::runtime_error) when the file cannot be written; the
+//! write is atomic (io/file.h): a failure leaves an existing file as it was. The .node/.ele
+//! pair is written together (both temporaries complete before either is renamed).
 void write_mesh(const std::string& path, const MeshData& mesh);
 
 //! \brief Writes a .vtu file, ASCII or with inline base64 binary arrays.
@@ -32,8 +35,5 @@ void write_vtu(const std::string& path, const MeshData& mesh, bool binary);
 
 //! \brief Writes a legacy .vtk file, ASCII or BINARY.
 void write_vtk(const std::string& path, const MeshData& mesh, bool binary);
-
-//! \brief The whole file at `path` as bytes. Throws ParseError (line 0, "cannot open").
-std::string read_file(const std::string& path);
 
 }  // namespace cautery
