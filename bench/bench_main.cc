@@ -455,87 +455,62 @@ void baseline_global(benchmark::State& state, const std::string& shape) {
         calls ? static_cast<double>(accepted) / static_cast<double>(calls) : 0;
 }
 
-// Baseline (b): remove, then the brute-force validator on the touched stars only.
-void baseline_local(benchmark::State& state, const std::string& shape) {
-    Workload& w = workload(shape, state.range(0));
-    MeshData scratch;
-    std::vector<char> kept(64, 0);
-    std::size_t accepted = 0, calls = 0;
-    const auto& batches = w.batches[static_cast<std::size_t>(Outcome::removable)];
-    for (const auto& b : batches) kept.resize(std::max(kept.size(), b.size()));
-    batched(
-        state, batches,
-        [&](const std::vector<TetId>& batch) {
-            const std::int32_t step = next_step();
-            for (std::size_t i = 0; i < batch.size(); ++i)
-                kept[i] = remove_with_local_check(w.mesh, batch[i], step, scratch) ? 1 : 0;
-        },
-        [&](const std::vector<TetId>& batch) {
-            for (std::size_t i = batch.size(); i-- > 0;)
-                if (kept[i]) {
-                    ++accepted;
-                    ++calls;
-                    w.mesh.restore(batch[i]);
-                    kept[i] = 0;
-                } else if (w.mesh.alive(batch[i])) {
-                    ++calls;
-                }
-        });
-    finish(state, w);
-    state.counters["accepted_fraction"] =
-        calls ? static_cast<double>(accepted) / static_cast<double>(calls) : 0;
-}
-
-// Baseline (c), the floor: TetMesh::remove only (bookkeeping, no check), as SOFA carves.
-void baseline_floor(benchmark::State& state, const std::string& shape) {
+// The three removal families without a solver: each removable target by `remove(w, t, step)`
+// (true when it removed t), restored after its batch, untimed, in the TetMesh and the raw-array
+// mirror alike.
+template <class Remove>
+void remove_each(benchmark::State& state, const std::string& shape, Remove&& remove) {
     Workload& w = workload(shape, state.range(0));
     std::vector<char> done;
+    std::size_t removed = 0, calls = 0;
     const auto& batches = w.batches[static_cast<std::size_t>(Outcome::removable)];
     for (const auto& b : batches) done.resize(std::max(done.size(), b.size()));
     batched(
         state, batches,
         [&](const std::vector<TetId>& batch) {
             const std::int32_t step = next_step();
-            for (std::size_t i = 0; i < batch.size(); ++i) {
-                w.mesh.remove(batch[i], step);
-                done[i] = 1;
-            }
+            for (std::size_t i = 0; i < batch.size(); ++i)
+                done[i] = remove(w, batch[i], step) ? 1 : 0;
         },
         [&](const std::vector<TetId>& batch) {
-            for (std::size_t i = batch.size(); i-- > 0;)
-                if (done[i]) {
-                    w.mesh.restore(batch[i]);
-                    done[i] = 0;
-                }
+            for (std::size_t i = batch.size(); i-- > 0;) {
+                ++calls;
+                if (!done[i]) continue;
+                ++removed;
+                w.mesh.restore(batch[i]);
+                w.mesh_data.removed_at[batch[i].value()] = TetMesh::kAlive;
+                done[i] = 0;
+            }
         });
     finish(state, w);
+    state.counters["accepted_fraction"] =
+        calls ? static_cast<double>(removed) / static_cast<double>(calls) : 0;
+}
+
+// Baseline (b): remove, then the independent validator's post-removal check
+// (check_manifold_after) on the raw-array mirror.
+void baseline_local(benchmark::State& state, const std::string& shape) {
+    remove_each(state, shape, [](Workload& w, TetId t, std::int32_t step) {
+        return remove_with_check(w.mesh, w.mesh_data, t, step);
+    });
+}
+
+// Baseline (c), the floor: TetMesh::remove only (bookkeeping, no check), as SOFA carves.
+void baseline_floor(benchmark::State& state, const std::string& shape) {
+    remove_each(state, shape, [](Workload& w, TetId t, std::int32_t step) {
+        w.mesh.remove(t, step);
+        return true;
+    });
 }
 
 // Not a baseline of the issue but the lower bound of a correct removal of a removable tet:
 // the 3.3.1 test, then TetMesh::remove, with no Plan (shows what solve + apply_plan add).
 void test_then_remove(benchmark::State& state, const std::string& shape) {
-    Workload& w = workload(shape, state.range(0));
-    std::vector<char> done;
-    const auto& batches = w.batches[static_cast<std::size_t>(Outcome::removable)];
-    for (const auto& b : batches) done.resize(std::max(done.size(), b.size()));
-    batched(
-        state, batches,
-        [&](const std::vector<TetId>& batch) {
-            const std::int32_t step = next_step();
-            for (std::size_t i = 0; i < batch.size(); ++i)
-                if (is_removable(w.mesh, batch[i])) {
-                    w.mesh.remove(batch[i], step);
-                    done[i] = 1;
-                }
-        },
-        [&](const std::vector<TetId>& batch) {
-            for (std::size_t i = batch.size(); i-- > 0;)
-                if (done[i]) {
-                    w.mesh.restore(batch[i]);
-                    done[i] = 0;
-                }
-        });
-    finish(state, w);
+    remove_each(state, shape, [](Workload& w, TetId t, std::int32_t step) {
+        if (!is_removable(w.mesh, t)) return false;
+        w.mesh.remove(t, step);
+        return true;
+    });
 }
 
 // TetMesh::build (adjacency, incidence, surface) from the generated arrays; memory per tet from

@@ -162,35 +162,13 @@ void restore_all(TetMesh& mesh, std::vector<TetId>& removed) {
     removed.clear();
 }
 
-bool remove_with_local_check(TetMesh& mesh, TetId t, std::int32_t step, MeshData& scratch) {
+bool remove_with_check(TetMesh& mesh, MeshData& mirror, TetId t, std::int32_t step) {
     mesh.remove(t, step);
-    // Copy the alive stars of t's corners into a small mesh: the link of a vertex and the fans
-    // of its edges lie in its star, so the validator's answer there equals the global one.
-    scratch.points.clear();
-    scratch.tets.clear();
-    scratch.removed_at.clear();
-    std::vector<std::pair<VertexId, std::uint32_t>> local;  // global -> local, small
-    auto local_id = [&](VertexId v) {
-        for (const auto& [g, l] : local)
-            if (g == v) return l;
-        const auto l = static_cast<std::uint32_t>(scratch.points.size());
-        local.emplace_back(v, l);
-        scratch.points.push_back(mesh.point(v));
-        return l;
-    };
-    std::vector<TetId> star;
-    const auto corners = mesh.vertices(t);
-    for (VertexId v : corners) mesh.for_each_star_tet(v, [&](TetId s) { star.push_back(s); });
-    std::sort(star.begin(), star.end());
-    star.erase(std::unique(star.begin(), star.end()), star.end());
-    std::vector<std::uint32_t> checked;
-    for (VertexId v : corners) checked.push_back(local_id(v));
-    for (TetId s : star) {
-        const auto c = mesh.vertices(s);
-        scratch.tets.push_back({local_id(c[0]), local_id(c[1]), local_id(c[2]), local_id(c[3])});
-    }
-    if (check_manifold_around(scratch, checked).ok()) return true;
+    mirror.removed_at[t.value()] = step;
+    const std::uint32_t changed[1] = {t.value()};
+    if (check_manifold_after(mirror, changed).ok()) return true;
     mesh.restore(t);
+    mirror.removed_at[t.value()] = TetMesh::kAlive;
     return false;
 }
 

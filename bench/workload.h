@@ -124,9 +124,9 @@ int simulator_step(TetMesh& mesh, const CentroidGrid& grid, const Point3& tip, d
 //! \brief Restores `removed` in reverse order and clears it.
 void restore_all(TetMesh& mesh, std::vector<TetId>& removed);
 
-//! \brief Baseline (b): removes t, then runs the brute-force validator on the stars of t's
-//! vertices only (copied into a small MeshData); restores t and returns false if that finds a
-//! problem.
-bool remove_with_local_check(TetMesh& mesh, TetId t, std::int32_t step, MeshData& scratch);
+//! \brief Baseline (b): removes t from `mesh` and from its raw-array mirror (removed_at), then
+//! runs the independent validator's post-removal check (check_manifold_after) on the mirror;
+//! restores t in both and returns false if that finds a problem.
+bool remove_with_check(TetMesh& mesh, MeshData& mirror, TetId t, std::int32_t step);
 
 }  // namespace cautery::bench

@@ -126,27 +126,12 @@ bool Simulator::step() {
 }
 
 void Simulator::validate_step(const std::vector<TetId>& removed) {
-    // Only the links of the vertices of removed tets, and the fans of the edges at those
-    // vertices, can have changed; everything else was judged manifold at an earlier step. The
-    // check runs on the raw arrays (to_data), restricted to the alive tets at those vertices.
-    MeshData data = mesh_.to_data();
-    std::vector<char> touched(data.points.size(), 0);
-    std::vector<std::uint32_t> vertices;
-    for (TetId t : removed)
-        for (VertexId v : mesh_.vertices(t))
-            if (!touched[v.value()]) {
-                touched[v.value()] = 1;
-                vertices.push_back(v.value());
-            }
-    MeshData around;
-    around.points = std::move(data.points);
-    for (std::size_t i = 0; i < data.tets.size(); ++i) {
-        if (data.removed_at[i] >= 0) continue;
-        const auto& tet = data.tets[i];
-        if (touched[tet[0]] || touched[tet[1]] || touched[tet[2]] || touched[tet[3]])
-            around.tets.push_back(tet);
-    }
-    const ManifoldReport r = check_manifold_around(around, vertices);
+    // The validator's own post-removal check, on the raw arrays: with the full check before the
+    // first step, this is the full check after every step.
+    std::vector<std::uint32_t> changed;
+    changed.reserve(removed.size());
+    for (TetId t : removed) changed.push_back(t.value());
+    const ManifoldReport r = check_manifold_after(mesh_.to_data(), changed);
     if (!r.ok())
         fail_validation("after step " + std::to_string(step_) + ": not manifold:\n" + r.summary());
 }
