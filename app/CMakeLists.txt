@@ -15,15 +15,24 @@ install(TARGETS cautery RUNTIME DESTINATION bin)
 
 if(CAUTERY_TESTS)
   # The tests drive the binary as a user would (exit codes, stdout, stderr), and judge the files
-  # it writes with the libraries' readers and the independent validators.
-  add_executable(app_tests ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.cc)
-  target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(app_tests PRIVATE
-    cautery::core cautery::io cautery::geom GTest::gtest_main nlohmann_json::nlohmann_json)
-  target_compile_definitions(app_tests PRIVATE
-    CAUTERY_DATA_DIR="${CAUTERY_DATA_DIR}"
-    CAUTERY_BINARY="$<TARGET_FILE:cautery>"
-    CAUTERY_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/test-tmp")
-  add_dependencies(app_tests cautery)
-  gtest_discover_tests(app_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+  # it writes with the libraries' readers and the independent validators. app_tests are quick
+  # (label unit); app_sim_tests run the simulator (label e2e).
+  function(cautery_cli_test name source label)
+    add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/tests/${source})
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+    target_link_libraries(${name} PRIVATE
+      cautery::core cautery::io cautery::geom GTest::gtest_main nlohmann_json::nlohmann_json)
+    target_compile_definitions(${name} PRIVATE
+      CAUTERY_DATA_DIR="${CAUTERY_DATA_DIR}"
+      CAUTERY_BINARY="$<TARGET_FILE:cautery>"
+      CAUTERY_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/test-tmp")
+    add_dependencies(${name} cautery)
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+  endfunction()
+  cautery_cli_test(app_tests cli_test.cc unit)
+  cautery_cli_test(app_sim_tests sim_cli_test.cc e2e)
+  if(CAUTERY_SANITIZE)
+    # About five times slower: fewer steps keep the suite within its budget.
+    target_compile_definitions(app_sim_tests PRIVATE CAUTERY_E2E_LIGHT=1)
+  endif()
 endif()

@@ -1,5 +1,6 @@
 // `cautery check MESH [--json]`: reads a mesh and judges it with the independent validators
-// (conformal: combinatorial + exact geometric; manifold: vertex links and edge fans).
+// through the one admission check (geom/admission.h: at least one tet; conformal: combinatorial +
+// exact geometric; manifold: vertex links and edge fans).
 #include <iostream>
 #include <memory>
 #include <string>
@@ -22,7 +23,7 @@ struct CheckOptions {
 void run_check(const CheckOptions& o) {
     const ReadResult read = load_mesh(o.mesh, o.json);
     const MeshData& data = read.mesh;
-    const ValidityReport report = check_validity(data);
+    const AdmissionReport report = admit(data);
 
     if (o.json) {
         nlohmann::json j = to_json(report);
@@ -47,7 +48,7 @@ void run_check(const CheckOptions& o) {
             std::cout << (report.manifold_ok() ? "yes" : "NO") << " ("
                       << report.bad_vertices().size() << " bad vertices, "
                       << report.bad_edges().size() << " bad edges)\n";
-        print_problems(std::cout, report, o.max_lines);
+        std::cout << report.problems_text(o.max_lines, "  ", "(--json lists them all)");
         std::cout << "verdict: " << report.verdict() << '\n';
     }
     if (!report.valid()) exit_with(kExitInvalid);

@@ -112,10 +112,10 @@ void run_remove(const RemoveOptions& o) {
             exit_with(kExitBadInput);
         }
 
-    const ValidityReport validity = check_validity(data);
+    const AdmissionReport validity = admit(data);
     if (!validity.valid()) {
         std::cerr << "cautery remove: refusing " << o.mesh << ": " << validity.verdict() << '\n';
-        print_problems(std::cerr, validity, o.max_lines);
+        std::cerr << validity.problems_text(o.max_lines, "  ", "(--json lists them all)");
         if (o.json) {
             nlohmann::json j = to_json(validity);
             j["file"] = o.mesh;

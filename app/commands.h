@@ -1,5 +1,5 @@
-// The subcommands of `cautery`, one file each (cmd_<name>.cc); main.cc registers them all, and
-// sim/sim_command.h adds `cautery sim`. A subcommand ends with exit_with() unless it succeeds.
+// The subcommands of `cautery`, one file each (cmd_<name>.cc); main.cc registers them all.
+// A subcommand ends with exit_with() unless it succeeds.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -14,5 +14,7 @@ void register_gen_command(CLI::App& app);
 void register_remove_command(CLI::App& app);
 //! \brief `cautery info MESH [--json]`: counts, surface, components, bounding box, format.
 void register_info_command(CLI::App& app);
+//! \brief `cautery sim [...]`: the surgery simulator (sim/) and the paper's tables.
+void register_sim_command(CLI::App& app);
 
 }  // namespace cautery::app

@@ -8,7 +8,6 @@
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
-#include "sim/sim_command.h"
 
 #ifndef CAUTERY_VERSION
 #define CAUTERY_VERSION "unknown"

@@ -1,7 +1,6 @@
 # sim: the surgery simulator (a simulated Laparoscopic Impulse Engine, the fixed-step cautery
-# loop, the paper's tables) and the `cautery sim` subcommand the app links in; its unit tests and
-# its end-to-end tests (ctest label e2e).
-find_package(CLI11 CONFIG REQUIRED)
+# loop, the paper's tables), a library with no command line (`cautery sim` is app/cmd_sim.cc);
+# its unit tests and its end-to-end tests (ctest label e2e).
 find_package(nlohmann_json REQUIRED)
 
 file(GLOB CAUTERY_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
@@ -10,7 +9,7 @@ add_library(cautery_sim ${CAUTERY_SIM_SOURCES})
 add_library(cautery::sim ALIAS cautery_sim)
 target_include_directories(cautery_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(cautery_sim
-  PUBLIC cautery::core cautery::io cautery::geom cautery::gen CLI11::CLI11
+  PUBLIC cautery::core cautery::io cautery::geom cautery::gen
   PRIVATE nlohmann_json::nlohmann_json)
 target_compile_features(cautery_sim PUBLIC cxx_std_20)
 
@@ -35,36 +34,3 @@ if(CAUTERY_TESTS)
   gtest_discover_tests(sim_e2e_tests PROPERTIES LABELS e2e TIMEOUT 600 DISCOVERY_TIMEOUT 60)
 endif()
 
-# The same checks through the `cautery` binary, when app/ is part of the build. Deferred to the
-# end of the top-level directory: app/ is added after sim/.
-function(cautery_sim_binary_tests)
-  if(NOT CAUTERY_TESTS OR NOT TARGET cautery)
-    return()
-  endif()
-  set(check ${PROJECT_SOURCE_DIR}/sim/check_binary.cmake)
-  set(meshes ${CAUTERY_DATA_DIR}/meshes)
-  # name | exit code | output regex | arguments ('|'-separated)
-  set(cases
-    "default_scenario;0;Global figures;sim|--steps|3000"
-    "bad_radius;2;--radius must be a positive number;sim|--shape|cube|--radius|0"
-    "missing_mesh;2;missing[.]msh:0: cannot open;sim|--mesh|${meshes}/missing.msh"
-    "non_manifold_mesh;1;not a manifold mesh;sim|--mesh|${meshes}/6_tetra_bad.msh"
-    "malformed_gesture;2;malformed_gesture[.]csv:3: yaw;sim|--shape|cube|--gesture|${PROJECT_SOURCE_DIR}/sim/testdata/malformed_gesture.csv")
-  list(LENGTH cases n)
-  math(EXPR last "${n} / 4 - 1")
-  foreach(i RANGE ${last})
-    math(EXPR k "${i} * 4")
-    list(GET cases ${k} name)
-    math(EXPR k "${k} + 1")
-    list(GET cases ${k} code)
-    math(EXPR k "${k} + 1")
-    list(GET cases ${k} regex)
-    math(EXPR k "${k} + 1")
-    list(GET cases ${k} args)
-    add_test(NAME sim_binary.${name}
-      COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:cautery> "-DARGS=${args}" -DCODE=${code}
-              "-DREGEX=${regex}" -P ${check})
-    set_tests_properties(sim_binary.${name} PROPERTIES LABELS e2e TIMEOUT 300)
-  endforeach()
-endfunction()
-cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL cautery_sim_binary_tests)

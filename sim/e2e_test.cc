@@ -2,7 +2,7 @@
 // every built-in gesture on every paper mesh and reference mesh stays manifold and conformal
 // after every step; runs replay from their seed and from a recorded CSV; a plunge pierces the
 // thin sheet; nothing is removed outside the cautery radius but plan tets in the stars of their
-// targets' vertices; bad input gets a clear error and a non-zero exit.
+// targets' vertices. (`cautery sim` itself is tested in app/tests/sim_cli_test.cc.)
 //
 // Sanitizer builds define CAUTERY_E2E_LIGHT (fewer steps); CAUTERY_E2E_STEPS overrides the
 // number of steps of the gesture runs.
@@ -25,7 +25,6 @@
 #include "geom/near_tip.h"
 #include "io/mesh_io.h"
 #include "sim/scenario.h"
-#include "sim/sim_command.h"
 #include "sim/simulated_device.h"
 
 #ifndef CAUTERY_E2E_LIGHT
@@ -262,136 +261,6 @@ TEST(Locality, OnlyTargetsInTheRadiusAndPlanTetsInTheirStars) {
             }
         }
     }
-}
-
-// --- the command ---
-
-struct Outcome {
-    int code;
-    std::string out, err;
-};
-
-Outcome run_cli(const std::vector<std::string>& args) {
-    CLI::App app("test");
-    register_sim_command(app);
-    std::vector<std::string> argv{"cautery", "sim"};
-    argv.insert(argv.end(), args.begin(), args.end());
-    std::vector<const char*> c;
-    for (const auto& a : argv) c.push_back(a.c_str());
-    std::ostringstream out, err;
-    auto* old_out = std::cout.rdbuf(out.rdbuf());
-    auto* old_err = std::cerr.rdbuf(err.rdbuf());
-    int code = 0;
-    try {
-        app.parse(static_cast<int>(c.size()), c.data());
-    } catch (const CLI::ParseError& e) {
-        code = app.exit(e, out, err);
-    }
-    std::cout.rdbuf(old_out);
-    std::cerr.rdbuf(old_err);
-    return {code, out.str(), err.str()};
-}
-
-TEST(Command, BadInputGivesAClearErrorAndNonZeroExit) {
-    const fs::path dir = tmp_dir();
-    {
-        std::ofstream(dir / "bad.csv")
-            << "time,pitch,yaw,insertion,roll,pedal\n0,0,0,1,0,0\n0.001,0,zero,1,0,0\n";
-    }
-    struct Case {
-        std::vector<std::string> args;
-        int code;
-        std::string message;
-    };
-    const std::vector<Case> cases{
-        {{"--mesh", (dir / "missing.msh").string()}, 2, "missing.msh:0: cannot open"},
-        {{"--mesh", data_file("6_tetra_bad.msh")}, 1, "not a manifold mesh"},
-        {{"--mesh", data_file("Armadillo_Tetra_4406.vtu")}, 1, "not a manifold mesh"},
-        {{"--shape", "cube", "--gesture", (dir / "bad.csv").string()},
-         2,
-         "bad.csv:3: yaw: 'zero' is not a number"},
-        {{"--shape", "cube", "--gesture", "twirl"}, 2, "neither a built-in gesture"},
-        {{"--shape", "cube", "--radius", "0"}, 2, "--radius must be a positive number"},
-        {{"--shape", "cube", "--radius", "-0.5"}, 2, "--radius must be a positive number"},
-        {{"--shape", "dodecahedron"}, 2, "unknown shape"},
-        {{"--shape", "cube", "--save", (dir / "out.stl").string()}, 2, "use .vtk or .vtu"},
-        {{"--shape", "cube", "--report", (dir / "no/such/dir/r.json").string()},
-         2,
-         "does not exist"},
-        {{"--shape", "cube", "--solver", "fast"}, 2, "--solver must be full or paper"},
-        {{"--shape", "cube", "--steps", "1000000000000"}, 2, "--steps is above the limit"},
-        {{"--paper", "--shape", "cube"}, 2, "--paper runs the paper's own setup"},
-    };
-    for (const Case& c : cases) {
-        std::string joined;
-        for (const auto& a : c.args) joined += a + " ";
-        SCOPED_TRACE(joined);
-        const Outcome o = run_cli(c.args);
-        EXPECT_EQ(o.code, c.code) << o.err;
-        EXPECT_NE(o.err.find(c.message), std::string::npos) << o.err;
-    }
-    // CLI11's own checks: a flag without its value, --mesh with --shape.
-    EXPECT_NE(run_cli({"--steps"}).code, 0);
-    EXPECT_NE(run_cli({"--mesh", data_file("liver.msh"), "--shape", "cube"}).code, 0);
-}
-
-TEST(Command, WritesTheReportTheMeshTheFramesThePictureAndTheRecording) {
-    const fs::path dir = tmp_dir();
-    const std::string steps = CAUTERY_E2E_LIGHT ? "600" : "2000";
-    const Outcome o = run_cli({"--mesh", data_file("liver.msh"), "--gesture", "sweep", "--steps",
-                               steps, "--validate", "--report", (dir / "r.json").string(), "--save",
-                               (dir / "carved.vtu").string(), "--frames", (dir / "frames").string(),
-                               "--frame-every", "200", "--png", (dir / "cut.png").string(),
-                               "--record", (dir / "session.csv").string()});
-    ASSERT_EQ(o.code, 0) << o.err;
-    EXPECT_NE(o.out.find("seed 1"), std::string::npos) << "the seed must be printed";
-    EXPECT_NE(o.out.find("Importance of the algorithm"), std::string::npos);
-    EXPECT_NE(o.out.find("Global figures"), std::string::npos);
-
-    std::ifstream rj(dir / "r.json");
-    const nlohmann::json j = nlohmann::json::parse(rj);
-    EXPECT_EQ(j["manifold_after_every_step"], true);
-    ASSERT_TRUE(j["operations"].is_number());
-    const double sum = j["importance"]["removable"].get<double>() +
-                       j["importance"]["vertex_problems"].get<double>() +
-                       j["importance"]["edge_problems"].get<double>() +
-                       j["importance"]["other_problems"].get<double>();
-    EXPECT_NEAR(sum, 1.0, 1e-9);
-
-    const MeshData carved = read_mesh((dir / "carved.vtu").string()).mesh;
-    ASSERT_EQ(carved.removed_at.size(), carved.tets.size());
-    EXPECT_GT(std::count_if(carved.removed_at.begin(), carved.removed_at.end(),
-                            [](int s) { return s >= 0; }),
-              0);
-    EXPECT_TRUE(check_manifold(carved).ok());
-
-    std::size_t frames = 0;
-    for (const auto& e : fs::directory_iterator(dir / "frames")) {
-        EXPECT_TRUE(check_manifold(read_mesh(e.path().string()).mesh).ok()) << e.path();
-        ++frames;
-    }
-    EXPECT_EQ(frames, std::stoul(steps) / 200);
-
-    std::ifstream png(dir / "cut.png", std::ios::binary);
-    char magic[8] = {};
-    png.read(magic, 8);
-    EXPECT_EQ(std::string(magic + 1, 3), "PNG");
-
-    // The recording replays to the same carved mesh.
-    const Outcome again =
-        run_cli({"--mesh", data_file("liver.msh"), "--gesture", (dir / "session.csv").string(),
-                 "--save", (dir / "again.vtu").string()});
-    ASSERT_EQ(again.code, 0) << again.err;
-    EXPECT_EQ(read_mesh((dir / "again.vtu").string()).mesh, carved);
-}
-
-TEST(Command, NoArgumentsRunsTheLiverScenarioAndPrintsTheTables) {
-    const Outcome o = CAUTERY_E2E_LIGHT ? run_cli({"--steps", "3000"}) : run_cli({});
-    ASSERT_EQ(o.code, 0) << o.err;
-    for (const char* table : {"Importance of the algorithm", "Algorithm on the vertices",
-                              "Algorithm on the edges", "Global figures"})
-        EXPECT_NE(o.out.find(table), std::string::npos) << table;
-    EXPECT_NE(o.out.find("liver"), std::string::npos);
 }
 
 }  // namespace

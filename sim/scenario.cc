@@ -2,12 +2,9 @@
 
 #include <chrono>
 #include <new>
-#include <sstream>
 
-#include "core/conformal_validator.h"
-#include "core/manifold_validator.h"
 #include "gen/generators.h"
-#include "geom/conformal_geometry.h"
+#include "geom/admission.h"
 #include "io/mesh_io.h"
 #include "io/parse_error.h"
 #include "sim/gesture.h"
@@ -17,19 +14,6 @@
 namespace cautery::sim {
 
 namespace {
-
-//! The first `max` lines of a multi-line summary, then how many were left out.
-std::string first_lines(const std::string& text, std::size_t max) {
-    std::istringstream in(text);
-    std::string line, out;
-    std::size_t n = 0;
-    while (std::getline(in, line)) {
-        if (n < max) out += "  " + line + "\n";
-        ++n;
-    }
-    if (n > max) out += "  ... and " + std::to_string(n - max) + " more\n";
-    return out;
-}
 
 std::string input_name(const RunSpec& spec) {
     if (!spec.name.empty()) return spec.name;
@@ -52,47 +36,36 @@ MeshData load_input(const RunSpec& spec) {
         try {
             data = read_mesh(spec.mesh_file).mesh;
         } catch (const ParseError& e) {
-            throw InputError(e.what(), kExitBadInput);
+            throw InputError(e.what());
         } catch (const std::bad_alloc&) {
-            throw InputError(spec.mesh_file + ":0: out of memory", kExitBadInput);
+            throw InputError(spec.mesh_file + ":0: out of memory");
         } catch (const std::exception& e) {
-            throw InputError(spec.mesh_file + ":0: " + e.what(), kExitBadInput);
+            throw InputError(spec.mesh_file + ":0: " + e.what());
         }
     } else {
         try {
             data = gen::generate(spec.shape, spec.tets, spec.seed);
         } catch (const std::invalid_argument& e) {
-            throw InputError(std::string("--shape: ") + e.what(), kExitBadInput);
+            throw InputError(std::string("--shape: ") + e.what());
         } catch (const std::exception& e) {
-            throw InputError("generating " + spec.shape + " failed: " + e.what(), kExitInternal);
+            throw InputError("generating " + spec.shape + " failed: " + e.what(),
+                             ErrorKind::internal);
         }
     }
-    if (data.tets.empty())
-        throw InputError(name + ": the mesh has no tetrahedron", kExitInvalidMesh);
-    const ConformalReport combinatorial = check_conformal_combinatorial(data);
-    if (!combinatorial.ok())
-        throw InputError(
-            name + ": not a conformal mesh:\n" + first_lines(combinatorial.summary(), 8),
-            kExitInvalidMesh);
-    const ManifoldReport manifold = check_manifold(data);
-    if (!manifold.ok())
-        throw InputError(name + ": not a manifold mesh (" +
-                             std::to_string(manifold.vertices.size()) + " vertex and " +
-                             std::to_string(manifold.edges.size()) +
-                             " edge problems); the simulator needs a manifold mesh:\n" +
-                             first_lines(manifold.summary(), 8),
-                         kExitInvalidMesh);
-    const GeometryReport geometry = check_geometry(data);
-    if (!geometry.ok())
-        throw InputError(
-            name + ": not a conformal mesh (geometry):\n" + first_lines(geometry.summary(), 8),
-            kExitInvalidMesh);
+    const AdmissionReport admission = admit(data);
+    if (admission.empty())
+        throw InputError(name + ": the mesh has no tetrahedron", ErrorKind::invalid_mesh);
+    if (!admission.valid())
+        throw InputError(name + ": " + admission.verdict() +
+                             "; the simulator needs a manifold, conformal mesh:\n" +
+                             admission.problems_text(8),
+                         ErrorKind::invalid_mesh);
     return data;
 }
 
 RunResult run_spec(const RunSpec& spec, const std::function<void(const Simulator&)>& on_step) {
     if (spec.radius < 0 || !std::isfinite(spec.radius))
-        throw InputError("--radius must be a positive number", kExitBadInput);
+        throw InputError("--radius must be a positive number");
     RunResult result;
     // A recorded gesture is read first: a malformed file fails before any mesh work.
     const bool builtin = is_builtin_gesture(spec.gesture);
@@ -102,18 +75,17 @@ RunResult run_spec(const RunSpec& spec, const std::function<void(const Simulator
         } catch (const ParseError& e) {
             if (e.line() == 0 && !spec.gesture.ends_with(".csv"))
                 throw InputError("--gesture: '" + spec.gesture +
-                                     "' is neither a built-in gesture (sweep, plunge, scrape, "
-                                     "strokes, random) nor a readable CSV file (" +
-                                     e.problem() + ")",
-                                 kExitBadInput);
-            throw InputError(e.what(), kExitBadInput);
+                                 "' is neither a built-in gesture (sweep, plunge, scrape, "
+                                 "strokes, random) nor a readable CSV file (" +
+                                 e.problem() + ")");
+            throw InputError(e.what());
         }
     }
     result.input = load_input(spec);
     try {
         result.mesh = TetMesh::build(result.input);
     } catch (const MeshBuildError& e) {
-        throw InputError(input_name(spec) + ": " + e.what(), kExitInvalidMesh);
+        throw InputError(input_name(spec) + ": " + e.what(), ErrorKind::invalid_mesh);
     }
     result.scene = make_scene(result.mesh, spec.radius, spec.work_centre);
 

@@ -22,20 +22,22 @@
 
 namespace cautery::sim {
 
-//! Exit codes, the same as the `cautery` command's (app/exit_codes.h).
-inline constexpr int kExitInvalidMesh = 1;  //!< the mesh is not manifold or not conformal
-inline constexpr int kExitBadInput = 2;     //!< unreadable file, bad argument, cannot write
-inline constexpr int kExitInternal = 4;     //!< a bug: invariants or validation failed
+//! \brief What kind of failure an InputError is; the command maps it to its exit code.
+enum class ErrorKind {
+    bad_input,     //!< unreadable file, bad argument, cannot write
+    invalid_mesh,  //!< the mesh is not admitted (geom/admission.h): not manifold, not conformal
+    internal,      //!< a bug, or a generator that failed
+};
 
-//! \brief Bad input: `what()` is the whole message for people; `exit_code()` what to exit with.
+//! \brief Bad input: `what()` is the whole message for people; `kind()` what went wrong.
 class InputError : public std::runtime_error {
    public:
-    InputError(const std::string& message, int exit_code)
-        : std::runtime_error(message), exit_code_(exit_code) {}
-    [[nodiscard]] int exit_code() const { return exit_code_; }
+    explicit InputError(const std::string& message, ErrorKind kind = ErrorKind::bad_input)
+        : std::runtime_error(message), kind_(kind) {}
+    [[nodiscard]] ErrorKind kind() const { return kind_; }
 
    private:
-    int exit_code_;
+    ErrorKind kind_;
 };
 
 struct RunSpec {
@@ -70,8 +72,8 @@ struct RunResult {
     double seconds = 0;  //!< wall time of the loop
 };
 
-//! \brief The mesh of a spec, read or generated, checked manifold and conformal.
-//! \throws InputError (unreadable: kExitBadInput; not manifold/conformal: kExitInvalidMesh).
+//! \brief The mesh of a spec, read or generated, and admitted (geom/admission.h).
+//! \throws InputError (unreadable: bad_input; not admitted: invalid_mesh).
 [[nodiscard]] MeshData load_input(const RunSpec& spec);
 
 //! \brief Runs a spec. `on_step` is called after every step (progress, frames).

@@ -1,8 +1,6 @@
 // End-to-end tests of the `cautery` command: run the built binary as a user would, check exit
 // codes and key output lines, and judge the files it writes with the io readers and the
 // independent validators (core/manifold_validator.h, geom/conformal_geometry.h).
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
@@ -17,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "app/tests/cli_run.h"
 #include "core/manifold_validator.h"
 #include "core/mesh_data.h"
 #include "geom/conformal_geometry.h"
@@ -26,78 +25,7 @@
 namespace cautery {
 namespace {
 
-namespace fs = std::filesystem;
-using nlohmann::json;
-
-const std::string kData = CAUTERY_DATA_DIR;
-const std::string kMeshes = kData + "/meshes/";
-
-struct Outcome {
-    int code = -1;
-    std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-std::string quote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
-//! A scratch directory per test (ctest runs tests in parallel), emptied at the start.
-fs::path scratch() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "." + info->name();
-    std::replace(name.begin(), name.end(), '/', '_');
-    const fs::path dir = fs::path(CAUTERY_TEST_TMP) / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
-
-//! Runs `cautery ARGS...` with stdout and stderr captured; stdin is empty.
-Outcome cautery(const std::vector<std::string>& args) {
-    static int counter = 0;
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "." + info->name();
-    std::replace(name.begin(), name.end(), '/', '_');
-    const fs::path dir = fs::path(CAUTERY_TEST_TMP) / "runs";
-    fs::create_directories(dir);
-    const fs::path out = dir / (name + "." + std::to_string(++counter) + ".out");
-    const fs::path err = dir / (name + "." + std::to_string(counter) + ".err");
-    std::string cmd = quote(CAUTERY_BINARY);
-    for (const auto& a : args) {
-        cmd += ' ';
-        cmd += quote(a);
-    }
-    cmd += " </dev/null >";
-    cmd += quote(out.string());
-    cmd += " 2>";
-    cmd += quote(err.string());
-    const int status = std::system(cmd.c_str());
-    Outcome r;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    if (status != -1 && WIFEXITED(status))
-        r.code = WEXITSTATUS(status);
-    else
-        ADD_FAILURE() << "cautery did not exit normally (status " << status << "): " << cmd << "\n"
-                      << r.err;
-    // A sanitizer report is a failure whatever the exit code says.
-    EXPECT_EQ(r.err.find("Sanitizer"), std::string::npos) << r.err;
-    EXPECT_EQ(r.err.find("runtime error:"), std::string::npos) << r.err;
-    return r;
-}
-
-bool contains(const std::string& text, const std::string& what) {
-    return text.find(what) != std::string::npos;
-}
+using namespace cli_test;
 
 //! "  vertex V: ", how check starts the line of a bad vertex.
 std::string vertex_line(std::uint32_t v) {
@@ -113,12 +41,6 @@ std::vector<std::string> lines_starting(const std::string& text, const std::stri
     for (std::string line; std::getline(in, line);)
         if (line.rfind(prefix, 0) == 0) out.push_back(line);
     return out;
-}
-
-json parse_json(const std::string& text) {
-    json j;
-    EXPECT_NO_THROW(j = json::parse(text)) << text;
-    return j;
 }
 
 //! The test's own oracle for "a vertex whose link is disconnected": the tets around v, joined
@@ -666,7 +588,7 @@ TEST(CliCommand, HelpAndVersion) {
     const Outcome version = cautery({"--version"});
     EXPECT_EQ(version.code, 0);
     EXPECT_EQ(version.out.rfind("cautery ", 0), 0u) << version.out;
-    for (const char* sub : {"check", "gen", "remove", "info"}) {
+    for (const char* sub : {"check", "gen", "remove", "info", "sim"}) {
         const Outcome h = cautery({sub, "--help"});
         EXPECT_EQ(h.code, 0) << sub;
         EXPECT_TRUE(contains(h.out, std::string("cautery ") + sub)) << h.out;

@@ -1,13 +1,22 @@
-#include "sim/sim_command.h"
-
+// `cautery sim`: runs the simulator (sim/) on a mesh (a file, a generated shape, or the built-in
+// liver scenario) or the paper's experiment (--paper), prints the paper's tables, and writes the
+// report, the carved mesh, frames, a picture and a recording on request. The simulator throws
+// sim::InputError with a kind; this file maps it to the exit code (app/exit_codes.h).
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <memory>
 #include <new>
+#include <optional>
+#include <string>
 #include <vector>
 
+#include "app/commands.h"
+#include "app/exit_codes.h"
 #include "gen/generators.h"
 #include "io/mesh_io.h"
 #include "sim/gesture.h"
@@ -17,11 +26,34 @@
 #include "sim/scenario.h"
 #include "sim/surface_plot.h"
 
-namespace cautery::sim {
+namespace cautery::app {
 
 namespace {
 
 namespace fs = std::filesystem;
+using namespace cautery::sim;
+
+//! \brief The flags of `cautery sim`, parsed.
+struct SimArgs {
+    std::string mesh;               //!< --mesh FILE
+    std::string shape;              //!< --shape NAME
+    std::size_t tets = 0;           //!< --tets N (with --shape)
+    std::string gesture;            //!< --gesture NAME|FILE (default strokes)
+    std::size_t steps = 0;          //!< --steps N (0: the default)
+    std::uint64_t seed = 1;         //!< --seed S
+    std::optional<double> radius;   //!< --radius R
+    std::string report;             //!< --report FILE.json
+    std::string save;               //!< --save FILE (.vtk/.vtu)
+    std::string frames;             //!< --frames DIR
+    std::size_t frame_every = 100;  //!< --frame-every N
+    std::string png;                //!< --png FILE
+    std::string record;             //!< --record FILE.csv
+    bool validate = false;          //!< --validate
+    std::string solver;             //!< --solver full|paper (default full; --paper: both)
+    bool paper = false;             //!< --paper
+    double noise = 0;               //!< --noise COUNTS
+    std::size_t operations = 0;     //!< --operations N (stop after N operations)
+};
 
 constexpr std::size_t kMaxSteps = 100'000'000;
 
@@ -37,42 +69,37 @@ void check_output(const std::string& flag, const std::string& path) {
     const fs::path parent = fs::path(path).parent_path();
     std::error_code ec;
     if (!parent.empty() && !fs::is_directory(parent, ec))
-        throw InputError(
-            flag + " " + path + ": the directory " + parent.string() + " does not exist",
-            kExitBadInput);
+        throw InputError(flag + " " + path + ": the directory " + parent.string() +
+                         " does not exist");
 }
 
 void write_text(const std::string& path, const std::string& text) {
     std::ofstream out(path, std::ios::binary);
     if (out) out << text;
-    if (!out) throw InputError(path + ": cannot write", kExitBadInput);
+    if (!out) throw InputError(path + ": cannot write");
 }
 
 void check_args(const SimArgs& a) {
     if (a.radius && (!(*a.radius > 0) || !std::isfinite(*a.radius))) {
         char buf[64];
         std::snprintf(buf, sizeof buf, "%g", *a.radius);
-        throw InputError(std::string("--radius must be a positive number (got ") + buf + ")",
-                         kExitBadInput);
+        throw InputError(std::string("--radius must be a positive number (got ") + buf + ")");
     }
     if (!a.solver.empty() && a.solver != "full" && a.solver != "paper")
-        throw InputError("--solver must be full or paper (got '" + a.solver + "')", kExitBadInput);
-    if (a.frame_every == 0) throw InputError("--frame-every must be at least 1", kExitBadInput);
+        throw InputError("--solver must be full or paper (got '" + a.solver + "')");
+    if (a.frame_every == 0) throw InputError("--frame-every must be at least 1");
     if (a.steps > kMaxSteps)
         throw InputError("--steps is above the limit of " + std::to_string(kMaxSteps) +
-                             " (28 hours of surgery at 1 kHz)",
-                         kExitBadInput);
+                         " (28 hours of surgery at 1 kHz)");
     if (!(a.noise >= 0) || !std::isfinite(a.noise))
-        throw InputError("--noise must be a non-negative number of encoder counts", kExitBadInput);
+        throw InputError("--noise must be a non-negative number of encoder counts");
     if (a.tets > gen::kMaxTargetTets)
-        throw InputError("--tets is above the limit of " + std::to_string(gen::kMaxTargetTets),
-                         kExitBadInput);
+        throw InputError("--tets is above the limit of " + std::to_string(gen::kMaxTargetTets));
     if (!a.save.empty() && extension(a.save) != ".vtk" && extension(a.save) != ".vtu")
-        throw InputError(
-            "--save " + a.save + ": use .vtk or .vtu (they keep the removal step per tet)",
-            kExitBadInput);
+        throw InputError("--save " + a.save +
+                         ": use .vtk or .vtu (they keep the removal step per tet)");
     if (!a.png.empty() && extension(a.png) != ".png")
-        throw InputError("--png " + a.png + ": the file name must end in .png", kExitBadInput);
+        throw InputError("--png " + a.png + ": the file name must end in .png");
     check_output("--report", a.report);
     check_output("--save", a.save);
     check_output("--png", a.png);
@@ -122,8 +149,7 @@ int run_single(const SimArgs& a, std::ostream& out, std::ostream& err) {
         fs::create_directories(a.frames, ec);
         if (ec || !fs::is_directory(a.frames))
             throw InputError("--frames " + a.frames + ": cannot make the directory" +
-                                 (ec ? ": " + ec.message() : std::string()),
-                             kExitBadInput);
+                             (ec ? ": " + ec.message() : std::string()));
     }
     out << "cautery sim: seed " << spec.seed << " (the same seed replays the same run)\n"
         << std::flush;
@@ -146,7 +172,7 @@ int run_single(const SimArgs& a, std::ostream& out, std::ostream& err) {
     };
     RunResult r = run_spec(spec, on_step);
     progress.finish();
-    if (!frame_error.empty()) throw InputError("--frames: " + frame_error, kExitBadInput);
+    if (!frame_error.empty()) throw InputError("--frames: " + frame_error);
 
     out << describe(spec, r.scene, r);
     char buf[200];
@@ -164,7 +190,7 @@ int run_single(const SimArgs& a, std::ostream& out, std::ostream& err) {
         try {
             write_mesh(a.save, r.mesh.to_data());
         } catch (const std::exception& e) {
-            throw InputError(std::string("--save: ") + e.what(), kExitBadInput);
+            throw InputError(std::string("--save: ") + e.what());
         }
         out << "wrote " << a.save
             << " (cell data removed_at: the step that removed each tet, -1 alive)\n";
@@ -174,7 +200,7 @@ int run_single(const SimArgs& a, std::ostream& out, std::ostream& err) {
         try {
             write_gesture_csv(a.record, r.log.readings);
         } catch (const std::exception& e) {
-            throw InputError(std::string("--record: ") + e.what(), kExitBadInput);
+            throw InputError(std::string("--record: ") + e.what());
         }
         out << "wrote " << a.record << " (replay it with --gesture " << a.record << ")\n";
     }
@@ -183,7 +209,7 @@ int run_single(const SimArgs& a, std::ostream& out, std::ostream& err) {
             plot_surface_png(r.mesh, a.png,
                              r.report.name + " after " + spec.gesture + " (cut in red)");
         } catch (const std::exception& e) {
-            throw InputError(std::string("--png: ") + e.what(), kExitBadInput);
+            throw InputError(std::string("--png: ") + e.what());
         }
         out << "wrote " << a.png << "\n";
     }
@@ -201,8 +227,7 @@ int run_paper(const SimArgs& a, std::ostream& out, std::ostream& err) {
         a.operations > 0 || a.noise > 0)
         throw InputError(
             "--paper runs the paper's own setup; it takes only --seed, --solver, "
-            "--report and --validate",
-            kExitBadInput);
+            "--report and --validate");
     std::vector<SolverMode> solvers;
     if (a.solver.empty())
         solvers = {SolverMode::paper, SolverMode::full};
@@ -252,8 +277,6 @@ int run_paper(const SimArgs& a, std::ostream& out, std::ostream& err) {
     return failed ? kExitInternal : 0;
 }
 
-}  // namespace
-
 void add_sim_flags(CLI::App& cmd, SimArgs& a) {
     auto* mesh =
         cmd.add_option("--mesh", a.mesh, "Mesh file to carve (.msh .vtk .vtu .mesh .node)");
@@ -293,6 +316,15 @@ void add_sim_flags(CLI::App& cmd, SimArgs& a) {
     cmd.add_option("--operations", a.operations, "Stop after this many operations");
 }
 
+int exit_code(ErrorKind kind) {
+    switch (kind) {
+        case ErrorKind::bad_input: return kExitBadInput;
+        case ErrorKind::invalid_mesh: return kExitInvalid;
+        case ErrorKind::internal: return kExitInternal;
+    }
+    return kExitInternal;
+}
+
 int run_sim_command(const SimArgs& args, std::ostream& out, std::ostream& err) {
     try {
         check_args(args);
@@ -300,7 +332,7 @@ int run_sim_command(const SimArgs& args, std::ostream& out, std::ostream& err) {
     } catch (const InputError& e) {
         out << std::flush;
         err << "cautery sim: " << e.what() << (std::string(e.what()).ends_with("\n") ? "" : "\n");
-        return e.exit_code();
+        return exit_code(e.kind());
     } catch (const SimulationError& e) {
         err << "cautery sim: internal error: " << e.what() << "\n";
         return kExitInternal;
@@ -313,17 +345,22 @@ int run_sim_command(const SimArgs& args, std::ostream& out, std::ostream& err) {
     }
 }
 
-}  // namespace cautery::sim
+}  // namespace
 
 void register_sim_command(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
         "sim",
         "Surgery simulator: a simulated Laparoscopic Impulse Engine carves a mesh with an "
         "ultrasound cautery; prints the paper's tables. No arguments: strokes on a liver.");
-    auto args = std::make_shared<cautery::sim::SimArgs>();
-    cautery::sim::add_sim_flags(*cmd, *args);
+    auto args = std::make_shared<SimArgs>();
+    add_sim_flags(*cmd, *args);
+    cmd->footer(
+        "Exit status: 0 done, 1 the mesh is not manifold or not conformal (refused), 2 bad\n"
+        "arguments, unreadable file or cannot write, 4 internal error (a validation failed).");
     cmd->callback([args] {
-        const int code = cautery::sim::run_sim_command(*args, std::cout, std::cerr);
-        if (code != 0) throw CLI::RuntimeError(code);
+        const int code = run_sim_command(*args, std::cout, std::cerr);
+        if (code != 0) exit_with(code);
     });
 }
+
+}  // namespace cautery::app

@@ -1,0 +1,137 @@
+// `cautery sim` through the built binary (ctest label e2e): bad input gets a clear error and the
+// documented exit code; a run writes its report, carved mesh, frames, picture and recording,
+// judged by the io readers and the independent validator; no arguments runs the liver scenario.
+// Sanitizer builds define CAUTERY_E2E_LIGHT (fewer steps).
+#include <algorithm>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "app/tests/cli_run.h"
+#include "core/manifold_validator.h"
+#include "io/mesh_io.h"
+
+#ifndef CAUTERY_E2E_LIGHT
+#define CAUTERY_E2E_LIGHT 0
+#endif
+
+namespace cautery {
+namespace {
+
+using namespace cli_test;
+
+Outcome run_cli(std::vector<std::string> args) {
+    args.insert(args.begin(), "sim");
+    return cautery(args);
+}
+
+std::string data_file(const std::string& name) { return kMeshes + name; }
+
+TEST(CliSim, BadInputGivesAClearErrorAndNonZeroExit) {
+    const fs::path dir = scratch();
+    {
+        std::ofstream(dir / "bad.csv")
+            << "time,pitch,yaw,insertion,roll,pedal\n0,0,0,1,0,0\n0.001,0,zero,1,0,0\n";
+    }
+    struct Case {
+        std::vector<std::string> args;
+        int code;
+        std::string message;
+    };
+    const std::vector<Case> cases{
+        {{"--mesh", (dir / "missing.msh").string()}, 2, "missing.msh:0: cannot open"},
+        {{"--mesh", data_file("6_tetra_bad.msh")},
+         1,
+         "not manifold; the simulator needs a manifold, conformal mesh"},
+        {{"--mesh", data_file("Armadillo_Tetra_4406.vtu")},
+         1,
+         "not manifold; the simulator needs a manifold, conformal mesh"},
+        {{"--shape", "cube", "--gesture", (dir / "bad.csv").string()},
+         2,
+         "bad.csv:3: yaw: 'zero' is not a number"},
+        {{"--shape", "cube", "--gesture", "twirl"}, 2, "neither a built-in gesture"},
+        {{"--shape", "cube", "--radius", "0"}, 2, "--radius must be a positive number"},
+        {{"--shape", "cube", "--radius", "-0.5"}, 2, "--radius must be a positive number"},
+        {{"--shape", "dodecahedron"}, 2, "unknown shape"},
+        {{"--shape", "cube", "--save", (dir / "out.stl").string()}, 2, "use .vtk or .vtu"},
+        {{"--shape", "cube", "--report", (dir / "no/such/dir/r.json").string()},
+         2,
+         "does not exist"},
+        {{"--shape", "cube", "--solver", "fast"}, 2, "--solver must be full or paper"},
+        {{"--shape", "cube", "--steps", "1000000000000"}, 2, "--steps is above the limit"},
+        {{"--paper", "--shape", "cube"}, 2, "--paper runs the paper's own setup"},
+    };
+    for (const Case& c : cases) {
+        std::string joined;
+        for (const auto& a : c.args) joined += a + " ";
+        SCOPED_TRACE(joined);
+        const Outcome o = run_cli(c.args);
+        EXPECT_EQ(o.code, c.code) << o.err;
+        EXPECT_NE(o.err.find(c.message), std::string::npos) << o.err;
+    }
+    // CLI11's own checks: a flag without its value, --mesh with --shape.
+    EXPECT_NE(run_cli({"--steps"}).code, 0);
+    EXPECT_NE(run_cli({"--mesh", data_file("liver.msh"), "--shape", "cube"}).code, 0);
+}
+
+TEST(CliSim, WritesTheReportTheMeshTheFramesThePictureAndTheRecording) {
+    const fs::path dir = scratch();
+    const std::string steps = CAUTERY_E2E_LIGHT ? "600" : "2000";
+    const Outcome o = run_cli({"--mesh", data_file("liver.msh"), "--gesture", "sweep", "--steps",
+                               steps, "--validate", "--report", (dir / "r.json").string(), "--save",
+                               (dir / "carved.vtu").string(), "--frames", (dir / "frames").string(),
+                               "--frame-every", "200", "--png", (dir / "cut.png").string(),
+                               "--record", (dir / "session.csv").string()});
+    ASSERT_EQ(o.code, 0) << o.err;
+    EXPECT_NE(o.out.find("seed 1"), std::string::npos) << "the seed must be printed";
+    EXPECT_NE(o.out.find("Importance of the algorithm"), std::string::npos);
+    EXPECT_NE(o.out.find("Global figures"), std::string::npos);
+
+    std::ifstream rj(dir / "r.json");
+    const nlohmann::json j = nlohmann::json::parse(rj);
+    EXPECT_EQ(j["manifold_after_every_step"], true);
+    ASSERT_TRUE(j["operations"].is_number());
+    const double sum = j["importance"]["removable"].get<double>() +
+                       j["importance"]["vertex_problems"].get<double>() +
+                       j["importance"]["edge_problems"].get<double>() +
+                       j["importance"]["other_problems"].get<double>();
+    EXPECT_NEAR(sum, 1.0, 1e-9);
+
+    const MeshData carved = read_mesh((dir / "carved.vtu").string()).mesh;
+    ASSERT_EQ(carved.removed_at.size(), carved.tets.size());
+    EXPECT_GT(std::count_if(carved.removed_at.begin(), carved.removed_at.end(),
+                            [](int s) { return s >= 0; }),
+              0);
+    EXPECT_TRUE(check_manifold(carved).ok());
+
+    std::size_t frames = 0;
+    for (const auto& e : fs::directory_iterator(dir / "frames")) {
+        EXPECT_TRUE(check_manifold(read_mesh(e.path().string()).mesh).ok()) << e.path();
+        ++frames;
+    }
+    EXPECT_EQ(frames, std::stoul(steps) / 200);
+
+    std::ifstream png(dir / "cut.png", std::ios::binary);
+    char magic[8] = {};
+    png.read(magic, 8);
+    EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+
+    // The recording replays to the same carved mesh.
+    const Outcome again =
+        run_cli({"--mesh", data_file("liver.msh"), "--gesture", (dir / "session.csv").string(),
+                 "--save", (dir / "again.vtu").string()});
+    ASSERT_EQ(again.code, 0) << again.err;
+    EXPECT_EQ(read_mesh((dir / "again.vtu").string()).mesh, carved);
+}
+
+TEST(CliSim, NoArgumentsRunsTheLiverScenarioAndPrintsTheTables) {
+    const Outcome o = CAUTERY_E2E_LIGHT ? run_cli({"--steps", "3000"}) : run_cli({});
+    ASSERT_EQ(o.code, 0) << o.err;
+    for (const char* table : {"Importance of the algorithm", "Algorithm on the vertices",
+                              "Algorithm on the edges", "Global figures"})
+        EXPECT_NE(o.out.find(table), std::string::npos) << table;
+    EXPECT_NE(o.out.find("liver"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace cautery
