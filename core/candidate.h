@@ -28,8 +28,13 @@ class BestCandidate {
         return set_volume(mesh_, s) < best_volume_;
     }
     //! Tests s with 3.3.2 if it could improve; keeps it when removable. Returns true if kept.
+    //! Past options.max_set_tests, nothing more is tested and cut_short() turns true.
     bool offer(TetSet s, Strategy strategy) {
         if (!could_improve(s)) return false;
+        if (options_.max_set_tests > 0 && tested_ >= options_.max_set_tests) {
+            cut_short_ = true;
+            return false;
+        }
         ++tested_;
         if (!is_removable_set(mesh_, s.tets())) return false;
         best_volume_ = set_volume(mesh_, s);
@@ -42,6 +47,8 @@ class BestCandidate {
     }
     [[nodiscard]] const std::optional<Candidate>& best() const { return best_; }
     [[nodiscard]] std::size_t tested() const { return tested_; }
+    //! A candidate was refused untested because the set-test cap was reached.
+    [[nodiscard]] bool cut_short() const { return cut_short_; }
 
    private:
     const TetMesh& mesh_;
@@ -49,6 +56,7 @@ class BestCandidate {
     std::optional<Candidate> best_;
     double best_volume_ = 0;
     std::size_t tested_ = 0;
+    bool cut_short_ = false;
 };
 
 //! True when every tet of s contains a vertex of the target (the paper's locality criterion).

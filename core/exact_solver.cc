@@ -1,124 +1,152 @@
 #include "core/exact_solver.h"
 
 #include <algorithm>
-#include <set>
+#include <utility>
 
 #include "core/removability.h"
-#include "core/tet_set.h"
 
 namespace cautery {
 
-namespace {
+ExactSearch::ExactSearch(const TetMesh& mesh, TetId target, const ExactOptions& options)
+    : mesh_(mesh), target_(target), options_(options), target_vertices_(mesh.vertices(target)) {}
 
-// Any removable superset of S must change the removed part of the star of each element that
-// S leaves singular (that element's state depends on nothing else). So branching on the
-// tets around one failing vertex or edge is complete; we pick the element with fewest choices.
-class ExactSearch {
-   public:
-    ExactSearch(const TetMesh& mesh, TetId target, const ExactOptions& options)
-        : mesh_(mesh),
-          target_(target),
-          options_(options),
-          target_vertices_(mesh.vertices(target)) {}
+bool ExactSearch::allowed(TetId t) const {
+    if (!mesh_.alive(t)) return false;
+    if (!options_.restrict_to_target_vertices) return true;
+    for (VertexId v : target_vertices_)
+        if (mesh_.contains(t, v)) return true;
+    return false;
+}
 
-    ExactResult run() {
-        ExactResult result;
-        bool exhausted_everywhere = true;
-        for (int bound = 1; bound <= options_.bound; ++bound) {
-            visited_.clear();
-            hit_limit_ = false;
-            TetSet start;
-            start.insert(target_);
-            if (search(start, static_cast<std::size_t>(bound))) {
-                result.found = true;
-                result.tets = found_.tets();
-                // Every smaller bound was searched to the end unless the limit cut it short.
-                result.complete = exhausted_everywhere;
+bool ExactSearch::all_alive(const TetSet& s) const {
+    return std::all_of(s.begin(), s.end(), [&](TetId t) { return mesh_.alive(t); });
+}
+
+bool ExactSearch::advance(std::size_t node_quota) {
+    if (finished_) return true;
+    if (!mesh_.alive(target_)) {
+        // The target went with another plan: nothing left to search for.
+        finished_ = true;
+        stack_.clear();
+        visited_.clear();
+        return true;
+    }
+    std::size_t used = 0;
+    while (!finished_) {
+        if (!bound_started_) {
+            if (bound_ > options_.bound) {
+                finish(false);
                 break;
             }
-            if (hit_limit_) exhausted_everywhere = false;
-            if (nodes_ > options_.node_limit) break;
+            visited_.clear();
+            stack_.clear();
+            hit_limit_ = false;
+            pending_ = TetSet();
+            pending_.insert(target_);
+            have_pending_ = true;
+            bound_started_ = true;
         }
-        if (!result.found) result.complete = exhausted_everywhere && nodes_ <= options_.node_limit;
-        result.nodes = nodes_;
-        return result;
+        if (have_pending_) {
+            if (used == node_quota) return false;
+            ++used;
+            have_pending_ = false;
+            if (++result_.nodes > options_.node_limit) {
+                hit_limit_ = true;  // unwind the whole bound, as the recursion did
+                stack_.clear();
+                end_bound();
+                continue;
+            }
+            evaluate(std::move(pending_));
+            continue;
+        }
+        if (!stack_.empty()) {
+            Frame& f = stack_.back();
+            while (f.next < f.choices.size()) {
+                TetSet next = f.set;
+                next.insert(f.choices[f.next++]);
+                if (!visited_.insert(next.tets()).second) continue;
+                pending_ = std::move(next);
+                have_pending_ = true;
+                break;
+            }
+            if (!have_pending_) stack_.pop_back();
+            continue;
+        }
+        end_bound();  // this bound searched to the end without a removable set
     }
+    return true;
+}
 
-   private:
-    bool allowed(TetId t) const {
-        if (!mesh_.alive(t)) return false;
-        if (!options_.restrict_to_target_vertices) return true;
-        for (VertexId v : target_vertices_)
-            if (mesh_.contains(t, v)) return true;
-        return false;
+void ExactSearch::evaluate(TetSet s) {
+    if (!all_alive(s)) return;  // the mesh changed under the search: a dead end
+    if (s.size() == static_cast<std::size_t>(bound_)) {
+        if (is_removable_set(mesh_, s.tets())) {
+            pending_ = std::move(s);
+            finish(true);
+        }
+        return;
     }
-
-    std::vector<TetId> choices_for_edge(Edge e, const TetSet& s) const {
-        std::vector<TetId> c;
+    const SetTestResult test = test_removable_set(mesh_, s.tets());
+    if (test.removable) {
+        pending_ = std::move(s);
+        finish(true);
+        return;
+    }
+    // Branch on the failing element with the fewest choices (the first such, edges before
+    // vertices); an element with none cannot be mended inside the search space.
+    std::vector<TetId> best;
+    bool have = false;
+    std::vector<TetId> c;
+    auto consider = [&] {
+        if (!have || c.size() < best.size()) {
+            best.swap(c);
+            have = true;
+        }
+    };
+    for (const Edge& e : test.bad_edges) {
+        c.clear();
         for (TetId t : mesh_.incident_tets(e.a))
             if (allowed(t) && !s.contains(t) && mesh_.contains(t, e.b)) c.push_back(t);
-        return c;
+        consider();
     }
-    std::vector<TetId> choices_for_vertex(VertexId v, const TetSet& s) const {
-        std::vector<TetId> c;
+    for (VertexId v : test.bad_vertices) {
+        c.clear();
         for (TetId t : mesh_.incident_tets(v))
             if (allowed(t) && !s.contains(t)) c.push_back(t);
-        return c;
+        consider();
     }
+    if (!best.empty()) stack_.push_back(Frame{std::move(s), std::move(best), 0});
+}
 
-    bool search(const TetSet& s, std::size_t bound) {
-        if (++nodes_ > options_.node_limit) {
-            hit_limit_ = true;
-            return false;
-        }
-        if (s.size() == bound) {
-            if (is_removable_set(mesh_, s.tets())) {
-                found_ = s;
-                return true;
-            }
-            return false;
-        }
-        const SetTestResult test = test_removable_set(mesh_, s.tets());
-        if (test.removable) {
-            found_ = s;
-            return true;
-        }
-        // Fewest choices first; an element with none cannot be mended inside the search space.
-        std::vector<TetId> best_choices;
-        bool have = false;
-        auto consider = [&](std::vector<TetId> c) {
-            if (!have || c.size() < best_choices.size()) {
-                best_choices = std::move(c);
-                have = true;
-            }
-        };
-        for (const Edge& e : test.bad_edges) consider(choices_for_edge(e, s));
-        for (VertexId v : test.bad_vertices) consider(choices_for_vertex(v, s));
-        for (TetId t : best_choices) {
-            TetSet next = s;
-            next.insert(t);
-            if (!visited_.insert(next.tets()).second) continue;
-            if (search(next, bound)) return true;
-            if (hit_limit_) return false;
-        }
-        return false;
+void ExactSearch::end_bound() {
+    if (hit_limit_) exhausted_everywhere_ = false;
+    bound_started_ = false;
+    if (result_.nodes > options_.node_limit)
+        finish(false);
+    else
+        ++bound_;
+}
+
+void ExactSearch::finish(bool found) {
+    finished_ = true;
+    if (found) {
+        result_.found = true;
+        result_.tets = pending_.tets();
+        // Every smaller bound was searched to the end unless the limit cut it short.
+        result_.complete = exhausted_everywhere_;
+    } else {
+        result_.complete = exhausted_everywhere_ && result_.nodes <= options_.node_limit;
     }
-
-    const TetMesh& mesh_;
-    TetId target_;
-    ExactOptions options_;
-    std::array<VertexId, 4> target_vertices_;
-    std::set<std::vector<TetId>> visited_;
-    TetSet found_;
-    std::size_t nodes_ = 0;
-    bool hit_limit_ = false;
-};
-
-}  // namespace
+    have_pending_ = false;
+    stack_.clear();
+    visited_.clear();
+}
 
 ExactResult solve_exact(const TetMesh& mesh, TetId target, const ExactOptions& options) {
     CAUTERY_ASSERT(mesh.alive(target), "solve_exact() of a dead tet");
-    return ExactSearch(mesh, target, options).run();
+    ExactSearch search(mesh, target, options);
+    search.run();
+    return search.result();
 }
 
 }  // namespace cautery

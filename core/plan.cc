@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <functional>
 
+#include "core/removability.h"
+
 namespace cautery {
 
 const char* to_string(Strategy s) {
@@ -18,10 +20,12 @@ const char* to_string(Strategy s) {
     return "?";
 }
 
-bool apply_plan(TetMesh& mesh, const Plan& plan, std::int32_t step) {
-    if (!plan.resolved() || plan.tets.empty() || step < 0) return false;
-    // Check everything before changing anything: all or nothing. Plans from solve() are sorted,
-    // so strictly increasing ids (no duplicates) are checked in place; others are sorted first.
+namespace {
+
+// A resolved plan whose tets are distinct, in range and alive. Plans from solve() are sorted,
+// so strictly increasing ids (no duplicates) are checked in place; others are sorted first.
+bool distinct_and_alive(const TetMesh& mesh, const Plan& plan) {
+    if (!plan.resolved() || plan.tets.empty()) return false;
     const auto strictly_increasing = [](const std::vector<TetId>& v) {
         return std::adjacent_find(v.begin(), v.end(), std::greater_equal<TetId>()) == v.end();
     };
@@ -32,8 +36,22 @@ bool apply_plan(TetMesh& mesh, const Plan& plan, std::int32_t step) {
     }
     for (TetId t : plan.tets)
         if (t.value() >= mesh.num_tets() || !mesh.alive(t)) return false;
+    return true;
+}
+
+}  // namespace
+
+bool apply_plan(TetMesh& mesh, const Plan& plan, std::int32_t step) {
+    // Check everything before changing anything: all or nothing.
+    if (step < 0 || !distinct_and_alive(mesh, plan)) return false;
     for (TetId t : plan.tets) mesh.remove(t, step);
     return true;
+}
+
+bool revalidate_plan(const TetMesh& mesh, const Plan& plan) {
+    if (!distinct_and_alive(mesh, plan)) return false;
+    if (std::find(plan.tets.begin(), plan.tets.end(), plan.target) == plan.tets.end()) return false;
+    return is_removable_set(mesh, plan.tets);
 }
 
 void undo_plan(TetMesh& mesh, const Plan& plan) {

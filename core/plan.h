@@ -29,7 +29,11 @@ struct Plan {
     std::vector<TetId> tets;  //!< contains target unless unresolved; sorted by id
     Classification classification;
     Strategy strategy = Strategy::unresolved;
-    std::size_t candidates_tested = 0;  //!< set tests run while solving
+    //! Work done: the set tests the heuristics ran plus the exact search's nodes.
+    std::size_t candidates_tested = 0;
+    std::size_t exact_nodes = 0;  //!< of which exact-search nodes (adopt_exact() adds them)
+    //! The heuristics stopped at SolverOptions::max_set_tests with candidates left untested.
+    bool cut_short = false;
 
     [[nodiscard]] bool resolved() const { return strategy != Strategy::unresolved; }
 };
@@ -38,6 +42,12 @@ struct Plan {
 //! Returns false and leaves the mesh unchanged when the plan is unresolved or stale (a tet
 //! already dead, or listed twice).
 bool apply_plan(TetMesh& mesh, const Plan& plan, std::int32_t step);
+
+//! \brief Is the plan still good on the mesh as it is now (other plans may have been applied
+//! since it was found)? True when it is resolved, its tets are distinct, alive and include the
+//! target, and the 3.3.2 set test passes on them: then apply_plan() keeps the mesh manifold.
+//! Costs one set test. \pre the mesh is manifold.
+[[nodiscard]] bool revalidate_plan(const TetMesh& mesh, const Plan& plan);
 
 //! \brief Restores the tets of a plan applied last. \pre the plan's tets are dead.
 void undo_plan(TetMesh& mesh, const Plan& plan);

@@ -15,7 +15,7 @@ ExactOptions fallback_exact_options(const SolverOptions& options) {
     return eo;
 }
 
-Plan solve(const TetMesh& mesh, TetId target, const SolverOptions& options) {
+Plan solve_heuristics(const TetMesh& mesh, TetId target, const SolverOptions& options) {
     CAUTERY_ASSERT(mesh.alive(target), "solve() of a dead tet");
     Plan plan;
     plan.target = target;
@@ -48,19 +48,32 @@ Plan solve(const TetMesh& mesh, TetId target, const SolverOptions& options) {
         case SingularityKind::none: break;
     }
     plan.candidates_tested = best.tested();
+    plan.cut_short = best.cut_short();
     if (best.best()) {
         plan.tets = best.best()->tets.tets();
         plan.strategy = best.best()->strategy;
-        return plan;
     }
-    if (options.mode == SolverMode::full && options.exact_bound > 0) {
-        const ExactResult r = solve_exact(mesh, target, fallback_exact_options(options));
-        plan.candidates_tested += r.nodes;
-        if (r.found) {
-            plan.tets = r.tets;
-            plan.strategy = Strategy::exact;
-        }
+    return plan;
+}
+
+bool exact_search_wanted(const Plan& plan, const SolverOptions& options) {
+    return options.mode == SolverMode::full && options.exact_bound > 0 &&
+           plan.classification.kind != SingularityKind::none && !plan.resolved();
+}
+
+void adopt_exact(Plan& plan, const ExactResult& exact) {
+    plan.candidates_tested += exact.nodes;
+    plan.exact_nodes += exact.nodes;
+    if (exact.found && (!plan.resolved() || exact.tets.size() < plan.tets.size())) {
+        plan.tets = exact.tets;
+        plan.strategy = Strategy::exact;
     }
+}
+
+Plan solve(const TetMesh& mesh, TetId target, const SolverOptions& options) {
+    Plan plan = solve_heuristics(mesh, target, options);
+    if (exact_search_wanted(plan, options))
+        adopt_exact(plan, solve_exact(mesh, target, fallback_exact_options(options)));
     return plan;
 }
 

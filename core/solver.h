@@ -1,5 +1,11 @@
 // Section 3.4: given a target tet, find a small set containing it whose removal keeps the
 // mesh manifold. Returns a Plan; nothing is changed until apply_plan().
+//
+// A real-time caller splits a solve in two: solve_heuristics() (3.3.1 and the paper's
+// heuristics, with a counted cap on set tests) inside its step, then, when
+// exact_search_wanted() says so, an ExactSearch (exact_solver.h) advanced by a node quota per
+// step, adopt_exact() to fold its result into the plan, and revalidate_plan() (plan.h) on the
+// current mesh before apply_plan(). solve() is the same sequence run to the end at once.
 #pragma once
 
 #include <cstddef>
@@ -29,12 +35,33 @@ struct SolverOptions {
     //! <= 4334 nodes, while a fruitless search runs to the limit, so a failure costs ~the limit
     //! (about 1 us a node): 5000 keeps the haptic step bounded.
     std::size_t exact_node_limit = 5000;
+    //! The heuristics (3.4.2, 3.4.3): at most this many 3.3.2 set tests per solve, 0 for no cap.
+    //! Counted work, never the clock. When the cap stops them, Plan::cut_short says so.
+    std::size_t max_set_tests = 0;
 };
 
 //! \brief The options of full mode's exact fallback (bound, node limit and restriction taken
 //! from `options`): what solve() runs when the heuristics find nothing.
 [[nodiscard]] ExactOptions fallback_exact_options(const SolverOptions& options);
 
+//! \brief The cheap part of a solve: classification (3.4.1), the single-tet case (3.3.1) and the
+//! paper's remedies (3.4.2, 3.4.3; in full mode also each element of a several-singularities
+//! target), at most options.max_set_tests set tests. Never runs the exact search. The plan
+//! carries the work done (`candidates_tested`) and whether the cap cut it short (`cut_short`).
+//! \pre mesh is manifold and mesh.alive(target).
+[[nodiscard]] Plan solve_heuristics(const TetMesh& mesh, TetId target,
+                                    const SolverOptions& options = {});
+
+//! \brief Would solve() ask the exact search after these heuristics? Full mode only, with
+//! options.exact_bound > 0, for a singular target the heuristics left unresolved.
+[[nodiscard]] bool exact_search_wanted(const Plan& heuristic_plan, const SolverOptions& options);
+
+//! \brief Folds an exact search's result into a heuristic plan: its nodes are added to the
+//! plan's work, and a found set replaces the plan when the plan is unresolved or larger.
+void adopt_exact(Plan& plan, const ExactResult& exact);
+
+//! \brief solve_heuristics(), then, when exact_search_wanted(), solve_exact() with
+//! fallback_exact_options() and adopt_exact(): the whole solve in one call.
 //! \pre mesh is manifold and mesh.alive(target).
 [[nodiscard]] Plan solve(const TetMesh& mesh, TetId target, const SolverOptions& options = {});
 

@@ -320,3 +320,126 @@ TEST(Solver, FallbackExactOptionsAreTheSolversOwn) {
 
 }  // namespace
 }  // namespace cautery
+
+namespace cautery {
+namespace {
+
+// Singular targets of carved grids, each with the mesh it is singular in.
+template <class F>
+void for_each_singular_target(F&& f) {
+    for (unsigned seed = 1; seed <= 6; ++seed) {
+        TetMesh m = TetMesh::build(testkit::grid_mesh(3, 3, 2));
+        std::mt19937 rng(seed);
+        SolverOptions carve;
+        carve.exact_bound = 0;
+        for (int s = 0; s < 40; ++s) {
+            const TetId t(static_cast<std::uint32_t>(rng() % m.num_tets()));
+            if (m.alive(t)) (void)apply_plan(m, solve(m, t, carve), s);
+        }
+        for (std::uint32_t i = 0; i < m.num_tets(); ++i)
+            if (m.alive(TetId(i)) && !is_removable(m, TetId(i))) f(m, TetId(i));
+    }
+}
+
+TEST(Solver, TheSetTestCapIsCountedAndSaysWhenItCut) {
+    int cut = 0, uncut = 0;
+    for_each_singular_target([&](const TetMesh& m, TetId t) {
+        for (SolverMode mode : {SolverMode::paper, SolverMode::full}) {
+            SolverOptions o;
+            o.mode = mode;
+            const Plan whole = solve_heuristics(m, t, o);
+            EXPECT_FALSE(whole.cut_short);
+            EXPECT_EQ(whole.exact_nodes, 0u);
+            for (std::size_t cap : {1u, 2u, 4u}) {
+                o.max_set_tests = cap;
+                const Plan p = solve_heuristics(m, t, o);
+                EXPECT_EQ(p.candidates_tested, std::min(cap, whole.candidates_tested));
+                EXPECT_EQ(p.cut_short, whole.candidates_tested > cap);
+                if (!p.cut_short) {
+                    EXPECT_EQ(p.tets, whole.tets);
+                    EXPECT_EQ(p.strategy, whole.strategy);
+                }
+                if (p.resolved()) {
+                    expect_valid_plan(m, p);
+                }
+                (p.cut_short ? cut : uncut)++;
+            }
+            o.max_set_tests = 0;
+        }
+    });
+    EXPECT_GT(cut, 20);
+    EXPECT_GT(uncut, 20);
+}
+
+TEST(Solver, SolveIsTheHeuristicsThenTheResumedExactSearch) {
+    int exact_runs = 0;
+    for_each_singular_target([&](const TetMesh& m, TetId t) {
+        SolverOptions o;
+        o.exact_node_limit = 600;
+        const Plan whole = solve(m, t, o);
+        Plan p = solve_heuristics(m, t, o);
+        if (exact_search_wanted(p, o)) {
+            ++exact_runs;
+            ExactSearch search(m, t, fallback_exact_options(o));
+            while (!search.advance(5)) {
+            }
+            adopt_exact(p, search.result());
+        }
+        EXPECT_EQ(p.tets, whole.tets);
+        EXPECT_EQ(p.strategy, whole.strategy);
+        EXPECT_EQ(p.candidates_tested, whole.candidates_tested);
+        EXPECT_EQ(p.exact_nodes, whole.exact_nodes);
+        if (whole.resolved()) {
+            EXPECT_TRUE(revalidate_plan(m, whole));
+        }
+        SolverOptions paper = o;
+        paper.mode = SolverMode::paper;
+        EXPECT_FALSE(exact_search_wanted(solve_heuristics(m, t, paper), paper));
+    });
+    EXPECT_GT(exact_runs, 5);
+}
+
+TEST(Solver, RevalidatePlanChecksTheCurrentMesh) {
+    TetMesh m = TetMesh::build(grid_mesh(2, 2, 1));
+    const TetId t = kuhn_tet(m, 2, 2, {1, 1, 0}, {2, 0, 1});  // figure 2, right
+    const Plan p = solve(m, t);
+    ASSERT_TRUE(p.resolved());
+    ASSERT_GE(p.tets.size(), 2u);
+    EXPECT_TRUE(revalidate_plan(m, p));
+    // Without the target, or with the target alone, the set is not the plan or not removable.
+    Plan no_target = p;
+    no_target.tets.erase(std::find(no_target.tets.begin(), no_target.tets.end(), t));
+    EXPECT_FALSE(revalidate_plan(m, no_target));
+    Plan alone = p;
+    alone.tets = {t};
+    EXPECT_FALSE(revalidate_plan(m, alone));
+    Plan unresolved = p;
+    unresolved.strategy = Strategy::unresolved;
+    EXPECT_FALSE(revalidate_plan(m, unresolved));
+    // Another plan took one of its tets: stale.
+    TetMesh changed = m;
+    for (TetId x : p.tets)
+        if (x != t) {
+            changed.remove(x, 0);
+            break;
+        }
+    EXPECT_FALSE(revalidate_plan(changed, p));
+    // Another change makes the set non-removable though all its tets live: the fresh set test
+    // sees it. Removing a tet that shares only the singular vertex with the plan can do that;
+    // the validator is the judge of which verdict is right.
+    const VertexId v = classify(m, t).vertex;
+    int judged = 0;
+    for (TetId x : m.incident_tets(v)) {
+        if (std::find(p.tets.begin(), p.tets.end(), x) != p.tets.end() || !is_removable(m, x))
+            continue;
+        TetMesh other = m;
+        other.remove(x, 0);
+        const ManifoldReport r = validate_after(other, p.tets);
+        EXPECT_EQ(revalidate_plan(other, p), r.ok()) << "after removing " << x.value();
+        ++judged;
+    }
+    EXPECT_GT(judged, 0);
+}
+
+}  // namespace
+}  // namespace cautery

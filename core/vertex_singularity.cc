@@ -67,6 +67,7 @@ void offer_extended_paths(const TetMesh& mesh, TetId target, const TetSet& path,
         const auto comps = star_components(mesh, u, path);
         if (comps.size() < 2) continue;
         for (const auto& comp : comps) {
+            if (best.cut_short()) return;
             TetSet extended = path;
             extended.insert_all(comp);
             if (options.restrict_to_target_vertices && !is_local(mesh, target, extended)) continue;
@@ -90,7 +91,7 @@ void solve_vertex_singularity(const TetMesh& mesh, TetId target, VertexId v,
     std::vector<Node> nodes{{target, npos, 1}};
     std::vector<TetId> visited{target};
     std::size_t head = 0;
-    while (head < nodes.size()) {
+    while (head < nodes.size() && !best.cut_short()) {
         const Node node = nodes[head];
         const std::size_t self = head++;
         if (node.tet != target && touches_surface_at(mesh, node.tet, v)) {
