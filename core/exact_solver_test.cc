@@ -5,12 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include <random>
-
-#include "core/manifold_validator.h"
 #include "core/plan.h"
 #include "core/removability.h"
 #include "core/solver.h"
+#include "testkit/carving.h"
 #include "testkit/grid_mesh.h"
 
 namespace cautery {
@@ -18,24 +16,12 @@ namespace {
 
 using testkit::grid_mesh;
 
-bool validator_accepts_removal(const TetMesh& m, std::span<const TetId> set) {
-    MeshData d = m.to_data();
-    for (TetId t : set) d.removed_at[t.value()] = 0;
-    return check_manifold(d).ok();
-}
-
 // A grid carved by `steps` random solver removals (no exact fallback: cheap), so that singular
 // targets of every kind exist.
 TetMesh carved(int nx, int ny, int nz, unsigned seed, int steps) {
-    TetMesh m = TetMesh::build(grid_mesh(nx, ny, nz));
-    std::mt19937 rng(seed);
     SolverOptions o;
     o.exact_bound = 0;
-    for (int s = 0; s < steps; ++s) {
-        const TetId t(static_cast<std::uint32_t>(rng() % m.num_tets()));
-        if (m.alive(t)) (void)apply_plan(m, solve(m, t, o), s);
-    }
-    return m;
+    return testkit::carved_grid(nx, ny, nz, seed, steps, o);
 }
 
 std::vector<TetId> singular_targets(const TetMesh& m) {
@@ -91,7 +77,7 @@ TEST(ExactSearch, SmallQuotasGiveExactlyTheOneRunResult) {
                 found += whole.found ? 1 : 0;
                 gave_up += !whole.complete ? 1 : 0;
                 if (whole.found) {
-                    EXPECT_TRUE(validator_accepts_removal(m, whole.tets));
+                    EXPECT_TRUE(testkit::report_after_removing(m, whole.tets).ok());
                 }
             }
         }
@@ -166,7 +152,7 @@ TEST(ExactSearch, AMeshChangedBetweenAdvancesIsReadAsItIsNow) {
                     p.tets = r.tets;
                     p.strategy = Strategy::exact;
                     EXPECT_TRUE(revalidate_plan(m, p));
-                    EXPECT_TRUE(validator_accepts_removal(m, r.tets));
+                    EXPECT_TRUE(testkit::report_after_removing(m, r.tets).ok());
                 }
             } else {
                 EXPECT_FALSE(r.found);
@@ -209,10 +195,11 @@ TEST(ExactSearch, FindsTheMinimumOfFigure2Edge) {
             std::vector<TetId> set;
             for (std::uint32_t b = 1; b < 6; ++b)
                 if (mask & (1u << b)) set.push_back(TetId(b));
-            if (set.size() < brute && validator_accepts_removal(m, set)) brute = set.size();
+            if (set.size() < brute && testkit::report_after_removing(m, set).ok())
+                brute = set.size();
         }
         EXPECT_EQ(r.tets.size(), brute) << "tet " << i;
-        EXPECT_TRUE(validator_accepts_removal(m, r.tets));
+        EXPECT_TRUE(testkit::report_after_removing(m, r.tets).ok());
     }
 }
 

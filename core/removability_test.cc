@@ -9,6 +9,7 @@
 #include "core/manifold_validator.h"
 #include "core/plan.h"
 #include "core/solver.h"
+#include "testkit/carving.h"
 #include "testkit/grid_mesh.h"
 
 namespace cautery {
@@ -17,24 +18,14 @@ namespace {
 using testkit::grid_mesh;
 
 bool brute_force_removable(const TetMesh& mesh, std::span<const TetId> set) {
-    MeshData d = mesh.to_data();
-    for (TetId t : set) d.removed_at[t.value()] = 0;
-    return check_manifold(d).ok();
+    return testkit::report_after_removing(mesh, set).ok();
 }
 
 // Carves a grid with the solver so that the surface gets complicated, checking every step.
 TetMesh carved_grid(int nx, int ny, int nz, unsigned seed, int steps) {
-    TetMesh m = TetMesh::build(grid_mesh(nx, ny, nz));
-    std::mt19937 rng(seed);
-    for (int s = 0; s < steps && m.num_alive_tets() > 0; ++s) {
-        const TetId t(static_cast<std::uint32_t>(rng() % m.num_tets()));
-        if (!m.alive(t)) continue;
-        const Plan p = solve(m, t);
-        if (apply_plan(m, p, s)) {
-            EXPECT_TRUE(check_manifold(m.to_data()).ok()) << "seed " << seed;
-        }
-    }
-    return m;
+    return testkit::carved_grid(nx, ny, nz, seed, steps, {}, [&](const TetMesh& m) {
+        EXPECT_TRUE(check_manifold(m.to_data()).ok()) << "seed " << seed;
+    });
 }
 
 TEST(SingleTetTest, AgreesWithBruteForceInEveryCase) {

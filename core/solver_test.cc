@@ -10,6 +10,7 @@
 #include "core/exact_solver.h"
 #include "core/manifold_validator.h"
 #include "core/removability.h"
+#include "testkit/carving.h"
 #include "testkit/grid_mesh.h"
 
 namespace cautery {
@@ -35,9 +36,7 @@ TetId kuhn_tet(const TetMesh& m, int nx, int ny, std::array<int, 3> c, std::arra
 }
 
 ManifoldReport validate_after(const TetMesh& m, std::span<const TetId> removed) {
-    MeshData d = m.to_data();
-    for (TetId t : removed) d.removed_at[t.value()] = 0;
-    return check_manifold(d);
+    return testkit::report_after_removing(m, removed);
 }
 
 void expect_valid_plan(const TetMesh& m, const Plan& p) {
@@ -327,15 +326,10 @@ namespace {
 // Singular targets of carved grids, each with the mesh it is singular in.
 template <class F>
 void for_each_singular_target(F&& f) {
+    SolverOptions carve;
+    carve.exact_bound = 0;
     for (unsigned seed = 1; seed <= 6; ++seed) {
-        TetMesh m = TetMesh::build(testkit::grid_mesh(3, 3, 2));
-        std::mt19937 rng(seed);
-        SolverOptions carve;
-        carve.exact_bound = 0;
-        for (int s = 0; s < 40; ++s) {
-            const TetId t(static_cast<std::uint32_t>(rng() % m.num_tets()));
-            if (m.alive(t)) (void)apply_plan(m, solve(m, t, carve), s);
-        }
+        const TetMesh m = testkit::carved_grid(3, 3, 2, seed, 40, carve);
         for (std::uint32_t i = 0; i < m.num_tets(); ++i)
             if (m.alive(TetId(i)) && !is_removable(m, TetId(i))) f(m, TetId(i));
     }

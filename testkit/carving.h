@@ -1,0 +1,41 @@
+// Test helpers over the fast mesh: a Kuhn grid carved by a seeded sequence of solver removals
+// (singular targets of every kind appear), and the independent validator's verdict on removing
+// a set. Header-only, for the unit tests of core/.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <random>
+#include <span>
+
+#include "core/manifold_validator.h"
+#include "core/plan.h"
+#include "core/solver.h"
+#include "core/tet_mesh.h"
+#include "testkit/grid_mesh.h"
+
+namespace cautery::testkit {
+
+//! \brief check_manifold() of the mesh with `set` removed as well (the mesh is not changed).
+inline ManifoldReport report_after_removing(const TetMesh& mesh, std::span<const TetId> set) {
+    MeshData d = mesh.to_data();
+    for (TetId t : set) d.removed_at[t.value()] = 0;
+    return check_manifold(d);
+}
+
+//! \brief An nx*ny*nz Kuhn grid after `steps` picks of a random tet id (seeded), each solved
+//! with `options` and applied when resolved; `on_applied` sees the mesh after each applied plan.
+inline TetMesh carved_grid(int nx, int ny, int nz, unsigned seed, int steps,
+                           const SolverOptions& options = {},
+                           const std::function<void(const TetMesh&)>& on_applied = {}) {
+    TetMesh m = TetMesh::build(grid_mesh(nx, ny, nz));
+    std::mt19937 rng(seed);
+    for (int s = 0; s < steps && m.num_alive_tets() > 0; ++s) {
+        const TetId t(static_cast<std::uint32_t>(rng() % m.num_tets()));
+        if (!m.alive(t)) continue;
+        if (apply_plan(m, solve(m, t, options), s) && on_applied) on_applied(m);
+    }
+    return m;
+}
+
+}  // namespace cautery::testkit
