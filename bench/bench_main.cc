@@ -28,6 +28,7 @@
 #include "core/removability.h"
 #include "core/solver.h"
 #include "gen/generators.h"
+#include "sim/simulator.h"
 
 namespace cautery::bench {
 namespace {
@@ -37,7 +38,8 @@ struct Config {
     std::vector<std::size_t> sizes{1000, 10000, 100000, 1000000};
     std::uint64_t seed = 1;
     std::string cache;
-    int latency_strokes = 64;  //!< cautery strokes timed attempt by attempt (p99.9)
+    int step_strokes = 256;    //!< strokes of the step benchmark (after the carving strokes)
+    int latency_strokes = 64;  //!< of which replayed attempt by attempt
     //! The same in full mode, where an unresolved target can cost a second: fewer strokes
     //! (0: not measured).
     int full_latency_strokes = 16;
@@ -48,8 +50,9 @@ struct Config {
                  "cautery_bench: %s\n"
                  "usage: cautery_bench [--cautery_shapes=cube,liver] "
                  "[--cautery_sizes=1000,10000,100000,1000000]\n"
-                 "       [--cautery_seed=N] [--cautery_cache=DIR] [--cautery_latency_strokes=N]\n"
-                 "       [--cautery_full_latency_strokes=N] [--benchmark_* flags]\n",
+                 "       [--cautery_seed=N] [--cautery_cache=DIR] [--cautery_step_strokes=N]\n"
+                 "       [--cautery_latency_strokes=N]"
+                 " [--cautery_full_latency_strokes=N] [--benchmark_* flags]\n",
                  problem.c_str());
     std::exit(2);
 }
@@ -107,6 +110,8 @@ Config parse_flags(int& argc, char** argv) {
         } else if (name == "--cautery_cache") {
             if (value.empty()) usage_error(name + ": empty directory");
             c.cache = value;
+        } else if (name == "--cautery_step_strokes") {
+            c.step_strokes = static_cast<int>(parse_unsigned(name, value, 100000));
         } else if (name == "--cautery_latency_strokes") {
             c.latency_strokes = static_cast<int>(parse_unsigned(name, value, 100000));
             if (c.latency_strokes == 0) usage_error(name + ": at least one stroke");
@@ -292,115 +297,159 @@ void exact_solver(benchmark::State& state, const std::string& shape) {
         calls ? static_cast<double>(nodes) / static_cast<double>(calls) : 0;
 }
 
-// One simulator step per iteration: the spatial query around the tip and up to 6 removal
-// attempts. The strokes are replayed from the carved mesh (restored untimed at their end; a
-// preempted step is undone and run again).
-void sim_step(benchmark::State& state, const std::string& shape, const SolverOptions& options) {
-    Workload& w = workload(shape, state.range(0));
-    StepScratch scratch;
-    std::vector<TetId> removed;
-    removed.reserve(64 * w.tips.size());
-    std::vector<double> step_us;
-    std::size_t next = 0, attempts = 0, tets = 0;
-    Preemption preemption;
-    for (auto _ : state) {
-        const std::int32_t step = next_step();
-        const std::size_t before = removed.size();
-        int made = 0;
-        const Measurement m = measure(
-            [&] {
-                made = simulator_step(w.mesh, w.grid, w.tips[next], w.tip_radius,
-                                      w.attempts_per_step, step, scratch, removed, options);
-            },
-            [&] {
-                while (removed.size() > before) {
-                    w.mesh.restore(removed.back());
-                    removed.pop_back();
-                }
-            });
-        preemption.note(m);
-        attempts += static_cast<std::size_t>(made);
-        tets += removed.size() - before;
-        state.SetIterationTime(m.seconds);
-        step_us.push_back(m.seconds * 1e6);
-        if (++next == w.tips.size()) {
-            next = 0;
-            restore_all(w.mesh, removed);
+// The step times of one stroke played by the simulator from the carved mesh (then undone). A
+// step cannot be undone alone, so a stroke with a preempted step is played again, up to 4 times
+// (the run is deterministic: every try must remove the same tets in the same order, checked);
+// each step keeps its wall time from the first try in which it was not preempted, else the
+// thread CPU time of its last try.
+struct StrokeTimes {
+    std::vector<double> us;  //!< per step
+    sim::RunLog log;         //!< of the first try
+    std::size_t retries = 0, cpu_fallbacks = 0;
+};
+
+bool same_removals(const sim::RunLog& a, const sim::RunLog& b) {
+    if (a.plans.size() != b.plans.size() || a.steps != b.steps) return false;
+    for (std::size_t i = 0; i < a.plans.size(); ++i)
+        if (a.plans[i].step != b.plans[i].step || a.plans[i].target != b.plans[i].target ||
+            a.plans[i].tets != b.plans[i].tets)
+            return false;
+    return true;
+}
+
+StrokeTimes time_stroke(Workload& w, const StrokePath& path, const sim::SimOptions& options) {
+    StrokeTimes out;
+    std::vector<double> cpu;
+    std::vector<char> clean;
+    for (int attempt = 0; attempt < 4; ++attempt) {
+        StrokeRun run(w, path, options);
+        for (std::size_t k = 0;; ++k) {
+            bool more = false;
+            const TimedRegion r = time_region([&] { more = run.step(); });
+            if (run.log().steps == k) break;  // the device's session was over: no step ran
+            if (k == out.us.size()) {
+                out.us.push_back(0);
+                cpu.push_back(0);
+                clean.push_back(0);
+            }
+            if (!clean[k] && !r.preempted) {
+                out.us[k] = r.seconds * 1e6;
+                clean[k] = 1;
+            }
+            cpu[k] = std::min(r.cpu_seconds, r.seconds) * 1e6;
+            if (!more) break;
         }
+        if (attempt == 0)
+            out.log = run.log();
+        else if (!same_removals(out.log, run.log()))
+            throw std::logic_error("a replayed stroke removed different tets: not deterministic");
+        run.undo();
+        if (std::all_of(clean.begin(), clean.end(), [](char c) { return c != 0; })) break;
+        ++out.retries;
     }
-    restore_all(w.mesh, removed);
+    for (std::size_t k = 0; k < out.us.size(); ++k)
+        if (!clean[k]) {
+            out.us[k] = cpu[k];
+            ++out.cpu_fallbacks;
+        }
+    return out;
+}
+
+std::size_t total_steps(const Workload& w) {
+    std::size_t n = 0;
+    for (const StrokePath& p : w.strokes) n += p.tips.size();
+    return n;
+}
+
+// One simulator step per iteration: sim::Simulator::step(), the code `cautery sim` runs (the
+// near-tip query, the solver's work, the plans applied, the tissue contact and force, the cheap
+// invariants), along every stroke of the workload, each from the carved mesh. One repetition is
+// one pass over all the strokes (the iteration count is set to their steps), so the counters
+// see every step of the run.
+void sim_step(benchmark::State& state, const std::string& shape, const SolverOptions& solver) {
+    Workload& w = workload(shape, state.range(0));
+    const sim::SimOptions options = sim_options(w, solver);
+    std::vector<double> step_us;
+    std::size_t next = 0, at = 0, attempts = 0, tets = 0, steps = 0, operations = 0;
+    std::size_t retries = 0, fallbacks = 0;
+    StrokeTimes stroke;
+    for (auto _ : state) {
+        while (at == stroke.us.size()) {
+            stroke = time_stroke(w, w.strokes[next++ % w.strokes.size()], options);
+            at = 0;
+            const sim::RunLog& log = stroke.log;
+            steps += log.steps;
+            operations += log.operations.size();
+            attempts += log.operations.size() + log.retries;
+            tets += log.removed_tets;
+            retries += stroke.retries;
+            fallbacks += stroke.cpu_fallbacks;
+        }
+        const double us = stroke.us[at++];
+        state.SetIterationTime(us * 1e-6);
+        step_us.push_back(us);
+    }
     finish(state, w);
-    preemption.report(state);
-    const double n = static_cast<double>(std::max<std::size_t>(1, step_us.size()));
+    state.counters["preempted_retries"] = static_cast<double>(retries);
+    state.counters["cpu_time_samples"] = static_cast<double>(fallbacks);
+    const double n = static_cast<double>(std::max<std::size_t>(1, steps));
     state.counters["attempts_per_step"] = static_cast<double>(attempts) / n;
+    state.counters["operations"] = static_cast<double>(operations);
     state.counters["tets_per_step"] = static_cast<double>(tets) / n;
     state.counters["p50_us"] = percentile(step_us, 0.5);
     state.counters["p99_us"] = percentile(step_us, 0.99);
     state.counters["p999_us"] = percentile(step_us, 0.999);
     state.counters["max_us"] = step_us.empty() ? 0 : step_us.back();
+    state.counters["steps"] = static_cast<double>(step_us.size());
 }
 
-// Every removal attempt of the latency strokes timed on its own (each stroke replayed from the
-// carved mesh, then restored): the latency distribution (p99.9) overall and per outcome.
+// The solver's latency, attempt by attempt: each stroke is played by the simulator (untimed) and
+// undone, then the targets of the plans it applied are solved and applied again in the same
+// order, each solve() + apply_plan() timed on its own (a preempted one undone and timed again).
 // One pass; the manual time is the mean attempt.
 void attempt_latency(benchmark::State& state, const std::string& shape,
                      const SolverOptions& options, std::size_t strokes) {
     Workload& w = workload(shape, state.range(0));
-    const std::size_t paths = std::min(strokes, w.latency_paths.size());
-    StepScratch scratch;
-    std::vector<TetId> removed;
-    std::vector<double> all, alone, singular, unresolved, steps;
+    const std::size_t paths = std::min(strokes, w.strokes.size());
+    const sim::SimOptions sim = sim_options(w, options);
+    std::vector<double> all, alone, singular;
+    std::vector<Plan> applied;
     Preemption preemption;
     for (auto _ : state) {
         all.clear();
         alone.clear();
         singular.clear();
-        unresolved.clear();
-        steps.clear();
         double total = 0;
         for (std::size_t p = 0; p < paths; ++p) {
-            for (const Point3& tip : w.latency_paths[p]) {
-                const std::int32_t step = next_step();
-                double step_total = 0;
-                scratch.near.clear();
-                w.grid.query(tip, w.tip_radius, scratch.near);
-                scratch.ranked.clear();
-                for (TetId t : scratch.near)
-                    if (w.mesh.alive(t))
-                        scratch.ranked.emplace_back(squared_distance(w.grid.centroid(t), tip), t);
-                std::sort(scratch.ranked.begin(), scratch.ranked.end());
-                int made = 0;
-                for (const auto& ranked : scratch.ranked) {
-                    const TetId t = ranked.second;  // a plain variable: lambdas capture it
-                    if (made == w.attempts_per_step) break;
-                    if (!w.mesh.alive(t)) continue;
-                    ++made;
-                    Plan plan;
-                    bool ok = false;
-                    const Measurement m = measure(
-                        [&] {
-                            plan = solve(w.mesh, t, options);
-                            ok = apply_plan(w.mesh, plan, step);
-                        },
-                        [&] {
-                            if (ok) undo_plan(w.mesh, plan);
-                        });
-                    preemption.note(m);
-                    const double us = m.seconds * 1e6;
-                    step_total += us;
-                    all.push_back(us);
-                    if (plan.strategy == Strategy::single)
-                        alone.push_back(us);
-                    else if (plan.resolved())
-                        singular.push_back(us);
-                    else
-                        unresolved.push_back(us);
-                    if (ok) removed.insert(removed.end(), plan.tets.begin(), plan.tets.end());
+            std::vector<sim::AppliedPlan> played;
+            {
+                StrokeRun run(w, w.strokes[p], sim);
+                while (run.step()) {
                 }
-                total += step_total;
-                steps.push_back(step_total);
+                played = run.log().plans;
+                run.undo();
             }
-            restore_all(w.mesh, removed);
+            for (const sim::AppliedPlan& a : played) {
+                if (!w.mesh.alive(a.target)) continue;
+                Plan plan;
+                bool ok = false;
+                const Measurement m = measure(
+                    [&] {
+                        plan = solve(w.mesh, a.target, options);
+                        ok = apply_plan(w.mesh, plan, a.step);
+                    },
+                    [&] {
+                        if (ok) undo_plan(w.mesh, plan);
+                    });
+                preemption.note(m);
+                const double us = m.seconds * 1e6;
+                total += us;
+                all.push_back(us);
+                (plan.strategy == Strategy::single ? alone : singular).push_back(us);
+                if (ok) applied.push_back(std::move(plan));
+            }
+            for (auto it = applied.rbegin(); it != applied.rend(); ++it) undo_plan(w.mesh, *it);
+            applied.clear();
         }
         state.SetIterationTime(total * 1e-6 /
                                static_cast<double>(std::max<std::size_t>(1, all.size())));
@@ -412,7 +461,6 @@ void attempt_latency(benchmark::State& state, const std::string& shape,
     state.counters["strokes"] = static_cast<double>(paths);
     state.counters["removable_fraction"] = static_cast<double>(alone.size()) / n;
     state.counters["singular_resolved_fraction"] = static_cast<double>(singular.size()) / n;
-    state.counters["unresolved_fraction"] = static_cast<double>(unresolved.size()) / n;
     state.counters["p50_us"] = percentile(all, 0.5);
     state.counters["p99_us"] = percentile(all, 0.99);
     state.counters["p999_us"] = percentile(all, 0.999);
@@ -420,8 +468,6 @@ void attempt_latency(benchmark::State& state, const std::string& shape,
     state.counters["removable_p50_us"] = percentile(alone, 0.5);
     state.counters["singular_resolved_p50_us"] = percentile(singular, 0.5);
     state.counters["singular_resolved_p999_us"] = percentile(singular, 0.999);
-    state.counters["unresolved_p50_us"] = percentile(unresolved, 0.5);
-    state.counters["attempts_p999_per_step_us"] = percentile(steps, 0.999);
 }
 
 // Baseline (a): stamp the tet removed, then check the whole mesh with the brute-force
@@ -610,10 +656,18 @@ void register_all(const Config& c) {
             [](const Workload& w) { return !w.singular_targets.empty(); }, benchmark::kMicrosecond,
             true);
         for (const auto& [label, options, strokes] : modes) {
-            add_family(
-                "sim_step" + label + "/" + shape, c, shape,
-                [shape, options = options](benchmark::State& s) { sim_step(s, shape, options); },
-                always, benchmark::kMicrosecond, true);
+            // One repetition is one pass over every stroke (their steps are known: one a tip).
+            std::size_t steps = 0;
+            for (std::size_t size : c.sizes)
+                steps =
+                    std::max(steps, total_steps(workload(shape, static_cast<std::int64_t>(size))));
+            if (auto* b = add_family(
+                    "sim_step" + label + "/" + shape, c, shape,
+                    [shape, options = options](benchmark::State& s) {
+                        sim_step(s, shape, options);
+                    },
+                    always, benchmark::kMicrosecond, true))
+                b->Iterations(static_cast<benchmark::IterationCount>(steps));
             if (strokes == 0) continue;
             if (auto* b = add_family(
                     "attempt_latency" + label + "/" + shape, c, shape,
@@ -660,7 +714,7 @@ int main(int argc, char** argv) {
     const std::string cache = cache_directory(config.cache);
     WorkloadOptions options;
     options.seed = config.seed;
-    options.latency_strokes = std::max(config.latency_strokes, config.full_latency_strokes);
+    options.step_strokes = config.step_strokes;
     try {
         for (const auto& shape : config.shapes)
             for (std::size_t size : config.sizes) {

@@ -9,6 +9,7 @@
 
 #include "core/classification.h"
 #include "core/manifold_validator.h"
+#include "sim/scene.h"
 
 namespace cautery::bench {
 
@@ -89,9 +90,19 @@ Stroke random_stroke(const TetMesh& mesh, const FaceList& faces, const Point3& m
     return {start, n, normalized(towards)};
 }
 
-Point3 tip_at(const Stroke& s, int step, const WorkloadOptions& o, double spacing) {
-    return s.start + ((0.25 + o.dig_per_step * step) * spacing) * s.inward +
-           (o.sweep_per_step * step * spacing) * s.lateral;
+// Steps [first, first + count) of a stroke, with the trocar a diagonal away along the line the
+// tip enters on (so the shaft comes in through the face the stroke starts from).
+StrokePath stroke_path(const Stroke& s, int first, int count, const WorkloadOptions& o,
+                       double spacing, double diagonal) {
+    StrokePath p;
+    p.trocar.w = s.inward;
+    p.trocar.u = s.lateral;
+    p.trocar.v = cross(s.inward, s.lateral);
+    p.trocar.origin = s.start - diagonal * s.inward;
+    for (int k = first; k < first + count; ++k)
+        p.tips.push_back(s.start + ((0.25 + o.dig_per_step * k) * spacing) * s.inward +
+                         (o.sweep_per_step * k * spacing) * s.lateral);
+    return p;
 }
 
 // The vertices within `depth` rings of the target's corners: what a solve of it may read
@@ -136,30 +147,48 @@ Outcome outcome_of(const TetMesh& mesh, const Plan& plan) {
     return Outcome::unresolved;
 }
 
-int simulator_step(TetMesh& mesh, const CentroidGrid& grid, const Point3& tip, double radius,
-                   int attempts, std::int32_t step, StepScratch& scratch,
-                   std::vector<TetId>& removed, const SolverOptions& options) {
-    scratch.near.clear();
-    grid.query(tip, radius, scratch.near);
-    scratch.ranked.clear();
-    for (TetId t : scratch.near)
-        if (mesh.alive(t)) scratch.ranked.emplace_back(squared_distance(grid.centroid(t), tip), t);
-    std::sort(scratch.ranked.begin(), scratch.ranked.end());
-    int made = 0;
-    for (const auto& [d2, t] : scratch.ranked) {
-        if (made == attempts) break;
-        if (!mesh.alive(t)) continue;  // taken by an earlier plan of this step
-        ++made;
-        const Plan plan = solve(mesh, t, options);
-        if (apply_plan(mesh, plan, step))
-            removed.insert(removed.end(), plan.tets.begin(), plan.tets.end());
-    }
-    return made;
+sim::SimOptions sim_options(const Workload& w, const SolverOptions& solver) {
+    sim::SimOptions o;
+    o.radius = w.radius;
+    o.solver = solver;
+    o.stiffness = 1.0 / w.diagonal;
+    o.record_plans = true;
+    return o;
 }
 
-void restore_all(TetMesh& mesh, std::vector<TetId>& removed) {
-    for (auto it = removed.rbegin(); it != removed.rend(); ++it) mesh.restore(*it);
-    removed.clear();
+namespace {
+
+// The stroke's poses, one reading a step, replayed exactly: no quantization, no noise, limits
+// wide enough for any stroke of the workload.
+sim::SimulatedDevice stroke_device(const Workload& w, const StrokePath& path) {
+    sim::Gesture g;
+    g.name = "bench stroke";
+    for (std::size_t k = 0; k < path.tips.size(); ++k) {
+        sim::DeviceState s = path.trocar.pose_for(path.tips[k]);
+        s.time = static_cast<double>(k) / 1000.0;
+        s.pedal = true;
+        g.samples.push_back(s);
+    }
+    sim::DeviceOptions o;
+    o.rate_hz = 1000;
+    o.angle_quantum = 0;
+    o.insertion_quantum = 0;
+    o.limits.pitch = o.limits.yaw = 1.5;
+    o.limits.insertion_max = 10 * w.diagonal;
+    return sim::SimulatedDevice(std::move(g), o);
+}
+
+}  // namespace
+
+StrokeRun::StrokeRun(Workload& w, const StrokePath& path, const sim::SimOptions& options)
+    : mesh_(w.mesh),
+      device_(stroke_device(w, path)),
+      sim_(w.mesh, *w.index, device_, path.trocar, options) {}
+
+void StrokeRun::undo() {
+    const auto& plans = sim_.log().plans;
+    for (auto p = plans.rbegin(); p != plans.rend(); ++p)
+        for (auto t = p->tets.rbegin(); t != p->tets.rend(); ++t) mesh_.restore(*t);
 }
 
 bool remove_with_check(TetMesh& mesh, MeshData& mirror, TetId t, std::int32_t step) {
@@ -182,7 +211,8 @@ std::string Workload::describe() const {
     std::ostringstream s;
     s << data.tets.size() << " tets, " << data.points.size() << " points, TetGen "
       << generate_seconds << " s" << (from_cache ? " (cached)" : "") << "; carved " << carved_tets
-      << " tets; spacing " << spacing << "; targets:";
+      << " tets; spacing " << spacing << ", cautery radius " << radius << "; " << strokes.size()
+      << " step strokes; targets:";
     for (std::size_t o = 0; o < kOutcomeCount; ++o)
         s << " " << outcome_name(static_cast<Outcome>(o)) << "="
           << batch_targets(static_cast<Outcome>(o)) << "/" << batches[o].size();
@@ -198,11 +228,10 @@ Workload make_workload(const MeshSpec& spec, CachedMesh cached, const WorkloadOp
     w.from_cache = cached.from_cache;
     w.data = std::move(cached.data);
     w.mesh = TetMesh::build(w.data);
-    w.attempts_per_step = options.attempts_per_step;
     if (w.mesh.num_tets() == 0) throw std::runtime_error(spec.file_name() + ": empty mesh");
     w.spacing = std::cbrt(mesh_volume(w.mesh) / static_cast<double>(w.mesh.num_tets()));
-    w.tip_radius = options.tip_radius * w.spacing;
-    w.grid = CentroidGrid(w.mesh, w.tip_radius);
+    w.radius = sim::default_radius(w.mesh);
+    w.index = std::make_unique<NearTipIndex>(w.mesh);
     Rng rng(options.seed ^ (0x51ed27ull * (spec.target + 1)));
     Point3 lo = w.mesh.point(VertexId(0)), hi = lo;
     for (std::size_t v = 0; v < w.mesh.num_vertices(); ++v) {
@@ -210,32 +239,30 @@ Workload make_workload(const MeshSpec& spec, CachedMesh cached, const WorkloadOp
         lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
         hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
     }
+    w.diagonal = std::sqrt(squared_distance(lo, hi));
     const Point3 middle = 0.5 * (lo + hi);
 
-    // Carving prelude: cut a few grooves so that targets sit on a surface made by removal; the
-    // simulator benchmark then carries each stroke on (sim_steps more steps).
+    // Carving prelude: the simulator cuts a few grooves (kept), so that targets sit on a surface
+    // made by removal; the step benchmark then carries each stroke on, and plays more strokes
+    // from the carved mesh.
     const FaceList faces = surface_faces(w.mesh);
     std::vector<Stroke> strokes;
     for (int c = 0; c < options.carve_strokes; ++c)
         strokes.push_back(random_stroke(w.mesh, faces, middle, rng));
-    StepScratch scratch;
-    std::vector<TetId> carved;
-    std::int32_t step = 0;
-    for (const Stroke& st : strokes)
-        for (int k = 0; k < options.carve_steps; ++k)
-            simulator_step(w.mesh, w.grid, tip_at(st, k, options, w.spacing), w.tip_radius,
-                           options.attempts_per_step, step++, scratch, carved);
-    w.carved_tets = carved.size();
-    for (const Stroke& st : strokes)
-        for (int k = options.carve_steps; k < options.carve_steps + options.sim_steps; ++k)
-            w.tips.push_back(tip_at(st, k, options, w.spacing));
-    // The latency strokes start from the carved mesh one at a time (restored in between).
-    for (int c = 0; c < options.latency_strokes; ++c) {
-        const Stroke st = random_stroke(w.mesh, faces, middle, rng);
-        auto& path = w.latency_paths.emplace_back();
-        for (int k = 0; k < options.carve_steps + options.sim_steps; ++k)
-            path.push_back(tip_at(st, k, options, w.spacing));
+    const sim::SimOptions carve = sim_options(w, SolverOptions{});
+    for (const Stroke& st : strokes) {
+        StrokeRun run(w, stroke_path(st, 0, options.carve_steps, options, w.spacing, w.diagonal),
+                      carve);
+        while (run.step()) {
+        }
+        w.carved_tets += run.log().removed_tets;
     }
+    for (const Stroke& st : strokes)
+        w.strokes.push_back(stroke_path(st, options.carve_steps, options.sim_steps, options,
+                                        w.spacing, w.diagonal));
+    for (int c = 0; c < options.step_strokes; ++c)
+        w.strokes.push_back(stroke_path(random_stroke(w.mesh, faces, middle, rng), 0,
+                                        options.stroke_steps, options, w.spacing, w.diagonal));
 
     // Candidates: the neighbourhood of the channels first, then the rest of the surface layer.
     std::vector<TetId> pool;
@@ -243,8 +270,11 @@ Workload make_workload(const MeshSpec& spec, CachedMesh cached, const WorkloadOp
     {
         std::vector<TetId> near;
         for (const Stroke& st : strokes)
-            for (int k = 0; k < options.carve_steps + options.sim_steps; ++k)
-                w.grid.query(tip_at(st, k, options, w.spacing), 3 * w.tip_radius, near);
+            for (const Point3& tip : stroke_path(st, 0, options.carve_steps + options.sim_steps,
+                                                 options, w.spacing, w.diagonal)
+                                         .tips)
+                for (const TetHit& h : w.index->within(tip, 3 * w.radius, w.mesh))
+                    near.push_back(h.tet);
         rng.shuffle(near);
         for (TetId t : near)
             if (!pooled[t.value()] && w.mesh.alive(t)) {

@@ -12,11 +12,20 @@
 namespace cautery::sim {
 
 Simulator::Simulator(TetMesh& mesh, Device& device, const Trocar& trocar, const SimOptions& options)
+    : Simulator(mesh, std::make_unique<NearTipIndex>(mesh), nullptr, device, trocar, options) {}
+
+Simulator::Simulator(TetMesh& mesh, NearTipIndex& index, Device& device, const Trocar& trocar,
+                     const SimOptions& options)
+    : Simulator(mesh, nullptr, &index, device, trocar, options) {}
+
+Simulator::Simulator(TetMesh& mesh, std::unique_ptr<NearTipIndex> own, NearTipIndex* index,
+                     Device& device, const Trocar& trocar, const SimOptions& options)
     : mesh_(mesh),
       device_(device),
       trocar_(trocar),
       options_(options),
-      index_(mesh),
+      own_index_(std::move(own)),
+      index_(own_index_ ? own_index_.get() : index),
       vertex_epoch_(mesh.num_vertices(), 0) {
     if (!(options_.radius > 0) || !std::isfinite(options_.radius))
         throw std::invalid_argument("the cautery radius must be a positive number");
@@ -97,15 +106,15 @@ bool Simulator::step() {
 
     std::vector<TetId> removed;
     if (reading_.pedal) {
-        index_.rebuild_if_mostly_dead(mesh_);
-        for (const TetHit& hit : index_.within(tip_, options_.radius, mesh_)) {
+        if (own_index_) index_->rebuild_if_mostly_dead(mesh_);
+        for (const TetHit& hit : index_->within(tip_, options_.radius, mesh_)) {
             if (options_.max_operations > 0 && log_.operations.size() >= options_.max_operations)
                 break;
             if (mesh_.alive(hit.tet))
                 attempt(hit.tet, removed);  // an earlier plan may have taken it
         }
     }
-    const Contact contact = tissue_contact(mesh_, index_, tip_, shaft);
+    const Contact contact = tissue_contact(mesh_, *index_, tip_, shaft);
     const Point3 force = penalty_force(contact, shaft, options_.stiffness);
     device_.command_force(force);
     log_.max_force = std::max(log_.max_force, std::sqrt(dot(force, force)));

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -88,6 +89,11 @@ class Simulator {
     //! \pre the mesh is manifold (the validator checks it first when options.validate).
     //! \throws std::invalid_argument for radius <= 0.
     Simulator(TetMesh& mesh, Device& device, const Trocar& trocar, const SimOptions& options);
+    //! \brief The same with a near-tip index the caller owns (built on this mesh, holding every
+    //! tet the run may reach), so that many short runs on one mesh share it (bench/). The
+    //! simulator then never rebuilds it: a caller that restores tets between runs keeps it valid.
+    Simulator(TetMesh& mesh, NearTipIndex& index, Device& device, const Trocar& trocar,
+              const SimOptions& options);
 
     //! \brief Runs one step. Returns false, doing nothing, once the run is over: the device's
     //! session ended, max_steps or max_operations was reached, or validation failed.
@@ -105,6 +111,8 @@ class Simulator {
     [[nodiscard]] bool done() const { return done_; }
 
    private:
+    Simulator(TetMesh& mesh, std::unique_ptr<NearTipIndex> own, NearTipIndex* index, Device& device,
+              const Trocar& trocar, const SimOptions& options);
     void attempt(TetId target, std::vector<TetId>& removed);
     bool needs_retry(TetId target, std::uint64_t last_epoch) const;
     void validate_step(const std::vector<TetId>& removed);
@@ -114,7 +122,8 @@ class Simulator {
     Device& device_;
     Trocar trocar_;
     SimOptions options_;
-    NearTipIndex index_;
+    std::unique_ptr<NearTipIndex> own_index_;  //!< when the simulator built its own
+    NearTipIndex* index_;
     RunLog log_;
     DeviceState reading_;
     Point3 tip_;
