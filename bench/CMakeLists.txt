@@ -11,6 +11,7 @@ find_package(benchmark REQUIRED)
 
 add_executable(cautery_bench
   ${CMAKE_CURRENT_SOURCE_DIR}/alloc_counter.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/lattice_mesh.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/mesh_cache.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/workload.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/bench_main.cc)

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "bench/alloc_counter.h"
+#include "bench/lattice_mesh.h"
 #include "bench/mesh_cache.h"
 #include "bench/timing.h"
 #include "bench/workload.h"
@@ -93,8 +94,9 @@ Config parse_flags(int& argc, char** argv) {
             c.shapes = split(value);
             if (c.shapes.empty()) usage_error(name + ": no shape given");
             for (const auto& s : c.shapes)
-                if (std::find(known.begin(), known.end(), s) == known.end())
-                    usage_error(name + ": unknown shape '" + s + "'");
+                if (s != kLatticeShape && std::find(known.begin(), known.end(), s) == known.end())
+                    usage_error(name + ": unknown shape '" + s + "' (gen/'s, or " + kLatticeShape +
+                                ")");
         } else if (name == "--cautery_sizes") {
             c.sizes.clear();
             for (const auto& s : split(value)) {
@@ -371,7 +373,7 @@ void sim_step(benchmark::State& state, const std::string& shape, const SolverOpt
     const sim::SimOptions options = sim_options(w, solver);
     std::vector<double> step_us;
     std::size_t next = 0, at = 0, attempts = 0, tets = 0, steps = 0, operations = 0;
-    std::size_t retries = 0, fallbacks = 0;
+    std::size_t retries = 0, fallbacks = 0, over_budget = 0, deferred = 0;
     StrokeTimes stroke;
     for (auto _ : state) {
         while (at == stroke.us.size()) {
@@ -382,6 +384,8 @@ void sim_step(benchmark::State& state, const std::string& shape, const SolverOpt
             operations += log.operations.size();
             attempts += log.operations.size() + log.retries;
             tets += log.removed_tets;
+            over_budget += log.steps_over_budget;
+            deferred += log.deferred;
             retries += stroke.retries;
             fallbacks += stroke.cpu_fallbacks;
         }
@@ -401,6 +405,8 @@ void sim_step(benchmark::State& state, const std::string& shape, const SolverOpt
     state.counters["p999_us"] = percentile(step_us, 0.999);
     state.counters["max_us"] = step_us.empty() ? 0 : step_us.back();
     state.counters["steps"] = static_cast<double>(step_us.size());
+    state.counters["steps_over_budget"] = static_cast<double>(over_budget);
+    state.counters["deferred"] = static_cast<double>(deferred);
 }
 
 // The solver's latency, attempt by attempt: each stroke is played by the simulator (untimed) and

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "bench/lattice_mesh.h"
+
 #include "gen/generators.h"
 
 namespace cautery::bench {
@@ -143,6 +145,14 @@ CachedMesh read_cache_file(const std::string& path) {
 }
 
 CachedMesh load_or_generate(const MeshSpec& spec, const std::string& dir) {
+    if (spec.shape == kLatticeShape) {  // about a second at 10M tets: not worth a cache file
+        const auto t0 = std::chrono::steady_clock::now();
+        CachedMesh lattice;
+        lattice.data = lattice_mesh(spec.target, spec.seed);
+        lattice.generate_seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return lattice;
+    }
     const std::string path = (std::filesystem::path(dir) / spec.file_name()).string();
     if (std::filesystem::exists(path)) {
         try {

@@ -28,7 +28,8 @@ struct CachedMesh {
 //! build-time default (build/bench-cache in the source tree).
 [[nodiscard]] std::string cache_directory(const std::string& flag);
 
-//! \brief Loads the mesh of `spec` from `dir`, or generates it and stores it there. A file that
+//! \brief Loads the mesh of `spec` from `dir`, or generates it and stores it there (the lattice
+//! shape, bench/lattice_mesh.h, is generated every time: it takes a second). A file that
 //! is unreadable, truncated or fails its checksum is reported on stderr (naming the file and the
 //! problem) and regenerated. \throws std::runtime_error when the directory cannot be written.
 [[nodiscard]] CachedMesh load_or_generate(const MeshSpec& spec, const std::string& dir);

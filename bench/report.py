@@ -95,7 +95,11 @@ class Run:
         for name, bs in reps.items():
             self.time[name] = statistics.median(b["real_time"] * UNIT[b["time_unit"]] for b in bs)
             keys = {k for b in bs for k, v in b.items() if isinstance(v, (int, float))}
-            self.counters[name] = {k: statistics.median(b[k] for b in bs if k in b) for k in keys}
+            # The worst case is over the whole run (every repetition), the rest their median.
+            worst = lambda k: k.startswith("max") or k.endswith("max_us") or k == "steps_over_budget"
+            self.counters[name] = {
+                k: (max if worst(k) else statistics.median)(b[k] for b in bs if k in b)
+                for k in keys}
         self.context = d.get("context", {})
 
     def get(self, family, size, counter=None):
@@ -152,58 +156,59 @@ def table(path, out=sys.stdout):
         s = r.sizes("sim_step/" + shape)
         return 10000 if 10000 in s else (s[0] if s else None)
 
-    lat = "attempt_latency/%s"
-    latp = "attempt_latency_paper/%s"
+    def at(fam, counter=None):
+        return lambda s, n: r.get(fam % s, n, counter)
+
+    def over(fam, base, n_of=lambda s, n: n):
+        return lambda s, n: div(r.get(fam % s, n), r.get(base % s, n_of(s, n)))
+
+    step, stepp = "sim_step/%s", "sim_step_paper/%s"
+    lat, latp = "attempt_latency/%s", "attempt_latency_paper/%s"
+    removable, floor = "solve_apply/removable/%s", "baseline_c_floor/%s"
+    at_10k = lambda s, n: mid_of(s)
+    most = lambda limit: (lambda v: v <= limit)
+    # (label, target text, function(shape, size) -> value, unit, pass test or None)
     specs = [
-        ("solve+apply, removable tet (median)", "<= 2 us",
-         lambda s, n: r.get("solve_apply/removable/" + s, n), "us", lambda v: v <= 2),
-        ("  ... / floor (c)", "<= 3x",
-         lambda s, n: div(r.get("solve_apply/removable/" + s, n), r.get("baseline_c_floor/" + s, n)),
-         "x", lambda v: v <= 3),
-        ("  (3.3.1 test + remove, no Plan) / floor (c)", "",
-         lambda s, n: div(r.get("test_then_remove/" + s, n), r.get("baseline_c_floor/" + s, n)),
+        ("simulator step, max over every stroke of the run (full mode)", "<= 1000 us",
+         at(step, "max_us"), "us", most(1000)),
+        ("  ... paper mode", "<= 1000 us", at(stepp, "max_us"), "us", most(1000)),
+        ("simulator step p99.9 (full mode)", "<= 100 us", at(step, "p999_us"), "us", most(100)),
+        ("  ... paper mode", "", at(stepp, "p999_us"), "us", None),
+        ("simulator step, mean (full mode)", "<= 25 us", at(step), "us", most(25)),
+        ("  ... paper mode", "", at(stepp), "us", None),
+        ("simulator step p50 (full mode)", "", at(step, "p50_us"), "us", None),
+        ("simulator step p99 (full mode)", "", at(step, "p99_us"), "us", None),
+        ("steps over budget (full mode, counted work, any pass)", "0",
+         at(step, "steps_over_budget"), "", most(0)),
+        ("targets deferred to a later step (full mode, per pass)", "", at(step, "deferred"), "",
+         None),
+        ("attempts per step (targets handed to the solver)", "", at(step, "attempts_per_step"), "",
+         None),
+        ("solve+apply, removable tet (median)", "", at(removable), "us", None),
+        ("  ... / floor (c)", "<= 2x", over(removable, floor), "x", most(2)),
+        ("  (3.3.1 test + remove, no Plan) / floor (c)", "", over("test_then_remove/%s", floor),
          "x", None),
-        ("solve+apply, resolved singular (median of attempts, full mode)", "<= 25 us",
-         lambda s, n: r.get(lat % s, n, "singular_resolved_p50_us"), "us", lambda v: v <= 25),
-        ("  ... paper mode", "<= 25 us",
-         lambda s, n: r.get(latp % s, n, "singular_resolved_p50_us"), "us", lambda v: v <= 25),
-        ("solve+apply p99.9, all attempts (full mode)", "<= 200 us",
-         lambda s, n: r.get(lat % s, n, "p999_us"), "us", lambda v: v <= 200),
-        ("  ... paper mode", "<= 200 us",
-         lambda s, n: r.get(latp % s, n, "p999_us"), "us", lambda v: v <= 200),
-        ("simulator step (mean, full mode)", "<= 50 us",
-         lambda s, n: r.get("sim_step/" + s, n), "us", lambda v: v <= 50),
-        ("  ... paper mode", "<= 50 us",
-         lambda s, n: r.get("sim_step_paper/" + s, n), "us", lambda v: v <= 50),
-        ("simulator step p50 (full mode)", "",
-         lambda s, n: r.get("sim_step/" + s, n, "p50_us"), "us", None),
-        ("simulator step p99.9 (full mode)", "(tick: 1000 us)",
-         lambda s, n: r.get("sim_step/" + s, n, "p999_us"), "us", None),
-        ("  ... paper mode", "(tick: 1000 us)",
-         lambda s, n: r.get("sim_step_paper/" + s, n, "p999_us"), "us", None),
-        ("attempts per step", "5-6 (paper)",
-         lambda s, n: r.get("sim_step/" + s, n, "attempts_per_step"), "", None),
-        ("step cost, largest / 10k mesh (full mode)", "<= 2",
-         lambda s, n: div(r.get("sim_step/" + s, n), r.get("sim_step/" + s, mid_of(s))), "x",
-         lambda v: v <= 2),
-        ("  ... paper mode", "<= 2",
-         lambda s, n: div(r.get("sim_step_paper/" + s, n), r.get("sim_step_paper/" + s, mid_of(s))),
-         "x", lambda v: v <= 2),
-        ("removable solve+apply, largest / 10k", "<= 2",
-         lambda s, n: div(r.get("solve_apply/removable/" + s, n),
-                          r.get("solve_apply/removable/" + s, mid_of(s))), "x", lambda v: v <= 2),
+        ("solve+apply, resolved singular (median of the simulator's, full mode)", "<= 8 us",
+         at(lat, "singular_resolved_p50_us"), "us", most(8)),
+        ("  ... paper mode", "<= 8 us", at(latp, "singular_resolved_p50_us"), "us", most(8)),
+        ("solve+apply p99.9, the simulator's attempts (full mode)", "", at(lat, "p999_us"), "us",
+         None),
+        ("  ... paper mode", "", at(latp, "p999_us"), "us", None),
+        ("step cost, largest / 10k mesh (full mode)", "<= 2", over(step, step, at_10k), "x",
+         most(2)),
+        ("  ... paper mode", "<= 2", over(stepp, stepp, at_10k), "x", most(2)),
+        ("removable solve+apply, largest / 10k", "<= 2", over(removable, removable, at_10k), "x",
+         most(2)),
         ("baseline (a) global check / ours (removable)", ">= 10000x",
-         lambda s, n: div(r.get("baseline_a_global/" + s, n), r.get("solve_apply/removable/" + s, n)),
-         "x", lambda v: v >= 10000),
+         over("baseline_a_global/%s", removable), "x", lambda v: v >= 10000),
         ("baseline (a) global check / ours (simulator step)", "",
-         lambda s, n: div(r.get("baseline_a_global/" + s, n), r.get("sim_step/" + s, n)), "x", None),
-        ("baseline (b) local brute-force / ours (removable)", "",
-         lambda s, n: div(r.get("baseline_b_local/" + s, n), r.get("solve_apply/removable/" + s, n)),
-         "x", None),
-        ("mesh build", ">= 2 M tets/s",
-         lambda s, n: r.get("build/" + s, n, "items_per_second"), "tets/s", lambda v: v >= 2e6),
-        ("memory per tet (TetMesh, measured)", "<= 64 B",
-         lambda s, n: r.get("build/" + s, n, "bytes_per_tet"), "B", lambda v: v <= 64),
+         over("baseline_a_global/%s", step), "x", None),
+        ("baseline (b) validator's post-removal check / ours (removable)", "",
+         over("baseline_b_local/%s", removable), "x", None),
+        ("mesh build", ">= 2 M tets/s", at("build/%s", "items_per_second"), "tets/s",
+         lambda v: v >= 2e6),
+        ("memory per tet (TetMesh, measured)", "<= 64 B", at("build/%s", "bytes_per_tet"), "B",
+         most(64)),
     ]
     head = "| figure | target |" + "".join(
         " %s %s |" % (s, fmt(r.get("build/" + s, big_of(s), "tets") or big_of(s), "tets")) for s in shapes)
@@ -272,7 +277,7 @@ def plot(path, png):
     tmpdir = tempfile.mkdtemp(prefix="cautery-plot-")
     script = ["set terminal pngcairo size 1400,800 font 'sans,10'",
               "set output '%s'" % png.replace("'", "''"),
-              "set logscale xy", "set grid", "set xrange [500:3e6]",
+              "set logscale xy", "set grid", "set xrange [500:3e7]",
               "set key outside below maxrows 4 font 'sans,9'",
               "set xlabel 'tets in the mesh'", "set ylabel 'time per call / per step (us)'",
               "set format y '10^{%L}'", "set format x '10^{%L}'",
@@ -295,8 +300,8 @@ def plot(path, png):
                 for x, t in pts:
                     f.write("%g %g\n" % (x, t))
             plots.append("'%s' using 1:2 with linespoints lw 2 pt %d title '%s'" % (dat, k + 4, label))
-        plots.append("50 with lines dt 2 lc rgb 'red' title 'target: step 50 us'")
-        plots.append("2 with lines dt 3 lc rgb 'red' title 'target: removable 2 us'")
+        plots.append("25 with lines dt 2 lc rgb 'red' title 'target: mean step 25 us'")
+        plots.append("1000 with lines dt 3 lc rgb 'red' title 'target: max step 1 ms (the tick)'")
         script.append("set title '%s'" % s)
         script.append("plot " + ", \\\n     ".join(plots))
     script.append("unset multiplot")

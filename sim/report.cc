@@ -93,8 +93,11 @@ Report make_report(const RunLog& log, const std::string& name, const std::string
                 mean(problems_card, problems - problems_unres)};
     std::vector<double> times = log.step_time_us;
     std::sort(times.begin(), times.end());
-    r.step_time_us = {percentile(times, 0.5), percentile(times, 0.99),
+    r.step_time_us = {percentile(times, 0.5), percentile(times, 0.99), percentile(times, 0.999),
                       times.empty() ? std::nullopt : std::optional<double>(times.back())};
+    r.steps_over_budget = log.steps_over_budget;
+    r.step_budget_units = log.step_budget_units;
+    r.deferred = log.deferred;
     r.manifold_after_every_step = log.manifold_after_every_step;
     r.steps = log.steps;
     r.removed_tets = log.removed_tets;
@@ -143,7 +146,11 @@ Json to_json(const Report& r, bool with_name) {
                    {"problems_mean_cardinality", value(r.global.problems_mean_cardinality)}};
     j["step_time_us"] = {{"p50", value(r.step_time_us.p50)},
                          {"p99", value(r.step_time_us.p99)},
+                         {"p999", value(r.step_time_us.p999)},
                          {"max", value(r.step_time_us.max)}};
+    j["steps_over_budget"] = r.steps_over_budget;
+    j["step_budget_units"] = r.step_budget_units;
+    j["deferred"] = r.deferred;
     j["manifold_after_every_step"] =
         r.manifold_after_every_step ? Json(*r.manifold_after_every_step) : Json(nullptr);
     return j;
@@ -233,20 +240,61 @@ std::vector<std::string> global_cells(const Report& r) {
             pct(r.global.problems_unsolved), num(r.global.problems_mean_cardinality, 2)};
 }
 
-const std::vector<std::string> kImportance{"operations", "removable", "pbs. on vertices",
-                                           "pbs. on edges", "other pbs."};
-const std::vector<std::string> kVertex{"problems", "simple path",  "extended path",
-                                       "exact",    "non resolved", "average card."};
-const std::vector<std::string> kEdge{"problems", "half adjacency", "whole adjacency",
-                                     "exact",    "non resolved",   "average card."};
-const std::vector<std::string> kOther{"problems", "resolved", "non resolved", "average card."};
-const std::vector<std::string> kGlobal{"non solved", "average card.", "pbs. non solved",
-                                       "pbs. average card."};
-
 std::vector<std::string> join(std::vector<std::string> a, const std::vector<std::string>& b) {
     a.insert(a.end(), b.begin(), b.end());
     return a;
 }
+
+// The paper's rows (it has no problem counts, no exact column and no other problems).
+std::vector<std::string> paper_importance_cells(const PaperRow& p) {
+    return {count(static_cast<std::size_t>(p.operations)), pct(p.removable), pct(p.vertex_problems),
+            pct(p.edge_problems), "-"};
+}
+std::vector<std::string> paper_vertex_cells(const PaperRow& p) {
+    return {"-", pct(p.simple_path),       pct(p.extended_path),
+            "-", pct(p.vertex_unresolved), num(p.vertex_cardinality)};
+}
+std::vector<std::string> paper_edge_cells(const PaperRow& p) {
+    return {"-", pct(p.half_adjacency),  pct(p.whole_adjacency),
+            "-", pct(p.edge_unresolved), num(p.edge_cardinality)};
+}
+std::vector<std::string> paper_other_cells(const PaperRow&) { return {"-", "-", "-", "-"}; }
+std::vector<std::string> paper_global_cells(const PaperRow& p) {
+    return {pct(p.unsolved), num(p.mean_cardinality, 2), pct(p.problems_unsolved),
+            num(p.problems_mean_cardinality, 2)};
+}
+
+//! One of the paper's tables: its title and header, our cells for a report, the paper's for
+//! one of its rows.
+struct Section {
+    const char* title;
+    std::vector<std::string> header;
+    std::vector<std::string> (*ours)(const Report&);
+    std::vector<std::string> (*paper)(const PaperRow&);
+};
+
+const Section kSections[] = {
+    {"Importance of the algorithm",
+     {"operations", "removable", "pbs. on vertices", "pbs. on edges", "other pbs."},
+     importance_cells,
+     paper_importance_cells},
+    {"Algorithm on the vertices",
+     {"problems", "simple path", "extended path", "exact", "non resolved", "average card."},
+     vertex_cells,
+     paper_vertex_cells},
+    {"Algorithm on the edges",
+     {"problems", "half adjacency", "whole adjacency", "exact", "non resolved", "average card."},
+     edge_cells,
+     paper_edge_cells},
+    {"Other problems (no surface face; not in the paper)",
+     {"problems", "resolved", "non resolved", "average card."},
+     other_cells,
+     paper_other_cells},
+    {"Global figures (general, then problems only)",
+     {"non solved", "average card.", "pbs. non solved", "pbs. average card."},
+     global_cells,
+     paper_global_cells},
+};
 
 void print_context(std::ostream& out, const Report& r) {
     char buf[256];
@@ -257,7 +305,10 @@ void print_context(std::ostream& out, const Report& r) {
         r.steps, r.removed_tets, r.max_force, r.first_unresolved, r.retries, r.retries_resolved);
     out << buf;
     out << "  step time: p50 " << num(r.step_time_us.p50) << " us, p99 " << num(r.step_time_us.p99)
-        << " us, max " << num(r.step_time_us.max) << " us; manifold after every step: "
+        << " us, p99.9 " << num(r.step_time_us.p999) << " us, max " << num(r.step_time_us.max)
+        << " us; steps over budget: " << r.steps_over_budget << " (budget " << r.step_budget_units
+        << " work units); deferred: " << r.deferred << "\n";
+    out << "  manifold after every step: "
         << (r.manifold_after_every_step ? (*r.manifold_after_every_step ? "yes" : "NO")
                                         : "not validated (use --validate)")
         << "\n";
@@ -266,82 +317,33 @@ void print_context(std::ostream& out, const Report& r) {
 }  // namespace
 
 void print_report(std::ostream& out, const Report& r) {
-    out << "\nImportance of the algorithm (" << r.name << ", solver " << r.solver << ")\n";
-    Table a(kImportance, 0);
-    a.row(importance_cells(r));
-    a.print(out);
-    out << "\nAlgorithm on the vertices\n";
-    Table b(kVertex, 0);
-    b.row(vertex_cells(r));
-    b.print(out);
-    out << "\nAlgorithm on the edges\n";
-    Table c(kEdge, 0);
-    c.row(edge_cells(r));
-    c.print(out);
-    out << "\nOther problems (no surface face; not in the paper)\n";
-    Table d(kOther, 0);
-    d.row(other_cells(r));
-    d.print(out);
-    out << "\nGlobal figures (general, then problems only)\n";
-    Table e(kGlobal, 0);
-    e.row(global_cells(r));
-    e.print(out);
+    bool first = true;
+    for (const Section& s : kSections) {
+        out << "\n" << s.title;
+        if (first) out << " (" << r.name << ", solver " << r.solver << ")";
+        out << "\n";
+        first = false;
+        Table t(s.header, 0);
+        t.row(s.ours(r));
+        t.print(out);
+    }
     out << "\n";
     print_context(out, r);
 }
 
 void print_paper_comparison(std::ostream& out, std::span<const std::vector<Report>> ours) {
-    const std::vector<std::string> lead{"mesh", "source"};
-    auto section = [&](const char* title, const std::vector<std::string>& header, auto paper_cells,
-                       auto our_cells) {
-        out << "\n" << title << "\n";
-        Table t(join(lead, header), 2);
+    for (const Section& s : kSections) {
+        out << "\n" << s.title << "\n";
+        Table t(join({"mesh", "source"}, s.header), 2);
         for (std::size_t i = 0; i < kPaperResults.size(); ++i) {
             const PaperRow& p = kPaperResults[i];
-            t.row(join({p.mesh, "paper"}, paper_cells(p)));
+            t.row(join({p.mesh, "paper"}, s.paper(p)));
             if (i < ours.size())
                 for (const Report& r : ours[i])
-                    t.row(join({"", "ours, " + r.solver + " (" + r.name + ")"}, our_cells(r)));
+                    t.row(join({"", "ours, " + r.solver + " (" + r.name + ")"}, s.ours(r)));
         }
         t.print(out);
-    };
-    section(
-        "Importance of the algorithm", kImportance,
-        [](const PaperRow& p) {
-            return std::vector<std::string>{count(static_cast<std::size_t>(p.operations)),
-                                            pct(p.removable), pct(p.vertex_problems),
-                                            pct(p.edge_problems), "-"};
-        },
-        importance_cells);
-    section(
-        "Algorithm on the vertices", kVertex,
-        [](const PaperRow& p) {
-            return std::vector<std::string>{
-                "-", pct(p.simple_path),       pct(p.extended_path),
-                "-", pct(p.vertex_unresolved), num(p.vertex_cardinality)};
-        },
-        vertex_cells);
-    section(
-        "Algorithm on the edges", kEdge,
-        [](const PaperRow& p) {
-            return std::vector<std::string>{"-", pct(p.half_adjacency),  pct(p.whole_adjacency),
-                                            "-", pct(p.edge_unresolved), num(p.edge_cardinality)};
-        },
-        edge_cells);
-    section(
-        "Other problems (no surface face; not in the paper)", kOther,
-        [](const PaperRow&) {
-            return std::vector<std::string>{"-", "-", "-", "-"};
-        },
-        other_cells);
-    section(
-        "Global figures (general, then problems only)", kGlobal,
-        [](const PaperRow& p) {
-            return std::vector<std::string>{pct(p.unsolved), num(p.mean_cardinality, 2),
-                                            pct(p.problems_unsolved),
-                                            num(p.problems_mean_cardinality, 2)};
-        },
-        global_cells);
+    }
     out << "\nRuns\n";
     for (const auto& per_mesh : ours)
         for (const Report& r : per_mesh) {

@@ -58,8 +58,11 @@ struct Report {
         std::optional<double> problems_mean_cardinality;
     } global;
     struct {
-        std::optional<double> p50, p99, max;
+        std::optional<double> p50, p99, p999, max;
     } step_time_us;
+    std::size_t steps_over_budget = 0;  //!< steps whose counted work exceeded the budget
+    std::size_t step_budget_units = 0;  //!< the budget, in work units (0: none)
+    std::size_t deferred = 0;           //!< targets finished on a later step than their first
     std::optional<bool> manifold_after_every_step;
     // Context, printed but not part of the paper's tables.
     std::size_t steps = 0, removed_tets = 0, first_unresolved = 0, retries = 0,
@@ -72,7 +75,8 @@ struct Report {
                                  const std::string& solver);
 
 //! \brief The JSON object of one report: `operations`, `importance`, `vertex`, `edge`, `other`,
-//! `global`, `step_time_us`, `manifold_after_every_step`; with `name` and `solver` first when
+//! `global`, `step_time_us` (p50, p99, p999, max), `steps_over_budget`, `deferred`,
+//! `manifold_after_every_step`; with `name` and `solver` first when
 //! `with_name`. Indented with 2 spaces.
 [[nodiscard]] std::string report_json(const Report& report, bool with_name = false);
 //! \brief {"meshes": [report_json(r, true)...]}.

@@ -29,6 +29,8 @@ RunLog ten_operations() {
     log.operations.push_back(op(K::vertex, 0, S::exact, 2));  // no surface face: "other"
     log.step_time_us = {5, 1, 4, 2, 3, 100, 6, 7, 8, 9};
     log.steps = 10;
+    log.steps_over_budget = 2;
+    log.deferred = 3;
     return log;
 }
 
@@ -54,11 +56,22 @@ TEST(Report, TablesFollowTheDefinitions) {
     EXPECT_DOUBLE_EQ(*r.global.mean_cardinality, (6 + 3 + 4 + 2) / 9.0);
     EXPECT_DOUBLE_EQ(*r.global.problems_unsolved, 0.25);
     EXPECT_DOUBLE_EQ(*r.global.problems_mean_cardinality, 3.0);
-    // Nearest rank over {1..9, 100}: p50 is the 5th value, p99 the 10th.
+    // Nearest rank over {1..9, 100}: p50 is the 5th value, p99 and p99.9 the 10th.
     EXPECT_DOUBLE_EQ(*r.step_time_us.p50, 5.0);
     EXPECT_DOUBLE_EQ(*r.step_time_us.p99, 100.0);
+    EXPECT_DOUBLE_EQ(*r.step_time_us.p999, 100.0);
     EXPECT_DOUBLE_EQ(*r.step_time_us.max, 100.0);
     EXPECT_FALSE(r.manifold_after_every_step.has_value());
+}
+
+TEST(Report, TheTailIsNearestRank) {
+    RunLog log;
+    for (int i = 2000; i >= 1; --i) log.step_time_us.push_back(i);  // any order
+    const Report r = make_report(log, "m", "full");
+    EXPECT_DOUBLE_EQ(*r.step_time_us.p50, 1000.0);
+    EXPECT_DOUBLE_EQ(*r.step_time_us.p99, 1980.0);   // ceil(0.99 * 2000)
+    EXPECT_DOUBLE_EQ(*r.step_time_us.p999, 1998.0);  // ceil(0.999 * 2000)
+    EXPECT_DOUBLE_EQ(*r.step_time_us.max, 2000.0);
 }
 
 TEST(Report, EmptyTablesAreNullNotZero) {
@@ -88,7 +101,10 @@ TEST(Report, JsonHasTheIssuesKeys) {
     for (const char* k :
          {"unsolved", "mean_cardinality", "problems_unsolved", "problems_mean_cardinality"})
         EXPECT_TRUE(j["global"][k].is_number()) << k;
-    for (const char* k : {"p50", "p99", "max"}) EXPECT_TRUE(j["step_time_us"][k].is_number()) << k;
+    for (const char* k : {"p50", "p99", "p999", "max"})
+        EXPECT_TRUE(j["step_time_us"][k].is_number()) << k;
+    EXPECT_EQ(j["steps_over_budget"], 2);
+    EXPECT_EQ(j["deferred"], 3);
     EXPECT_EQ(j["manifold_after_every_step"], true);
     EXPECT_FALSE(j.contains("name"));
 

@@ -71,10 +71,13 @@ struct RunLog {
     std::vector<Operation> operations;
     std::size_t steps = 0;  //!< steps run
     std::size_t removed_tets = 0;
-    std::size_t first_unresolved = 0;  //!< operations left unresolved by their first attempt
-    std::size_t retries = 0;           //!< attempts at targets already counted as unresolved
-    std::size_t retries_resolved = 0;  //!< of which a plan was found and applied
-    std::vector<double> step_time_us;  //!< wall time of each step (validation excluded)
+    std::size_t first_unresolved = 0;   //!< operations left unresolved by their first attempt
+    std::size_t retries = 0;            //!< attempts at targets already counted as unresolved
+    std::size_t retries_resolved = 0;   //!< of which a plan was found and applied
+    std::vector<double> step_time_us;   //!< wall time of each step (validation excluded)
+    std::size_t step_budget_units = 0;  //!< the work budget of a step (SimOptions), 0: none
+    std::size_t steps_over_budget = 0;  //!< steps whose counted work exceeded it
+    std::size_t deferred = 0;           //!< operations finished on a later step than their first
     double max_force = 0;
     //! nullopt without validation; else whether every check passed.
     std::optional<bool> manifold_after_every_step;
