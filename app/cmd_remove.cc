@@ -15,11 +15,11 @@
 #include "app/exit_codes.h"
 #include "app/mesh_input.h"
 #include "app/plan_report.h"
-#include "app/text.h"
 #include "app/validity.h"
 #include "core/manifold_validator.h"
 #include "core/solver.h"
 #include "core/tet_mesh.h"
+#include "core/text.h"
 
 namespace cautery::app {
 

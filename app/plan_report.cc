@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "app/text.h"
+#include "core/text.h"
 
 namespace cautery::app {
 

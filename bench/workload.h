@@ -14,6 +14,7 @@
 #include "bench/mesh_cache.h"
 #include "core/mesh_data.h"
 #include "core/plan.h"
+#include "core/split_mix64.h"
 #include "core/solver.h"
 #include "core/tet_mesh.h"
 #include "geom/near_tip.h"
@@ -23,27 +24,8 @@
 
 namespace cautery::bench {
 
-//! \brief splitmix64: small, fast, and the same numbers on every platform and standard library
-//! (std::uniform_int_distribution is not), so a seed replays anywhere.
-class Rng {
-   public:
-    explicit Rng(std::uint64_t seed) : state_(seed) {}
-    std::uint64_t next() {
-        std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-        return z ^ (z >> 31);
-    }
-    //! Uniform in [0, n), n > 0 (modulo bias is below 1e-12 for the sizes used here).
-    std::size_t below(std::size_t n) { return static_cast<std::size_t>(next() % n); }
-    template <class T>
-    void shuffle(std::vector<T>& v) {
-        for (std::size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[below(i)]);
-    }
-
-   private:
-    std::uint64_t state_;
-};
+//! The seeded stream of the workloads (core/split_mix64.h): the same numbers everywhere.
+using Rng = SplitMix64;
 
 //! What solve() did with a target; `removable` are surface-layer tets removable alone,
 //! `interior` removable tets with no vertex on the surface.

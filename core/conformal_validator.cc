@@ -12,35 +12,16 @@
 
 #include <algorithm>
 #include <array>
-#include <concepts>
 #include <cstddef>
 #include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "core/text.h"
+
 namespace cautery {
 namespace {
-
-//! Concatenates strings, C strings and integers (built by appending, which also keeps GCC 12's
-//! -Wrestrict false positive on `"literal" + std::string&&` away).
-std::string piece(const std::string& s) { return s; }
-std::string piece(const char* s) { return s; }
-template <std::integral I>
-std::string piece(I i) {
-    return std::to_string(i);
-}
-template <class... Parts>
-std::string cat(const Parts&... parts) {
-    std::string s;
-    ((s += piece(parts)), ...);
-    return s;
-}
-
-bool is_alive(const MeshData& data, std::size_t t) {
-    if (data.removed_at.empty() || t >= data.removed_at.size()) return true;
-    return data.removed_at[t] < 0;
-}
 
 template <std::size_t N>
 std::string list_text(const std::array<std::uint32_t, N>& a) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -20,5 +21,11 @@ struct MeshData {
 
     friend bool operator==(const MeshData&, const MeshData&) = default;
 };
+
+//! \brief Is tet t alive in `data`? Yes when removed_at is empty, shorter than the tet list (a
+//! missing entry counts as alive), or removed_at[t] < 0.
+[[nodiscard]] inline bool is_alive(const MeshData& data, std::size_t t) {
+    return t >= data.removed_at.size() || data.removed_at[t] < 0;
+}
 
 }  // namespace cautery

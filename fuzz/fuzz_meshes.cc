@@ -12,6 +12,7 @@
 
 #include "core/invariants.h"
 #include "core/manifold_validator.h"
+#include "core/split_mix64.h"
 #include "fuzz/failure.h"
 #include "io/mesh_io.h"
 #include "testkit/grid_mesh.h"
@@ -48,12 +49,6 @@ std::string& program_dir() {
 
 [[noreturn]] void die(const std::string& what) { report_and_abort("mesh table: " + what); }
 
-std::uint64_t splitmix(std::uint64_t& state) {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-}
 
 // Seed 1 of a grid: the same box with its tets in another order and each tet's corners
 // rotated by an even permutation (orientation kept), so ids and tie-breaks differ.
@@ -61,9 +56,9 @@ MeshData grid_for(const MeshKey& key) {
     const auto& d = kGridDims[key.size];
     MeshData m = testkit::grid_mesh(d[0], d[1], d[2]);
     if (key.seed == 0) return m;
-    std::uint64_t state = 0xC0FFEEULL + key.size;
+    SplitMix64 rng(0xC0FFEEULL + key.size);
     for (std::size_t i = m.tets.size(); i > 1; --i)
-        std::swap(m.tets[i - 1], m.tets[splitmix(state) % i]);
+        std::swap(m.tets[i - 1], m.tets[rng.next() % i]);
     constexpr std::array<std::array<int, 4>, 12> kEven = {{{0, 1, 2, 3},
                                                            {0, 2, 3, 1},
                                                            {0, 3, 1, 2},
@@ -77,7 +72,7 @@ MeshData grid_for(const MeshKey& key) {
                                                            {3, 1, 0, 2},
                                                            {3, 2, 1, 0}}};
     for (auto& t : m.tets) {
-        const auto& p = kEven[splitmix(state) % kEven.size()];
+        const auto& p = kEven[rng.next() % kEven.size()];
         t = {t[p[0]], t[p[1]], t[p[2]], t[p[3]]};
     }
     return m;

@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "core/split_mix64.h"
 #include "gen/liver_surface_data.h"
 #include "gen/tetgen_runner.h"
 
@@ -24,24 +25,9 @@ using detail::SizeField;
 
 constexpr double kPi = std::numbers::pi;
 
-// ---------------------------------------------------------------------------------------------
-// Seeded randomness: splitmix64 and our own double conversion, so the numbers do not depend on
-// the standard library's distribution implementations.
-class Rng {
-   public:
-    explicit Rng(std::uint64_t seed) : state_(seed) {}
-    std::uint64_t next() {
-        std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ULL);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-        return z ^ (z >> 31);
-    }
-    double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
-    double uniform(double a, double b) { return a + (b - a) * uniform(); }
-
-   private:
-    std::uint64_t state_;
-};
+// Seeded randomness: the tree's one SplitMix64 (core/split_mix64.h), so the numbers do not
+// depend on the standard library's distribution implementations.
+using Rng = SplitMix64;
 
 std::uint64_t mix_seed(std::uint64_t seed, const std::string& shape) {
     std::uint64_t h = 1469598103934665603ULL;  // FNV-1a of the shape name, then the seed

@@ -28,11 +28,6 @@ bool finite(const Point3& p) {
 
 Kernel::Point_3 to_cgal(const Point3& p) { return {p.x, p.y, p.z}; }
 
-bool is_alive(const MeshData& data, std::size_t t) {
-    if (data.removed_at.empty() || t >= data.removed_at.size()) return true;
-    return data.removed_at[t] < 0;
-}
-
 std::string tets_text(const std::vector<std::uint32_t>& tets) {
     std::string s = tets.size() == 1 ? "tet " : "tets ";
     for (std::size_t i = 0; i < tets.size(); ++i) {

@@ -1,30 +1,22 @@
-// The simulator's seeded random numbers: SplitMix64 and the few distributions it needs, written
-// out by hand so that a seed gives the same run with any standard library (std::*_distribution
-// is implementation-defined).
+// The simulator's seeded random numbers: the tree's SplitMix64 and the distributions the
+// simulator needs, written out by hand so that a seed gives the same run with any standard
+// library (std::*_distribution is implementation-defined).
 #pragma once
 
 #include <cmath>
 #include <cstdint>
 #include <numbers>
 
+#include "core/split_mix64.h"
+
 namespace cautery::sim {
 
-//! \brief SplitMix64 (Steele, Lea, Flood): a small, fast, well-mixed 64-bit generator.
-class Random {
+//! \brief The tree's SplitMix64 stream (core/split_mix64.h) with the simulator's
+//! distributions on top.
+class Random : public SplitMix64 {
    public:
-    explicit Random(std::uint64_t seed) : state_(seed) {}
+    using SplitMix64::SplitMix64;
 
-    //! \brief The next 64 random bits.
-    std::uint64_t next() {
-        std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-        return z ^ (z >> 31);
-    }
-    //! \brief Uniform in [0, 1), 53 bits.
-    double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-    //! \brief Uniform in [lo, hi).
-    double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
     //! \brief Standard normal, Box-Muller (one value per call; the second is dropped to keep
     //! the stream easy to reason about).
     double normal() {
@@ -34,9 +26,6 @@ class Random {
     }
     //! \brief True with probability p.
     bool chance(double p) { return uniform() < p; }
-
-   private:
-    std::uint64_t state_;
 };
 
 }  // namespace cautery::sim
