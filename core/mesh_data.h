@@ -18,6 +18,14 @@ struct MeshData {
     //! Optional per-tet value: the step at which the tet was removed, or -1 if it is alive.
     //! Empty means "no such data". Writers emit it as cell data when present.
     std::vector<std::int32_t> removed_at;
+    //! Optional per-tet region label: the tissue or material a tet belongs to (Gmsh physical
+    //! tag, MEDIT reference, TetGen region attribute, VTK cell array `gmsh:physical` or
+    //! `CellEntityIds`). 0 means unlabelled; empty means no labels at all (readers give empty
+    //! when every tet has 0). A removal never looks at it; ids are stable, so it stays valid.
+    std::vector<std::int32_t> labels;
+    //! Optional per-tet Gmsh elementary tag (the geometric volume a tet was meshed in), kept
+    //! beside the physical one so that a .msh file comes back with both. Same rules as labels.
+    std::vector<std::int32_t> entities;
 
     friend bool operator==(const MeshData&, const MeshData&) = default;
 };

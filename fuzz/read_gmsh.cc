@@ -25,6 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             reader, [&] { return read_gmsh(again_text, "again.msh"); }, {{"again.msh", again_text}},
             again))
         fuzz::reader_fail(reader, "rejects what to_gmsh wrote from its own result");
-    fuzz::check_round_trip(reader, "to_gmsh", r.mesh, again.mesh, false);
+    fuzz::check_round_trip(reader, "to_gmsh", r.mesh, again.mesh, false,
+                           fuzz::EntitiesKept::kLabelsStandIn);
     return 0;
 }

@@ -25,6 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             reader, [&] { return read_medit(again_text, "again.mesh"); },
             {{"again.mesh", again_text}}, again))
         fuzz::reader_fail(reader, "rejects what to_medit wrote from its own result");
-    fuzz::check_round_trip(reader, "to_medit", r.mesh, again.mesh, false);
+    fuzz::check_round_trip(reader, "to_medit", r.mesh, again.mesh, false,
+                           fuzz::EntitiesKept::kDropped);
     return 0;
 }

@@ -31,6 +31,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             [&] { return read_tetgen(again_text.node, again_text.ele, "again.node", "again.ele"); },
             {{"again.node", again_text.node}, {"again.ele", again_text.ele}}, again))
         fuzz::reader_fail(reader, "rejects what to_tetgen wrote from its own result");
-    fuzz::check_round_trip(reader, "to_tetgen", r.mesh, again.mesh, false);
+    fuzz::check_round_trip(reader, "to_tetgen", r.mesh, again.mesh, false,
+                           fuzz::EntitiesKept::kDropped);
     return 0;
 }

@@ -27,7 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                 reader, [&] { return read_vtu(again_text, "again.vtu"); },
                 {{"again.vtu", again_text}}, again))
             fuzz::reader_fail(reader, "rejects what " + how + " wrote from its own result");
-        fuzz::check_round_trip(reader, how, r.mesh, again.mesh, true);
+        fuzz::check_round_trip(reader, how, r.mesh, again.mesh, true, fuzz::EntitiesKept::kKept);
     }
     return 0;
 }

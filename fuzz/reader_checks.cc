@@ -53,9 +53,19 @@ void check_read_result(const std::string& reader, const ReadResult& r,
                 reader_fail(reader, "tet " + std::to_string(t) + " uses vertex " +
                                         std::to_string(v) + " of " +
                                         std::to_string(m.points.size()));
-    if (!m.removed_at.empty() && m.removed_at.size() != m.tets.size())
-        reader_fail(reader, "removed_at has " + std::to_string(m.removed_at.size()) +
-                                " entries for " + std::to_string(m.tets.size()) + " tets");
+    for (const auto& [name, field] :
+         {std::pair{"removed_at", &m.removed_at}, std::pair{"labels", &m.labels},
+          std::pair{"entities", &m.entities}}) {
+        if (!field->empty() && field->size() != m.tets.size())
+            reader_fail(reader, std::string(name) + " has " + std::to_string(field->size()) +
+                                    " entries for " + std::to_string(m.tets.size()) + " tets");
+        if (field != &m.removed_at && !field->empty() &&
+            std::all_of(field->begin(), field->end(), [](std::int32_t v) { return v == 0; }))
+            reader_fail(reader, std::string(name) + " are all 0 (that is: none) but not empty");
+    }
+    if (r.higher_order_tets > m.tets.size())
+        reader_fail(reader, std::to_string(r.higher_order_tets) + " higher-order tets of " +
+                                std::to_string(m.tets.size()));
     try {
         const TetMesh mesh = TetMesh::build(m);
         if (auto e = check_all_invariants(mesh); !e.empty())
@@ -66,13 +76,22 @@ void check_read_result(const std::string& reader, const ReadResult& r,
 }
 
 void check_round_trip(const std::string& reader, const std::string& how, const MeshData& original,
-                      const MeshData& again, bool keeps_removed_at) {
+                      const MeshData& again, bool keeps_removed_at, EntitiesKept entities) {
     if (again.points != original.points)
         reader_fail(reader, how + ": points differ after the round trip");
     if (again.tets != original.tets)
         reader_fail(reader, how + ": tets differ after the round trip");
     if (keeps_removed_at && again.removed_at != original.removed_at)
         reader_fail(reader, how + ": removed_at differs after the round trip");
+    if (again.labels != original.labels)
+        reader_fail(reader, how + ": labels differ after the round trip");
+    const std::vector<std::int32_t>& want_entities =
+        entities == EntitiesKept::kDropped                                      ? again.entities
+        : entities == EntitiesKept::kLabelsStandIn && original.entities.empty() ? original.labels
+                                                                                : original.entities;
+    if (entities == EntitiesKept::kDropped ? !again.entities.empty()
+                                           : again.entities != want_entities)
+        reader_fail(reader, how + ": entities differ after the round trip");
 }
 
 bool run_reader(const std::string& reader, const std::function<ReadResult()>& read,

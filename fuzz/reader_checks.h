@@ -1,6 +1,7 @@
 // What every reader fuzz target asserts: the reader either throws ParseError naming the file,
 // a line inside it and a problem, or returns a mesh that is valid (indices in range, finite
-// points, removed_at empty or one per tet) which TetMesh::build accepts or refuses with
+// points, removed_at, labels and entities empty or one per tet, labels never all 0) which
+// TetMesh::build accepts or refuses with
 // MeshBuildError, and which the format's own writer writes back to the same mesh.
 #pragma once
 
@@ -28,9 +29,14 @@ void check_parse_error(const std::string& reader, const ParseError& e,
 void check_read_result(const std::string& reader, const ReadResult& r,
                        std::initializer_list<const char*> formats);
 
-//! \brief `again` must equal `original` (removed_at compared when `keeps_removed_at`).
+//! \brief What a writer does with Gmsh's entities: keeps them (.vtk, .vtu), writes the labels in
+//! their place when there are none (.msh), or drops them (.mesh, .node/.ele).
+enum class EntitiesKept { kKept, kLabelsStandIn, kDropped };
+
+//! \brief `again` must equal `original`: points, tets, labels, removed_at when
+//! `keeps_removed_at`, entities as `entities` says.
 void check_round_trip(const std::string& reader, const std::string& how, const MeshData& original,
-                      const MeshData& again, bool keeps_removed_at);
+                      const MeshData& again, bool keeps_removed_at, EntitiesKept entities);
 
 //! \brief Runs `read`; ParseError goes to check_parse_error, anything else thrown aborts.
 //! Returns whether a mesh was read (into `out`).

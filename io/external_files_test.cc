@@ -67,6 +67,8 @@ TEST(ExternalFiles, GmshBinaryIsRefusedClearly) {
 
 TEST(ExternalFiles, MeshioWritersWithRemovedAt) {
     MeshData expected = external("gmsh_box_22.msh").mesh;
+    expected.labels.clear();  // meshio_convert.py wrote no Gmsh tags
+    expected.entities.clear();
     for (std::size_t t = 0; t < expected.tets.size(); ++t)
         expected.removed_at.push_back(t % 5 == 0 ? static_cast<std::int32_t>(t) : -1);
     struct Case {

@@ -5,7 +5,10 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <map>
+#include <utility>
 
+#include "io/mesh_fields.h"
 #include "io/node_id_map.h"
 #include "io/number_format.h"
 #include "io/text_scanner.h"
@@ -18,11 +21,24 @@ using io_detail::NodeIdMap;
 using io_detail::quote;
 using io_detail::Scanner;
 
-constexpr std::uint64_t kMaxPoints = std::numeric_limits<std::uint32_t>::max();
+using io_detail::kMaxPoints;
 constexpr std::size_t kMinNodeBytes = 8;     // "1 0 0 0\n"
 constexpr std::size_t kMinElementBytes = 8;  // "1 15 0 1\n" and the like
 constexpr std::size_t kMinTetBytes = 14;     // "1 4 0 1 2 3 4\n"
 constexpr int kGmshTet = 4;
+
+// The nodes of a Gmsh tetrahedron element type (4, or a higher-order one whose first 4 nodes
+// are its corners), or 0 for any other element.
+std::uint64_t tet_nodes(std::int64_t type) {
+    switch (type) {
+        case kGmshTet: return 4;
+        case 11: return 10;
+        case 29: return 20;
+        case 30: return 35;
+        case 31: return 56;
+        default: return 0;
+    }
+}
 
 enum class Version { kNone, kV2, kV41 };
 
@@ -51,6 +67,8 @@ class GmshReader {
                     nodes_v41();
                 else
                     nodes_v2(legacy);
+            } else if (tok == "$Entities" && version_ == Version::kV41) {
+                entities_v41();
             } else if (tok == "$ELM" || tok == "$Elements") {
                 const bool legacy = tok == "$ELM";
                 if (have_elements_) s_.fail(line, "second element section " + std::string(tok));
@@ -67,6 +85,8 @@ class GmshReader {
         if (!have_nodes_) s_.fail(s_.last_line(), "missing $Nodes section");
         if (!have_elements_)
             s_.fail(s_.last_line(), legacy_ ? "missing $ELM section" : "missing $Elements section");
+        io_detail::none_if_all_zero(r_.mesh.labels);
+        io_detail::none_if_all_zero(r_.mesh.entities);
         r_.format = legacy_ ? "gmsh-legacy" : version_ == Version::kV41 ? "gmsh-4.1" : "gmsh-2.2";
         return std::move(r_);
     }
@@ -139,10 +159,16 @@ class GmshReader {
         return *index;
     }
 
-    void read_tet(std::int64_t element_id) {
+    // The nodes of a tet element of `nodes` nodes (its corners first), with its tags.
+    void read_tet(std::int64_t element_id, std::uint64_t nodes, std::int32_t physical,
+                  std::int32_t elementary) {
         std::array<std::uint32_t, 4> tet{};
         for (auto& v : tet) v = node_ref(element_id);
+        for (std::uint64_t k = 4; k < nodes; ++k) node_ref(element_id);
         r_.mesh.tets.push_back(tet);
+        r_.mesh.labels.push_back(physical);
+        r_.mesh.entities.push_back(elementary);
+        if (nodes > 4) ++r_.higher_order_tets;
     }
 
     Point3 coordinates(bool first_is_token) {
@@ -185,24 +211,32 @@ class GmshReader {
                 s_.parse_int(record("element id", i, count, "elements"), "element id");
             const std::size_t line = s_.token_line();
             const std::int64_t type = s_.int_field("element type");
+            const std::uint64_t tet = tet_nodes(type);
             if (legacy) {
-                s_.int_field("physical region");
-                s_.int_field("elementary region");
+                const std::int32_t physical = s_.int32_field("physical region");
+                const std::int32_t elementary = s_.int32_field("elementary region");
                 const std::uint64_t nodes = s_.count_field("node count");
-                if (type == kGmshTet) {
-                    if (nodes != 4)
-                        s_.fail(line, "tetrahedron " + std::to_string(id) + " has " +
-                                          std::to_string(nodes) + " nodes, expected 4");
-                    read_tet(id);
+                if (tet != 0) {
+                    if (nodes != tet)
+                        s_.fail(line, "tetrahedron " + std::to_string(id) + " (type " +
+                                          std::to_string(type) + ") has " + std::to_string(nodes) +
+                                          " nodes, expected " + std::to_string(tet));
+                    read_tet(id, tet, physical, elementary);
                 } else {
                     for (std::uint64_t k = 0; k < nodes; ++k) s_.int_field("node id");
                     ++r_.skipped_elements;
                 }
                 s_.end_line("element nodes");
-            } else if (type == kGmshTet) {
+            } else if (tet != 0) {
+                // Tags: the physical group, the elementary entity, then partitions.
                 const std::uint64_t tags = s_.count_field("tag count");
-                for (std::uint64_t k = 0; k < tags; ++k) s_.int_field("tag");
-                read_tet(id);
+                std::int32_t physical = 0, elementary = 0;
+                for (std::uint64_t k = 0; k < tags; ++k) {
+                    const std::int32_t v = s_.int32_field("tag");
+                    if (k == 0) physical = v;
+                    if (k == 1) elementary = v;
+                }
+                read_tet(id, tet, physical, elementary);
                 s_.end_line("tetrahedron nodes");
             } else {
                 s_.skip_line();
@@ -210,6 +244,35 @@ class GmshReader {
             }
         }
         expect_end(end, std::to_string(count) + " elements");
+    }
+
+    // $Entities: the physical groups of each volume (points, curves and surfaces are skipped).
+    void entities_v41() {
+        std::uint64_t counts[4];
+        counts[0] = s_.count_token("point entity count");
+        for (int d = 1; d < 4; ++d) counts[d] = s_.count_field("entity count");
+        s_.end_line("entity counts");
+        for (int d = 0; d < 4; ++d) {
+            s_.check_fits(counts[d], 8, "entity");
+            for (std::uint64_t i = 0; i < counts[d]; ++i) {
+                const std::int32_t tag =
+                    s_.parse_int32(record("entity tag", i, counts[d], "entities"), "entity tag");
+                if (d < 3) {
+                    s_.skip_line();
+                    continue;
+                }
+                for (int k = 0; k < 6; ++k) s_.double_field("bounding box");
+                const std::uint64_t nphys = s_.count_field("physical tag count");
+                std::int32_t physical = 0;
+                for (std::uint64_t k = 0; k < nphys; ++k) {
+                    const std::int32_t v = s_.int32_field("physical tag");
+                    if (k == 0) physical = v;
+                }
+                s_.skip_line();  // the bounding surfaces
+                volume_physical_[tag] = physical;
+            }
+        }
+        expect_end("$EndEntities", "the last entity");
     }
 
     void nodes_v41() {
@@ -285,19 +348,23 @@ class GmshReader {
             const std::int64_t dim = s_.parse_int(
                 record("entity dimension", b, blocks, "entity blocks"), "entity dimension");
             if (dim < 0 || dim > 3) s_.fail_here("bad entity dimension " + std::to_string(dim));
-            s_.int_field("entity tag");
+            const std::int32_t entity = s_.int32_field("entity tag");
             const std::int64_t type = s_.int_field("element type");
             const std::uint64_t n = s_.count_field("block element count");
             s_.end_line("element block header");
             if (n > total - got)
                 s_.fail_here("element blocks hold more than the " + std::to_string(total) +
                              " elements declared");
-            if (type == kGmshTet) r_.mesh.tets.reserve(r_.mesh.tets.size() + s_.reserve_cap(n, 10));
+            const std::uint64_t tet = tet_nodes(type);
+            if (tet != 0) r_.mesh.tets.reserve(r_.mesh.tets.size() + s_.reserve_cap(n, 10));
+            // A volume's first physical group is the label of its tets (0 for none).
+            const auto it = volume_physical_.find(entity);
+            const std::int32_t physical = it == volume_physical_.end() ? 0 : it->second;
             for (std::uint64_t j = 0; j < n; ++j) {
                 const std::int64_t tag =
                     s_.parse_int(record("element tag", j, n, "elements"), "element tag");
-                if (type == kGmshTet) {
-                    read_tet(tag);
+                if (tet != 0) {
+                    read_tet(tag, tet, physical, entity);
                     s_.end_line("tetrahedron nodes");
                 } else {
                     s_.skip_line();
@@ -312,6 +379,7 @@ class GmshReader {
     Scanner s_;
     ReadResult r_;
     NodeIdMap ids_;
+    std::map<std::int32_t, std::int32_t> volume_physical_;  // volume entity -> physical group
     Version version_ = Version::kNone;
     bool have_nodes_ = false;
     bool have_elements_ = false;
@@ -320,13 +388,22 @@ class GmshReader {
 
 }  // namespace
 
+std::pair<std::int32_t, std::int32_t> gmsh_tags(const MeshData& mesh, std::size_t t) {
+    const std::int32_t physical = io_detail::entry_or(mesh.labels, t);
+    // Gmsh ties physical groups to elementary entities: without entities of its own, a label
+    // is its own entity, so that Gmsh reading the file keeps the regions apart.
+    const std::int32_t elementary = mesh.entities.empty() ? physical : mesh.entities[t];
+    return {physical, elementary};
+}
+
 ReadResult read_gmsh(std::string_view text, const std::string& name) {
     return GmshReader(text, name).run();
 }
 
 std::string to_gmsh(const MeshData& mesh) {
     io_detail::check_writable(mesh);
-    const auto tets = io_detail::alive_tets(mesh);
+    const MeshData alive = io_detail::alive_part(mesh);
+    const auto& tets = alive.tets;
     std::string out;
     out.reserve(64 + mesh.points.size() * 64 + tets.size() * 48);
     out += "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n";
@@ -345,8 +422,12 @@ std::string to_gmsh(const MeshData& mesh) {
     io_detail::append_int(out, static_cast<std::int64_t>(tets.size()));
     out += '\n';
     for (std::size_t t = 0; t < tets.size(); ++t) {
+        const auto [physical, elementary] = gmsh_tags(alive, t);
         io_detail::append_int(out, static_cast<std::int64_t>(t + 1));
-        out += " 4 2 1 1";
+        out += " 4 2 ";
+        io_detail::append_int(out, physical);
+        out += ' ';
+        io_detail::append_int(out, elementary);
         for (const std::uint32_t v : tets[t]) {
             out += ' ';
             io_detail::append_int(out, static_cast<std::int64_t>(v) + 1);

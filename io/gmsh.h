@@ -1,10 +1,16 @@
 // Gmsh .msh files, ASCII only: the legacy format ($NOD/$ELM), 2.x ($MeshFormat 2.2) and 4.1
-// (entity blocks). Tetrahedra (element type 4) are kept; other elements are counted and
-// skipped, as are $PhysicalNames, $Entities, $Comments and unknown sections.
+// (entity blocks). Tetrahedra (element type 4) are kept, higher-order ones (11, 29, 30, 31) by
+// their 4 corners; other elements are counted and skipped, as are $PhysicalNames, $Comments
+// and unknown sections. Both tags of a tet are kept: its physical group as its label, its
+// elementary entity as its entity (4.1: the element block's entity, and the first physical
+// group $Entities gives that volume).
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "core/mesh_data.h"
 #include "io/parse_error.h"
@@ -17,10 +23,15 @@ namespace cautery {
 //! Throws ParseError.
 ReadResult read_gmsh(std::string_view text, const std::string& name);
 
-//! \brief The mesh as a Gmsh 2.2 ASCII file (1-based node ids; tets as type 4 with physical
-//! and elementary tag 1). removed_at is not stored: only the alive tets are written. Throws
-//! std::invalid_argument for an inconsistent mesh (index out of range, non-finite point, removed_at
-//! of the wrong size).
+//! \brief The mesh as a Gmsh 2.2 ASCII file: every point (node id = index + 1, so vertex ids
+//! stay), the tets as type 4 with the tags gmsh_tags() gives. removed_at is not stored: only
+//! the alive tets are written. Throws std::invalid_argument for an inconsistent mesh (index out
+//! of range, non-finite point, a per-tet field of the wrong size).
 std::string to_gmsh(const MeshData& mesh);
+
+//! \brief The physical and elementary tags of tet `t` in a written .msh: the label (0 without
+//! labels) and the entity, or without entities the label again: Gmsh ties physical groups to
+//! elementary entities, so each region must be its own entity to stay apart in Gmsh.
+std::pair<std::int32_t, std::int32_t> gmsh_tags(const MeshData& mesh, std::size_t t);
 
 }  // namespace cautery

@@ -150,7 +150,7 @@ TEST(GmshErrors, NegativeOverflowingAndNonFiniteNumbers) {
 TEST(GmshErrors, LegacyTetWithThreeNodes) {
     EXPECT_TRUE(fails_with(reading("$NOD\n3\n1 0 0 0\n2 1 0 0\n3 0 1 0\n$ENDNOD\n"
                                    "$ELM\n1\n1 4 1 1 3 1 2 3\n$ENDELM\n"),
-                           9, "tetrahedron 1 has 3 nodes, expected 4"));
+                           9, "tetrahedron 1 (type 4) has 3 nodes, expected 4"));
 }
 
 TEST(GmshErrors, V41BlockTotals) {

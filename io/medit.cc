@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "io/mesh_fields.h"
 #include "io/number_format.h"
 #include "io/text_scanner.h"
 
@@ -19,15 +20,15 @@ using io_detail::iequals;
 using io_detail::quote;
 using io_detail::Scanner;
 
-constexpr std::uint64_t kMaxPoints = std::numeric_limits<std::uint32_t>::max();
+using io_detail::kMaxPoints;
 
 struct Kind {
     std::string_view keyword;
     int values;  // integers per entry (element kinds: vertices + reference)
 };
 
-// Element kinds other than Tetrahedra: counted as skipped elements.
-constexpr std::array<Kind, 11> kElements = {{{"Edges", 3},
+// Element kinds other than tetrahedra: counted as skipped elements.
+constexpr std::array<Kind, 10> kElements = {{{"Edges", 3},
                                              {"Triangles", 4},
                                              {"Quadrilaterals", 5},
                                              {"Pyramids", 6},
@@ -36,7 +37,6 @@ constexpr std::array<Kind, 11> kElements = {{{"Edges", 3},
                                              {"EdgesP2", 4},
                                              {"TrianglesP2", 7},
                                              {"QuadrilateralsQ2", 10},
-                                             {"TetrahedraP2", 11},
                                              {"HexahedraQ2", 28}}};
 
 // Lists of integers that are not elements.
@@ -64,6 +64,7 @@ const Kind* find_kind(const std::array<Kind, N>& kinds, std::string_view kw) {
 
 struct RawTet {
     std::array<std::int64_t, 4> v;
+    std::int32_t ref;
     std::size_t line;
 };
 
@@ -73,7 +74,7 @@ ReadResult read_medit(std::string_view text, const std::string& name) {
     Scanner s(text, name, true);
     ReadResult r;
     r.format = "medit";
-    bool have_vertices = false, have_tets = false;
+    bool have_vertices = false, have_tets = false, have_p2_tets = false;
     std::vector<RawTet> raw;
     for (;;) {
         const auto tok = s.try_token();
@@ -102,21 +103,27 @@ ReadResult read_medit(std::string_view text, const std::string& name) {
                 s.int_token("vertex reference");
                 r.mesh.points.push_back(p);
             }
-        } else if (iequals(kw, "Tetrahedra")) {
-            if (have_tets) s.fail_here("second Tetrahedra section");
-            have_tets = true;
+        } else if (iequals(kw, "Tetrahedra") || iequals(kw, "TetrahedraP2")) {
+            // P2 tets: 4 corners, then 6 edge midpoints, then the reference.
+            const bool p2 = iequals(kw, "TetrahedraP2");
+            bool& seen = p2 ? have_p2_tets : have_tets;
+            if (seen) s.fail_here("second " + std::string(kw) + " section");
+            seen = true;
             const std::uint64_t n = s.count_token("tetrahedron count");
-            s.check_fits(n, 10, "tetrahedron");
-            raw.reserve(s.reserve_cap(n, 10));
+            s.check_fits(n, p2 ? 22 : 10, "tetrahedron");
+            raw.reserve(raw.size() + s.reserve_cap(n, p2 ? 22 : 10));
             for (std::uint64_t i = 0; i < n; ++i) {
                 RawTet t{};
                 for (std::size_t k = 0; k < 4; ++k) {
                     t.v[k] = s.int_token("vertex index");
                     if (k == 0) t.line = s.token_line();
                 }
-                s.int_token("tetrahedron reference");
+                if (p2)
+                    for (int k = 0; k < 6; ++k) s.int_token("edge midpoint vertex index");
+                t.ref = s.int32_token("tetrahedron reference");
                 raw.push_back(t);
             }
+            if (p2) r.higher_order_tets += n;
         } else if (const Kind* e = find_kind(kElements, kw)) {
             const std::uint64_t n = s.count_token(std::string(e->keyword) + " count");
             s.check_fits(n, 2 * static_cast<std::size_t>(e->values), e->keyword);
@@ -140,6 +147,7 @@ ReadResult read_medit(std::string_view text, const std::string& name) {
     if (!have_vertices) s.fail(s.token_line(), "missing Vertices section");
     const std::uint64_t nv = r.mesh.points.size();
     r.mesh.tets.reserve(raw.size());
+    r.mesh.labels.reserve(raw.size());
     for (std::size_t i = 0; i < raw.size(); ++i) {
         std::array<std::uint32_t, 4> tet{};
         for (std::size_t k = 0; k < 4; ++k) {
@@ -151,13 +159,16 @@ ReadResult read_medit(std::string_view text, const std::string& name) {
             tet[k] = static_cast<std::uint32_t>(v - 1);
         }
         r.mesh.tets.push_back(tet);
+        r.mesh.labels.push_back(raw[i].ref);
     }
+    io_detail::none_if_all_zero(r.mesh.labels);
     return r;
 }
 
 std::string to_medit(const MeshData& mesh) {
     io_detail::check_writable(mesh);
-    const auto tets = io_detail::alive_tets(mesh);
+    const MeshData alive = io_detail::alive_part(mesh);
+    const auto& tets = alive.tets;
     std::string out;
     out.reserve(128 + mesh.points.size() * 64 + tets.size() * 48);
     out += "MeshVersionFormatted 2\nDimension 3\nVertices\n";
@@ -173,12 +184,13 @@ std::string to_medit(const MeshData& mesh) {
     out += "Tetrahedra\n";
     io_detail::append_int(out, static_cast<std::int64_t>(tets.size()));
     out += '\n';
-    for (const auto& tet : tets) {
-        for (const std::uint32_t v : tet) {
+    for (std::size_t t = 0; t < tets.size(); ++t) {
+        for (const std::uint32_t v : tets[t]) {
             io_detail::append_int(out, static_cast<std::int64_t>(v) + 1);
             out += ' ';
         }
-        out += "0\n";
+        io_detail::append_int(out, io_detail::entry_or(alive.labels, t));
+        out += '\n';
     }
     out += "End\n";
     return out;

@@ -111,14 +111,8 @@ TEST(RoundTrip, WithoutRemovedAtStaysEmpty) {
 
 TEST(RoundTrip, EmptyMeshInEveryFormat) {
     const MeshData empty;
-    EXPECT_TRUE(same_mesh(read_vtk(to_vtk(empty), "e.vtk").mesh, empty));
-    EXPECT_TRUE(same_mesh(read_vtk(to_vtk(empty, true), "e.vtk").mesh, empty));
-    EXPECT_TRUE(same_mesh(read_vtu(to_vtu(empty), "e.vtu").mesh, empty));
-    EXPECT_TRUE(same_mesh(read_vtu(to_vtu(empty, true), "e.vtu").mesh, empty));
-    EXPECT_TRUE(same_mesh(read_gmsh(to_gmsh(empty), "e.msh").mesh, empty));
-    EXPECT_TRUE(same_mesh(read_medit(to_medit(empty), "e.mesh").mesh, empty));
-    const TetgenText t = to_tetgen(empty);
-    EXPECT_TRUE(same_mesh(read_tetgen(t.node, t.ele, "e.node", "e.ele").mesh, empty));
+    for (const auto& run : testing::through_every_writer(empty))
+        EXPECT_TRUE(same_mesh(run.back.mesh, empty)) << run.writer;
 }
 
 TEST(RoundTrip, LiverThroughEveryWriter) {
@@ -131,12 +125,22 @@ TEST(RoundTrip, LiverThroughEveryWriter) {
     EXPECT_TRUE(same_mesh(read_vtu(to_vtu(liver, true), "l.vtu").mesh, liver));
     EXPECT_TRUE(same_mesh(read_vtu(to_vtu(liver), "l.vtu").mesh, liver));
     // The formats without cell data keep the points and the 596 - 86 alive tets.
+    // Its tags go with the alive tets (MEDIT keeps the label, Gmsh both tags).
+    ASSERT_FALSE(liver.labels.empty());
+    ASSERT_FALSE(liver.entities.empty());
     MeshData plain = without_removed(liver);
     plain.tets.clear();
-    for (std::size_t t = 0; t < liver.tets.size(); ++t)
-        if (t % 7 != 0) plain.tets.push_back(liver.tets[t]);
+    plain.labels.clear();
+    plain.entities.clear();
+    for (std::size_t t = 0; t < liver.tets.size(); ++t) {
+        if (t % 7 == 0) continue;
+        plain.tets.push_back(liver.tets[t]);
+        plain.labels.push_back(liver.labels[t]);
+        plain.entities.push_back(liver.entities[t]);
+    }
     ASSERT_EQ(plain.tets.size(), 510u);
     EXPECT_TRUE(same_mesh(read_gmsh(to_gmsh(liver), "l.msh").mesh, plain));
+    plain.entities.clear();
     EXPECT_TRUE(same_mesh(read_medit(to_medit(liver), "l.mesh").mesh, plain));
 }
 

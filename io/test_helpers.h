@@ -8,8 +8,10 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/mesh_data.h"
+#include "io/mesh_io.h"
 #include "io/parse_error.h"
 
 namespace cautery::testing {
@@ -18,7 +20,8 @@ inline std::string data_path(const std::string& rel) {
     return std::string(CAUTERY_DATA_DIR) + "/" + rel;
 }
 
-//! \brief Equal points bit for bit (so -0.0 differs from 0.0), equal tets and removed_at.
+//! \brief Equal points bit for bit (so -0.0 differs from 0.0), equal tets, removed_at, labels
+//! and entities.
 inline ::testing::AssertionResult same_mesh(const MeshData& a, const MeshData& b) {
     if (a.points.size() != b.points.size())
         return ::testing::AssertionFailure()
@@ -35,7 +38,31 @@ inline ::testing::AssertionResult same_mesh(const MeshData& a, const MeshData& b
     if (a.removed_at != b.removed_at)
         return ::testing::AssertionFailure() << "removed_at differs (" << a.removed_at.size()
                                              << " vs " << b.removed_at.size() << " entries)";
+    if (a.labels != b.labels)
+        return ::testing::AssertionFailure()
+               << "labels differ (" << a.labels.size() << " vs " << b.labels.size() << " entries)";
+    if (a.entities != b.entities)
+        return ::testing::AssertionFailure() << "entities differ (" << a.entities.size() << " vs "
+                                             << b.entities.size() << " entries)";
     return ::testing::AssertionSuccess();
+}
+
+//! \brief One writer of io/ with its reader: what came back, and which format it was.
+struct WriterRun {
+    std::string writer;  //!< "vtk ascii", "gmsh", ...
+    ReadResult back;
+};
+
+//! \brief `m` written by every writer (default options) and read back by its reader.
+inline std::vector<WriterRun> through_every_writer(const MeshData& m) {
+    const TetgenText t = to_tetgen(m);
+    return {{"vtk ascii", read_vtk(to_vtk(m), "t.vtk")},
+            {"vtk binary", read_vtk(to_vtk(m, true), "t.vtk")},
+            {"vtu ascii", read_vtu(to_vtu(m), "t.vtu")},
+            {"vtu binary", read_vtu(to_vtu(m, true), "t.vtu")},
+            {"gmsh", read_gmsh(to_gmsh(m), "t.msh")},
+            {"medit", read_medit(to_medit(m), "t.mesh")},
+            {"tetgen", read_tetgen(t.node, t.ele, "t.node", "t.ele")}};
 }
 
 //! \brief `f()` throws a ParseError at `line` whose problem contains `phrase`.

@@ -1,10 +1,14 @@
 // TetGen .node/.ele reader and writer. Line-oriented, like TetGen's own files.
 #include "io/tetgen_format.h"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
+#include <vector>
 
+#include "io/mesh_fields.h"
 #include "io/node_id_map.h"
 #include "io/number_format.h"
 #include "io/text_scanner.h"
@@ -17,7 +21,7 @@ using io_detail::NodeIdMap;
 using io_detail::quote;
 using io_detail::Scanner;
 
-constexpr std::uint64_t kMaxPoints = std::numeric_limits<std::uint32_t>::max();
+using io_detail::kMaxPoints;
 
 // Fails if `s` holds anything after the declared records.
 void expect_no_more(Scanner& s, std::uint64_t declared, std::string_view items) {
@@ -70,6 +74,9 @@ ReadResult read_tetgen(std::string_view node_text, std::string_view ele_text,
         s.fail_here(std::to_string(corners) + " nodes per tetrahedron (expected 4 or 10)");
     s.check_fits(nt, 10, "tetrahedron");
     r.mesh.tets.reserve(s.reserve_cap(nt, 10));
+    // The first attribute is TetGen's region attribute (-A): the label, if it is an integer.
+    std::vector<double> regions;
+    if (nattr > 0) regions.reserve(s.reserve_cap(nt, 10));
     for (std::uint64_t i = 0; i < nt; ++i) {
         const std::int64_t id = s.int_token("tetrahedron index");
         std::array<std::uint32_t, 4> tet{};
@@ -81,11 +88,23 @@ ReadResult read_tetgen(std::string_view node_text, std::string_view ele_text,
                             std::to_string(node));
             if (k < 4) tet[static_cast<std::size_t>(k)] = *index;
         }
-        for (std::uint64_t k = 0; k < nattr; ++k) s.double_field("tetrahedron attribute");
+        for (std::uint64_t k = 0; k < nattr; ++k) {
+            const double a = s.double_field("tetrahedron attribute");
+            if (k == 0) regions.push_back(a);
+        }
         s.end_line("the tetrahedron");
         r.mesh.tets.push_back(tet);
     }
     expect_no_more(s, nt, "tetrahedra");
+    if (corners == 10) r.higher_order_tets = r.mesh.tets.size();
+    const bool integral = std::all_of(regions.begin(), regions.end(), [](double a) {
+        return a == std::trunc(a) && a >= std::numeric_limits<std::int32_t>::min() &&
+               a <= std::numeric_limits<std::int32_t>::max();
+    });
+    if (integral) {
+        r.mesh.labels.assign(regions.begin(), regions.end());
+        io_detail::none_if_all_zero(r.mesh.labels);
+    }
     return r;
 }
 
@@ -103,15 +122,21 @@ TetgenText to_tetgen(const MeshData& mesh) {
         }
         t.node += '\n';
     }
-    const auto tets = io_detail::alive_tets(mesh);
+    const MeshData alive = io_detail::alive_part(mesh);
+    const auto& tets = alive.tets;
+    const bool labels = !alive.labels.empty();
     t.ele.reserve(32 + tets.size() * 48);
     io_detail::append_int(t.ele, static_cast<std::int64_t>(tets.size()));
-    t.ele += " 4 0\n";
+    t.ele += labels ? " 4 1\n" : " 4 0\n";
     for (std::size_t i = 0; i < tets.size(); ++i) {
         io_detail::append_int(t.ele, static_cast<std::int64_t>(i + 1));
         for (const std::uint32_t v : tets[i]) {
             t.ele += ' ';
             io_detail::append_int(t.ele, static_cast<std::int64_t>(v) + 1);
+        }
+        if (labels) {
+            t.ele += ' ';
+            io_detail::append_int(t.ele, alive.labels[i]);
         }
         t.ele += '\n';
     }

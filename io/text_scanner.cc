@@ -191,6 +191,14 @@ std::uint64_t Scanner::parse_count(std::string_view tok, std::string_view what) 
     return static_cast<std::uint64_t>(v);
 }
 
+std::int32_t Scanner::parse_int32(std::string_view tok, std::string_view what) const {
+    const std::int64_t v = parse_int(tok, what);
+    if (v < std::numeric_limits<std::int32_t>::min() ||
+        v > std::numeric_limits<std::int32_t>::max())
+        fail_here(std::string(what) + " " + quote(tok) + " does not fit in 32 bits");
+    return static_cast<std::int32_t>(v);
+}
+
 double Scanner::parse_double(std::string_view tok, std::string_view what) const {
     std::string_view t = tok;
     if (!t.empty() && t.front() == '+') {

@@ -73,6 +73,8 @@ class Scanner {
     [[nodiscard]] std::int64_t parse_int(std::string_view tok, std::string_view what) const;
     [[nodiscard]] std::uint64_t parse_count(std::string_view tok, std::string_view what) const;
     [[nodiscard]] double parse_double(std::string_view tok, std::string_view what) const;
+    //! \brief An integer that must fit in 32 signed bits (labels, removal steps).
+    [[nodiscard]] std::int32_t parse_int32(std::string_view tok, std::string_view what) const;
 
     std::int64_t int_token(std::string_view what) { return parse_int(token(what), what); }
     std::int64_t int_field(std::string_view what) { return parse_int(field(what), what); }
@@ -80,6 +82,8 @@ class Scanner {
     std::uint64_t count_field(std::string_view what) { return parse_count(field(what), what); }
     double double_token(std::string_view what) { return parse_double(token(what), what); }
     double double_field(std::string_view what) { return parse_double(field(what), what); }
+    std::int32_t int32_token(std::string_view what) { return parse_int32(token(what), what); }
+    std::int32_t int32_field(std::string_view what) { return parse_int32(field(what), what); }
 
     //! \brief Fails unless `count` items of at least `min_bytes` bytes each (separators
     //! included) fit in the rest of the input. Error at token_line().

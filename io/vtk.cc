@@ -5,10 +5,12 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <stdexcept>
 #include <vector>
 
 #include "io/binary_codec.h"
+#include "io/mesh_fields.h"
 #include "io/number_format.h"
 #include "io/text_scanner.h"
 #include "io/vtk_types.h"
@@ -23,8 +25,7 @@ using io_detail::quote;
 using io_detail::Scanner;
 using io_detail::VtkScalarType;
 
-constexpr std::uint64_t kMaxPoints = std::numeric_limits<std::uint32_t>::max();
-constexpr std::int64_t kVtkTetra = 10;
+using io_detail::kMaxPoints;
 constexpr VtkScalarType kInt32{4, false, true};
 constexpr VtkScalarType kUChar{1, false, false};
 constexpr VtkScalarType kFloat{4, true, true};
@@ -340,39 +341,34 @@ class VtkReader {
                          std::to_string(num_cells_) + " cells");
         const std::uint64_t np = r_.mesh.points.size();
         each_int(n, kInt32, "cell type", [&](std::uint64_t i, std::int64_t type, std::size_t line) {
-            if (type != kVtkTetra) {
-                ++r_.skipped_elements;
-                return;
-            }
-            const std::uint64_t begin = offsets_[i], end = offsets_[i + 1];
-            if (end - begin != 4)
-                s_.fail(line, "cell " + std::to_string(i) + " has type 10 (tetra) but " +
-                                  std::to_string(end - begin) + " points");
-            std::array<std::uint32_t, 4> tet{};
-            for (std::size_t k = 0; k < 4; ++k) {
-                const std::int64_t v = conn_[begin + k];
-                if (v < 0 || static_cast<std::uint64_t>(v) >= np)
-                    s_.fail(cell_lines_[i], "cell " + std::to_string(i) + " references point " +
-                                                std::to_string(v) + ", but there are " +
-                                                std::to_string(np) + " points");
-                tet[k] = static_cast<std::uint32_t>(v);
-            }
-            r_.mesh.tets.push_back(tet);
-            tet_cells_.push_back(i);
+            const std::span<const std::int64_t> points(conn_.data() + offsets_[i],
+                                                       offsets_[i + 1] - offsets_[i]);
+            const auto e = io_detail::add_vtk_cell(r_, tet_cells_, i, type, points, 0, np);
+            if (!e.problem.empty()) s_.fail(e.in_type ? line : cell_lines_[i], e.problem);
         });
     }
 
-    void read_removed_at(std::uint64_t n, const VtkScalarType& t) {
-        if (have_removed_) s_.fail_here("second removed_at array");
-        have_removed_ = true;
-        removed_cells_.reserve(binary_ ? 0 : s_.reserve_cap(n, 2));
-        each_int(n, t, "removed_at", [&](std::uint64_t i, std::int64_t v, std::size_t line) {
+    // Whether the cell array `name` fills a field (removed_at, labels, entities); fails for a
+    // wrong removed_at or a second array of one name.
+    bool cell_field(std::string_view name, const VtkScalarType& t, std::uint64_t ncomp) {
+        if (context_ != Context::kCell) return false;
+        std::string problem;
+        const bool read = fields_.wants(name, !t.is_float && t.size != 0, ncomp, problem);
+        if (!problem.empty()) s_.fail_here(problem);
+        return read;
+    }
+
+    void read_cell_field(std::string_view name, std::uint64_t n, const VtkScalarType& t) {
+        std::vector<std::int32_t> values;
+        values.reserve(binary_ ? 0 : s_.reserve_cap(n, 2));
+        each_int(n, t, name, [&](std::uint64_t i, std::int64_t v, std::size_t line) {
             if (v < std::numeric_limits<std::int32_t>::min() ||
                 v > std::numeric_limits<std::int32_t>::max())
-                s_.fail(line, "removed_at value " + std::to_string(v) + " of cell " +
+                s_.fail(line, std::string(name) + " value " + std::to_string(v) + " of cell " +
                                   std::to_string(i) + " does not fit in 32 bits");
-            removed_cells_.push_back(static_cast<std::int32_t>(v));
+            values.push_back(static_cast<std::int32_t>(v));
         });
+        fields_.add(name, values);
     }
 
     void attribute(std::string_view kw) {
@@ -391,10 +387,7 @@ class VtkReader {
             const std::uint64_t ncomp = s_.at_line_end() ? 1 : s_.count_field("component count");
             s_.end_line("the component count");
             if (ncomp == 0) s_.fail_here("SCALARS with 0 components");
-            const bool removed = context_ == Context::kCell && name == "removed_at";
-            if (removed && (t.is_float || t.size == 0))
-                s_.fail_here("removed_at must have an integer type");
-            if (removed && ncomp != 1) s_.fail_here("removed_at must have 1 component");
+            const bool field = cell_field(name, t, ncomp);
             const auto m = s_.mark();
             const auto tok = s_.try_token();
             if (tok && iequals(*tok, "LOOKUP_TABLE")) {
@@ -403,8 +396,8 @@ class VtkReader {
             } else {
                 s_.reset(m);
             }
-            if (removed)
-                read_removed_at(n, t);
+            if (field)
+                read_cell_field(name, n, t);
             else
                 skip_values(product(n, ncomp, "scalar"), t, "scalar");
         } else if (iequals(kw, "COLOR_SCALARS")) {
@@ -448,13 +441,11 @@ class VtkReader {
             const std::uint64_t ntuples = s_.count_field("tuple count");
             const VtkScalarType t = type_of(s_.field("data type"));
             s_.end_line("the data type");
-            if (context_ == Context::kCell && name == "removed_at") {
-                if (ncomp != 1) s_.fail_here("removed_at must have 1 component");
-                if (t.is_float || t.size == 0) s_.fail_here("removed_at must have an integer type");
+            if (cell_field(name, t, ncomp)) {
                 if (ntuples != context_count_)
-                    s_.fail_here("removed_at has " + std::to_string(ntuples) + " values for " +
-                                 std::to_string(context_count_) + " cells");
-                read_removed_at(ntuples, t);
+                    s_.fail_here(std::string(name) + " has " + std::to_string(ntuples) +
+                                 " values for " + std::to_string(context_count_) + " cells");
+                read_cell_field(name, ntuples, t);
             } else {
                 skip_values(product(ncomp, ntuples, "field"), t, "field");
             }
@@ -480,11 +471,7 @@ class VtkReader {
         if (!have_points_) s_.fail(s_.last_line(), "missing POINTS section");
         if (!have_cells_) s_.fail(s_.last_line(), "missing CELLS section");
         if (!have_types_) s_.fail(s_.last_line(), "missing CELL_TYPES section");
-        if (have_removed_) {
-            r_.mesh.removed_at.reserve(tet_cells_.size());
-            for (const std::uint64_t c : tet_cells_)
-                r_.mesh.removed_at.push_back(removed_cells_[c]);
-        }
+        fields_.give_to_tets(r_.mesh, tet_cells_);
         r_.format = binary_ ? "vtk-binary" : "vtk-ascii";
         return std::move(r_);
     }
@@ -492,15 +479,15 @@ class VtkReader {
     Scanner s_;
     ReadResult r_;
     bool binary_ = false;
-    bool have_points_ = false, have_cells_ = false, have_types_ = false, have_removed_ = false;
+    bool have_points_ = false, have_cells_ = false, have_types_ = false;
     Context context_ = Context::kNone;
     std::uint64_t context_count_ = 0;
     std::uint64_t num_cells_ = 0;
     std::vector<std::uint64_t> offsets_;  // num_cells_ + 1 entries into conn_
     std::vector<std::int64_t> conn_;
-    std::vector<std::size_t> cell_lines_;      // where each cell was read
-    std::vector<std::uint64_t> tet_cells_;     // the cell index of each tet
-    std::vector<std::int32_t> removed_cells_;  // per cell
+    std::vector<std::size_t> cell_lines_;   // where each cell was read
+    std::vector<std::uint64_t> tet_cells_;  // the cell index of each tet
+    io_detail::CellFields fields_;          // removed_at, labels, entities per cell
 };
 
 }  // namespace
@@ -563,15 +550,21 @@ std::string to_vtk(const MeshData& mesh, bool binary) {
             out += "10\n";
     }
     if (binary) out += '\n';
-    if (!mesh.removed_at.empty()) {
+    const auto arrays = io_detail::cell_arrays(mesh);
+    if (!arrays.empty()) {
         out += "CELL_DATA ";
         io_detail::append_int(out, static_cast<std::int64_t>(nt));
-        out += "\nSCALARS removed_at int 1\nLOOKUP_TABLE default\n";
-        for (const std::int32_t r : mesh.removed_at) {
+        out += '\n';
+    }
+    for (const io_detail::NamedField& a : arrays) {
+        out += "SCALARS ";
+        out += a.name;
+        out += " int 1\nLOOKUP_TABLE default\n";
+        for (const std::int32_t v : *a.values) {
             if (binary) {
-                io_detail::store_uint(out, static_cast<std::uint32_t>(r), 4, true);
+                io_detail::store_uint(out, static_cast<std::uint32_t>(v), 4, true);
             } else {
-                io_detail::append_int(out, r);
+                io_detail::append_int(out, v);
                 out += '\n';
             }
         }

@@ -6,13 +6,16 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <deque>
 #include <limits>
 #include <optional>
+#include <span>
 #include <type_traits>
 #include <vector>
 
 #include "io/base64.h"
 #include "io/binary_codec.h"
+#include "io/mesh_fields.h"
 #include "io/number_format.h"
 #include "io/text_scanner.h"
 #include "io/vtk_types.h"
@@ -28,8 +31,7 @@ using io_detail::Scanner;
 using io_detail::VtkScalarType;
 using io_detail::XmlEvent;
 
-constexpr std::uint64_t kMaxPoints = std::numeric_limits<std::uint32_t>::max();
-constexpr std::int64_t kVtkTetra = 10;
+using io_detail::kMaxPoints;
 
 struct TextPiece {
     std::string_view text;
@@ -51,7 +53,8 @@ struct ArrayInfo {
 struct PieceInfo {
     std::uint64_t num_points = 0, num_cells = 0;
     std::size_t line = 0;
-    ArrayInfo points, connectivity, offsets, types, removed_at;
+    ArrayInfo points, connectivity, offsets, types;
+    std::deque<ArrayInfo> cell_fields;  // CellData arrays named like a field (io/mesh_fields.h)
 };
 
 class VtuReader {
@@ -63,7 +66,7 @@ class VtuReader {
         if (!saw_grid_) x_.fail(x_.line(), "missing <UnstructuredGrid>");
         if (pieces_.empty()) x_.fail(x_.line(), "no <Piece> in <UnstructuredGrid>");
         for (const PieceInfo& p : pieces_) assemble(p);
-        if (any_removed_) r_.mesh.removed_at = std::move(removed_);
+        fields_.give_to_tets(r_.mesh, tet_cells_);
         r_.format = any_binary_ ? "vtu-binary" : "vtu-ascii";
         return std::move(r_);
     }
@@ -82,15 +85,18 @@ class VtuReader {
                     if (!root_done_) x_.fail(ev.line, "not a VTK XML file (no <VTKFile>)");
                     return;
                 case XmlEvent::Kind::kText:
-                    if (current_ != nullptr) current_->text.push_back({ev.text, ev.line});
+                    // Only the DataArray's own text: not that of elements inside it.
+                    if (current_ != nullptr && stack_.size() == current_depth_)
+                        current_->text.push_back({ev.text, ev.line});
                     break;
                 case XmlEvent::Kind::kStart:
                     start(ev);
                     if (have_appended_) return;  // the rest is data, not XML
-                    if (ev.self_closing)
-                        end_of(ev.name);
-                    else
+                    if (!ev.self_closing) {
                         stack_.push_back(ev.name);
+                        if (current_ != nullptr && current_depth_ == 0)
+                            current_depth_ = stack_.size();  // the DataArray just opened
+                    }
                     break;
                 case XmlEvent::Kind::kEnd:
                     if (stack_.empty())
@@ -108,7 +114,10 @@ class VtuReader {
     }
 
     void end_of(std::string_view name) {
-        if (name == "DataArray") current_ = nullptr;
+        if (name == "DataArray" && stack_.size() == current_depth_) {
+            current_ = nullptr;
+            current_depth_ = 0;
+        }
     }
 
     std::uint64_t count_attribute(const XmlEvent& ev, std::string_view key, bool required,
@@ -128,8 +137,8 @@ class VtuReader {
     }
 
     void start(const XmlEvent& ev) {
-        if (current_ != nullptr)
-            x_.fail(ev.line, "unexpected <" + std::string(ev.name) + "> inside <DataArray>");
+        // VTK 9 writes <InformationKey> elements inside a DataArray; whatever is there, skip it.
+        if (current_ != nullptr) return;
         if (stack_.empty()) {
             if (root_done_) x_.fail(ev.line, "content after the root element");
             if (ev.name != "VTKFile")
@@ -190,8 +199,11 @@ class VtuReader {
             if (name == "connectivity") slot = &p.connectivity;
             if (name == "offsets") slot = &p.offsets;
             if (name == "types") slot = &p.types;
-        } else if (parent == "CellData" && name == "removed_at") {
-            slot = &p.removed_at;
+        } else if (parent == "CellData" && io_detail::cell_field_of(name)) {
+            for (const ArrayInfo& other : p.cell_fields)
+                if (other.name == name)
+                    x_.fail(ev.line, "second DataArray " + quote(name) + " in <Piece>");
+            slot = &p.cell_fields.emplace_back();
         }
         if (slot == nullptr) return;
         if (slot->present) x_.fail(ev.line, "second DataArray " + quote(name) + " in <Piece>");
@@ -404,48 +416,42 @@ class VtuReader {
             off.push_back(static_cast<std::uint64_t>(v));
         });
         require(p.connectivity, "connectivity");
-        std::vector<std::uint32_t> conn;
+        std::vector<std::int64_t> conn;
         conn.reserve(reserve_cap(p.connectivity, off.back()));
         values<std::int64_t>(
             p.connectivity, off.back(), [&](std::uint64_t, std::int64_t v, std::size_t line) {
                 if (v < 0 || static_cast<std::uint64_t>(v) >= np)
                     x_.fail(line, "connectivity refers to point " + std::to_string(v) +
                                       ", but the piece has " + std::to_string(np) + " points");
-                conn.push_back(static_cast<std::uint32_t>(v + base));
+                conn.push_back(v);
             });
         require(p.types, "types");
-        std::vector<std::uint64_t> tet_cells;
         values<std::int64_t>(p.types, nc, [&](std::uint64_t i, std::int64_t v, std::size_t line) {
-            if (v != kVtkTetra) {
-                ++r_.skipped_elements;
-                return;
-            }
             const std::uint64_t begin = i == 0 ? 0 : off[i - 1];
-            const std::uint64_t size = off[i] - begin;
-            if (size != 4)
-                x_.fail(line, "cell " + std::to_string(i) + " has type 10 (tetra) but " +
-                                  std::to_string(size) + " points");
-            mesh.tets.push_back({conn[begin], conn[begin + 1], conn[begin + 2], conn[begin + 3]});
-            tet_cells.push_back(i);
+            const std::span<const std::int64_t> points(conn.data() + begin, off[i] - begin);
+            const auto e = io_detail::add_vtk_cell(r_, tet_cells_, cells_ + i, v, points, base, np);
+            if (!e.problem.empty()) x_.fail(line, e.problem);
         });
-        if (!p.removed_at.present) {
-            removed_.insert(removed_.end(), tet_cells.size(), -1);
-            return;
-        }
-        any_removed_ = true;
-        if (p.removed_at.components != 1)
-            x_.fail(p.removed_at.line, "removed_at must have 1 component");
-        std::vector<std::int32_t> per_cell;
-        per_cell.reserve(reserve_cap(p.removed_at, nc));
-        values<std::int64_t>(
-            p.removed_at, nc, [&](std::uint64_t i, std::int64_t v, std::size_t line) {
+        fields_.begin_piece(cells_);
+        cells_ += nc;
+        for (const ArrayInfo& a : p.cell_fields) {
+            const VtkScalarType t = type_of(a);
+            std::string problem;
+            if (!fields_.wants(a.name, !t.is_float, a.components, problem)) {
+                if (!problem.empty()) x_.fail(a.line, problem);
+                continue;
+            }
+            std::vector<std::int32_t> per_cell;
+            per_cell.reserve(reserve_cap(a, nc));
+            values<std::int64_t>(a, nc, [&](std::uint64_t i, std::int64_t v, std::size_t line) {
                 if (v < std::numeric_limits<std::int32_t>::min() ||
                     v > std::numeric_limits<std::int32_t>::max())
-                    x_.fail(line, "removed_at value " + std::to_string(v) + " of cell " +
+                    x_.fail(line, a.name + " value " + std::to_string(v) + " of cell " +
                                       std::to_string(i) + " does not fit in 32 bits");
                 per_cell.push_back(static_cast<std::int32_t>(v));
             });
-        for (const std::uint64_t c : tet_cells) removed_.push_back(per_cell[c]);
+            fields_.add(a.name, per_cell);
+        }
     }
 
     io_detail::XmlTokenizer x_;
@@ -453,6 +459,7 @@ class VtuReader {
     std::vector<std::string_view> stack_;
     std::vector<PieceInfo> pieces_;
     ArrayInfo* current_ = nullptr;           // the DataArray whose text is being collected
+    std::size_t current_depth_ = 0;          // its depth in stack_ (0 until it is pushed)
     std::optional<std::size_t> open_piece_;  // stack index of the open <Piece>, if any
     bool root_done_ = false, saw_grid_ = false;
     bool big_endian_ = false;
@@ -461,9 +468,11 @@ class VtuReader {
     std::string_view appended_;
     std::size_t appended_line_ = 0;
     std::size_t appended_used_ = 0;  // bytes of appended_ taken by arrays so far
-    bool any_binary_ = false, any_removed_ = false;
-    std::vector<std::int32_t> removed_;  // per tet, across pieces
-    std::string buffer_;                 // decoded base64
+    bool any_binary_ = false;
+    std::uint64_t cells_ = 0;               // cells of the pieces assembled so far
+    std::vector<std::uint64_t> tet_cells_;  // the cell (across pieces) of each tet
+    io_detail::CellFields fields_;          // removed_at, labels, entities per cell
+    std::string buffer_;                    // decoded base64
 };
 
 // --- writer ---------------------------------------------------------------------------
@@ -571,11 +580,16 @@ std::string to_vtu(const MeshData& mesh, bool binary) {
     for (std::size_t t = 0; t < mesh.tets.size(); ++t) w.value(std::int64_t{10}, 1, 20);
     w.end_array();
     out += "      </Cells>\n";
-    if (!mesh.removed_at.empty()) {
-        out += "      <CellData Scalars=\"removed_at\">\n";
-        w.begin_array("Int32", "removed_at", 1, mesh.tets.size(), 4);
-        for (const std::int32_t r : mesh.removed_at) w.value(std::int64_t{r}, 4, 10);
-        w.end_array();
+    const auto arrays = io_detail::cell_arrays(mesh);
+    if (!arrays.empty()) {
+        out += "      <CellData Scalars=\"";
+        out += arrays.front().name;
+        out += "\">\n";
+        for (const io_detail::NamedField& a : arrays) {
+            w.begin_array("Int32", a.name, 1, mesh.tets.size(), 4);
+            for (const std::int32_t v : *a.values) w.value(std::int64_t{v}, 4, 10);
+            w.end_array();
+        }
         out += "      </CellData>\n";
     }
     out += "    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";

@@ -173,7 +173,7 @@ TEST(VtuErrors, RemovedAtMustBeInteger) {
         reading(doc("0 1 2 3", "4", "10",
                     "<CellData>\n<DataArray type=\"Float32\" Name=\"removed_at\">1</DataArray>\n"
                     "</CellData>\n")),
-        15, "DataArray 'removed_at' must have an integer type"));
+        15, "removed_at must have an integer type"));
 }
 
 TEST(VtuErrors, BinaryHeaderDisagrees) {

@@ -1,6 +1,7 @@
 // Property 8: every writer of io/ with its reader gives the mesh back exactly: the same points
-// (bit for bit), the same tets in the same order and corner order, and removed_at where the
-// format keeps it (.vtk, .vtu). In memory for each writer variant, and through files by extension.
+// (bit for bit), the same tets in the same order and corner order, removed_at where the format
+// keeps it (.vtk, .vtu), the labels everywhere and Gmsh's entities where the format has them
+// (.vtk, .vtu, .msh). In memory for each writer variant, and through files by extension.
 #include <unistd.h>
 
 #include <bit>
@@ -19,31 +20,32 @@ namespace {
 
 struct Format {
     const char* name;
-    bool keeps_removed_at;
+    bool keeps_removed_at;  //!< else it writes the alive tets only
+    enum class Entities { kKept, kLabelsStandIn, kDropped } entities;
     std::function<ReadResult(const MeshData&)> round_trip;
     const char* reported;  //!< ReadResult::format
 };
 
 const std::vector<Format>& formats() {
     static const std::vector<Format> f = {
-        {"gmsh 2.2", false, [](const MeshData& m) { return read_gmsh(to_gmsh(m), "p.msh"); },
-         "gmsh-2.2"},
-        {"vtk ascii", true, [](const MeshData& m) { return read_vtk(to_vtk(m, false), "p.vtk"); },
-         "vtk-ascii"},
-        {"vtk binary", true, [](const MeshData& m) { return read_vtk(to_vtk(m, true), "p.vtk"); },
-         "vtk-binary"},
-        {"vtu ascii", true, [](const MeshData& m) { return read_vtu(to_vtu(m, false), "p.vtu"); },
-         "vtu-ascii"},
-        {"vtu binary", true, [](const MeshData& m) { return read_vtu(to_vtu(m, true), "p.vtu"); },
-         "vtu-binary"},
-        {"tetgen", false,
+        {"gmsh 2.2", false, Format::Entities::kLabelsStandIn,
+         [](const MeshData& m) { return read_gmsh(to_gmsh(m), "p.msh"); }, "gmsh-2.2"},
+        {"vtk ascii", true, Format::Entities::kKept,
+         [](const MeshData& m) { return read_vtk(to_vtk(m, false), "p.vtk"); }, "vtk-ascii"},
+        {"vtk binary", true, Format::Entities::kKept,
+         [](const MeshData& m) { return read_vtk(to_vtk(m, true), "p.vtk"); }, "vtk-binary"},
+        {"vtu ascii", true, Format::Entities::kKept,
+         [](const MeshData& m) { return read_vtu(to_vtu(m, false), "p.vtu"); }, "vtu-ascii"},
+        {"vtu binary", true, Format::Entities::kKept,
+         [](const MeshData& m) { return read_vtu(to_vtu(m, true), "p.vtu"); }, "vtu-binary"},
+        {"tetgen", false, Format::Entities::kDropped,
          [](const MeshData& m) {
              const TetgenText t = to_tetgen(m);
              return read_tetgen(t.node, t.ele, "p.node", "p.ele");
          },
          "tetgen"},
-        {"medit", false, [](const MeshData& m) { return read_medit(to_medit(m), "p.mesh"); },
-         "medit"},
+        {"medit", false, Format::Entities::kDropped,
+         [](const MeshData& m) { return read_medit(to_medit(m), "p.mesh"); }, "medit"},
     };
     return f;
 }
@@ -64,8 +66,26 @@ double finite_from_bits(std::uint64_t bits) {
     return d;
 }
 
+//! A per-tet field as a reader gives it back: none when every entry is 0 (unlabelled).
+std::vector<std::int32_t> as_read(std::vector<std::int32_t> v) {
+    for (const std::int32_t x : v)
+        if (x != 0) return v;
+    return {};
+}
+
+//! Labels or entities for `n` tets: none, a few regions (0 among them), or any 32-bit values.
+std::vector<std::int32_t> gen_tags(std::size_t n, const char* what) {
+    const int kind = *choice(0, 3).as(std::string(what) + " (0 none, 1 few, 2 any)");
+    count(what, kind == 0 ? "none" : kind == 1 ? "a few regions" : "any 32-bit values");
+    std::vector<std::int32_t> v;
+    if (kind == 0) return v;
+    const auto values = *rc::gen::container<std::vector<std::int32_t>>(
+        n, kind == 1 ? rc::gen::inRange<std::int32_t>(0, 4) : rc::gen::arbitrary<std::int32_t>());
+    return values;
+}
+
 //! The mesh to write: a carved mesh (all tets with removed_at, or only the alive part), its
-//! points optionally replaced by arbitrary finite doubles.
+//! points optionally replaced by arbitrary finite doubles, with or without labels and entities.
 MeshData mesh_to_write(const Scenario& s) {
     const Carver c = play(s);
     MeshData d = *rc::gen::arbitrary<bool>().as("alive part only") ? c.mesh().alive_data()
@@ -79,6 +99,8 @@ MeshData mesh_to_write(const Scenario& s) {
     } else if (*choice(0, 2) == 1) {
         for (Point3& p : d.points) p = {std::round(p.x * 1e3) / 1e3, -p.y, p.z * 1e-300};
     }
+    d.labels = gen_tags(d.tets.size(), "labels");
+    d.entities = gen_tags(d.tets.size(), "entities");
     return d;
 }
 
@@ -90,6 +112,10 @@ void expect_same(const MeshData& want, const ReadResult& got, const Format& f) {
         why = "tets differ";
     else if (f.keeps_removed_at && want.removed_at != got.mesh.removed_at)
         why = "removed_at differs";
+    else if (want.labels != got.mesh.labels)
+        why = "labels differ";
+    else if (want.entities != got.mesh.entities)
+        why = "entities differ";
     else if (!f.keeps_removed_at && !got.mesh.removed_at.empty())
         why = "removed_at appeared";
     else if (got.skipped_elements != 0)
@@ -103,18 +129,24 @@ void expect_same(const MeshData& want, const ReadResult& got, const Format& f) {
 }
 
 //! What reading back a file of format `f` must give: everything, or, for a format without cell
-//! data, every point and only the alive tets (a removed tet written as a plain tet would come
-//! back to life).
+//! data, every point and only the alive tets with their labels (a removed tet written as a
+//! plain tet would come back to life). Entities: kept, dropped, or (Gmsh) the labels when the
+//! mesh has none, as every region must be an entity of its own in Gmsh.
 MeshData what_the_format_keeps(const MeshData& d, const Format& f) {
-    if (f.keeps_removed_at || d.removed_at.empty()) {
-        MeshData want = d;
-        if (!f.keeps_removed_at) want.removed_at.clear();
-        return want;
-    }
     MeshData want;
     want.points = d.points;
-    for (std::size_t t = 0; t < d.tets.size(); ++t)
-        if (d.removed_at[t] < 0) want.tets.push_back(d.tets[t]);
+    for (std::size_t t = 0; t < d.tets.size(); ++t) {
+        if (!f.keeps_removed_at && !d.removed_at.empty() && d.removed_at[t] >= 0) continue;
+        want.tets.push_back(d.tets[t]);
+        if (f.keeps_removed_at && !d.removed_at.empty()) want.removed_at.push_back(d.removed_at[t]);
+        if (!d.labels.empty()) want.labels.push_back(d.labels[t]);
+        if (!d.entities.empty()) want.entities.push_back(d.entities[t]);
+    }
+    if (f.entities == Format::Entities::kDropped) want.entities.clear();
+    if (f.entities == Format::Entities::kLabelsStandIn && want.entities.empty())
+        want.entities = want.labels;
+    want.labels = as_read(want.labels);
+    want.entities = as_read(want.entities);
     return want;
 }
 
