@@ -7,7 +7,7 @@
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
-#include "app/mesh_input.h"
+#include "app/mesh_files.h"
 #include "app/validity.h"
 
 namespace cautery::app {
@@ -21,7 +21,7 @@ struct CheckOptions {
 };
 
 void run_check(const CheckOptions& o) {
-    const ReadResult read = load_mesh(o.mesh, o.json);
+    const ReadResult read = load_mesh(o.mesh, "check");
     const MeshData& data = read.mesh;
     const AdmissionReport report = admit(data);
 

@@ -8,7 +8,7 @@
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
-#include "app/mesh_input.h"
+#include "app/mesh_files.h"
 #include "gen/generators.h"
 
 namespace cautery::app {
@@ -23,16 +23,14 @@ struct GenOptions {
 };
 
 void run_gen(const GenOptions& o) {
-    if (!writable_extension(o.output)) {
-        std::cerr << "cautery gen: " << o.output
-                  << ": unknown output format (use .vtk, .vtu, .msh, .mesh or .node/.ele)\n";
-        exit_with(kExitBadInput);
-    }
-    if (o.tets > gen::kMaxTargetTets) {
-        std::cerr << "cautery gen: --tets " << o.tets << " is above the limit of "
-                  << gen::kMaxTargetTets << '\n';
-        exit_with(kExitBadInput);
-    }
+    if (!writable_extension(o.output))
+        fail("gen", kExitBadInput,
+             o.output + ": unknown output format (use .vtk, .vtu, .msh, .mesh or .node/.ele)");
+    if (o.tets > gen::kMaxTargetTets)
+        fail("gen", kExitBadInput,
+             "--tets " + std::to_string(o.tets) + " is above the limit of " +
+                 std::to_string(gen::kMaxTargetTets));
+    check_outputs("gen", {{"-o", mesh_files(o.output)}}, {}, false);
     std::cout << "generating " << o.shape << " (target "
               << (o.tets ? std::to_string(o.tets)
                          : std::to_string(gen::default_target(o.shape)) + ", the default")
@@ -43,15 +41,13 @@ void run_gen(const GenOptions& o) {
     try {
         mesh = gen::generate(o.shape, o.tets, o.seed);
     } catch (const std::invalid_argument& e) {
-        std::cerr << "cautery gen: " << e.what() << '\n';
-        exit_with(kExitBadInput);
+        fail("gen", kExitBadInput, e.what());
     } catch (const std::exception& e) {
-        std::cerr << "cautery gen: generating " << o.shape << " failed: " << e.what() << '\n';
-        exit_with(kExitInternal);
+        fail("gen", kExitInternal, "generating " + o.shape + " failed: " + e.what());
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    save_mesh(o.output, mesh);
+    save_mesh(o.output, mesh, "gen");
     std::cout << "wrote " << o.output << ": " << mesh.points.size() << " vertices, "
               << mesh.tets.size() << " tets (shape " << o.shape << ", seed " << o.seed << ", "
               << seconds << " s)\n";

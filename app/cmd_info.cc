@@ -8,7 +8,7 @@
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
-#include "app/mesh_input.h"
+#include "app/mesh_files.h"
 #include "app/mesh_stats.h"
 
 namespace cautery::app {
@@ -21,7 +21,7 @@ struct InfoOptions {
 };
 
 void run_info(const InfoOptions& o) {
-    const ReadResult read = load_mesh(o.mesh, o.json);
+    const ReadResult read = load_mesh(o.mesh, "info");
     const MeshStats s = compute_stats(read.mesh);
     if (o.json) {
         nlohmann::json j = {

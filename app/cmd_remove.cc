@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cstdint>
 #include <iostream>
+#include <limits>
 #include <memory>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -13,7 +13,7 @@
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
-#include "app/mesh_input.h"
+#include "app/mesh_files.h"
 #include "app/plan_report.h"
 #include "app/validity.h"
 #include "core/manifold_validator.h"
@@ -29,6 +29,7 @@ struct RemoveOptions {
     std::string mesh;
     std::vector<std::int64_t> targets;
     std::string output;
+    bool in_place = false;
     bool json = false;
     std::string solver = "full";
     std::string criterion = "cardinality";
@@ -94,48 +95,69 @@ nlohmann::json result_json(const TargetResult& r) {
     return j;
 }
 
-void run_remove(const RemoveOptions& o) {
-    if (!o.output.empty() && !writable_extension(o.output)) {
-        std::cerr << "cautery remove: " << o.output
-                  << ": unknown output format (use .vtk, .vtu, .msh, .mesh or .node/.ele)\n";
-        exit_with(kExitBadInput);
-    }
-    ReadResult read = load_mesh(o.mesh, o.json);
+//! The first step of this run: one past the largest removal stamp the file carries, so that new
+//! steps come after the old ones. Fails when the run's last step would not fit in removed_at's
+//! 32 bits (a file may carry stamps up to 2147483647).
+std::int32_t first_step(const MeshData& data, std::size_t targets, const std::string& file) {
+    std::int64_t base = 0;
+    std::size_t at = 0;
+    for (std::size_t t = 0; t < data.removed_at.size(); ++t)
+        if (data.removed_at[t] >= base) {
+            base = std::int64_t{data.removed_at[t]} + 1;
+            at = t;
+        }
+    constexpr std::int64_t kMax = std::numeric_limits<std::int32_t>::max();
+    const std::int64_t last = base + static_cast<std::int64_t>(targets) - 1;
+    if (last > kMax)
+        fail("remove", kExitBadInput,
+             cat(file, ": tet ", at, " has removed_at ", base - 1, ", so the ", targets,
+                 " new steps would pass ", kMax,
+                 ", the largest step removed_at holds; nothing was written"),
+             {{"file", file}, {"tet", at}, {"removed_at", base - 1}});
+    return static_cast<std::int32_t>(base);
+}
+
+void run_remove(RemoveOptions o) {
+    if (o.in_place && o.output.empty()) o.output = o.mesh;
+    if (!o.output.empty() && !writable_extension(o.output))
+        fail("remove", kExitBadInput,
+             o.output + ": unknown output format (use .vtk, .vtu, .msh, .mesh or .node/.ele)");
+    if (!o.output.empty())
+        check_outputs("remove", {{"-o", mesh_files(o.output)}}, mesh_files(o.mesh), o.in_place);
+    ReadResult read = load_mesh(o.mesh, "remove");
     MeshData& data = read.mesh;
 
     // Every id is checked before anything is solved, so a bad one leaves nothing written.
     for (std::int64_t id : o.targets)
-        if (id < 0 || static_cast<std::uint64_t>(id) >= data.tets.size()) {
-            std::cerr << "cautery remove: --tet " << id << " is out of range: " << o.mesh << " has "
-                      << data.tets.size() << " tets (ids 0 to "
-                      << static_cast<std::int64_t>(data.tets.size()) - 1 << ")\n";
-            exit_with(kExitBadInput);
-        }
+        if (id < 0 || static_cast<std::uint64_t>(id) >= data.tets.size())
+            fail("remove", kExitBadInput,
+                 cat("--tet ", id, " is out of range: ", o.mesh, " has ", data.tets.size(),
+                     " tets (ids 0 to ", static_cast<std::int64_t>(data.tets.size()) - 1, ")"),
+                 {{"file", o.mesh}, {"tet", id}, {"tets", data.tets.size()}});
+    const std::int32_t base = first_step(data, o.targets.size(), o.mesh);
 
-    const AdmissionReport validity = admit(data);
-    if (!validity.valid()) {
-        std::cerr << "cautery remove: refusing " << o.mesh << ": " << validity.verdict() << '\n';
-        std::cerr << validity.problems_text(o.max_lines, "  ", "(--json lists them all)");
-        if (o.json) {
-            nlohmann::json j = to_json(validity);
-            j["file"] = o.mesh;
-            j["refused"] = true;
-            std::cout << j.dump(2) << '\n';
+    // --no-verify trusts the input: no admission check before, no region check after.
+    if (!o.no_verify) {
+        const AdmissionReport validity = admit(data);
+        if (!validity.valid()) {
+            const std::string message =
+                cat("refusing ", o.mesh, ": ", validity.verdict(), "\n",
+                    validity.problems_text(o.max_lines, "  ", "(--json lists them all)"));
+            nlohmann::json doc = to_json(validity);
+            doc["file"] = o.mesh;
+            doc["refused"] = true;
+            doc.update(error_json("remove", "refusing " + o.mesh + ": " + validity.verdict(),
+                                  kExitInvalid));
+            fail_with("remove", kExitInvalid, message, doc);
         }
-        exit_with(kExitInvalid);
     }
 
     TetMesh mesh;
     try {
         mesh = TetMesh::build(data);
-    } catch (const MeshBuildError& e) {  // the validators should have caught it first
-        std::cerr << "cautery remove: " << o.mesh << ": " << e.what() << '\n';
-        exit_with(kExitInvalid);
+    } catch (const MeshBuildError& e) {  // the admission check should have caught it first
+        fail("remove", kExitInvalid, o.mesh + ": " + e.what(), {{"file", o.mesh}});
     }
-
-    // Steps continue after any removal stamps the file already carries.
-    std::int32_t base = 0;
-    for (std::int32_t s : data.removed_at) base = std::max(base, s + 1);
 
     SolverOptions options;
     options.mode = o.solver == "paper" ? SolverMode::paper : SolverMode::full;
@@ -146,10 +168,12 @@ void run_remove(const RemoveOptions& o) {
 
     if (!o.json)
         std::cout << o.mesh << ": " << read.format << ", " << data.points.size() << " vertices, "
-                  << mesh.num_alive_tets() << " alive tets; valid (conformal, manifold)\n";
+                  << mesh.num_alive_tets() << " alive tets; "
+                  << (o.no_verify ? "not checked (--no-verify)" : "valid (conformal, manifold)")
+                  << '\n';
 
     std::vector<TargetResult> results;
-    std::set<std::uint32_t> touched;  // vertices of removed tets, for the final check
+    std::vector<std::uint32_t> changed;  // tets removed by this run, for the final check
     std::size_t removed = 0, unresolved = 0, already = 0;
     for (std::size_t i = 0; i < o.targets.size(); ++i) {
         TargetResult r{o.targets[i], base + static_cast<std::int32_t>(i), Outcome::removed, {}, -1,
@@ -166,13 +190,12 @@ void run_remove(const RemoveOptions& o) {
                 r.outcome = Outcome::unresolved;
                 ++unresolved;
             } else if (!apply_plan(mesh, r.plan, r.step)) {
-                std::cerr << "cautery remove: internal error: the plan for target " << r.target
-                          << " could not be applied\n";
-                exit_with(kExitInternal);
+                fail(
+                    "remove", kExitInternal,
+                    cat("internal error: the plan for target ", r.target, " could not be applied"));
             } else {
                 removed += r.plan.tets.size();
-                for (TetId x : r.plan.tets)
-                    for (VertexId v : mesh.vertices(x)) touched.insert(v.value());
+                for (TetId x : r.plan.tets) changed.push_back(x.value());
             }
         }
         if (!o.json) print_text(r, results, base);
@@ -181,19 +204,16 @@ void run_remove(const RemoveOptions& o) {
 
     MeshData carved = mesh.to_data();
     bool verified = false;
-    if (!o.no_verify && !touched.empty()) {
-        const ManifoldReport around = check_manifold_around(
-            carved, std::vector<std::uint32_t>(touched.begin(), touched.end()));
-        if (!around.ok()) {
-            std::cerr << "cautery remove: internal error: the carved mesh is not manifold:\n"
-                      << around.summary();
-            exit_with(kExitInternal);
-        }
+    if (!o.no_verify && !changed.empty()) {
+        const ManifoldReport around = check_manifold_after(carved, changed);
+        if (!around.ok())
+            fail("remove", kExitInternal,
+                 "internal error: the carved mesh is not manifold:\n" + around.summary());
         verified = true;
     }
 
     if (!o.output.empty())
-        save_mesh(o.output, keeps_removed_at(o.output) ? carved : mesh.alive_data());
+        save_mesh(o.output, keeps_removed_at(o.output) ? carved : mesh.alive_data(), "remove");
 
     if (o.json) {
         nlohmann::json plans = nlohmann::json::array();
@@ -245,7 +265,10 @@ void register_remove_command(CLI::App& app) {
         ->delimiter(',')
         ->allow_extra_args(false);
     sub->add_option("-o,--output", o->output,
-                    "write the carved mesh (.vtk, .vtu, .msh, .mesh, .node)");
+                    "write the carved mesh (.vtk, .vtu, .msh, .mesh, .node); never the input, "
+                    "unless --in-place");
+    sub->add_flag("--in-place", o->in_place,
+                  "allow -o to name the input (without -o: write the result over the input)");
     sub->add_flag("--json", o->json, "print the plans as JSON on stdout");
     sub->add_option("--solver", o->solver, "the published algorithm, or more (see below)")
         ->check(CLI::IsMember({"paper", "full"}))
@@ -261,7 +284,9 @@ void register_remove_command(CLI::App& app) {
         ->check(CLI::Range(0, 64));
     sub->add_flag("--any-vertex", o->any_vertex,
                   "candidates need not share a vertex with the target");
-    sub->add_flag("--no-verify", o->no_verify, "skip the final manifold check of the carved part");
+    sub->add_flag("--no-verify", o->no_verify,
+                  "trust the input: skip the admission check of the mesh and the final manifold "
+                  "check of the carved part");
     sub->add_option("--max-lines", o->max_lines, "problems printed when refusing a mesh")
         ->capture_default_str();
     sub->footer(

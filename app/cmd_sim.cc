@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <new>
@@ -17,7 +16,9 @@
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
+#include "app/mesh_files.h"
 #include "gen/generators.h"
+#include "io/file.h"
 #include "io/mesh_io.h"
 #include "sim/gesture.h"
 #include "sim/paper_results.h"
@@ -53,6 +54,7 @@ struct SimArgs {
     bool paper = false;             //!< --paper
     double noise = 0;               //!< --noise COUNTS
     std::size_t operations = 0;     //!< --operations N (stop after N operations)
+    bool in_place = false;          //!< --in-place: an output may name an input
 };
 
 constexpr std::size_t kMaxSteps = 100'000'000;
@@ -63,20 +65,61 @@ std::string extension(const std::string& path) {
     return ext;
 }
 
-//! An output file must go to an existing directory; checked before a long run, not after.
-void check_output(const std::string& flag, const std::string& path) {
-    if (path.empty()) return;
-    const fs::path parent = fs::path(path).parent_path();
-    std::error_code ec;
-    if (!parent.empty() && !fs::is_directory(parent, ec))
-        throw InputError(flag + " " + path + ": the directory " + parent.string() +
-                         " does not exist");
+//! write_file (atomic), with the flag that named the file in the error.
+void write_output(const std::string& flag, const std::string& path, std::string_view bytes) {
+    try {
+        write_file(path, bytes);
+    } catch (const WriteError& e) {
+        throw InputError(flag + " " + e.what());
+    }
 }
 
-void write_text(const std::string& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary);
-    if (out) out << text;
-    if (!out) throw InputError(path + ": cannot write");
+//! The files written under --frames DIR: the frames and the collection that lists them.
+std::string frame_name(std::size_t frame) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06zu.vtu", frame);
+    return name;
+}
+constexpr const char* kCollection = "frames.pvd";
+
+//! A ParaView collection (.pvd): each frame with its simulation step as its time, so that
+//! ParaView plays the cut as a time series.
+std::string pvd_text(const std::vector<std::size_t>& steps) {
+    std::string s =
+        "<?xml version=\"1.0\"?>\n"
+        "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+        "  <Collection>\n";
+    for (std::size_t i = 0; i < steps.size(); ++i)
+        s += "    <DataSet timestep=\"" + std::to_string(steps[i]) +
+             "\" group=\"\" part=\"0\" file=\"" + frame_name(i) + "\"/>\n";
+    s += "  </Collection>\n</VTKFile>\n";
+    return s;
+}
+
+//! Every output must not name an input (unless --in-place) and must be writable: checked
+//! before the run, not after it. Makes the --frames directory.
+void check_files(const SimArgs& a) {
+    std::vector<std::string> inputs;
+    if (!a.mesh.empty()) inputs = mesh_files(a.mesh);
+    if (!a.gesture.empty() && !is_builtin_gesture(a.gesture)) inputs.push_back(a.gesture);
+    auto files = [](const std::string& path) {
+        return path.empty() ? std::vector<std::string>{} : std::vector<std::string>{path};
+    };
+    std::vector<Output> outputs = {{"--report", files(a.report)},
+                                   {"--save", files(a.save)},
+                                   {"--png", files(a.png)},
+                                   {"--record", files(a.record)}};
+    if (!a.frames.empty()) {
+        std::error_code ec;
+        fs::create_directories(a.frames, ec);
+        if (ec || !fs::is_directory(a.frames))
+            throw InputError("--frames " + a.frames + ": cannot make the directory" +
+                             (ec ? ": " + ec.message() : std::string()));
+        outputs.push_back({"--frames",
+                           {(fs::path(a.frames) / frame_name(0)).string(),
+                            (fs::path(a.frames) / kCollection).string()}});
+    }
+    check_outputs("sim", outputs, inputs, a.in_place);
 }
 
 void check_args(const SimArgs& a) {
@@ -100,10 +143,6 @@ void check_args(const SimArgs& a) {
                          ": use .vtk or .vtu (they keep the removal step per tet)");
     if (!a.png.empty() && extension(a.png) != ".png")
         throw InputError("--png " + a.png + ": the file name must end in .png");
-    check_output("--report", a.report);
-    check_output("--save", a.save);
-    check_output("--png", a.png);
-    check_output("--record", a.record);
 }
 
 SolverMode solver_of(const std::string& s) {
@@ -121,7 +160,7 @@ std::string describe(const RunSpec& s, const Scene& scene, const RunResult& r) {
     return buf;
 }
 
-int run_single(const SimArgs& a, std::ostream& out, std::ostream& err) {
+void run_single(const SimArgs& a, std::ostream& out, std::ostream& err) {
     RunSpec spec;
     const bool defaults = a.mesh.empty() && a.shape.empty();
     if (defaults) {
@@ -156,15 +195,15 @@ int run_single(const SimArgs& a, std::ostream& out, std::ostream& err) {
 
     const std::size_t expected = spec.steps > 0 ? spec.steps : kDefaultSteps;
     Progress progress("sim", is_builtin_gesture(spec.gesture) ? expected : 0);
-    std::size_t frame = 0;
+    std::vector<std::size_t> frame_steps;
     std::string frame_error;
     auto on_step = [&](const Simulator& sim) {
         progress.update(sim.log().steps, sim.log().operations.size());
         if (!a.frames.empty() && frame_error.empty() && sim.log().steps % a.frame_every == 0) {
-            char name[32];
-            std::snprintf(name, sizeof name, "frame_%06zu.vtu", frame++);
             try {
-                write_mesh((fs::path(a.frames) / name).string(), sim.mesh().alive_data());
+                write_mesh((fs::path(a.frames) / frame_name(frame_steps.size())).string(),
+                           sim.mesh().alive_data());
+                frame_steps.push_back(sim.log().steps);
             } catch (const std::exception& e) {
                 frame_error = e.what();
             }
@@ -173,6 +212,9 @@ int run_single(const SimArgs& a, std::ostream& out, std::ostream& err) {
     RunResult r = run_spec(spec, on_step);
     progress.finish();
     if (!frame_error.empty()) throw InputError("--frames: " + frame_error);
+    if (!a.frames.empty())
+        write_output("--frames", (fs::path(a.frames) / kCollection).string(),
+                     pvd_text(frame_steps));
 
     out << describe(spec, r.scene, r);
     char buf[200];
@@ -183,45 +225,42 @@ int run_single(const SimArgs& a, std::ostream& out, std::ostream& err) {
     print_definitions(out);
 
     if (!a.report.empty()) {
-        write_text(a.report, report_json(r.report));
+        write_output("--report", a.report, report_json(r.report));
         out << "wrote " << a.report << "\n";
     }
     if (!a.save.empty()) {
         try {
-            write_mesh(a.save, r.mesh.to_data());
+            write_mesh(a.save, r.mesh.to_data());  // atomic
         } catch (const std::exception& e) {
             throw InputError(std::string("--save: ") + e.what());
         }
         out << "wrote " << a.save
             << " (cell data removed_at: the step that removed each tet, -1 alive)\n";
     }
-    if (!a.frames.empty()) out << "wrote " << frame << " frames to " << a.frames << "\n";
+    if (!a.frames.empty())
+        out << "wrote " << frame_steps.size() << " frames to " << a.frames << " (open "
+            << kCollection << " in ParaView: a time series by step)\n";
     if (!a.record.empty()) {
-        try {
-            write_gesture_csv(a.record, r.log.readings);
-        } catch (const std::exception& e) {
-            throw InputError(std::string("--record: ") + e.what());
-        }
+        write_output("--record", a.record, to_gesture_csv(r.log.readings));
         out << "wrote " << a.record << " (replay it with --gesture " << a.record << ")\n";
     }
     if (!a.png.empty()) {
         try {
-            plot_surface_png(r.mesh, a.png,
+            AtomicFile png(a.png);  // gnuplot writes the temporary; it replaces the target
+            plot_surface_png(r.mesh, png.temporary_path(),
                              r.report.name + " after " + spec.gesture + " (cut in red)");
+            png.commit();
         } catch (const std::exception& e) {
             throw InputError(std::string("--png: ") + e.what());
         }
         out << "wrote " << a.png << "\n";
     }
-    if (r.log.manifold_after_every_step == false) {
-        err << "cautery sim: internal error: validation failed " << r.log.validation_failure
-            << "\n";
-        return kExitInternal;
-    }
-    return 0;
+    if (r.log.manifold_after_every_step == false)
+        throw InputError("internal error: validation failed " + r.log.validation_failure,
+                         ErrorKind::internal);
 }
 
-int run_paper(const SimArgs& a, std::ostream& out, std::ostream& err) {
+void run_paper(const SimArgs& a, std::ostream& out) {
     if (!a.mesh.empty() || !a.shape.empty() || !a.gesture.empty() || a.steps > 0 || a.radius ||
         !a.save.empty() || !a.frames.empty() || !a.png.empty() || !a.record.empty() ||
         a.operations > 0 || a.noise > 0)
@@ -239,7 +278,7 @@ int run_paper(const SimArgs& a, std::ostream& out, std::ostream& err) {
         << std::flush;
     std::vector<std::vector<Report>> ours(kPaperResults.size());
     std::vector<Report> flat;
-    bool failed = false;
+    std::string failed;
     for (std::size_t i = 0; i < kPaperResults.size(); ++i) {
         const MeshData mesh = load_input(paper_scenario(i, SolverMode::full, a.seed));  // once
         for (SolverMode mode : solvers) {
@@ -259,11 +298,9 @@ int run_paper(const SimArgs& a, std::ostream& out, std::ostream& err) {
                           spec.name.c_str(), r.input.tets.size(), to_string(mode),
                           r.report.operations, r.log.steps, r.scene.radius, r.seconds);
             out << buf << std::flush;
-            if (r.log.manifold_after_every_step == false) {
-                err << "cautery sim: internal error: " << spec.name << ": validation failed "
-                    << r.log.validation_failure << "\n";
-                failed = true;
-            }
+            if (r.log.manifold_after_every_step == false)
+                failed += spec.name + " (" + to_string(mode) + "): validation failed " +
+                          r.log.validation_failure + "\n";
             ours[i].push_back(r.report);
             flat.push_back(r.report);
         }
@@ -271,10 +308,10 @@ int run_paper(const SimArgs& a, std::ostream& out, std::ostream& err) {
     print_paper_comparison(out, ours);
     print_definitions(out);
     if (!a.report.empty()) {
-        write_text(a.report, reports_json(flat));
+        write_output("--report", a.report, reports_json(flat));
         out << "wrote " << a.report << "\n";
     }
-    return failed ? kExitInternal : 0;
+    if (!failed.empty()) throw InputError("internal error:\n" + failed, ErrorKind::internal);
 }
 
 void add_sim_flags(CLI::App& cmd, SimArgs& a) {
@@ -314,6 +351,8 @@ void add_sim_flags(CLI::App& cmd, SimArgs& a) {
                  "Run the paper's experiment on its five meshes and print our tables beside its");
     cmd.add_option("--noise", a.noise, "Encoder noise, standard deviation in counts (default 0)");
     cmd.add_option("--operations", a.operations, "Stop after this many operations");
+    cmd.add_flag("--in-place", a.in_place,
+                 "Allow an output (--save, --record, ...) to name an input file");
 }
 
 int exit_code(ErrorKind kind) {
@@ -325,24 +364,32 @@ int exit_code(ErrorKind kind) {
     return kExitInternal;
 }
 
-int run_sim_command(const SimArgs& args, std::ostream& out, std::ostream& err) {
+void run_sim_command(const SimArgs& args, std::ostream& out, std::ostream& err) {
+    // fail() is called outside the try: the exception it throws must reach main().
+    ErrorKind kind = ErrorKind::internal;
+    std::string message;
     try {
         check_args(args);
-        return args.paper ? run_paper(args, out, err) : run_single(args, out, err);
+        check_files(args);
+        if (args.paper)
+            run_paper(args, out);
+        else
+            run_single(args, out, err);
+        return;
     } catch (const InputError& e) {
-        out << std::flush;
-        err << "cautery sim: " << e.what() << (std::string(e.what()).ends_with("\n") ? "" : "\n");
-        return exit_code(e.kind());
+        kind = e.kind();
+        message = e.what();
     } catch (const SimulationError& e) {
-        err << "cautery sim: internal error: " << e.what() << "\n";
-        return kExitInternal;
+        message = std::string("internal error: ") + e.what();
     } catch (const std::bad_alloc&) {
-        err << "cautery sim: out of memory\n";
-        return kExitBadInput;
+        kind = ErrorKind::bad_input;
+        message = "out of memory";
+    } catch (const CLI::RuntimeError&) {
+        throw;  // a fail() below already said why
     } catch (const std::exception& e) {
-        err << "cautery sim: internal error: " << e.what() << "\n";
-        return kExitInternal;
+        message = std::string("internal error: ") + e.what();
     }
+    fail("sim", exit_code(kind), message);
 }
 
 }  // namespace
@@ -357,10 +404,7 @@ void register_sim_command(CLI::App& app) {
     cmd->footer(
         "Exit status: 0 done, 1 the mesh is not manifold or not conformal (refused), 2 bad\n"
         "arguments, unreadable file or cannot write, 4 internal error (a validation failed).");
-    cmd->callback([args] {
-        const int code = run_sim_command(*args, std::cout, std::cerr);
-        if (code != 0) exit_with(code);
-    });
+    cmd->callback([args] { run_sim_command(*args, std::cout, std::cerr); });
 }
 
 }  // namespace cautery::app

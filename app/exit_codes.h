@@ -1,8 +1,11 @@
 // The exit codes of the `cautery` command, shared by every subcommand, and the way a subcommand
-// asks for one (it throws; main() turns the exception into the process's exit status).
+// ends with one (it throws; main() turns the exception into the process's exit status).
 #pragma once
 
+#include <string>
+
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 namespace cautery::app {
 
@@ -14,5 +17,26 @@ inline constexpr int kExitInternal = 4;    //!< a bug: a carved mesh failed vali
 
 //! \brief Ends the running subcommand with `code`; the message, if any, is printed already.
 [[noreturn]] inline void exit_with(int code) { throw CLI::RuntimeError(code); }
+
+//! \brief Whether failures answer in JSON on stdout too (the command line holds --json); set
+//! by main() before parsing, so that a usage error answers in JSON as well.
+void set_json_errors(bool on);
+[[nodiscard]] bool json_errors();
+
+//! \brief {"error": {"command", "message", "exit_code", ...fields}}: the object every failure
+//! prints on stdout under --json. `fields` (an object, or null) adds to the error object.
+[[nodiscard]] nlohmann::json error_json(const std::string& command, const std::string& message,
+                                        int code, const nlohmann::json& fields = nullptr);
+
+//! \brief Prints "cautery COMMAND: message" on stderr and, under --json, error_json() on
+//! stdout; then exit_with(code).
+[[noreturn]] void fail(const std::string& command, int code, const std::string& message,
+                       const nlohmann::json& fields = nullptr);
+
+//! \brief fail() with the whole JSON document given (an error_json() with more beside it).
+//! `prefixed` false: stderr gets the message alone (a reader's "FILE:LINE: problem", which
+//! editors and scripts parse from the start of the line).
+[[noreturn]] void fail_with(const std::string& command, int code, const std::string& message,
+                            const nlohmann::json& document, bool prefixed = true);
 
 }  // namespace cautery::app

@@ -34,19 +34,31 @@ int main(int argc, char** argv) {
     register_info_command(app);
     register_sim_command(app);
 
+    // Under --json every failure answers on stdout too, usage errors included.
+    std::string command = "cautery";
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg == "--json") set_json_errors(true);
+        if (command == "cautery" && !arg.empty() && arg[0] != '-') command = arg;
+    }
+    auto answer = [&](const std::string& message, int code) {
+        if (json_errors()) std::cout << error_json(command, message, code).dump(2) << '\n';
+        return code;
+    };
     try {
         app.parse(argc, argv);
     } catch (const CLI::RuntimeError& e) {
         return e.get_exit_code();  // a subcommand ended with exit_with(); it printed why
     } catch (const CLI::ParseError& e) {
         const int code = app.exit(e);  // prints help, the version, or the usage error
-        return code == 0 ? kExitOk : kExitBadInput;
+        if (code == 0) return kExitOk;
+        return answer(e.what(), kExitBadInput);
     } catch (const std::bad_alloc&) {
         std::cerr << "cautery: out of memory\n";
-        return kExitBadInput;
+        return answer("out of memory", kExitBadInput);
     } catch (const std::exception& e) {
         std::cerr << "cautery: internal error: " << e.what() << '\n';
-        return kExitInternal;
+        return answer(std::string("internal error: ") + e.what(), kExitInternal);
     }
     return kExitOk;
 }

@@ -339,7 +339,10 @@ TEST(CliGen, BadArgumentsExitTwo) {
     EXPECT_EQ(cautery({"gen", "cube", "--tets", "many", "-o", (dir / "x.vtu").string()}).code, 2);
     EXPECT_EQ(
         cautery({"gen", "cube", "--tets", "100000000000", "-o", (dir / "x.vtu").string()}).code, 2);
-    EXPECT_EQ(cautery({"gen", "cube", "-o", (dir / "no" / "such" / "dir.vtu").string()}).code, 2);
+    const Outcome nodir =
+        cautery({"gen", "cube", "-o", (dir / "no" / "such" / "dir.vtu").string()});
+    EXPECT_EQ(nodir.code, 2);
+    EXPECT_FALSE(contains(nodir.out, "generating")) << "the output is checked before TetGen runs";
     EXPECT_FALSE(fs::exists(dir / "x.vtu"));
 }
 
@@ -517,6 +520,118 @@ TEST(CliRemove, BadInputsExitTwo) {
             .code,
         2);
     EXPECT_FALSE(fs::exists(dir / "o.stl"));
+}
+
+TEST(CliRemove, StepsContinueAfterTheFileOnesAndNeverOverflow) {
+    const fs::path dir = scratch();
+    MeshData d = testkit::grid_mesh(3, 3, 3);  // 162 tets
+    d.removed_at.assign(d.tets.size(), -1);
+    d.removed_at[161] = 41;  // a corner tet removed at step 41 by an earlier run
+    const fs::path in = dir / "earlier.vtu";
+    write_mesh(in.string(), d);
+    const Outcome next = cautery({"remove", in.string(), "--tet", "0", "--json"});
+    ASSERT_EQ(next.code, 0) << next.err;
+    EXPECT_EQ(parse_json(next.out).at("plans")[0].at("step"), 42);
+
+    // The largest stamp removed_at can hold: the next step has no room (it used to crash, and
+    // with --json to number the new steps below the old ones).
+    for (const char* name : {"full.vtu", "full.vtk"}) {
+        d.removed_at[161] = 2147483647;
+        const fs::path file = dir / name;
+        write_mesh(file.string(), d);
+        const std::string before = slurp(file);
+        const fs::path out = dir / (std::string("out-") + name);
+        const Outcome text = cautery({"remove", file.string(), "--tet", "0", "-o", out.string()});
+        EXPECT_EQ(text.code, 2) << name << text.out << text.err;
+        EXPECT_TRUE(contains(text.err, "removed_at 2147483647")) << text.err;
+        EXPECT_TRUE(contains(text.err, "tet 161")) << text.err;
+        EXPECT_FALSE(fs::exists(out));
+        const Outcome j = cautery({"remove", file.string(), "--tet", "0", "--json"});
+        EXPECT_EQ(j.code, 2);
+        const json doc = parse_json(j.out);
+        EXPECT_EQ(doc.at("error").at("exit_code"), 2);
+        EXPECT_EQ(doc.at("error").at("removed_at"), 2147483647);
+        EXPECT_FALSE(doc.contains("plans"));
+        EXPECT_EQ(slurp(file), before);
+    }
+    // One below the limit leaves room for exactly one step.
+    d.removed_at[161] = 2147483646;
+    write_mesh((dir / "almost.vtu").string(), d);
+    const Outcome one = cautery({"remove", (dir / "almost.vtu").string(), "--tet", "0", "--json"});
+    ASSERT_EQ(one.code, 0) << one.err;
+    EXPECT_EQ(parse_json(one.out).at("plans")[0].at("step"), 2147483647);
+    EXPECT_EQ(cautery({"remove", (dir / "almost.vtu").string(), "--tet", "0,1"}).code, 2);
+}
+
+TEST(CliRemove, AnOutputNamingTheInputIsRefusedUnlessInPlace) {
+    const fs::path dir = scratch();
+    const fs::path in = dir / "m.vtu";
+    write_mesh(in.string(), testkit::grid_mesh(2, 2, 2));
+    const std::string before = slurp(in);
+    fs::create_hard_link(in, dir / "hard.vtu");
+    fs::create_symlink("m.vtu", dir / "link.vtu");
+    fs::create_directories(dir / "sub");
+    const std::vector<std::pair<std::string, std::string>> same = {
+        {in.string(), in.string()},
+        {in.string(), (dir / "." / "m.vtu").string()},
+        {in.string(), (dir / "sub" / ".." / "m.vtu").string()},
+        {in.string(), (dir / "hard.vtu").string()},
+        {in.string(), (dir / "link.vtu").string()},
+        {(dir / "link.vtu").string(), in.string()},
+        {(dir / "hard.vtu").string(), (dir / "link.vtu").string()},
+    };
+    for (const auto& [input, output] : same) {
+        const Outcome r = cautery({"remove", input, "--tet", "0", "-o", output});
+        EXPECT_EQ(r.code, 2) << input << " -> " << output << "\n" << r.out << r.err;
+        EXPECT_TRUE(contains(r.err, "--in-place")) << r.err;
+        EXPECT_FALSE(contains(r.out, "target 0")) << "solved before refusing:\n" << r.out;
+        EXPECT_EQ(slurp(in), before) << input << " -> " << output;
+    }
+    // The TetGen pair: writing x.ele also writes x.node, which is the input.
+    write_mesh((dir / "t.node").string(), testkit::grid_mesh(1, 1, 1));
+    const std::string node = slurp(dir / "t.node");
+    const Outcome pair = cautery(
+        {"remove", (dir / "t.node").string(), "--tet", "0", "-o", (dir / "t.ele").string()});
+    EXPECT_EQ(pair.code, 2) << pair.err;
+    EXPECT_EQ(slurp(dir / "t.node"), node);
+
+    // --in-place allows it; alone it writes the result over the input.
+    const Outcome ok =
+        cautery({"remove", in.string(), "--tet", "0", "-o", in.string(), "--in-place"});
+    ASSERT_EQ(ok.code, 0) << ok.err;
+    EXPECT_EQ(read_mesh(in.string()).mesh.removed_at.at(0), 0);
+    const Outcome alone = cautery({"remove", in.string(), "--tet", "47", "--in-place"});
+    ASSERT_EQ(alone.code, 0) << alone.err;
+    EXPECT_EQ(read_mesh(in.string()).mesh.removed_at.at(47), 1);  // after the earlier step 0
+    expect_valid_mesh_file(in.string());
+}
+
+TEST(CliRemove, AnUnwritableOutputFailsBeforeAnyWork) {
+    const fs::path dir = scratch();
+    fs::create_directories(dir / "taken.vtu");  // a directory where the file would go
+    for (const fs::path& out : {dir / "no" / "such" / "x.vtu", dir / "taken.vtu"}) {
+        const Outcome r =
+            cautery({"remove", kMeshes + "liver.msh", "--tet", "0", "-o", out.string(), "--json"});
+        EXPECT_EQ(r.code, 2) << out;
+        EXPECT_TRUE(contains(r.err, "cannot write")) << r.err;
+        const json j = parse_json(r.out);
+        EXPECT_EQ(j.at("error").at("flag"), "-o");
+        EXPECT_FALSE(j.contains("plans")) << "solved before checking the output";
+    }
+    EXPECT_TRUE(fs::is_directory(dir / "taken.vtu"));
+}
+
+TEST(CliRemove, NoVerifySkipsTheAdmissionCheck) {
+    // 6_tetra_bad.msh is refused (exit 1) with the check; --no-verify trusts it and carves.
+    const std::string bad = kMeshes + "6_tetra_bad.msh";
+    EXPECT_EQ(cautery({"remove", bad, "--tet", "0"}).code, 1);
+    const Outcome r = cautery({"remove", bad, "--tet", "0", "--no-verify", "--json"});
+    EXPECT_EQ(r.code, 0) << r.out << r.err;
+    const json j = parse_json(r.out);
+    EXPECT_EQ(j.at("verified"), false);
+    EXPECT_EQ(j.at("plans")[0].at("status"), "removed");
+    const Outcome text = cautery({"remove", bad, "--tet", "0", "--no-verify"});
+    EXPECT_TRUE(contains(text.out, "not checked (--no-verify)")) << text.out;
 }
 
 // ---------------------------------------------------------------------------------------------

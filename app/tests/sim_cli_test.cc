@@ -3,6 +3,7 @@
 // judged by the io readers and the independent validator; no arguments runs the liver scenario.
 // Sanitizer builds define CAUTERY_E2E_LIGHT (fewer steps).
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -74,6 +75,54 @@ TEST(CliSim, BadInputGivesAClearErrorAndNonZeroExit) {
     EXPECT_NE(run_cli({"--mesh", data_file("liver.msh"), "--shape", "cube"}).code, 0);
 }
 
+TEST(CliSim, AnOutputNamingAnInputIsRefusedUnlessInPlace) {
+    const fs::path dir = scratch();
+    const fs::path mesh = dir / "organ.vtu";
+    fs::copy_file(data_file("liver.msh"), dir / "organ.msh");
+    write_mesh(mesh.string(), read_mesh((dir / "organ.msh").string()).mesh);
+    const std::string before = slurp(mesh);
+    fs::create_symlink("organ.vtu", dir / "alias.vtu");
+    for (const fs::path& save : {mesh, dir / "." / "organ.vtu", dir / "alias.vtu"}) {
+        const Outcome o =
+            run_cli({"--mesh", mesh.string(), "--steps", "100", "--save", save.string()});
+        EXPECT_EQ(o.code, 2) << save;
+        EXPECT_TRUE(contains(o.err, "--save")) << o.err;
+        EXPECT_TRUE(contains(o.err, "--in-place")) << o.err;
+        EXPECT_FALSE(contains(o.out, "seed")) << "ran before refusing:\n" << o.out;
+    }
+    EXPECT_EQ(slurp(mesh), before);
+    // A recording over the gesture it replays is an input too.
+    const Outcome rec =
+        run_cli({"--mesh", mesh.string(), "--steps", "100", "--record", (dir / "g.csv").string()});
+    ASSERT_EQ(rec.code, 0) << rec.err;
+    const Outcome over = run_cli({"--mesh", mesh.string(), "--gesture", (dir / "g.csv").string(),
+                                  "--record", (dir / "g.csv").string()});
+    EXPECT_EQ(over.code, 2) << over.err;
+    const Outcome ok =
+        run_cli({"--mesh", mesh.string(), "--steps", "300", "--save", mesh.string(), "--in-place"});
+    ASSERT_EQ(ok.code, 0) << ok.err;
+    EXPECT_EQ(read_mesh(mesh.string()).mesh.tets.size(), 596u);
+}
+
+TEST(CliSim, UnwritableOutputsFailBeforeTheRun) {
+    const fs::path dir = scratch();
+    fs::create_directories(dir / "taken.vtu");
+    fs::create_directories(dir / "taken.png");
+    const std::vector<std::vector<std::string>> cases = {
+        {"--save", (dir / "taken.vtu").string()},      {"--save", (dir / "no" / "x.vtu").string()},
+        {"--png", (dir / "no" / "x.png").string()},    {"--png", (dir / "taken.png").string()},
+        {"--record", (dir / "no" / "x.csv").string()}, {"--report", (dir / "taken.vtu").string()},
+    };
+    for (const auto& c : cases) {
+        std::vector<std::string> args = {"--mesh", data_file("liver.msh"), "--steps", "30000"};
+        args.insert(args.end(), c.begin(), c.end());
+        const Outcome o = run_cli(args);
+        EXPECT_EQ(o.code, 2) << c[0] << " " << c[1] << "\n" << o.err;
+        EXPECT_TRUE(contains(o.err, c[0] + " ")) << o.err;
+        EXPECT_FALSE(contains(o.out, "seed")) << "ran before checking " << c[0] << ":\n" << o.out;
+    }
+}
+
 TEST(CliSim, WritesTheReportTheMeshTheFramesThePictureAndTheRecording) {
     const fs::path dir = scratch();
     const std::string steps = CAUTERY_E2E_LIGHT ? "600" : "2000";
@@ -106,10 +155,27 @@ TEST(CliSim, WritesTheReportTheMeshTheFramesThePictureAndTheRecording) {
 
     std::size_t frames = 0;
     for (const auto& e : fs::directory_iterator(dir / "frames")) {
+        if (e.path().extension() == ".pvd") continue;
         EXPECT_TRUE(check_manifold(read_mesh(e.path().string()).mesh).ok()) << e.path();
         ++frames;
     }
     EXPECT_EQ(frames, std::stoul(steps) / 200);
+    // The collection names every frame, in order, with its step as the time.
+    const std::string pvd = slurp(dir / "frames" / "frames.pvd");
+    EXPECT_TRUE(contains(pvd, "type=\"Collection\"")) << pvd;
+    std::size_t listed = 0;
+    for (std::size_t at = pvd.find("<DataSet"); at != std::string::npos;
+         at = pvd.find("<DataSet", at + 1)) {
+        const std::string line = pvd.substr(at, pvd.find('>', at) - at);
+        char file[32];
+        std::snprintf(file, sizeof file, "frame_%06zu.vtu", listed);
+        EXPECT_TRUE(contains(line, "timestep=\"" + std::to_string(200 * (listed + 1)) + "\""))
+            << line;
+        EXPECT_TRUE(contains(line, std::string("file=\"") + file + "\"")) << line;
+        EXPECT_TRUE(fs::exists(dir / "frames" / file)) << file;
+        ++listed;
+    }
+    EXPECT_EQ(listed, frames) << pvd;
 
     std::ifstream png(dir / "cut.png", std::ios::binary);
     char magic[8] = {};
