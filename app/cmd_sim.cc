@@ -182,14 +182,6 @@ void run_single(const SimArgs& a, std::ostream& out, std::ostream& err) {
     spec.record_readings = !a.record.empty();
     if (!is_builtin_gesture(spec.gesture) && a.noise > 0)
         err << "cautery sim: --noise is ignored for a recorded gesture (it replays exactly)\n";
-
-    if (!a.frames.empty()) {
-        std::error_code ec;
-        fs::create_directories(a.frames, ec);
-        if (ec || !fs::is_directory(a.frames))
-            throw InputError("--frames " + a.frames + ": cannot make the directory" +
-                             (ec ? ": " + ec.message() : std::string()));
-    }
     out << "cautery sim: seed " << spec.seed << " (the same seed replays the same run)\n"
         << std::flush;
 
