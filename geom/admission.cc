@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <map>
 
+#include "core/text.h"
 #include "geom/conformal_geometry.h"
 
 namespace cautery {
@@ -18,21 +19,15 @@ bool indices_in_range(const MeshData& data) {
 }
 
 std::size_t count_alive(const MeshData& data) {
-    if (data.removed_at.empty()) return data.tets.size();
     std::size_t n = 0;
-    for (std::size_t t = 0; t < data.tets.size(); ++t)
-        if (t >= data.removed_at.size() || data.removed_at[t] < 0) ++n;
+    for (std::size_t t = 0; t < data.tets.size(); ++t) n += is_alive(data, t) ? 1 : 0;
     return n;
 }
 
 std::string tets_text(const std::vector<std::uint32_t>& tets) {
     if (tets.empty()) return "mesh";
-    std::string s = tets.size() == 1 ? "tet " : "tets ";
-    for (std::size_t i = 0; i < tets.size(); ++i) {
-        if (i) s += ", ";
-        s += std::to_string(tets[i]);
-    }
-    return s;
+    return cat(tets.size() == 1 ? "tet " : "tets ",
+               join(tets, ", ", [](std::uint32_t t) { return t; }));
 }
 
 }  // namespace
@@ -69,16 +64,14 @@ std::vector<std::string> AdmissionReport::problem_lines() const {
         std::string& why = by_vertex[p.vertex];
         why += (why.empty() ? "" : "; ") + p.why;
     }
-    for (const auto& [v, why] : by_vertex)
-        lines.push_back("vertex " + std::to_string(v) + ": " + why);
+    for (const auto& [v, why] : by_vertex) lines.push_back(cat("vertex ", v, ": ", why));
     std::map<std::pair<std::uint32_t, std::uint32_t>, std::string> by_edge;
     for (const auto& p : manifold.edges) {
         std::string& why = by_edge[{std::min(p.a, p.b), std::max(p.a, p.b)}];
         why += (why.empty() ? "" : "; ") + p.why;
     }
     for (const auto& [e, why] : by_edge)
-        lines.push_back("edge (" + std::to_string(e.first) + ", " + std::to_string(e.second) +
-                        "): " + why);
+        lines.push_back(cat("edge (", e.first, ", ", e.second, "): ", why));
     if (!manifold_checked)
         lines.push_back("manifold check skipped: a tet has a vertex index out of range");
     for (const auto& p : conformal.problems) lines.push_back(tets_text(p.tets) + ": " + p.why);
@@ -91,7 +84,7 @@ std::string AdmissionReport::problems_text(std::size_t max_lines, const std::str
     std::string out;
     for (std::size_t i = 0; i < lines.size() && i < max_lines; ++i) out += indent + lines[i] + "\n";
     if (lines.size() > max_lines) {
-        out += indent + "... and " + std::to_string(lines.size() - max_lines) + " more";
+        out += cat(indent, "... and ", lines.size() - max_lines, " more");
         out += more_hint.empty() ? "\n" : " " + more_hint + "\n";
     }
     return out;
