@@ -125,7 +125,9 @@ void CellFields::give_to_tets(MeshData& mesh, const std::vector<std::uint64_t>& 
         {CellField::kRemovedAt, &mesh.removed_at},
         {CellField::kLabels, &mesh.labels},
         {CellField::kEntities, &mesh.entities}};
-    for (const auto& [field, out] : targets) {
+    for (const auto& target : targets) {
+        const CellField field = target.first;  // not a structured binding: a lambda uses it
+        std::vector<std::int32_t>* out = target.second;
         out->clear();
         const int rank = best_rank(field);
         const auto it = std::find_if(arrays_.begin(), arrays_.end(), [&](const Array& a) {
