@@ -55,6 +55,7 @@ struct SimArgs {
     double noise = 0;               //!< --noise COUNTS
     std::size_t operations = 0;     //!< --operations N (stop after N operations)
     bool in_place = false;          //!< --in-place: an output may name an input
+    double step_budget_us = kDefaultStepBudgetUs;  //!< --step-budget-us US (0: no budget)
 };
 
 constexpr std::size_t kMaxSteps = 100'000'000;
@@ -134,6 +135,8 @@ void check_args(const SimArgs& a) {
     if (a.steps > kMaxSteps)
         throw InputError("--steps is above the limit of " + std::to_string(kMaxSteps) +
                          " (28 hours of surgery at 1 kHz)");
+    if (!(a.step_budget_us >= 0) || !std::isfinite(a.step_budget_us))
+        throw InputError("--step-budget-us must be a non-negative number of microseconds");
     if (!(a.noise >= 0) || !std::isfinite(a.noise))
         throw InputError("--noise must be a non-negative number of encoder counts");
     if (a.tets > gen::kMaxTargetTets)
@@ -153,10 +156,11 @@ std::string describe(const RunSpec& s, const Scene& scene, const RunResult& r) {
     char buf[512];
     std::snprintf(buf, sizeof buf,
                   "cautery sim: %s (%zu tets, %zu vertices), gesture %s, seed %llu, radius %.4g, "
-                  "solver %s%s\n",
+                  "solver %s, step budget %g us (%zu work units)%s\n",
                   r.report.name.c_str(), r.input.tets.size(), r.input.points.size(),
                   s.gesture.c_str(), static_cast<unsigned long long>(s.seed), scene.radius,
-                  to_string(s.solver), s.validate ? ", validating every step" : "");
+                  to_string(s.solver), s.step_budget_us, budget_units(s.step_budget_us),
+                  s.validate ? ", validating every step" : "");
     return buf;
 }
 
@@ -179,6 +183,7 @@ void run_single(const SimArgs& a, std::ostream& out, std::ostream& err) {
     spec.validate = a.validate;
     spec.noise_counts = a.noise;
     spec.max_operations = a.operations;
+    spec.step_budget_us = a.step_budget_us;
     spec.record_readings = !a.record.empty();
     if (!is_builtin_gesture(spec.gesture) && a.noise > 0)
         err << "cautery sim: --noise is ignored for a recorded gesture (it replays exactly)\n";
@@ -258,7 +263,7 @@ void run_paper(const SimArgs& a, std::ostream& out) {
         a.operations > 0 || a.noise > 0)
         throw InputError(
             "--paper runs the paper's own setup; it takes only --seed, --solver, "
-            "--report and --validate");
+            "--step-budget-us, --report and --validate");
     std::vector<SolverMode> solvers;
     if (a.solver.empty())
         solvers = {SolverMode::paper, SolverMode::full};
@@ -277,6 +282,7 @@ void run_paper(const SimArgs& a, std::ostream& out) {
             RunSpec spec = paper_scenario(i, mode, a.seed);
             spec.mesh_data = mesh;
             spec.validate = a.validate;
+            spec.step_budget_us = a.step_budget_us;
             Progress progress("sim --paper " + spec.name + " " + to_string(mode),
                               spec.max_operations, "operations");
             RunResult r = run_spec(spec, [&](const Simulator& sim) {
@@ -345,6 +351,10 @@ void add_sim_flags(CLI::App& cmd, SimArgs& a) {
     cmd.add_option("--operations", a.operations, "Stop after this many operations");
     cmd.add_flag("--in-place", a.in_place,
                  "Allow an output (--save, --record, ...) to name an input file");
+    cmd.add_option("--step-budget-us", a.step_budget_us,
+                   "The solver's work budget per step in microseconds, converted to counted work "
+                   "units (default 250, of a 1 ms haptic tick; 0: none). Work past it is deferred "
+                   "to later steps");
 }
 
 int exit_code(ErrorKind kind) {

@@ -18,6 +18,7 @@ if(CAUTERY_TESTS)
     ${CMAKE_CURRENT_SOURCE_DIR}/gesture_test.cc
     ${CMAKE_CURRENT_SOURCE_DIR}/device_test.cc
     ${CMAKE_CURRENT_SOURCE_DIR}/tissue_contact_test.cc
+    ${CMAKE_CURRENT_SOURCE_DIR}/budgeted_solver_test.cc
     ${CMAKE_CURRENT_SOURCE_DIR}/report_test.cc)
   target_link_libraries(sim_tests PRIVATE cautery::sim nlohmann_json::nlohmann_json GTest::gtest_main)
   gtest_discover_tests(sim_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -120,7 +120,7 @@ TEST_P(EveryGesture, StaysManifoldAndConformalAfterEveryStep) {
         const ManifoldReport m = check_manifold(end);
         EXPECT_TRUE(m.ok()) << m.summary();
         EXPECT_TRUE(is_conformal(end)) << conformal_summary(end);
-        EXPECT_EQ(r.log.steps, gesture_steps());
+        EXPECT_EQ(r.log.steps - r.log.drain_steps, gesture_steps());
         if (gesture != "random") {
             EXPECT_GT(r.log.removed_tets, 0u) << "the cautery removed nothing";
         }
@@ -143,7 +143,8 @@ INSTANTIATE_TEST_SUITE_P(ReferenceMeshes, EveryGesture,
 
 nlohmann::json without_timing(const Report& r) {
     nlohmann::json j = nlohmann::json::parse(report_json(r));
-    j.erase("step_time_us");
+    for (const char* k : {"step_time_us", "unpreempted_step_time_us", "steps_preempted"})
+        j.erase(k);
     return j;
 }
 
@@ -182,6 +183,48 @@ TEST(Replay, RecordedCsvReplaysExactly) {
         EXPECT_EQ(second.log.plans[i].tets, first.log.plans[i].tets) << i;
         EXPECT_EQ(second.log.plans[i].step, first.log.plans[i].step) << i;
     }
+}
+
+// The whole removal sequence: every applied plan, its step and its tets.
+void expect_same_removals(const RunLog& a, const RunLog& b, const std::string& what) {
+    ASSERT_EQ(a.plans.size(), b.plans.size()) << what;
+    for (std::size_t i = 0; i < a.plans.size(); ++i) {
+        EXPECT_EQ(a.plans[i].step, b.plans[i].step) << what << ", plan " << i;
+        EXPECT_EQ(a.plans[i].target, b.plans[i].target) << what << ", plan " << i;
+        ASSERT_EQ(a.plans[i].tets, b.plans[i].tets) << what << ", plan " << i;
+    }
+    EXPECT_EQ(a.steps, b.steps) << what;
+}
+
+TEST(Replay, TheRemovalSequenceIsTheSameAcrossRunsAndBudgetsThatDoNotBind) {
+    RunSpec spec = spec_for("liver3970", "strokes", CAUTERY_E2E_LIGHT ? 1500 : 4000);
+    spec.record_plans = true;
+    // The default budget, twice: the same run (the budget counts work, it reads no clock).
+    const RunResult a = run_spec(spec), b = run_spec(spec);
+    ASSERT_GT(a.log.plans.size(), 20u) << "too short a run to mean anything";
+    expect_same_removals(a.log, b.log, "the default budget, twice");
+    EXPECT_EQ(without_timing(a.report), without_timing(b.report));
+    // No budget, and one that never binds: the same removals, nothing deferred.
+    spec.step_budget_us = 0;
+    const RunResult none = run_spec(spec);
+    spec.step_budget_us = 1e12;
+    const RunResult vast = run_spec(spec);
+    expect_same_removals(none.log, vast.log, "no budget against a budget that never binds");
+    EXPECT_EQ(none.log.deferred, 0u);
+    EXPECT_EQ(vast.log.deferred, 0u);
+    EXPECT_EQ(vast.log.cut_short, 0u);
+    // A budget that binds hard (one unit a step) defers targets; its run still replays exactly
+    // and stays manifold after every step.
+    spec.step_budget_us = 1e-6;
+    spec.validate = true;
+    const RunResult tight = run_spec(spec), again = run_spec(spec);
+    EXPECT_EQ(tight.log.step_budget_units, 1u);
+    EXPECT_GT(tight.log.deferred, 0u);
+    EXPECT_EQ(tight.log.steps_over_budget, 0u);
+    for (std::uint32_t w : tight.log.step_work) ASSERT_LE(w, 1u);
+    EXPECT_TRUE(tight.log.manifold_after_every_step.value_or(false))
+        << tight.log.validation_failure;
+    expect_same_removals(tight.log, again.log, "a binding budget, twice");
 }
 
 // --- piercing the thin sheet (section 3.1) ---

@@ -26,6 +26,12 @@ std::optional<double> percentile(const std::vector<double>& sorted, double p) {
     return sorted[std::clamp<std::size_t>(rank, 1, sorted.size()) - 1];
 }
 
+Report::Tail tail(std::vector<double> times) {
+    std::sort(times.begin(), times.end());
+    return {percentile(times, 0.5), percentile(times, 0.99), percentile(times, 0.999),
+            times.empty() ? std::nullopt : std::optional<double>(times.back())};
+}
+
 bool is_vertex_problem(const Operation& op) {
     return op.kind == SingularityKind::vertex && op.surface_faces == 1;
 }
@@ -39,22 +45,28 @@ Report make_report(const RunLog& log, const std::string& name, const std::string
     r.solver = solver;
     r.operations = log.operations.size();
     std::size_t removable = 0, vertex = 0, edge = 0, other = 0;
-    std::size_t v_simple = 0, v_extended = 0, v_exact = 0, v_unres = 0, v_card = 0;
-    std::size_t e_half = 0, e_whole = 0, e_exact = 0, e_unres = 0, e_card = 0;
-    std::size_t o_unres = 0, o_card = 0;
-    std::size_t unresolved = 0, card = 0, problems_card = 0;
+    std::size_t v_simple = 0, v_extended = 0, v_exact = 0, v_unres = 0, v_card = 0, v_taken = 0;
+    std::size_t e_half = 0, e_whole = 0, e_exact = 0, e_unres = 0, e_card = 0, e_taken = 0;
+    std::size_t o_unres = 0, o_card = 0, o_taken = 0;
+    std::size_t unresolved = 0, card = 0, problems_card = 0, taken = 0, problems_taken = 0;
+    // A taken operation is solved, but its tets are another operation's: it is left out of the
+    // mean cardinalities (their denominators count the solved operations that are not taken).
     for (const Operation& op : log.operations) {
         const bool solved = op.strategy != Strategy::unresolved;
+        const bool tk = solved && op.taken;
         unresolved += solved ? 0 : 1;
         card += op.cardinality;
+        taken += tk;
         if (op.kind == SingularityKind::none) {
             ++removable;
             continue;
         }
         problems_card += op.cardinality;
+        problems_taken += tk;
         if (is_vertex_problem(op)) {
             ++vertex;
             v_card += op.cardinality;
+            v_taken += tk;
             v_simple += op.strategy == Strategy::simple_path;
             v_extended += op.strategy == Strategy::extended_path;
             v_exact += op.strategy == Strategy::exact;
@@ -62,6 +74,7 @@ Report make_report(const RunLog& log, const std::string& name, const std::string
         } else if (is_edge_problem(op)) {
             ++edge;
             e_card += op.cardinality;
+            e_taken += tk;
             e_half += op.strategy == Strategy::half_adjacency;
             e_whole += op.strategy == Strategy::whole_adjacency;
             e_exact += op.strategy == Strategy::exact;
@@ -69,6 +82,7 @@ Report make_report(const RunLog& log, const std::string& name, const std::string
         } else {
             ++other;
             o_card += op.cardinality;
+            o_taken += tk;
             o_unres += !solved;
         }
     }
@@ -79,25 +93,31 @@ Report make_report(const RunLog& log, const std::string& name, const std::string
                 ratio(v_extended, vertex),
                 ratio(v_exact, vertex),
                 ratio(v_unres, vertex),
-                mean(v_card, vertex - v_unres)};
+                mean(v_card, vertex - v_unres - v_taken)};
     r.edge = {edge,
               ratio(e_half, edge),
               ratio(e_whole, edge),
               ratio(e_exact, edge),
               ratio(e_unres, edge),
-              mean(e_card, edge - e_unres)};
+              mean(e_card, edge - e_unres - e_taken)};
     r.other = {other, ratio(other - o_unres, other), ratio(o_unres, other),
-               mean(o_card, other - o_unres)};
+               mean(o_card, other - o_unres - o_taken)};
     const std::size_t problems_unres = v_unres + e_unres + o_unres;
-    r.global = {ratio(unresolved, n), mean(card, n - unresolved), ratio(problems_unres, problems),
-                mean(problems_card, problems - problems_unres)};
-    std::vector<double> times = log.step_time_us;
-    std::sort(times.begin(), times.end());
-    r.step_time_us = {percentile(times, 0.5), percentile(times, 0.99), percentile(times, 0.999),
-                      times.empty() ? std::nullopt : std::optional<double>(times.back())};
+    r.global = {ratio(unresolved, n), mean(card, n - unresolved - taken),
+                ratio(problems_unres, problems),
+                mean(problems_card, problems - problems_unres - problems_taken)};
+    r.step_time_us = tail(log.step_time_us);
+    std::vector<double> clean;
+    for (std::size_t i = 0; i < log.step_time_us.size(); ++i)
+        if (i >= log.step_preempted.size() || !log.step_preempted[i])
+            clean.push_back(log.step_time_us[i]);
+    r.steps_preempted = log.step_time_us.size() - clean.size();
+    r.unpreempted_step_time_us = tail(std::move(clean));
     r.steps_over_budget = log.steps_over_budget;
     r.step_budget_units = log.step_budget_units;
     r.deferred = log.deferred;
+    r.taken = log.taken;
+    r.cut_short = log.cut_short;
     r.manifold_after_every_step = log.manifold_after_every_step;
     r.steps = log.steps;
     r.removed_tets = log.removed_tets;
@@ -115,6 +135,13 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 Json value(const std::optional<double>& x) { return x ? Json(*x) : Json(nullptr); }
+
+Json to_json(const Report::Tail& t) {
+    return {{"p50", value(t.p50)},
+            {"p99", value(t.p99)},
+            {"p999", value(t.p999)},
+            {"max", value(t.max)}};
+}
 
 Json to_json(const Report& r, bool with_name) {
     Json j;
@@ -144,13 +171,14 @@ Json to_json(const Report& r, bool with_name) {
                    {"mean_cardinality", value(r.global.mean_cardinality)},
                    {"problems_unsolved", value(r.global.problems_unsolved)},
                    {"problems_mean_cardinality", value(r.global.problems_mean_cardinality)}};
-    j["step_time_us"] = {{"p50", value(r.step_time_us.p50)},
-                         {"p99", value(r.step_time_us.p99)},
-                         {"p999", value(r.step_time_us.p999)},
-                         {"max", value(r.step_time_us.max)}};
+    j["step_time_us"] = to_json(r.step_time_us);
+    j["unpreempted_step_time_us"] = to_json(r.unpreempted_step_time_us);
+    j["steps_preempted"] = r.steps_preempted;
     j["steps_over_budget"] = r.steps_over_budget;
     j["step_budget_units"] = r.step_budget_units;
     j["deferred"] = r.deferred;
+    j["taken"] = r.taken;
+    j["cut_short"] = r.cut_short;
     j["manifold_after_every_step"] =
         r.manifold_after_every_step ? Json(*r.manifold_after_every_step) : Json(nullptr);
     return j;
@@ -304,10 +332,18 @@ void print_context(std::ostream& out, const Report& r) {
         "at first attempt, %zu retries, %zu of those targets solved then\n",
         r.steps, r.removed_tets, r.max_force, r.first_unresolved, r.retries, r.retries_resolved);
     out << buf;
-    out << "  step time: p50 " << num(r.step_time_us.p50) << " us, p99 " << num(r.step_time_us.p99)
-        << " us, p99.9 " << num(r.step_time_us.p999) << " us, max " << num(r.step_time_us.max)
-        << " us; steps over budget: " << r.steps_over_budget << " (budget " << r.step_budget_units
-        << " work units); deferred: " << r.deferred << "\n";
+    const auto line = [&](const char* what, const Report::Tail& t) {
+        out << "  " << what << ": p50 " << num(t.p50) << " us, p99 " << num(t.p99) << " us, p99.9 "
+            << num(t.p999) << " us, max " << num(t.max) << " us\n";
+    };
+    line("step time", r.step_time_us);
+    const std::string clean =
+        "the " + std::to_string(r.steps - r.steps_preempted) + " steps the machine did not preempt";
+    line(clean.c_str(), r.unpreempted_step_time_us);
+    out << "  steps over budget: " << r.steps_over_budget << " (budget " << r.step_budget_units
+        << " work units a step); deferred: " << r.deferred << " (" << r.taken
+        << " taken meanwhile by another target's plan); heuristics cut short by a whole budget: "
+        << r.cut_short << "\n";
     out << "  manifold after every step: "
         << (r.manifold_after_every_step ? (*r.manifold_after_every_step ? "yes" : "NO")
                                         : "not validated (use --validate)")

@@ -57,12 +57,17 @@ struct Report {
         Fraction problems_unsolved;
         std::optional<double> problems_mean_cardinality;
     } global;
-    struct {
+    struct Tail {
         std::optional<double> p50, p99, p999, max;
-    } step_time_us;
+    };
+    Tail step_time_us;              //!< wall time, every step
+    Tail unpreempted_step_time_us;  //!< wall time, the steps the machine did not preempt
+    std::size_t steps_preempted = 0;
     std::size_t steps_over_budget = 0;  //!< steps whose counted work exceeded the budget
     std::size_t step_budget_units = 0;  //!< the budget, in work units (0: none)
-    std::size_t deferred = 0;           //!< targets finished on a later step than their first
+    std::size_t deferred = 0;           //!< attempts finished on a later step than their first
+    std::size_t taken = 0;              //!< deferred targets another target's plan removed
+    std::size_t cut_short = 0;          //!< heuristics a whole budget cut short
     std::optional<bool> manifold_after_every_step;
     // Context, printed but not part of the paper's tables.
     std::size_t steps = 0, removed_tets = 0, first_unresolved = 0, retries = 0,
@@ -75,8 +80,10 @@ struct Report {
                                  const std::string& solver);
 
 //! \brief The JSON object of one report: `operations`, `importance`, `vertex`, `edge`, `other`,
-//! `global`, `step_time_us` (p50, p99, p999, max), `steps_over_budget`, `deferred`,
-//! `manifold_after_every_step`; with `name` and `solver` first when
+//! `global`, `step_time_us` (p50, p99, p999, max), `unpreempted_step_time_us` (the same over
+//! the steps the machine did not preempt), `steps_preempted`, `steps_over_budget`,
+//! `step_budget_units`, `deferred`, `taken`, `manifold_after_every_step`; with `name` and
+//! `solver` first when
 //! `with_name`. Indented with 2 spaces.
 [[nodiscard]] std::string report_json(const Report& report, bool with_name = false);
 //! \brief {"meshes": [report_json(r, true)...]}.

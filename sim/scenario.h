@@ -57,6 +57,9 @@ struct RunSpec {
     double noise_counts = 0;  //!< encoder noise (ignored for a CSV gesture: replays exactly)
     bool record_readings = false;
     bool record_plans = false;
+    //! The solver's work budget per step, microseconds (counted units, see budgeted_solver.h);
+    //! 0: none.
+    double step_budget_us = kDefaultStepBudgetUs;
 };
 
 //! Steps of a built-in gesture when none are asked for (at 1 kHz: 8 s of surgery).

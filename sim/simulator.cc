@@ -1,5 +1,7 @@
 #include "sim/simulator.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,6 +12,17 @@
 #include "sim/tissue_contact.h"
 
 namespace cautery::sim {
+
+namespace {
+
+//! Times the machine took the CPU away from this thread (involuntary context switches).
+long preemptions() {
+    rusage r{};
+    getrusage(RUSAGE_THREAD, &r);
+    return r.ru_nivcsw;
+}
+
+}  // namespace
 
 Simulator::Simulator(TetMesh& mesh, Device& device, const Trocar& trocar, const SimOptions& options)
     : Simulator(mesh, std::make_unique<NearTipIndex>(mesh), nullptr, device, trocar, options) {}
@@ -26,9 +39,12 @@ Simulator::Simulator(TetMesh& mesh, std::unique_ptr<NearTipIndex> own, NearTipIn
       options_(options),
       own_index_(std::move(own)),
       index_(own_index_ ? own_index_.get() : index),
-      vertex_epoch_(mesh.num_vertices(), 0) {
+      solver_(mesh, {options.solver, budget_units(options.step_budget_us), options.record_plans},
+              log_) {
     if (!(options_.radius > 0) || !std::isfinite(options_.radius))
         throw std::invalid_argument("the cautery radius must be a positive number");
+    if (!(options_.step_budget_us >= 0) || !std::isfinite(options_.step_budget_us))
+        throw std::invalid_argument("the step budget must be a non-negative number");
     if (options_.validate) {
         log_.manifold_after_every_step = true;
         const ManifoldReport r = check_manifold(mesh_.to_data());
@@ -39,85 +55,40 @@ Simulator::Simulator(TetMesh& mesh, std::unique_ptr<NearTipIndex> own, NearTipIn
     }
 }
 
-bool Simulator::needs_retry(TetId target, std::uint64_t last_epoch) const {
-    // The solver only reads the stars of the target's vertices and the stars of their
-    // vertices; a plan changes those only by removing a tet that contains one of the latter.
-    for (VertexId v : mesh_.vertices(target))
-        for (TetId t : mesh_.incident_tets(v))
-            for (VertexId w : mesh_.vertices(t))
-                if (vertex_epoch_[w.value()] > last_epoch) return true;
-    return false;
-}
-
-void Simulator::attempt(TetId target, std::vector<TetId>& removed) {
-    const auto known = unresolved_.find(target);
-    const bool retry = known != unresolved_.end();
-    if (retry && !needs_retry(target, known->second.epoch)) return;
-    const Plan plan = solve(mesh_, target, options_.solver);
-    Operation op;
-    op.target = target;
-    op.step = step_;
-    op.kind = plan.classification.kind;
-    op.surface_faces = plan.classification.surface_faces;
-    op.strategy = plan.strategy;
-    op.cardinality = plan.resolved() ? plan.tets.size() : 0;
-    if (retry) {
-        ++log_.retries;
-        known->second.epoch = epoch_;
-        if (!plan.resolved()) return;
-        ++log_.retries_resolved;
-        log_.operations[known->second.operation] = op;  // counted once: its last attempt
-        unresolved_.erase(known);
-    } else {
-        log_.operations.push_back(op);
-        if (!plan.resolved()) {
-            ++log_.first_unresolved;
-            unresolved_.emplace(target, Unresolved{epoch_, log_.operations.size() - 1});
-            return;
-        }
-    }
-    if (!apply_plan(mesh_, plan, step_))
-        throw SimulationError("step " + std::to_string(step_) + ": the plan for tet " +
-                              std::to_string(target.value()) + " could not be applied");
-    ++epoch_;
-    for (TetId t : plan.tets) {
-        for (VertexId v : mesh_.vertices(t)) vertex_epoch_[v.value()] = epoch_;
-        removed.push_back(t);
-    }
-    log_.removed_tets += plan.tets.size();
-    if (options_.record_plans) log_.plans.push_back({step_, tip_, target, plan.tets, retry});
-}
-
 bool Simulator::step() {
     if (done_) return false;
     if ((options_.max_steps > 0 && log_.steps >= options_.max_steps) ||
-        (options_.max_operations > 0 && log_.operations.size() >= options_.max_operations)) {
-        done_ = true;
-        return false;
-    }
+        (options_.max_operations > 0 && log_.operations.size() >= options_.max_operations))
+        session_over_ = true;
+    // Whether the machine ran something else during the step (read outside the clock reads):
+    // such a step's wall time says more about the machine than about the step.
+    const long switches = preemptions();
     const auto t0 = std::chrono::steady_clock::now();
-    if (!device_.read(reading_)) {
+    if (!session_over_ && !device_.read(reading_)) session_over_ = true;
+    if (session_over_ && solver_.idle()) {
         done_ = true;
         return false;
     }
-    if (options_.record_readings) log_.readings.push_back(reading_);
-    tip_ = trocar_.tip(reading_);
-    const Point3 shaft = trocar_.direction(reading_.pitch, reading_.yaw);
-
     std::vector<TetId> removed;
-    if (reading_.pedal) {
-        if (own_index_) index_->rebuild_if_mostly_dead(mesh_);
-        for (const TetHit& hit : index_->within(tip_, options_.radius, mesh_)) {
-            if (options_.max_operations > 0 && log_.operations.size() >= options_.max_operations)
-                break;
-            if (mesh_.alive(hit.tet))
-                attempt(hit.tet, removed);  // an earlier plan may have taken it
+    hits_.clear();
+    if (!session_over_) {
+        if (options_.record_readings) log_.readings.push_back(reading_);
+        tip_ = trocar_.tip(reading_);
+        if (reading_.pedal) {
+            if (own_index_) index_->rebuild_if_mostly_dead(mesh_);
+            index_->within(tip_, options_.radius, alive_in(mesh_), hits_);
         }
     }
-    const Contact contact = tissue_contact(mesh_, *index_, tip_, shaft);
-    const Point3 force = penalty_force(contact, shaft, options_.stiffness);
-    device_.command_force(force);
-    log_.max_force = std::max(log_.max_force, std::sqrt(dot(force, force)));
+    solver_.step(step_, hits_, options_.max_operations, tip_, removed);
+    if (!session_over_) {
+        const Point3 shaft = trocar_.direction(reading_.pitch, reading_.yaw);
+        const Contact contact = tissue_contact(mesh_, *index_, tip_, shaft);
+        const Point3 force = penalty_force(contact, shaft, options_.stiffness);
+        device_.command_force(force);
+        log_.max_force = std::max(log_.max_force, std::sqrt(dot(force, force)));
+    } else {
+        ++log_.drain_steps;
+    }
 
     if (!removed.empty()) {
         const std::string broken = check_local_invariants(mesh_, removed);
@@ -127,6 +98,7 @@ bool Simulator::step() {
     }
     const auto t1 = std::chrono::steady_clock::now();
     log_.step_time_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    log_.step_preempted.push_back(preemptions() != switches ? 1 : 0);
 
     if (options_.validate && !removed.empty()) validate_step(removed);
     ++log_.steps;
