@@ -16,9 +16,7 @@ MeshData lattice_mesh(std::size_t target_tets, std::uint64_t seed) {
         1, static_cast<int>(std::lround(std::cbrt(static_cast<double>(target_tets) / 6.0))));
     MeshData m = testkit::grid_mesh(n, n, n);
     Rng rng(seed ^ 0x6b75686eull);  // "kuhn"
-    const auto jitter = [&rng] {
-        return 0.2 * (static_cast<double>(rng.next() >> 11) * 0x1.0p-53 - 0.5);
-    };
+    const auto jitter = [&rng] { return rng.uniform(-0.1, 0.1); };
     // Half of testkit's tets are oriented one way, half the other (odd and even permutations).
     // The largest move (0.17) is far below the smallest height of a Kuhn tet (0.58): none can
     // flip, which this checks.

@@ -100,6 +100,7 @@ void BudgetedSolver::start(TetId target, bool retry, std::size_t operation) {
     p.operation = operation;
     p.retry = retry;
     p.first_step = step_;
+    p.tip = *tip_;
     p.start_epoch = epoch_;
     std::size_t quota = kNoLimit;
     if (work_on(p, quota)) return;
@@ -232,7 +233,7 @@ void BudgetedSolver::apply(const Pending& p) {
         }
     }
     log_.removed_tets += plan.tets.size();
-    if (options_.record_plans) log_.plans.push_back({step_, *tip_, p.target, plan.tets, p.retry});
+    if (options_.record_plans) log_.plans.push_back({step_, p.tip, p.target, plan.tets, p.retry});
 }
 
 }  // namespace cautery::sim

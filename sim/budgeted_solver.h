@@ -83,6 +83,7 @@ class BudgetedSolver {
         std::size_t operation = 0;      //!< in log.operations
         bool retry = false;             //!< an attempt at a target already counted unresolved
         std::int32_t first_step = 0;    //!< the step that began this attempt
+        Point3 tip;                     //!< where the tip was then
         std::uint64_t start_epoch = 0;  //!< plans applied when it began
         std::uint64_t plan_epoch = 0;   //!< plans applied when its heuristics ran
         bool heuristics_done = false;

@@ -41,7 +41,8 @@ struct Operation {
     bool taken = false;
 };
 
-//! \brief A plan as applied, with where the tip was.
+//! \brief A plan as applied (at `step`), with where the tip was when its target was met (a
+//! deferred target's plan is applied on a later step).
 struct AppliedPlan {
     std::int32_t step = 0;
     Point3 tip;
