@@ -33,15 +33,7 @@ std::vector<TetId> singular_targets(const TetMesh& m) {
 
 // Figure 3's situation (see solver_test.cc): tet 70 of this carved 2x3x2 grid has no removable
 // set within the stars of its vertices, so its exact search is fruitless.
-TetMesh no_local_solution_mesh() {
-    MeshData d = grid_mesh(2, 3, 2);
-    d.removed_at.assign(d.tets.size(), -1);
-    for (int t : {0,  1,  2,  4,  5,  6,  8,  9,  11, 12, 13, 14, 15, 17, 18, 19, 20,
-                  21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 34, 36, 37, 38, 39,
-                  40, 41, 43, 46, 49, 50, 51, 52, 53, 54, 55, 56, 61, 64, 66, 67})
-        d.removed_at[static_cast<std::size_t>(t)] = 0;
-    return TetMesh::build(d);
-}
+TetMesh no_local_solution_mesh() { return TetMesh::build(testkit::figure3_grid()); }
 
 void expect_same(const ExactResult& a, const ExactResult& b, const std::string& where) {
     EXPECT_EQ(a.found, b.found) << where;

@@ -265,12 +265,7 @@ namespace {
 // tets within the stars of its vertices can mend. Brute force over every such set, judged by
 // the independent validator, proves it; the solver must then return an unresolved plan.
 TEST(Solver, NoLocalSolutionFigure3) {
-    MeshData d = testkit::grid_mesh(2, 3, 2);
-    d.removed_at.assign(d.tets.size(), -1);
-    for (int t : {0,  1,  2,  4,  5,  6,  8,  9,  11, 12, 13, 14, 15, 17, 18, 19, 20,
-                  21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 34, 36, 37, 38, 39,
-                  40, 41, 43, 46, 49, 50, 51, 52, 53, 54, 55, 56, 61, 64, 66, 67})
-        d.removed_at[static_cast<std::size_t>(t)] = 0;
+    const MeshData d = testkit::figure3_grid();
     ASSERT_TRUE(check_manifold(d).ok());
     const TetMesh m = TetMesh::build(d);
     const TetId target(70);

@@ -18,18 +18,6 @@
 namespace cautery::sim {
 namespace {
 
-// Figure 3's situation (as in core's tests): tet 70 of this carved 2x3x2 grid has no removable
-// set within the stars of its vertices: its exact search is fruitless.
-TetMesh no_local_solution_mesh() {
-    MeshData d = testkit::grid_mesh(2, 3, 2);
-    d.removed_at.assign(d.tets.size(), -1);
-    for (int t : {0,  1,  2,  4,  5,  6,  8,  9,  11, 12, 13, 14, 15, 17, 18, 19, 20,
-                  21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 34, 36, 37, 38, 39,
-                  40, 41, 43, 46, 49, 50, 51, 52, 53, 54, 55, 56, 61, 64, 66, 67})
-        d.removed_at[static_cast<std::size_t>(t)] = 0;
-    return TetMesh::build(d);
-}
-
 std::vector<TetHit> hits_of(std::initializer_list<TetId> tets) {
     std::vector<TetHit> h;
     for (TetId t : tets) h.push_back({t, 0});
@@ -52,8 +40,10 @@ int drain(BudgetedSolver& solver, RunLog& log, std::int32_t& step, std::size_t b
 }
 
 TEST(BudgetedSolver, AFruitlessExactSearchNeverExceedsTheQuotaAndIsReportedLater) {
-    TetMesh mesh = no_local_solution_mesh();
-    const TetId target(70);
+    // Figure 3: no removable set within the stars of the target's vertices, so its exact
+    // search is fruitless.
+    TetMesh mesh = TetMesh::build(testkit::figure3_grid());
+    const TetId target(testkit::kFigure3Target);
     ASSERT_TRUE(mesh.alive(target));
     SolverOptions full;
     const Plan whole = solve(mesh, target, full);  // the unbudgeted reference

@@ -48,4 +48,21 @@ inline std::uint32_t grid_cell_first_tet(int nx, int ny, int x, int y, int z) {
     return static_cast<std::uint32_t>(6 * (x + nx * (y + ny * z)));
 }
 
+//! The target of figure3_grid(): no set of tets within the stars of its vertices mends it.
+inline constexpr std::uint32_t kFigure3Target = 70;
+
+//! \brief Figure 3 of the paper (a target with no local solution): a 2x3x2 grid carved by a
+//! seeded search found once (the removed tets carry removed_at 0), which leaves tet
+//! kFigure3Target with an edge singularity no set within the stars of its vertices can mend
+//! (core/solver_test.cc proves it by brute force).
+inline MeshData figure3_grid() {
+    MeshData d = grid_mesh(2, 3, 2);
+    d.removed_at.assign(d.tets.size(), -1);
+    for (int t : {0,  1,  2,  4,  5,  6,  8,  9,  11, 12, 13, 14, 15, 17, 18, 19, 20,
+                  21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 34, 36, 37, 38, 39,
+                  40, 41, 43, 46, 49, 50, 51, 52, 53, 54, 55, 56, 61, 64, 66, 67})
+        d.removed_at[static_cast<std::size_t>(t)] = 0;
+    return d;
+}
+
 }  // namespace cautery::testkit

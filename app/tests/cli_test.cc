@@ -437,12 +437,7 @@ TEST(CliRemove, EverySolverAndCriterionKeepsTheMeshValid) {
 TEST(CliRemove, UnresolvedTargetExitsThreeAndKeepsTheRest) {
     // The carved grid of core's figure-3 test: tet 70 has no local solution (core proves it by
     // brute force). Tets removed there carry removed_at 0, so this run's steps start at 1.
-    MeshData d = testkit::grid_mesh(2, 3, 2);
-    d.removed_at.assign(d.tets.size(), -1);
-    for (int t : {0,  1,  2,  4,  5,  6,  8,  9,  11, 12, 13, 14, 15, 17, 18, 19, 20,
-                  21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 34, 36, 37, 38, 39,
-                  40, 41, 43, 46, 49, 50, 51, 52, 53, 54, 55, 56, 61, 64, 66, 67})
-        d.removed_at[static_cast<std::size_t>(t)] = 0;
+    const MeshData d = testkit::figure3_grid();
     ASSERT_TRUE(check_manifold(d).ok());
     const fs::path dir = scratch();
     const fs::path in = dir / "figure3.vtu";
