@@ -40,7 +40,8 @@ if(CAUTERY_FUZZ)
 endif()
 
 # What the targets share: the mesh table and the removal harness (core + io, TetGen optional).
-add_library(cautery_fuzz_support STATIC fuzz_meshes.cc removal_harness.cc reader_checks.cc)
+add_library(cautery_fuzz_support STATIC fuzz_meshes.cc removal_harness.cc removal_input.cc
+  removal_mutator.cc reader_checks.cc)
 target_link_libraries(cautery_fuzz_support PUBLIC cautery::core cautery::io)
 target_compile_definitions(cautery_fuzz_support PRIVATE
   CAUTERY_FUZZ_CORPUS_MESH_DIR="${CAUTERY_FUZZ_CORPUS}/meshes"
@@ -56,10 +57,14 @@ if(CAUTERY_FUZZ)
 endif()
 
 set(CAUTERY_FUZZ_TARGETS "")
+# MUTATOR: the target links the structure-aware mutator's libFuzzer hooks (its libFuzzer build).
 function(cautery_fuzz_target name)
-  cmake_parse_arguments(F "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(F "MUTATOR" "" "LIBS" ${ARGN})
   if(CAUTERY_FUZZ)
     add_executable(fuzz_${name} ${name}.cc)
+    if(F_MUTATOR)
+      target_sources(fuzz_${name} PRIVATE removal_mutator_hooks.cc)
+    endif()
     target_link_libraries(fuzz_${name} PRIVATE cautery_fuzz_support ${F_LIBS})
     target_compile_options(fuzz_${name} PRIVATE ${fuzz_instrument})
     target_link_options(fuzz_${name} PRIVATE ${fuzz_link})
@@ -73,7 +78,8 @@ function(cautery_fuzz_target name)
   set(CAUTERY_FUZZ_TARGETS ${CAUTERY_FUZZ_TARGETS} ${name} PARENT_SCOPE)
 endfunction()
 
-cautery_fuzz_target(removal_sequence)
+cautery_fuzz_target(removal_fast MUTATOR)
+cautery_fuzz_target(removal_sequence MUTATOR)
 cautery_fuzz_target(differential_solver)
 cautery_fuzz_target(read_gmsh)
 cautery_fuzz_target(read_vtk)
@@ -90,9 +96,19 @@ if(CAUTERY_FUZZ_WITH_TETGEN AND CAUTERY_TESTS AND NOT CAUTERY_FUZZ)
            COMMAND replay_removal_sequence ${CAUTERY_FUZZ_CORPUS}/removal_sequence)
   set_tests_properties(fuzz_replay.removal_sequence.pregenerated PROPERTIES
     LABELS fuzz-replay TIMEOUT 900 ENVIRONMENT "CAUTERY_FUZZ_MESHES=files")
+  add_test(NAME fuzz_replay.removal_fast.pregenerated
+           COMMAND replay_removal_fast ${CAUTERY_FUZZ_CORPUS}/removal_fast)
+  set_tests_properties(fuzz_replay.removal_fast.pregenerated PROPERTIES
+    LABELS fuzz-replay TIMEOUT 900 ENVIRONMENT "CAUTERY_FUZZ_MESHES=files")
 endif()
 
 if(CAUTERY_TESTS AND NOT CAUTERY_FUZZ)
+  # The removal input format and the structure-aware mutator, on the corpora.
+  add_executable(fuzz_tests removal_input_test.cc)
+  target_link_libraries(fuzz_tests PRIVATE cautery_fuzz_support GTest::gtest_main)
+  target_compile_definitions(fuzz_tests PRIVATE CAUTERY_FUZZ_CORPUS="${CAUTERY_FUZZ_CORPUS}")
+  gtest_discover_tests(fuzz_tests TEST_PREFIX "fuzz." PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
   # The checks can fail: with the solver bypassed (raw removal of each target) the harness
   # must report a broken manifold.
   add_test(NAME fuzz_replay.removal_sequence.sabotage_is_caught

@@ -5,7 +5,6 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -15,6 +14,7 @@
 #include "fuzz/byte_reader.h"
 #include "fuzz/fuzz_meshes.h"
 #include "fuzz/removal_harness.h"
+#include "fuzz/removal_input.h"
 
 namespace {
 
@@ -125,8 +125,7 @@ void query(RemovalHarness& h, TetId target, SolverOptions o, int bound, std::siz
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
-    if (argc != nullptr && *argc > 0) set_program_path((*argv)[0]);
-    preload_if_asked(small_meshes());
+    init_mesh_table(argc, argv, small_meshes());
     return 0;
 }
 
@@ -134,33 +133,37 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     ByteReader in(data, size);
     if (size < 3 || in.u8() != kVersion) return -1;
     const auto& keys = small_meshes();
-    RemovalHarness h(fuzz_mesh(keys[in.u8() % keys.size()]), full_check_from_env());
+    static RemovalHarness h;
+    h.reset(fuzz_mesh(keys[in.u8() % keys.size()]), full_check_from_env());
 
     const std::size_t carve = in.u8() % (kMaxCarve + 1);
     for (std::size_t i = 0; i < carve; ++i) {
         const std::uint16_t k = in.u16();
         const TetId t = h.kth_alive(k);
-        h.begin_op("carve: remove alive tet #" + std::to_string(k));
+        RemovalOp op;
+        op.kind = OpKind::remove_kth;
+        op.k[0] = k;
+        h.begin_op("carve", op, {&t, 1});
         if (t.valid()) (void)h.remove_with_solver(t, default_fuzz_options());
     }
     for (std::size_t q = 0; q < kMaxQueries && !in.empty(); ++q) {
         const std::uint16_t k = in.u16();
-        const SolverOptions o = solver_options_from_byte(in.u8());
+        const std::uint8_t options_byte = in.u8();
+        const SolverOptions o = solver_options_from_byte(options_byte);
         const std::uint8_t b = in.u8();
         const int bound = 1 + b % 6;
         const std::size_t limit = kNodeLimits[(b / 6) % kNodeLimits.size()];
         const bool apply = (b & 0x80) != 0;
         const TetId t = h.kth_alive(k);
         if (!t.valid()) break;
-        h.begin_op("query alive tet #" + std::to_string(k) + " (tet " + std::to_string(t.value()) +
-                   ")");
+        RemovalOp op;
+        op.kind = OpKind::remove_kth;
+        op.k[0] = k;
+        op.options = options_byte;
+        h.begin_op("query", op, {&t, 1});
         query(h, t, o, bound, limit);
         if (apply) (void)h.remove_with_solver(t, o);
     }
-    h.begin_op("final full check");
-    h.full_check(true);
-#ifdef CAUTERY_FUZZ_REPLAY
-    std::fprintf(stderr, "  %s\n", h.summary().c_str());
-#endif
+    finish_input(h);
     return 0;
 }

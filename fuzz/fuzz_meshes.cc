@@ -232,19 +232,27 @@ MeshData generate_family_mesh(const MeshKey& key) {
 #endif
 }
 
-void preload_if_asked(const std::vector<MeshKey>& keys) {
-    const char* env = std::getenv("CAUTERY_FUZZ_PRELOAD");
-    if (env == nullptr || *env != '1') return;
+namespace {
+
+void preload(const std::vector<MeshKey>& keys) {
     for (const MeshKey& k : keys) (void)fuzz_mesh(k);
     std::fprintf(stderr, "fuzz mesh table: %zu meshes preloaded (%s)\n", keys.size(),
                  mesh_source());
 }
+
+}  // namespace
 
 void set_program_path(const char* argv0) {
     if (argv0 == nullptr) return;
     std::error_code ec;
     const fs::path p = fs::absolute(argv0, ec);
     if (!ec) program_dir() = p.parent_path().string();
+}
+
+void init_mesh_table(const int* argc, char*** argv, const std::vector<MeshKey>& keys, bool always) {
+    if (argc != nullptr && argv != nullptr && *argc > 0) set_program_path((*argv)[0]);
+    const char* env = std::getenv("CAUTERY_FUZZ_PRELOAD");
+    if (always || (env != nullptr && *env == '1')) preload(keys);
 }
 
 }  // namespace cautery::fuzz

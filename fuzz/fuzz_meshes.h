@@ -67,12 +67,14 @@ struct FuzzMesh {
 //! otherwise). Used by the pre-generation tool.
 [[nodiscard]] MeshData generate_family_mesh(const MeshKey& key);
 
-//! \brief With CAUTERY_FUZZ_PRELOAD=1, builds every mesh of `keys` now (from
-//! LLVMFuzzerInitialize), so that start-up cost is paid up front and not mid-campaign.
-void preload_if_asked(const std::vector<MeshKey>& keys);
-
 //! \brief Remembers the fuzzer's argv[0] so that files next to the binary are found
 //! (<dir>/cautery_meshes/, the layout of the ClusterFuzzLite build).
 void set_program_path(const char* argv0);
+
+//! \brief What a mesh target's LLVMFuzzerInitialize does: set_program_path(argv[0]), then the
+//! meshes of `keys` built now when `always` or CAUTERY_FUZZ_PRELOAD=1 (start-up cost paid up
+//! front, not mid-campaign).
+void init_mesh_table(const int* argc, char*** argv, const std::vector<MeshKey>& keys,
+                     bool always = false);
 
 }  // namespace cautery::fuzz

@@ -1,16 +1,15 @@
 // The removal engine of the fuzz targets. Everything it judges with is independent of the
-// fast path: the alive record is its own, the region handed to the validator is cut from the
-// raw arrays with its own incidence, and the verdict is core/manifold_validator.h's.
+// fast path: the record of which tets are alive is its own (raw arrays, updated tet by tet), and
+// the verdict is core/manifold_validator.h's check_manifold_after on that record.
 #include "fuzz/removal_harness.h"
 
 #include <algorithm>
-#include <cstdio>
+#include <cmath>
 #include <cstdlib>
 #include <utility>
 
 #include "core/classification.h"
 #include "core/invariants.h"
-#include "core/manifold_validator.h"
 #include "core/removability.h"
 #include "fuzz/failure.h"
 
@@ -31,6 +30,26 @@ std::string tet_list(std::span<const TetId> tets) {
     return s + "}";
 }
 
+const char* kind_name(OpKind k) {
+    switch (k) {
+        case OpKind::remove_kth: return "remove";
+        case OpKind::cautery: return "cautery";
+        case OpKind::batch: return "batch";
+        case OpKind::single: return "single";
+        case OpKind::undo: return "undo";
+    }
+    return "?";
+}
+
+//! The centre and radius a cautery operation's bytes mean on a mesh's bounding box.
+std::pair<Point3, double> cautery_sphere(const FuzzMesh& base, const RemovalOp& op) {
+    const double fx = op.xyzr[0] / 255.0, fy = op.xyzr[1] / 255.0, fz = op.xyzr[2] / 255.0;
+    const double fr = (1 + op.xyzr[3]) / 256.0;
+    const Point3 d = base.hi - base.lo;
+    const Point3 c{base.lo.x + fx * d.x, base.lo.y + fy * d.y, base.lo.z + fz * d.z};
+    return {c, fr * 0.25 * std::sqrt(dot(d, d))};
+}
+
 }  // namespace
 
 FullCheck full_check_from_env(FullCheck fallback) {
@@ -39,10 +58,11 @@ FullCheck full_check_from_env(FullCheck fallback) {
     const std::string v(env);
     if (v == "whole") return FullCheck::whole;
     if (v == "region") return FullCheck::region;
+    if (v == "local") return FullCheck::local;
     return fallback;
 }
 
-SolverOptions solver_options_from_byte(std::uint8_t b) {
+SolverOptions solver_options_from_byte(std::uint8_t b, bool exact) {
     static constexpr int kDepths[4] = {10, 1, 3, 30};
     // Exact fallback off by default: it dominates the cost of an unresolvable tet, and
     // differential_solver is where the exact search is exercised.
@@ -53,7 +73,7 @@ SolverOptions solver_options_from_byte(std::uint8_t b) {
     o.extended_paths = (b & 4) == 0;
     o.restrict_to_target_vertices = (b & 8) == 0;
     o.max_path_depth = kDepths[(b >> 4) & 3];
-    o.exact_bound = kBounds[(b >> 6) & 3];
+    o.exact_bound = exact ? kBounds[(b >> 6) & 3] : 0;
     o.exact_node_limit = 300;  // enough for small sets; an unresolvable tet stays cheap
     return o;
 }
@@ -70,93 +90,132 @@ std::string describe(const SolverOptions& o) {
            " exact_nodes=" + std::to_string(o.exact_node_limit);
 }
 
-RemovalHarness::RemovalHarness(const FuzzMesh& base, FullCheck full_check)
-    : base_(base), full_check_(full_check), mesh_(base.mesh) {
-    alive_.assign(base_.data.tets.size(), 1);
-    alive_count_ = base_.data.tets.size();
-    scratch_.points = base_.data.points;
-    tet_mark_.assign(base_.data.tets.size(), 0);
-    vertex_mark_.assign(base_.data.points.size(), 0);
+void RemovalHarness::reset(const FuzzMesh& base, FullCheck full_check) {
+    base_ = &base;
+    full_check_ = full_check;
+    limits_ = {};
+    mesh_ = base.mesh;  // copy-assignment: the vectors keep their storage
+    record_.points = base.data.points;
+    record_.tets = base.data.tets;
+    record_.removed_at.assign(base.data.tets.size(), -1);
+    alive_count_ = base.data.tets.size();
+    applied_tets_.clear();
+    applied_ends_.clear();
+    touched_.clear();
+    deferred_.clear();
+    deferring_ = false;
+    step_ = 0;
+    op_index_ = 0;
+    unresolved_ = 0;
     const char* sabotage = std::getenv("CAUTERY_FUZZ_SABOTAGE");
     sabotage_ = sabotage != nullptr && std::string(sabotage) == "raw-remove";
 }
 
-void RemovalHarness::begin_op(std::string description) {
+void RemovalHarness::begin_op(const char* label, const RemovalOp& op, std::span<const TetId> tets) {
+    LoggedOp& entry = log_[op_index_ % kLogCapacity];
     ++op_index_;
-    op_ = std::move(description);
+    entry.label = label;
+    entry.op = op;
+    entry.num_tets = static_cast<std::uint8_t>(std::min(tets.size(), kMaxBatch));
+    std::copy_n(tets.begin(), entry.num_tets, entry.tets.begin());
+}
+
+SolverOptions RemovalHarness::options_of(const RemovalOp& op) const {
+    return solver_options_from_byte(op.options, limits_.exact);
+}
+
+std::string RemovalHarness::describe_op(const LoggedOp& e) const {
+    const RemovalOp& op = e.op;
+    std::string s = e.label;
+    const auto tets = [&] {
+        std::string t;
+        for (std::size_t i = 0; i < e.num_tets; ++i) {
+            if (i > 0) t += ',';
+            t += std::to_string(e.tets[i].value());
+        }
+        return t;
+    };
+    if (std::string(e.label) == "final full check" || std::string(e.label) == "undo") return s;
+    switch (op.kind) {
+        case OpKind::remove_kth:
+            s += " alive tet #" + std::to_string(op.k[0]) + " (tet " + tets() + ") with " +
+                 describe(options_of(op));
+            break;
+        case OpKind::cautery: {
+            const auto [c, r] = cautery_sphere(*base_, op);
+            s += " at (" + std::to_string(c.x) + "," + std::to_string(c.y) + "," +
+                 std::to_string(c.z) + ") radius " + std::to_string(r) + " with " +
+                 describe(options_of(op));
+            break;
+        }
+        case OpKind::batch:
+            s += " of alive tets #";
+            for (std::size_t i = 0; i < op.count; ++i) {
+                if (i > 0) s += ',';
+                s += std::to_string(op.k[i]);
+            }
+            s += " (tets " + tets() + ")";
+            break;
+        case OpKind::single:
+            s += " alive tet #" + std::to_string(op.k[0]) + " (tet " + tets() + ")";
+            break;
+        case OpKind::undo: break;
+    }
+    return s;
 }
 
 void RemovalHarness::fail(const std::string& invariant, const std::string& detail) const {
-    report_and_abort("invariant broken: " + invariant + "\nmesh: " + base_.name + " (" +
-                     std::to_string(base_.data.tets.size()) + " tets, " +
+    std::string ops;
+    const std::size_t first = op_index_ > kLogCapacity ? op_index_ - kLogCapacity : 0;
+    if (first > 0) ops += "  (" + std::to_string(first) + " earlier operations not kept)\n";
+    for (std::size_t i = first; i + 1 < op_index_; ++i)
+        ops += "  #" + std::to_string(i + 1) + " " + describe_op(log_[i % kLogCapacity]) + "\n";
+    const std::string current = op_index_ == 0
+                                    ? std::string("(none)")
+                                    : "#" + std::to_string(op_index_) + ": " +
+                                          describe_op(log_[(op_index_ - 1) % kLogCapacity]);
+    report_and_abort("invariant broken: " + invariant + "\nmesh: " + base_->name + " (" +
+                     std::to_string(base_->data.tets.size()) + " tets, " +
                      std::to_string(alive_count_) + " alive; TetGen families from " +
-                     mesh_source() + ")\noperation #" + std::to_string(op_index_) + ": " + op_ +
+                     mesh_source() + ")\noperations before it:\n" + ops + "operation " + current +
                      "\n" + detail);
 }
 
 std::string RemovalHarness::summary() const {
-    return base_.name + ": " + std::to_string(op_index_) + " operations, " +
-           std::to_string(base_.data.tets.size() - alive_count_) + " of " +
-           std::to_string(base_.data.tets.size()) + " tets removed, " +
-           std::to_string(unresolved_) + " unresolved solves, " + std::to_string(applied_.size()) +
-           " removals in effect";
+    return base_->name + ": " + std::to_string(op_index_) + " operations, " +
+           std::to_string(base_->data.tets.size() - alive_count_) + " of " +
+           std::to_string(base_->data.tets.size()) + " tets removed, " +
+           std::to_string(unresolved_) + " unresolved solves, " +
+           std::to_string(applied_ends_.size()) + " removals in effect";
 }
 
 TetId RemovalHarness::kth_alive(std::size_t k) const {
     if (alive_count_ == 0) return kNoTet;
     k %= alive_count_;
-    for (std::size_t t = 0; t < alive_.size(); ++t)
-        if (alive_[t] && k-- == 0) return TetId(static_cast<std::uint32_t>(t));
+    const auto& removed = record_.removed_at;
+    for (std::size_t t = 0; t < removed.size(); ++t)
+        if (removed[t] < 0 && k-- == 0) return TetId(static_cast<std::uint32_t>(t));
     return kNoTet;
 }
 
 void RemovalHarness::set_alive(TetId t, bool alive) {
-    char& a = alive_[t.value()];
-    if (static_cast<bool>(a) == alive)
+    std::int32_t& r = record_.removed_at[t.value()];
+    if ((r < 0) == alive)
         fail("harness record",
              "tet " + std::to_string(t.value()) + " is already " + (alive ? "alive" : "dead"));
-    a = alive ? 1 : 0;
+    r = alive ? -1 : step_;
     alive_count_ = alive ? alive_count_ + 1 : alive_count_ - 1;
 }
 
-void RemovalHarness::next_epoch() {
-    if (++epoch_ == 0) {  // wrapped: clear the stamps
-        std::fill(tet_mark_.begin(), tet_mark_.end(), 0);
-        std::fill(vertex_mark_.begin(), vertex_mark_.end(), 0);
-        epoch_ = 1;
-    }
+ManifoldReport RemovalHarness::validate(std::span<const TetId> tets) {
+    changed_.clear();
+    for (TetId t : tets) changed_.push_back(t.value());
+    return check_manifold_after(record_, changed_);
 }
 
-std::string RemovalHarness::region_problems(std::span<const TetId> tets) {
-    next_epoch();
-    std::vector<std::uint32_t> vertices;
+void RemovalHarness::check_local(std::span<const TetId> tets, const char* what) {
     for (TetId t : tets)
-        for (std::uint32_t v : base_.data.tets[t.value()])
-            if (vertex_mark_[v] != epoch_) {
-                vertex_mark_[v] = epoch_;
-                vertices.push_back(v);
-            }
-    return region_problems_at(vertices);
-}
-
-std::string RemovalHarness::region_problems_at(const std::vector<std::uint32_t>& vertices) {
-    next_epoch();
-    // Every alive tet around those vertices: all a vertex's link and its edges' fans depend on.
-    scratch_.tets.clear();
-    for (std::uint32_t v : vertices)
-        for (std::uint32_t t : base_.tets_of_vertex[v])
-            if (alive_[t] && tet_mark_[t] != epoch_) {
-                tet_mark_[t] = epoch_;
-                scratch_.tets.push_back(base_.data.tets[t]);
-            }
-    const ManifoldReport report = check_manifold_around(scratch_, vertices);
-    return report.ok() ? std::string() : report.summary();
-}
-
-void RemovalHarness::check_after_change(std::span<const TetId> tets, const char* what,
-                                        bool region_checked) {
-    for (TetId t : tets)
-        if (mesh_.alive(t) != static_cast<bool>(alive_[t.value()]))
+        if (mesh_.alive(t) != alive_in_record(t))
             fail("alive flags",
                  std::string(what) + ": TetMesh says tet " + std::to_string(t.value()) + " is " +
                      (mesh_.alive(t) ? "alive" : "dead") + ", the harness says otherwise");
@@ -167,14 +226,20 @@ void RemovalHarness::check_after_change(std::span<const TetId> tets, const char*
     if (auto e = check_local_invariants(mesh_, tets); !e.empty())
         fail("local invariants (core/invariants.h)",
              std::string(what) + " " + tet_list(tets) + ": " + e);
-    if (!region_checked && deferred_region_ != nullptr)
-        deferred_region_->insert(deferred_region_->end(), tets.begin(), tets.end());
-    else if (!region_checked)
-        if (auto r = region_problems(tets); !r.empty())
+}
+
+void RemovalHarness::check_after_change(std::span<const TetId> tets, const char* what,
+                                        bool judged) {
+    check_local(tets, what);
+    if (!judged && deferring_) {
+        deferred_.insert(deferred_.end(), tets.begin(), tets.end());
+    } else if (!judged) {
+        if (const ManifoldReport r = validate(tets); !r.ok())
             fail("manifold (independent validator, touched region)",
-                 std::string(what) + " " + tet_list(tets) + " left:\n" + r);
-    for (TetId t : tets)
-        for (std::uint32_t v : base_.data.tets[t.value()]) touched_since_full_.push_back(v);
+                 std::string(what) + " " + tet_list(tets) + " left:\n" + r.summary());
+    }
+    if (full_check_ != FullCheck::local)
+        for (TetId t : tets) touched_.push_back(t.value());
 }
 
 void RemovalHarness::remove_raw(std::span<const TetId> tets) {
@@ -192,98 +257,109 @@ void RemovalHarness::restore_raw(std::span<const TetId> tets) {
     }
 }
 
+void RemovalHarness::push_applied(std::span<const TetId> tets) {
+    applied_tets_.insert(applied_tets_.end(), tets.begin(), tets.end());
+    applied_ends_.push_back(applied_tets_.size());
+}
+
 void RemovalHarness::check_plan(const Plan& plan, TetId target, const SolverOptions& options) {
-    const std::string where = "solve(" + std::to_string(target.value()) + ", " + describe(options) +
-                              ") -> " + to_string(plan.strategy) + " " + tet_list(plan.tets);
-    if (plan.target != target) fail("plan target", where);
+    // Put into words only when a check fails.
+    const auto where = [&] {
+        return "solve(" + std::to_string(target.value()) + ", " + describe(options) + ") -> " +
+               to_string(plan.strategy) + " " + tet_list(plan.tets);
+    };
+    if (plan.target != target) fail("plan target", where());
     const bool single_ok = is_removable(mesh_, target);
     if ((plan.classification.kind == SingularityKind::none) != single_ok)
         fail("classification agrees with 3.3.1",
-             where + ": classified " + to_string(plan.classification.kind) + ", is_removable " +
+             where() + ": classified " + to_string(plan.classification.kind) + ", is_removable " +
                  (single_ok ? "yes" : "no"));
     if (!plan.resolved()) {
-        if (!plan.tets.empty()) fail("unresolved plan is empty", where);
-        if (single_ok) fail("a removable tet is resolved", where);
+        if (!plan.tets.empty()) fail("unresolved plan is empty", where());
+        if (single_ok) fail("a removable tet is resolved", where());
         return;
     }
-    if (plan.tets.empty()) fail("resolved plan is not empty", where);
+    if (plan.tets.empty()) fail("resolved plan is not empty", where());
     if (!std::is_sorted(plan.tets.begin(), plan.tets.end()) ||
         std::adjacent_find(plan.tets.begin(), plan.tets.end()) != plan.tets.end())
-        fail("plan tets sorted and distinct", where);
+        fail("plan tets sorted and distinct", where());
     if (!std::binary_search(plan.tets.begin(), plan.tets.end(), target))
-        fail("plan contains its target", where);
+        fail("plan contains its target", where());
     for (TetId t : plan.tets)
-        if (t.value() >= alive_.size() || !alive_[t.value()])
-            fail("plan tets are alive", where + ": tet " + std::to_string(t.value()));
+        if (t.value() >= record_.tets.size() || !alive_in_record(t))
+            fail("plan tets are alive", where() + ": tet " + std::to_string(t.value()));
     if (options.restrict_to_target_vertices) {
-        const auto& tv = base_.data.tets[target.value()];
+        const auto& tv = record_.tets[target.value()];
         for (TetId t : plan.tets) {
-            const auto& tt = base_.data.tets[t.value()];
+            const auto& tt = record_.tets[t.value()];
             const bool near = std::any_of(tt.begin(), tt.end(), [&](std::uint32_t v) {
                 return std::find(tv.begin(), tv.end(), v) != tv.end();
             });
             if (!near)
                 fail("plan restricted to the target's vertices (3.4)",
-                     where + ": tet " + std::to_string(t.value()) +
+                     where() + ": tet " + std::to_string(t.value()) +
                          " shares no vertex with the target");
         }
     }
     if (options.mode == SolverMode::paper && plan.strategy == Strategy::exact)
-        fail("paper mode never uses the exact solver", where);
+        fail("paper mode never uses the exact solver", where());
+    if (options.exact_bound == 0 && plan.strategy == Strategy::exact)
+        fail("no exact plan without an exact bound", where());
     if (plan.strategy == Strategy::single && (plan.tets.size() != 1 || !single_ok))
-        fail("a 'single' plan is the removable target alone", where);
-    if (!is_removable_set(mesh_, plan.tets)) fail("plan passes the 3.3.2 set test", where);
+        fail("a 'single' plan is the removable target alone", where());
+    if (!is_removable_set(mesh_, plan.tets)) fail("plan passes the 3.3.2 set test", where());
 }
 
-Plan RemovalHarness::remove_with_solver(TetId target, const SolverOptions& options) {
+bool RemovalHarness::remove_with_solver(TetId target, const SolverOptions& options) {
     if (sabotage_) {  // self-test: remove the target alone, whatever it breaks
         const TetId one[1] = {target};
         remove_raw(one);
         check_after_change(one, "sabotaged removal");
-        applied_.push_back({target});
-        return {};
+        push_applied(one);
+        return true;
     }
-    Plan plan = solve(mesh_, target, options);
+    const Plan plan = solve(mesh_, target, options);
     check_plan(plan, target, options);
     if (!plan.resolved()) {
         ++unresolved_;
-        return plan;
+        return false;
     }
     if (!apply_plan(mesh_, plan, step_))
         fail("apply_plan applies a fresh resolved plan", tet_list(plan.tets));
     for (TetId t : plan.tets) set_alive(t, false);
     ++step_;
-    check_after_change(plan.tets, (std::string("plan (") + to_string(plan.strategy) + ")").c_str());
-    applied_.push_back(plan.tets);
-    return plan;
+    check_after_change(plan.tets, "plan");
+    push_applied(plan.tets);
+    return true;
 }
 
 void RemovalHarness::cautery(const Point3& centre, double radius, const SolverOptions& options,
                              std::size_t max_tets) {
-    // Brute force over every alive tet: the centroid within the radius.
-    std::vector<std::pair<double, std::uint32_t>> hit;
+    // Brute force over every alive tet: the centroid within the radius, nearest first, ties by
+    // lower id.
+    hits_.clear();
     const double r2 = radius * radius;
-    const auto& pts = base_.data.points;
-    for (std::size_t t = 0; t < alive_.size(); ++t) {
-        if (!alive_[t]) continue;
-        const auto& v = base_.data.tets[t];
+    const auto& pts = record_.points;
+    for (std::size_t t = 0; t < record_.tets.size(); ++t) {
+        if (record_.removed_at[t] >= 0) continue;
+        const auto& v = record_.tets[t];
         const Point3 c = 0.25 * (pts[v[0]] + pts[v[1]] + pts[v[2]] + pts[v[3]]);
         const double d2 = squared_distance(c, centre);
-        if (d2 <= r2) hit.emplace_back(d2, static_cast<std::uint32_t>(t));
+        if (d2 <= r2) hits_.emplace_back(d2, static_cast<std::uint32_t>(t));
     }
-    std::sort(hit.begin(), hit.end());
-    if (hit.size() > max_tets) hit.resize(max_tets);
+    std::sort(hits_.begin(), hits_.end());
+    if (hits_.size() > max_tets) hits_.resize(max_tets);
     // One operation: the plans are checked one by one (plan, local invariants, alive record),
     // the independent validator runs once over everything the step removed.
-    std::vector<TetId> removed;
-    deferred_region_ = &removed;
-    for (const auto& [d2, t] : hit)
-        if (alive_[t]) remove_with_solver(TetId(t), options);
-    deferred_region_ = nullptr;
-    if (!removed.empty())
-        if (auto r = region_problems(removed); !r.empty())
+    deferred_.clear();
+    deferring_ = true;
+    for (const auto& [d2, t] : hits_)
+        if (record_.removed_at[t] < 0) remove_with_solver(TetId(t), options);
+    deferring_ = false;
+    if (!deferred_.empty())
+        if (const ManifoldReport r = validate(deferred_); !r.ok())
             fail("manifold (independent validator, touched region)",
-                 "the cautery step's plans " + tet_list(removed) + " left:\n" + r);
+                 "the cautery step's plans " + tet_list(deferred_) + " left:\n" + r.summary());
 }
 
 void RemovalHarness::remove_single(TetId t) {
@@ -293,67 +369,72 @@ void RemovalHarness::remove_single(TetId t) {
     if (auto e = check_local_invariants(mesh_, one); !e.empty())
         fail("local invariants (core/invariants.h)",
              "single removal of " + std::to_string(t.value()) + ": " + e);
-    const std::string verdict = region_problems(one);
-    if (removable && !verdict.empty())
+    const ManifoldReport verdict = validate(one);
+    if (removable && !verdict.ok())
         fail("3.3.1 is_removable agrees with the validator",
              "is_removable(" + std::to_string(t.value()) + ") = yes, but the removal leaves:\n" +
-                 verdict);
-    if (!removable && verdict.empty())
+                 verdict.summary());
+    if (!removable && verdict.ok())
         fail("3.3.1 is_removable agrees with the validator",
              "is_removable(" + std::to_string(t.value()) +
                  ") = no, but the validator accepts the removal");
     if (removable) {
         check_after_change(one, "single removal", true);
-        applied_.push_back({t});
+        push_applied(one);
     } else {
-        restore_raw(one);
-        check_after_change(one, "single removal undone");
+        restore_raw(one);  // the record is as it was before this operation: judged already
+        check_after_change(one, "single removal undone", true);
     }
 }
 
-void RemovalHarness::remove_batch(std::vector<TetId> tets) {
-    std::sort(tets.begin(), tets.end());
-    tets.erase(std::unique(tets.begin(), tets.end()), tets.end());
-    if (tets.empty()) return;
-    const bool removable = is_removable_set(mesh_, tets);
-    const SetTestResult detail = test_removable_set(mesh_, tets);
-    const std::string what = "set " + tet_list(tets);
+void RemovalHarness::remove_batch(std::span<const TetId> tets) {
+    set_.assign(tets.begin(), tets.end());
+    std::sort(set_.begin(), set_.end());
+    set_.erase(std::unique(set_.begin(), set_.end()), set_.end());
+    if (set_.empty()) return;
+    const bool removable = is_removable_set(mesh_, set_);
+    const SetTestResult detail = test_removable_set(mesh_, set_);
+    const auto what = [&] { return "set " + tet_list(set_); };
     if (detail.removable != removable)
-        fail("is_removable_set agrees with test_removable_set", what);
+        fail("is_removable_set agrees with test_removable_set", what());
     if (!removable && detail.bad_vertices.empty() && detail.bad_edges.empty())
-        fail("a rejected set names what fails", what);
-    remove_raw(tets);
-    if (auto e = check_local_invariants(mesh_, tets); !e.empty())
-        fail("local invariants (core/invariants.h)", "batch removal of " + what + ": " + e);
-    const std::string verdict = region_problems(tets);
-    if (removable && !verdict.empty())
+        fail("a rejected set names what fails", what());
+    remove_raw(set_);
+    if (auto e = check_local_invariants(mesh_, set_); !e.empty())
+        fail("local invariants (core/invariants.h)", "batch removal of " + what() + ": " + e);
+    const ManifoldReport verdict = validate(set_);
+    if (removable && !verdict.ok())
         fail("3.3.2 is_removable_set agrees with the validator",
-             what + ": the set test says removable, but the removal leaves:\n" + verdict);
-    if (!removable && verdict.empty())
+             what() + ": the set test says removable, but the removal leaves:\n" +
+                 verdict.summary());
+    if (!removable && verdict.ok())
         fail("3.3.2 is_removable_set agrees with the validator",
-             what + ": the set test says not removable, but the validator accepts the removal");
+             what() + ": the set test says not removable, but the validator accepts the removal");
     if (removable) {
-        check_after_change(tets, "batch removal", true);
-        applied_.push_back(std::move(tets));
+        check_after_change(set_, "batch removal", true);
+        push_applied(set_);
     } else {
-        restore_raw(tets);
-        check_after_change(tets, "batch removal undone");
+        restore_raw(set_);  // the record is as it was before this operation: judged already
+        check_after_change(set_, "batch removal undone", true);
     }
 }
 
 void RemovalHarness::undo() {
-    if (applied_.empty()) return;
-    Plan plan;
-    plan.tets = std::move(applied_.back());
-    applied_.pop_back();
-    undo_plan(mesh_, plan);
-    for (TetId t : plan.tets) set_alive(t, true);
-    check_after_change(plan.tets, "undo");
+    if (applied_ends_.empty()) return;
+    const std::size_t end = applied_ends_.back();
+    applied_ends_.pop_back();
+    const std::size_t begin = applied_ends_.empty() ? 0 : applied_ends_.back();
+    undo_plan_.tets.assign(applied_tets_.begin() + static_cast<std::ptrdiff_t>(begin),
+                           applied_tets_.begin() + static_cast<std::ptrdiff_t>(end));
+    applied_tets_.resize(begin);
+    undo_plan(mesh_, undo_plan_);
+    for (TetId t : undo_plan_.tets) set_alive(t, true);
+    check_after_change(undo_plan_.tets, "undo");
 }
 
 bool RemovalHarness::validator_accepts_removal(std::span<const TetId> tets) {
     remove_raw(tets);
-    const bool ok = region_problems(tets).empty();
+    const bool ok = validate(tets).ok();
     restore_raw(tets);
     if (auto e = check_local_invariants(mesh_, tets); !e.empty())
         fail("local invariants (core/invariants.h)",
@@ -361,12 +442,56 @@ bool RemovalHarness::validator_accepts_removal(std::span<const TetId> tets) {
     return ok;
 }
 
+void RemovalHarness::run(const RemovalOp& op, const RemovalLimits& limits) {
+    limits_ = limits;
+    switch (op.kind) {
+        case OpKind::remove_kth: {
+            const TetId t = kth_alive(op.k[0]);
+            begin_op(kind_name(op.kind), op, {&t, 1});
+            if (t.valid()) (void)remove_with_solver(t, options_of(op));
+            break;
+        }
+        case OpKind::cautery: {
+            begin_op(kind_name(op.kind), op);
+            const auto [c, r] = cautery_sphere(*base_, op);
+            cautery(c, r, options_of(op), limits.max_cautery_tets);
+            break;
+        }
+        case OpKind::batch: {
+            std::array<TetId, kMaxBatch> tets{};
+            std::size_t n = 0;
+            for (std::size_t i = 0; i < op.count && i < kMaxBatch; ++i)
+                if (const TetId t = kth_alive(op.k[i]); t.valid()) tets[n++] = t;
+            begin_op(kind_name(op.kind), op, {tets.data(), n});
+            remove_batch({tets.data(), n});
+            break;
+        }
+        case OpKind::single: {
+            const TetId t = kth_alive(op.k[0]);
+            begin_op(kind_name(op.kind), op, {&t, 1});
+            if (t.valid()) remove_single(t);
+            break;
+        }
+        case OpKind::undo:
+            begin_op(kind_name(op.kind), op);
+            undo();
+            break;
+    }
+}
+
+void RemovalHarness::finish() {
+    begin_op("final full check");
+    full_check(true);
+}
+
 void RemovalHarness::full_check(bool final_check) {
-    for (std::size_t t = 0; t < alive_.size(); ++t)
-        if (mesh_.alive(TetId(static_cast<std::uint32_t>(t))) != static_cast<bool>(alive_[t]))
+    const std::size_t n = record_.tets.size();
+    for (std::size_t t = 0; t < n; ++t)
+        if (mesh_.alive(TetId(static_cast<std::uint32_t>(t))) != (record_.removed_at[t] < 0))
             fail("alive flags",
                  "full check: tet " + std::to_string(t) + " differs from the harness's record");
     if (mesh_.num_alive_tets() != alive_count_) fail("alive count", "full check");
+    if (full_check_ == FullCheck::local) return;
     // O(n); in region mode the local checks after each operation already covered every
     // touched tet, so the whole-mesh pass runs once, at the end.
     if (final_check || full_check_ == FullCheck::whole)
@@ -374,25 +499,21 @@ void RemovalHarness::full_check(bool final_check) {
             fail("all invariants (core/invariants.h check_all_invariants)", e);
     if (full_check_ == FullCheck::whole) {
         const MeshData data = mesh_.to_data();
-        if (data.tets != base_.data.tets || data.removed_at.size() != alive_.size())
+        if (data.tets != record_.tets || data.removed_at.size() != n)
             fail("to_data keeps every tet", "full check");
-        for (std::size_t t = 0; t < alive_.size(); ++t)
-            if ((data.removed_at[t] < 0) != static_cast<bool>(alive_[t]))
+        for (std::size_t t = 0; t < n; ++t)
+            if ((data.removed_at[t] < 0) != (record_.removed_at[t] < 0))
                 fail("to_data removed_at",
                      "tet " + std::to_string(t) + " differs from the harness's record");
         const ManifoldReport report = check_manifold(data);
         if (!report.ok()) fail("manifold (independent validator, whole mesh)", report.summary());
-    } else if (final_check && !touched_since_full_.empty()) {
-        // Every vertex touched during the input, as one region. (In between, the checks after
+    } else if (final_check && !touched_.empty()) {
+        // Every tet changed during the input, as one region. (In between, the checks after
         // each operation have validated every vertex after its last change already.)
-        std::sort(touched_since_full_.begin(), touched_since_full_.end());
-        touched_since_full_.erase(
-            std::unique(touched_since_full_.begin(), touched_since_full_.end()),
-            touched_since_full_.end());
-        if (auto r = region_problems_at(touched_since_full_); !r.empty())
-            fail("manifold (independent validator, all touched regions)", r);
+        if (const ManifoldReport r = check_manifold_after(record_, touched_); !r.ok())
+            fail("manifold (independent validator, all touched regions)", r.summary());
     }
-    if (final_check || full_check_ == FullCheck::whole) touched_since_full_.clear();
+    if (final_check || full_check_ == FullCheck::whole) touched_.clear();
 }
 
 }  // namespace cautery::fuzz

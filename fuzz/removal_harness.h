@@ -1,19 +1,27 @@
 // The removal engine shared by the fuzz targets: carries out operations on a copy of a cached
 // mesh (solver plans, cautery steps, batches, single removals, undo) and after each one checks
 // the cheap local invariants and the independent validator on the touched region; any
-// violation aborts with a message naming the broken invariant, the mesh and the operation.
+// violation aborts with a message naming the broken invariant, the mesh and the operations.
+// Built for speed: one harness serves every input (its buffers are reused, so a steady run
+// allocates nothing of its own), operations are recorded as they come and put into words only
+// when a check fails.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "core/manifold_validator.h"
+#include "core/mesh_data.h"
 #include "core/plan.h"
 #include "core/solver.h"
 #include "core/tet_mesh.h"
 #include "fuzz/fuzz_meshes.h"
+#include "fuzz/removal_input.h"
 
 namespace cautery::fuzz {
 
@@ -25,6 +33,10 @@ enum class FullCheck {
     //! because the cached mesh passed check_manifold and a vertex's verdict depends only on its
     //! star; plus check_all_invariants and the alive flags against the harness's own record.
     region,
+    //! Nothing beyond the checks after each operation, and at the end the alive flags against
+    //! the record (O(n), no validator): every touched vertex was validated after its last change
+    //! already. The fast target's mode.
+    local,
 };
 
 //! The replay build (CAUTERY_FUZZ_REPLAY, run by ctest) checks the whole mesh literally; the
@@ -35,7 +47,7 @@ inline constexpr FullCheck kDefaultFullCheck = FullCheck::whole;
 inline constexpr FullCheck kDefaultFullCheck = FullCheck::region;
 #endif
 
-//! \brief The full check mode from CAUTERY_FUZZ_FULL_CHECK=whole|region, else `fallback`.
+//! \brief The full check mode from CAUTERY_FUZZ_FULL_CHECK=whole|region|local, else `fallback`.
 [[nodiscard]] FullCheck full_check_from_env(FullCheck fallback = kDefaultFullCheck);
 
 //! \brief The options the targets use where the input does not choose: the defaults, with
@@ -43,27 +55,44 @@ inline constexpr FullCheck kDefaultFullCheck = FullCheck::region;
 [[nodiscard]] SolverOptions default_fuzz_options();
 
 //! \brief Solver options from one input byte (mode, criterion, extended paths, restriction,
-//! path depth, exact bound); the exact node limit is kept small so inputs stay fast.
-[[nodiscard]] SolverOptions solver_options_from_byte(std::uint8_t b);
+//! path depth, exact bound); the exact node limit is kept small so inputs stay fast. With
+//! `exact` false the exact fallback stays off whatever bits 6-7 say (the fast target).
+[[nodiscard]] SolverOptions solver_options_from_byte(std::uint8_t b, bool exact = true);
 [[nodiscard]] std::string describe(const SolverOptions& o);
+
+//! \brief How a target runs decoded operations.
+struct RemovalLimits {
+    std::size_t max_cautery_tets = 24;  //!< tets one cautery step may target
+    bool exact = true;                  //!< whether the options byte may enable the exact search
+};
 
 class RemovalHarness {
    public:
-    RemovalHarness(const FuzzMesh& base, FullCheck full_check);
+    //! \brief Starts an input on `base`: every tet alive, nothing recorded. The buffers of the
+    //! previous input are reused. `base` must outlive the input.
+    void reset(const FuzzMesh& base, FullCheck full_check);
 
-    //! \brief Names the operation that follows (for failure messages).
-    void begin_op(std::string description);
+    //! \brief Records the operation that follows (for failure messages; no formatting here):
+    //! a label ("remove", "carve", "query", ...), the decoded operation, the tets it resolved to.
+    void begin_op(const char* label, const RemovalOp& op = {}, std::span<const TetId> tets = {});
+
+    //! \brief Carries out one decoded operation: resolves its k-th alive tets, records it, then
+    //! removes through the solver, runs a cautery step, a batch, a single removal or an undo.
+    void run(const RemovalOp& op, const RemovalLimits& limits);
+
+    //! \brief The end of an input: the final full check (see FullCheck).
+    void finish();
 
     //! \brief The k-th alive tet (k modulo the alive count, in id order), or kNoTet.
     [[nodiscard]] TetId kth_alive(std::size_t k) const;
     [[nodiscard]] std::size_t alive_count() const { return alive_count_; }
     [[nodiscard]] const TetMesh& mesh() const { return mesh_; }
-    [[nodiscard]] const FuzzMesh& base() const { return base_; }
+    [[nodiscard]] const FuzzMesh& base() const { return *base_; }
 
-    //! \brief solve() for `target`, checks the plan, applies it, validates. Returns the plan.
-    //! With CAUTERY_FUZZ_SABOTAGE=raw-remove (a self-test) the target is removed alone instead,
-    //! which the checks must catch as soon as that breaks the manifold.
-    Plan remove_with_solver(TetId target, const SolverOptions& options);
+    //! \brief solve() for `target`, checks the plan, applies it, validates. Returns whether the
+    //! plan was resolved. With CAUTERY_FUZZ_SABOTAGE=raw-remove (a self-test) the target is
+    //! removed alone instead, which the checks must catch as soon as that breaks the manifold.
+    bool remove_with_solver(TetId target, const SolverOptions& options);
     //! \brief A cautery step: every alive tet whose centroid is within `radius` of `centre`,
     //! nearest first (at most `max_tets`), removed through the solver.
     void cautery(const Point3& centre, double radius, const SolverOptions& options,
@@ -71,9 +100,9 @@ class RemovalHarness {
     //! \brief 3.3.1 on one tet: removed when is_removable says so (the validator must agree);
     //! otherwise removed and restored, and the validator must reject it.
     void remove_single(TetId t);
-    //! \brief 3.3.2 on a set: kept removed when is_removable_set says so (the validator must
-    //! agree); otherwise removed and restored, and the validator must reject it.
-    void remove_batch(std::vector<TetId> tets);
+    //! \brief 3.3.2 on a set (repeats dropped): kept removed when is_removable_set says so (the
+    //! validator must agree); otherwise removed and restored, and the validator must reject it.
+    void remove_batch(std::span<const TetId> tets);
     //! \brief Restores the last removal still applied (LIFO), then validates.
     void undo();
     //! \brief The periodic check (see FullCheck). In region mode the periodic check compares
@@ -84,14 +113,12 @@ class RemovalHarness {
     //! \brief Whether the independent validator accepts the mesh with `tets` removed as well
     //! (they are removed, judged and restored; the mesh is left as it was).
     [[nodiscard]] bool validator_accepts_removal(std::span<const TetId> tets);
-    //! \brief The validator's verdict on the region around `tets` right now ("" when ok).
-    [[nodiscard]] std::string region_problems(std::span<const TetId> tets);
 
     //! \brief Checks a plan just returned by solve() for `target` (before it is applied):
     //! consistency with 3.3.1/3.3.2, the 3.4 restriction, sorted distinct alive tets.
     void check_plan(const Plan& plan, TetId target, const SolverOptions& options);
 
-    //! \brief Aborts: prints the invariant, mesh, operation and details.
+    //! \brief Aborts: prints the invariant, mesh, the operations so far and details.
     [[noreturn]] void fail(const std::string& invariant, const std::string& detail) const;
 
     //! \brief One line for replay logs: mesh, operations, tets removed, unresolved solves.
@@ -101,34 +128,64 @@ class RemovalHarness {
     [[nodiscard]] std::size_t unresolved() const { return unresolved_; }
 
    private:
+    //! An operation as recorded: enough to describe it when a check fails.
+    struct LoggedOp {
+        const char* label = "";
+        RemovalOp op;
+        std::array<TetId, kMaxBatch> tets{};
+        std::uint8_t num_tets = 0;
+    };
+    static constexpr std::size_t kLogCapacity = 80;
+
+    [[nodiscard]] bool alive_in_record(TetId t) const { return record_.removed_at[t.value()] < 0; }
+    [[nodiscard]] std::string describe_op(const LoggedOp& op) const;
+    [[nodiscard]] SolverOptions options_of(const RemovalOp& op) const;
     void set_alive(TetId t, bool alive);
-    //! `region_checked`: the caller already ran the validator on this region.
-    void check_after_change(std::span<const TetId> tets, const char* what,
-                            bool region_checked = false);
-    //! While a cautery step runs, the region check of each plan is deferred to the end of the
-    //! step (one validator run over the union of the touched stars): set, it collects the tets.
-    std::vector<TetId>* deferred_region_ = nullptr;
-    void next_epoch();
-    std::string region_problems_at(const std::vector<std::uint32_t>& vertices);
+    //! The validator's verdict after `tets` changed (removed or restored), on the record.
+    [[nodiscard]] ManifoldReport validate(std::span<const TetId> tets);
+    //! The checks after `tets` changed: the alive flags and local invariants of TetMesh, then
+    //! the validator on the record unless `judged`: the caller ran it already, or the record is
+    //! back in a state it had after an earlier operation (a rejected trial removal restored).
+    //! The validator reads only the record, so judging that state again could not find anything.
+    void check_after_change(std::span<const TetId> tets, const char* what, bool judged = false);
+    void check_local(std::span<const TetId> tets, const char* what);
     void remove_raw(std::span<const TetId> tets);
     void restore_raw(std::span<const TetId> tets);
+    void push_applied(std::span<const TetId> tets);
 
-    const FuzzMesh& base_;
-    FullCheck full_check_;
+    const FuzzMesh* base_ = nullptr;
+    FullCheck full_check_ = FullCheck::region;
+    RemovalLimits limits_;  // of the operation running (run()); defaults otherwise
     TetMesh mesh_;
-    std::vector<char> alive_;  // the harness's own record of which tets it removed
+    //! The harness's own record of the mesh: the base arrays, with removed_at < 0 for the tets
+    //! it believes alive, kept up to date tet by tet; the validator judges this, not TetMesh.
+    MeshData record_;
     std::size_t alive_count_ = 0;
-    std::vector<std::vector<TetId>> applied_;  // removals still in effect, for undo (LIFO)
-    std::vector<std::uint32_t> touched_since_full_;
-    MeshData scratch_;                     // the region handed to the validator
-    std::vector<std::uint32_t> tet_mark_;  // dedupe stamps for tets and vertices
-    std::vector<std::uint32_t> vertex_mark_;
-    std::uint32_t epoch_ = 0;
+    // Removals still in effect, for undo (LIFO): their tets, flat, and where each one ends.
+    std::vector<TetId> applied_tets_;
+    std::vector<std::size_t> applied_ends_;
+    std::vector<std::uint32_t> touched_;  // tets changed since the last full check
+    // Reused buffers.
+    std::vector<std::uint32_t> changed_;
+    std::vector<TetId> deferred_;  // a cautery step's removals, validated at its end
+    bool deferring_ = false;
+    std::vector<std::pair<double, std::uint32_t>> hits_;
+    std::vector<TetId> set_;
+    Plan undo_plan_;
     std::int32_t step_ = 0;
     std::size_t op_index_ = 0;
     std::size_t unresolved_ = 0;
-    std::string op_;
+    std::array<LoggedOp, kLogCapacity> log_;
     bool sabotage_ = false;  // CAUTERY_FUZZ_SABOTAGE=raw-remove: the self-test of the checks
 };
+
+//! \brief The end of a target's input: the final full check and, in the replay build, a line
+//! with the harness's summary.
+inline void finish_input(RemovalHarness& h) {
+    h.finish();
+#ifdef CAUTERY_FUZZ_REPLAY
+    std::fprintf(stderr, "  %s\n", h.summary().c_str());
+#endif
+}
 
 }  // namespace cautery::fuzz

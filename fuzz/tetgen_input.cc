@@ -18,6 +18,7 @@
 #include "fuzz/failure.h"
 #include "fuzz/fuzz_meshes.h"
 #include "fuzz/removal_harness.h"
+#include "fuzz/removal_input.h"
 #include "gen/tetgen_runner.h"
 #include "geom/conformal_geometry.h"
 
@@ -174,19 +175,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
     // Then carve it.
     const FuzzMesh fm = make_fuzz_mesh(std::move(mesh), "tetgen '" + switches + "'");
-    RemovalHarness h(fm, full_check_from_env());
+    static RemovalHarness h;
+    h.reset(fm, full_check_from_env());
     const std::size_t carve = in.u8() % (kMaxCarve + 1);
     for (std::size_t i = 0; i < carve; ++i) {
         const std::uint16_t k = in.u16();
-        const SolverOptions o = solver_options_from_byte(in.u8());
-        const TetId t = h.kth_alive(k);
-        h.begin_op("carve: remove alive tet #" + std::to_string(k) + " with " + describe(o));
-        if (t.valid()) (void)h.remove_with_solver(t, o);
+        RemovalOp op;
+        op.kind = OpKind::remove_kth;
+        op.k[0] = k;
+        op.options = in.u8();
+        h.run(op, RemovalLimits{});
     }
-    h.begin_op("final full check");
-    h.full_check(true);
-#ifdef CAUTERY_FUZZ_REPLAY
-    std::fprintf(stderr, "  %s\n", h.summary().c_str());
-#endif
+    finish_input(h);
     return 0;
 }

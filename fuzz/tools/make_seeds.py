@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the hand-made seed inputs of the binary fuzz targets (removal_sequence,
+"""Writes the hand-made seed inputs of the binary fuzz targets (removal_sequence, removal_fast,
 differential_solver, tetgen_input) into corpus/<target>/seed-*.bin. Deterministic: the random
 seeds come from random.Random(SEED), printed. Usage: fuzz/tools/make_seeds.py [--seed N]."""
 import argparse
@@ -70,6 +70,32 @@ def removal_seeds(rng):
         f = rng.randrange(7)
         body = random_program(rng, 24)
         seeds[f"seed-random-{i}.bin"] = header(f, 2, rng.randrange(2), rng.randrange(8)) + body
+    return seeds
+
+
+# removal_fast, version 1: the mesh's index in fuzz/removal_fast.cc's fast_meshes(), then at
+# most 8 operations of the removal_sequence encoding.
+FAST_MESHES = ["cube-0", "cube-1", "cylinder-0", "cylinder-1", "sheet-0", "sheet-1", "points-0",
+               "points-1", "grid-2x2x2-0", "grid-2x2x2-1", "grid-4x3x3-0", "grid-4x3x3-1",
+               "ref-cube_low_res", "ref-msh4_cube"]
+
+
+def fast_seeds(rng):
+    seeds = {}
+    for m, name in enumerate(FAST_MESHES):
+        # A cautery going down through the middle.
+        body = b"".join(cautery(128, 128, 255 - 60 * i, 40 + 16 * i, 0) for i in range(4))
+        seeds[f"seed-{name}-cautery.bin"] = bytes([1, m]) + body
+        # Every operation kind and the solver option bits that matter without the exact search.
+        body = b"".join(remove_kth(rng.randrange(65536), opt)
+                        for opt in (0x00, 0x01, 0x02, 0x04, 0x08, 0x10, 0x20, 0x30))
+        seeds[f"seed-{name}-options.bin"] = bytes([1, m]) + body
+        body = batch([rng.randrange(65536) for _ in range(3)]) + single(rng.randrange(65536))
+        body += remove_kth(rng.randrange(65536), 0x0C) + UNDO + UNDO
+        body += cautery(rng.randrange(256), rng.randrange(256), rng.randrange(256), 60, 0x05) + UNDO
+        body += remove_kth(rng.randrange(65536), 0)
+        seeds[f"seed-{name}-mixed.bin"] = bytes([1, m]) + body
+        seeds[f"seed-{name}-random.bin"] = bytes([1, m]) + random_program(rng, 8)
     return seeds
 
 
@@ -146,6 +172,8 @@ def main():
     write("removal_sequence", removal_seeds(rng))
     write("differential_solver", differential_seeds(rng))
     write("tetgen_input", tetgen_seeds(rng))
+    # Its own stream, so that the seeds above stay what they were.
+    write("removal_fast", fast_seeds(random.Random(args.seed + 1)))
 
 
 if __name__ == "__main__":
