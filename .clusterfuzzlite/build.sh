@@ -1,12 +1,19 @@
 #!/bin/bash -eu
-# Builds the cautery fuzz targets the OSS-Fuzz way: $CXX with $CXXFLAGS (which carry the
-# sanitizer and coverage flags), linked with $LIB_FUZZING_ENGINE, into $OUT, with seed corpora,
-# dictionaries, options, and the pre-generated meshes in $OUT/cautery_meshes/. No CMake and no
-# TetGen or CGAL: core/, io/ and fuzz/ need only the standard library (tetgen_input is left out).
+# Builds every cautery fuzz target the ClusterFuzzLite / OSS-Fuzz way: $CXX with $CXXFLAGS (which
+# carry the sanitizer and coverage flags, and -stdlib=libc++ in the base image), linked with
+# $LIB_FUZZING_ENGINE, into $OUT, with seed corpora, dictionaries, options and the meshes the
+# removal targets read ($OUT/cautery_meshes/). No CMake. TetGen is compiled from its source (the
+# distribution's source package, fetched by the Dockerfile into $SRC/tetgen-*; TETGEN_SRC
+# overrides) with the same compiler and standard library but without instrumentation; CGAL is
+# header-only, over the C libraries GMP and MPFR, linked statically.
 #
-# Locally (clang + libFuzzer, libstdc++):
-#   CXX=clang++ CXXFLAGS="-O1 -g -fsanitize=address,undefined -fsanitize=fuzzer-no-link" \
-#   LIB_FUZZING_ENGINE=-fsanitize=fuzzer OUT=/tmp/cautery-cfl .clusterfuzzlite/build.sh
+# Locally, with Debian's clang, libc++ (libc++-14-dev, libc++abi-14-dev) and a TetGen source tree:
+#   CXX=clang++ CXXFLAGS="-O1 -g -stdlib=libc++ -fsanitize=address,undefined -fsanitize=fuzzer-no-link" \
+#   LIB_FUZZING_ENGINE=-fsanitize=fuzzer OUT=/tmp/cautery-cfl TETGEN_SRC=/path/to/tetgen-1.5.0 \
+#   .clusterfuzzlite/build.sh
+# (Debian's libFuzzer runtime is a libstdc++ build: drop -stdlib=libc++ to link here; OSS-Fuzz's
+# runtime carries a private libc++ and links with either.)
+set -euo pipefail
 
 repo=${CAUTERY_SRC:-}
 if [[ -z "$repo" ]]; then
@@ -22,34 +29,81 @@ work=${WORK:-$(mktemp -d)}/cautery-objects
 mkdir -p "$work" "$OUT"
 jobs=${CAUTERY_BUILD_JOBS:-$(nproc)}
 
-# The library sources (tests excluded) and the fuzz support code.
+tetgen_src=${TETGEN_SRC:-}
+if [[ -z "$tetgen_src" && -n "${SRC:-}" ]]; then
+    tetgen_src=$(find "$SRC" -maxdepth 1 -type d -name 'tetgen-*' | sort | head -n 1)
+fi
+[[ -n "$tetgen_src" && -f "$tetgen_src/tetgen.cxx" ]] || {
+    echo "build.sh: no TetGen source (set TETGEN_SRC to a directory with tetgen.cxx)" >&2
+    exit 1
+}
+
+# $CXXFLAGS without instrumentation: for TetGen (third-party code, not under test; the fuzzers
+# run it in a forked child).
+plain_flags=()
+for f in $CXXFLAGS; do
+    case "$f" in
+        -fsanitize* | -fno-sanitize* | -fprofile-instr-generate | -fcoverage-mapping) ;;
+        *) plain_flags+=("$f") ;;
+    esac
+done
+
+# Sources: the libraries (tests excluded), the fuzz support, then TetGen.
 sources=()
-for f in "$repo"/core/*.cc "$repo"/io/*.cc; do
+for f in "$repo"/core/*.cc "$repo"/io/*.cc "$repo"/geom/*.cc "$repo"/gen/*.cc; do
     [[ "$f" == *_test.cc ]] || sources+=("$f")
 done
-sources+=("$repo/fuzz/fuzz_meshes.cc" "$repo/fuzz/removal_harness.cc" "$repo/fuzz/reader_checks.cc")
+sources+=("$repo/fuzz/fuzz_meshes.cc" "$repo/fuzz/removal_harness.cc" "$repo/fuzz/removal_input.cc"
+    "$repo/fuzz/removal_mutator.cc" "$repo/fuzz/reader_checks.cc")
 
 compile() {  # source -> object in $work, named after its folder and file
-    local src=$1 obj extra=""
-    obj="$work/$(basename "$(dirname "$src")")_$(basename "${src%.cc}").o"
+    local src=$1 obj extra=()
+    obj="$work/$(basename "$(dirname "$src")")_$(basename "${src%.*}").o"
+    case "$src" in
+        */tetgen.cxx)
+            # shellcheck disable=SC2086  # plain flags are a list
+            $CXX $PLAIN_FLAGS -DTETLIBRARY -w -c "$src" -o "$obj"
+            return ;;
+        */predicates.cxx)  # Shewchuk's predicates must not be optimized (TetGen's makefile)
+            # shellcheck disable=SC2086
+            $CXX $PLAIN_FLAGS -O0 -w -c "$src" -o "$obj"
+            return ;;
+    esac
     # As in the CMake build: comparison tracing pays off in the parsers (io/), but in core's
     # loops over ids and the harness's loops over every tet it only costs time.
-    if [[ "$CXXFLAGS" == *fuzzer-no-link* && ( "$src" == */core/* || "$src" == */fuzz/* ) ]]; then
-        extra="-fno-sanitize-coverage=trace-cmp"
+    if [[ "$CXXFLAGS" == *fuzzer-no-link* && ("$src" == */core/* || "$src" == */fuzz/*) ]]; then
+        extra+=(-fno-sanitize-coverage=trace-cmp)
     fi
+    # CGAL (geom/) over GMP and MPFR's C interface only: gmpxx is a libstdc++ library.
+    [[ "$src" == */geom/* ]] && extra+=(-DBOOST_ALL_NO_LIB)
     # shellcheck disable=SC2086  # CXXFLAGS is a list of flags
-    $CXX $CXXFLAGS $extra -std=c++20 -I"$repo" -c "$src" -o "$obj"
+    $CXX $CXXFLAGS "${extra[@]}" -std=c++20 -I"$repo" -isystem "$TETGEN_DIR" -c "$src" -o "$obj"
 }
 export -f compile
-export CXX CXXFLAGS repo work
-printf '%s\n' "${sources[@]}" | xargs -P "$jobs" -I{} bash -c 'compile "$@"' _ {}
+PLAIN_FLAGS="${plain_flags[*]}"
+TETGEN_DIR=$tetgen_src
+export CXX CXXFLAGS PLAIN_FLAGS TETGEN_DIR repo work
+printf '%s\n' "${sources[@]}" "$tetgen_src/tetgen.cxx" "$tetgen_src/predicates.cxx" |
+    xargs -P "$jobs" -I{} bash -c 'compile "$@"' _ {}
 rm -f "$work/libcautery_fuzz.a"
 ar rcs "$work/libcautery_fuzz.a" "$work"/*.o
 
-targets=(removal_sequence differential_solver read_gmsh read_vtk read_vtu read_tetgen read_medit)
+# Static GMP and MPFR (CGAL's exact arithmetic), so that the fuzzers run on a bare runner image.
+gmp_libs=()
+for lib in mpfr gmp; do
+    a=$(find /usr/lib /usr/local/lib -name "lib$lib.a" 2>/dev/null | head -n 1)
+    if [[ -n "$a" ]]; then gmp_libs+=("$a"); else gmp_libs+=("-l$lib"); fi
+done
+
+# target [extra sources...]: each target's own source (plus the mutator's libFuzzer hooks for
+# the removal targets), linked with the library archive and the engine.
+targets=(removal_fast removal_sequence differential_solver tetgen_input read_gmsh read_vtk
+    read_vtu read_tetgen read_medit)
 for t in "${targets[@]}"; do
+    own=("$repo/fuzz/$t.cc")
+    [[ "$t" == removal_fast || "$t" == removal_sequence ]] && own+=("$repo/fuzz/removal_mutator_hooks.cc")
     # shellcheck disable=SC2086
-    $CXX $CXXFLAGS -std=c++20 -I"$repo" "$repo/fuzz/$t.cc" "$work/libcautery_fuzz.a" \
+    $CXX $CXXFLAGS -std=c++20 -I"$repo" "${own[@]}" "$work/libcautery_fuzz.a" "${gmp_libs[@]}" \
         $LIB_FUZZING_ENGINE -o "$OUT/$t"
     if [[ -d "$repo/corpus/$t" ]]; then
         rm -f "$OUT/${t}_seed_corpus.zip"
@@ -59,7 +113,8 @@ for t in "${targets[@]}"; do
     [[ -f "$repo/corpus/$t.options" ]] && cp "$repo/corpus/$t.options" "$OUT/$t.options"
 done
 
-# Meshes the removal targets read at run time (found next to the binary).
+# Meshes the removal targets read at run time (found next to the binary): the families as
+# pre-generated, so that an input means the same mesh here as in the repository's replay.
 mkdir -p "$OUT/cautery_meshes"
 cp "$repo"/corpus/meshes/*.msh "$OUT/cautery_meshes/"
 for f in liver cylinder cube_low_res msh4_cube; do

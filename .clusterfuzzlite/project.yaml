@@ -1,3 +1,4 @@
+# ClusterFuzzLite project file (fuzz/README.md, "ClusterFuzzLite"); the build is build.sh.
 language: c++
 sanitizers:
   - address
