@@ -39,10 +39,11 @@ if(CAUTERY_FUZZ)
   endif()
 endif()
 
-# What the targets share: the mesh table and the removal harness (core + io, TetGen optional).
+# What the targets share: the mesh table and the removal harness (core, io, geom for the near-tip
+# query; TetGen optional).
 add_library(cautery_fuzz_support STATIC fuzz_meshes.cc removal_harness.cc removal_input.cc
   removal_mutator.cc reader_checks.cc)
-target_link_libraries(cautery_fuzz_support PUBLIC cautery::core cautery::io)
+target_link_libraries(cautery_fuzz_support PUBLIC cautery::core cautery::io cautery::geom)
 target_compile_definitions(cautery_fuzz_support PRIVATE
   CAUTERY_FUZZ_CORPUS_MESH_DIR="${CAUTERY_FUZZ_CORPUS}/meshes"
   CAUTERY_DATA_DIR="${CAUTERY_DATA_DIR}")

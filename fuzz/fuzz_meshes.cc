@@ -49,7 +49,6 @@ std::string& program_dir() {
 
 [[noreturn]] void die(const std::string& what) { report_and_abort("mesh table: " + what); }
 
-
 // Seed 1 of a grid: the same box with its tets in another order and each tet's corners
 // rotated by an even permutation (orientation kept), so ids and tie-breaks differ.
 MeshData grid_for(const MeshKey& key) {
@@ -205,15 +204,12 @@ FuzzMesh make_fuzz_mesh(MeshData data, std::string name) {
     }
     if (auto e = check_all_invariants(fm.mesh); !e.empty()) die(fm.name + ": " + e);
 
-    fm.tets_of_vertex.resize(fm.data.points.size());
-    for (std::size_t t = 0; t < fm.data.tets.size(); ++t)
-        for (auto v : fm.data.tets[t])
-            fm.tets_of_vertex[v].push_back(static_cast<std::uint32_t>(t));
     fm.lo = fm.hi = fm.data.points.front();
     for (const Point3& p : fm.data.points) {
         fm.lo = {std::min(fm.lo.x, p.x), std::min(fm.lo.y, p.y), std::min(fm.lo.z, p.z)};
         fm.hi = {std::max(fm.hi.x, p.x), std::max(fm.hi.y, p.y), std::max(fm.hi.z, p.z)};
     }
+    fm.near_tip = std::make_unique<NearTipIndex>(fm.data);
     return fm;
 }
 

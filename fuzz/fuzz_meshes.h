@@ -6,12 +6,14 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/geometry.h"
 #include "core/mesh_data.h"
 #include "core/tet_mesh.h"
+#include "geom/near_tip.h"
 
 namespace cautery::fuzz {
 
@@ -27,15 +29,17 @@ struct MeshKey {
     friend auto operator<=>(const MeshKey&, const MeshKey&) = default;
 };
 
-//! \brief A cached mesh: the raw arrays, the fast mesh built from them, and the fuzzers' own
-//! vertex-to-tets incidence (built here from the arrays, not taken from TetMesh).
+//! \brief A cached mesh: the raw arrays, the fast mesh built from them, its bounding box and the
+//! near-tip index over its tets.
 struct FuzzMesh {
     MeshKey key;
     std::string name;
     MeshData data;
     TetMesh mesh;
-    std::vector<std::vector<std::uint32_t>> tets_of_vertex;
     Point3 lo, hi;  //!< bounding box of the points
+    //! The near-tip query over every tet (all alive when it was built, so a restored tet is
+    //! found again); the harness passes its own record of which are alive.
+    std::unique_ptr<NearTipIndex> near_tip;
 };
 
 //! Family names, in table order: the TetGen shapes, then "grid", then the reference files.

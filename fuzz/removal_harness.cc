@@ -11,6 +11,7 @@
 #include "core/classification.h"
 #include "core/invariants.h"
 #include "core/removability.h"
+#include "core/text.h"
 #include "fuzz/failure.h"
 
 namespace cautery::fuzz {
@@ -335,26 +336,16 @@ bool RemovalHarness::remove_with_solver(TetId target, const SolverOptions& optio
 
 void RemovalHarness::cautery(const Point3& centre, double radius, const SolverOptions& options,
                              std::size_t max_tets) {
-    // Brute force over every alive tet: the centroid within the radius, nearest first, ties by
-    // lower id.
-    hits_.clear();
-    const double r2 = radius * radius;
-    const auto& pts = record_.points;
-    for (std::size_t t = 0; t < record_.tets.size(); ++t) {
-        if (record_.removed_at[t] >= 0) continue;
-        const auto& v = record_.tets[t];
-        const Point3 c = 0.25 * (pts[v[0]] + pts[v[1]] + pts[v[2]] + pts[v[3]]);
-        const double d2 = squared_distance(c, centre);
-        if (d2 <= r2) hits_.emplace_back(d2, static_cast<std::uint32_t>(t));
-    }
-    std::sort(hits_.begin(), hits_.end());
+    // The shared near-tip query (geom/near_tip.h) with the record's liveness: nearest first,
+    // ties by lower id.
+    base_->near_tip->within(centre, radius, alive_in_record_, hits_);
     if (hits_.size() > max_tets) hits_.resize(max_tets);
     // One operation: the plans are checked one by one (plan, local invariants, alive record),
     // the independent validator runs once over everything the step removed.
     deferred_.clear();
     deferring_ = true;
-    for (const auto& [d2, t] : hits_)
-        if (record_.removed_at[t] < 0) remove_with_solver(TetId(t), options);
+    for (const TetHit& hit : hits_)
+        if (alive_in_record(hit.tet)) remove_with_solver(hit.tet, options);
     deferring_ = false;
     if (!deferred_.empty())
         if (const ManifoldReport r = validate(deferred_); !r.ok())
@@ -362,29 +353,30 @@ void RemovalHarness::cautery(const Point3& centre, double radius, const SolverOp
                  "the cautery step's plans " + tet_list(deferred_) + " left:\n" + r.summary());
 }
 
-void RemovalHarness::remove_single(TetId t) {
-    const bool removable = is_removable(mesh_, t);
-    const TetId one[1] = {t};
-    remove_raw(one);
-    if (auto e = check_local_invariants(mesh_, one); !e.empty())
-        fail("local invariants (core/invariants.h)",
-             "single removal of " + std::to_string(t.value()) + ": " + e);
-    const ManifoldReport verdict = validate(one);
+void RemovalHarness::judge_trial(std::span<const TetId> tets, bool removable, const char* test) {
+    remove_raw(tets);
+    if (auto e = check_local_invariants(mesh_, tets); !e.empty())
+        fail("local invariants (core/invariants.h)", "removal of " + tet_list(tets) + ": " + e);
+    const ManifoldReport verdict = validate(tets);
     if (removable && !verdict.ok())
-        fail("3.3.1 is_removable agrees with the validator",
-             "is_removable(" + std::to_string(t.value()) + ") = yes, but the removal leaves:\n" +
-                 verdict.summary());
+        fail(cat(test, " agrees with the validator"),
+             cat(test, " ", tet_list(tets), " says yes, but the removal leaves:\n",
+                 verdict.summary()));
     if (!removable && verdict.ok())
-        fail("3.3.1 is_removable agrees with the validator",
-             "is_removable(" + std::to_string(t.value()) +
-                 ") = no, but the validator accepts the removal");
+        fail(cat(test, " agrees with the validator"),
+             cat(test, " ", tet_list(tets), " says no, but the validator accepts the removal"));
     if (removable) {
-        check_after_change(one, "single removal", true);
-        push_applied(one);
+        check_after_change(tets, "removal", true);
+        push_applied(tets);
     } else {
-        restore_raw(one);  // the record is as it was before this operation: judged already
-        check_after_change(one, "single removal undone", true);
+        restore_raw(tets);  // the record is as it was before this operation: judged already
+        check_after_change(tets, "trial removal undone", true);
     }
+}
+
+void RemovalHarness::remove_single(TetId t) {
+    const TetId one[1] = {t};
+    judge_trial(one, is_removable(mesh_, t), "3.3.1 is_removable");
 }
 
 void RemovalHarness::remove_batch(std::span<const TetId> tets) {
@@ -394,29 +386,11 @@ void RemovalHarness::remove_batch(std::span<const TetId> tets) {
     if (set_.empty()) return;
     const bool removable = is_removable_set(mesh_, set_);
     const SetTestResult detail = test_removable_set(mesh_, set_);
-    const auto what = [&] { return "set " + tet_list(set_); };
     if (detail.removable != removable)
-        fail("is_removable_set agrees with test_removable_set", what());
+        fail("is_removable_set agrees with test_removable_set", "set " + tet_list(set_));
     if (!removable && detail.bad_vertices.empty() && detail.bad_edges.empty())
-        fail("a rejected set names what fails", what());
-    remove_raw(set_);
-    if (auto e = check_local_invariants(mesh_, set_); !e.empty())
-        fail("local invariants (core/invariants.h)", "batch removal of " + what() + ": " + e);
-    const ManifoldReport verdict = validate(set_);
-    if (removable && !verdict.ok())
-        fail("3.3.2 is_removable_set agrees with the validator",
-             what() + ": the set test says removable, but the removal leaves:\n" +
-                 verdict.summary());
-    if (!removable && verdict.ok())
-        fail("3.3.2 is_removable_set agrees with the validator",
-             what() + ": the set test says not removable, but the validator accepts the removal");
-    if (removable) {
-        check_after_change(set_, "batch removal", true);
-        push_applied(set_);
-    } else {
-        restore_raw(set_);  // the record is as it was before this operation: judged already
-        check_after_change(set_, "batch removal undone", true);
-    }
+        fail("a rejected set names what fails", "set " + tet_list(set_));
+    judge_trial(set_, removable, "3.3.2 is_removable_set");
 }
 
 void RemovalHarness::undo() {

@@ -149,6 +149,9 @@ class RemovalHarness {
     //! The validator reads only the record, so judging that state again could not find anything.
     void check_after_change(std::span<const TetId> tets, const char* what, bool judged = false);
     void check_local(std::span<const TetId> tets, const char* what);
+    //! A removal a removability test (`test`, 3.3.1 or 3.3.2) judged `removable`: made, then the
+    //! validator must agree both ways; kept when removable, else restored.
+    void judge_trial(std::span<const TetId> tets, bool removable, const char* test);
     void remove_raw(std::span<const TetId> tets);
     void restore_raw(std::span<const TetId> tets);
     void push_applied(std::span<const TetId> tets);
@@ -169,7 +172,8 @@ class RemovalHarness {
     std::vector<std::uint32_t> changed_;
     std::vector<TetId> deferred_;  // a cautery step's removals, validated at its end
     bool deferring_ = false;
-    std::vector<std::pair<double, std::uint32_t>> hits_;
+    std::vector<TetHit> hits_;
+    NearTipIndex::Alive alive_in_record_ = [this](TetId t) { return alive_in_record(t); };
     std::vector<TetId> set_;
     Plan undo_plan_;
     std::int32_t step_ = 0;

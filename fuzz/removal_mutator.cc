@@ -3,15 +3,17 @@
 
 #include <algorithm>
 #include <array>
-#include <random>
+
+#include "core/split_mix64.h"
 
 namespace cautery::fuzz {
 
 namespace {
 
-using Rng = std::minstd_rand;
+using Rng = SplitMix64;
 
-std::size_t below(Rng& rng, std::size_t n) { return n == 0 ? 0 : rng() % n; }
+std::size_t below(Rng& rng, std::size_t n) { return n == 0 ? 0 : rng.below(n); }
+std::uint64_t bits(Rng& rng) { return rng.next(); }
 bool one_in(Rng& rng, std::size_t n) { return below(rng, n) == 0; }
 
 //! A k for "the k-th alive tet": anywhere (the whole u16 range, taken modulo the alive count),
@@ -25,7 +27,7 @@ std::uint16_t random_k(Rng& rng, const RemovalInput& in) {
                 return static_cast<std::uint16_t>(other.k[0] + below(rng, 9) - 4);
             }
             [[fallthrough]];
-        default: return static_cast<std::uint16_t>(rng());
+        default: return static_cast<std::uint16_t>(bits(rng));
     }
 }
 
@@ -34,7 +36,7 @@ std::uint8_t random_options(Rng& rng) {
     switch (below(rng, 3)) {
         case 0: return 0;
         case 1: return static_cast<std::uint8_t>(1u << below(rng, 8));
-        default: return static_cast<std::uint8_t>(rng());
+        default: return static_cast<std::uint8_t>(bits(rng));
     }
 }
 
@@ -50,7 +52,7 @@ RemovalOp random_op(Rng& rng, const RemovalInput& in) {
     op.options = random_options(rng);
     op.count = static_cast<std::uint8_t>(1 + below(rng, kMaxBatch));
     for (std::size_t i = 0; i < op.count; ++i) op.k[i] = random_k(rng, in);
-    for (auto& b : op.xyzr) b = static_cast<std::uint8_t>(rng());
+    for (auto& b : op.xyzr) b = static_cast<std::uint8_t>(bits(rng));
     op.xyzr[3] = static_cast<std::uint8_t>(below(rng, 96));  // radii up to ~10% of the diagonal
     if (op.kind != OpKind::batch) op.count = 1;
     return op;
@@ -106,7 +108,7 @@ void tweak(Rng& rng, RemovalOp& op, const RemovalInput& in) {
                                  ? static_cast<std::uint8_t>(op.options ^ (1u << below(rng, 8)))
                                  : random_options(rng);
             } else if (one_in(rng, 4)) {
-                op.xyzr[which] = static_cast<std::uint8_t>(rng());
+                op.xyzr[which] = static_cast<std::uint8_t>(bits(rng));
             } else {
                 op.xyzr[which] = nudge8(rng, op.xyzr[which], which == 3 ? 8 : 16);
             }
@@ -191,7 +193,7 @@ bool mutate_once(Rng& rng, const RemovalFormat& format, RemovalInput& in, ByteMu
         if (format.header_size == 0) return false;
         const std::size_t i = below(rng, format.header_size);
         in.header[i] =
-            one_in(rng, 2) ? nudge8(rng, in.header[i], 2) : static_cast<std::uint8_t>(rng());
+            one_in(rng, 2) ? nudge8(rng, in.header[i], 2) : static_cast<std::uint8_t>(bits(rng));
         return true;
     }
     if (roll < 95) {  // copy a block of operations to another place
@@ -227,12 +229,12 @@ bool mutate_once(Rng& rng, const RemovalFormat& format, RemovalInput& in, ByteMu
 
 std::size_t mutate_removal_input(const RemovalFormat& format, std::uint8_t* data, std::size_t size,
                                  std::size_t max_size, unsigned seed, ByteMutator bytes) {
-    Rng rng(seed == 0 ? 1 : seed);
+    Rng rng(seed);
     static RemovalInput in;
     if (!decode(format, data, size, in)) {  // another version, or too short: start afresh
         in = RemovalInput{};
         for (std::size_t i = 0; i < format.header_size; ++i)
-            in.header[i] = static_cast<std::uint8_t>(rng());
+            in.header[i] = static_cast<std::uint8_t>(bits(rng));
         in.num_ops = 0;
     }
     for (std::size_t i = 0; i < in.num_ops; ++i) normalise(in.ops[i]);
@@ -260,7 +262,7 @@ std::size_t cross_over_removal_inputs(const RemovalFormat& format, const std::ui
                                       std::size_t max_out_size, unsigned seed) {
     static RemovalInput a, b;
     if (!decode(format, data1, size1, a) || !decode(format, data2, size2, b)) return 0;
-    Rng rng(seed == 0 ? 1 : seed);
+    Rng rng(seed);
     const std::size_t max_ops = std::min(format.max_ops, kMaxOps);
     // a's first `keep` operations, then `len` of b's from `from`, then a's rest when it fits.
     const std::size_t keep = below(rng, a.num_ops + 1);
