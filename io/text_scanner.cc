@@ -2,8 +2,10 @@
 #include "io/text_scanner.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <system_error>
@@ -14,6 +16,28 @@ namespace {
 
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 bool is_space(char c) { return is_blank(c) || c == '\n'; }
+
+// std::from_chars for double, general format. libc++ has it only from LLVM 20 on, and OSS-Fuzz's
+// toolchain (the ClusterFuzzLite builds, libc++ 18) does not: there, strtod in the C locale on a
+// token already held to from_chars's syntax (no '+', no blank, no hex float, which strtod alone
+// would take).
+std::from_chars_result double_from_chars(const char* first, const char* last, double& v) {
+#if !defined(_LIBCPP_VERSION) || defined(__cpp_lib_to_chars)
+    return std::from_chars(first, last, v, std::chars_format::general);
+#else
+    const std::string s(first, last);
+    if (s.empty() || s[0] == '+' || is_space(s[0]) || s.find_first_of("xX") != std::string::npos)
+        return {first, std::errc::invalid_argument};
+    errno = 0;
+    char* end = nullptr;
+    v = std::strtod(s.c_str(), &end);
+    const auto n = static_cast<std::size_t>(end - s.c_str());
+    if (n == 0) return {first, std::errc::invalid_argument};
+    // strtod's ERANGE also flags a subnormal result, which from_chars returns as a value.
+    const bool out_of_range = errno == ERANGE && (std::isinf(v) || v == 0);
+    return {first + n, out_of_range ? std::errc::result_out_of_range : std::errc()};
+#endif
+}
 
 }  // namespace
 
@@ -206,8 +230,7 @@ double Scanner::parse_double(std::string_view tok, std::string_view what) const 
         if (!t.empty() && t.front() == '-') t = {};
     }
     double v = 0;
-    const auto [ptr, ec] =
-        std::from_chars(t.data(), t.data() + t.size(), v, std::chars_format::general);
+    const auto [ptr, ec] = double_from_chars(t.data(), t.data() + t.size(), v);
     if (ec == std::errc::result_out_of_range)
         fail_here(std::string(what) + " " + quote(tok) + " is out of range");
     if (ec != std::errc() || ptr != t.data() + t.size() || t.empty())
