@@ -1,11 +1,10 @@
-// Section 3.3 of the paper: may a tet, or a set of tets, be removed without making the mesh
-// non-manifold? Both tests are local: they read only the stars of the vertices the tets touch.
+// Section 3.3.1 of the paper: may a single tet be removed without making the mesh non-manifold?
+// The test reads the tet's faces and the surface counters of its corners. The set test of
+// 3.3.2 is in set_removability.h, included here for the callers that use both.
 // \pre the mesh is manifold before the (hypothetical) removal.
 #pragma once
 
-#include <span>
-#include <vector>
-
+#include "core/set_removability.h"
 #include "core/tet_mesh.h"
 
 namespace cautery {
@@ -15,21 +14,5 @@ namespace cautery {
 //! is not on the surface; 2 faces: iff the edge opposite both is not on the surface; 3 or 4
 //! faces: always. \pre alive(t).
 [[nodiscard]] bool is_removable(const TetMesh& mesh, TetId t);
-
-//! \brief What the set test found wrong: the vertices whose link would not be a disk or a
-//! sphere, and the edges whose fan of tets would fall apart.
-struct SetTestResult {
-    bool removable = true;
-    std::vector<VertexId> bad_vertices;
-    std::vector<Edge> bad_edges;
-};
-
-//! \brief 3.3.2: would removing every tet of `set` keep the mesh manifold? Checks every edge of
-//! the set (its remaining fan is connected) and every vertex of the set (its new surface
-//! triangles form at most one edge-connected cycle). \pre tets alive and distinct.
-[[nodiscard]] bool is_removable_set(const TetMesh& mesh, std::span<const TetId> set);
-
-//! \brief As is_removable_set, but lists every failing vertex and edge.
-[[nodiscard]] SetTestResult test_removable_set(const TetMesh& mesh, std::span<const TetId> set);
 
 }  // namespace cautery

@@ -19,21 +19,7 @@ namespace {
 using testkit::grid_mesh;
 using testkit::grid_vertex;
 
-// The Kuhn tet of cell c for axis order p: corners c, c+e_p0, c+e_p0+e_p1, c+(1,1,1).
-TetId kuhn_tet(const TetMesh& m, int nx, int ny, std::array<int, 3> c, std::array<int, 3> p) {
-    std::array<VertexId, 4> want{};
-    want[0] = VertexId(grid_vertex(nx, ny, c[0], c[1], c[2]));
-    for (int k = 0; k < 3; ++k) {
-        ++c[p[k]];
-        want[k + 1] = VertexId(grid_vertex(nx, ny, c[0], c[1], c[2]));
-    }
-    for (TetId t : m.incident_tets(want[0])) {
-        int hits = 0;
-        for (VertexId v : want) hits += m.contains(t, v) ? 1 : 0;
-        if (hits == 4) return t;
-    }
-    return kNoTet;
-}
+using testkit::kuhn_tet;
 
 ManifoldReport validate_after(const TetMesh& m, std::span<const TetId> removed) {
     return testkit::report_after_removing(m, removed);

@@ -1,8 +1,9 @@
-// Test helpers over the fast mesh: a Kuhn grid carved by a seeded sequence of solver removals
-// (singular targets of every kind appear), and the independent validator's verdict on removing
-// a set. Header-only, for the unit tests of core/.
+// Test helpers over the fast mesh: a Kuhn tet picked by its cell and axis order, a Kuhn grid
+// carved by a seeded sequence of solver removals (singular targets of every kind appear), and
+// the independent validator's verdict on removing a set. Header-only, for the unit tests of core/.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <random>
@@ -15,6 +16,24 @@
 #include "testkit/grid_mesh.h"
 
 namespace cautery::testkit {
+
+//! \brief The Kuhn tet of cell c of an nx*ny*nz grid_mesh() for axis order p: its corners are
+//! c, c+e_p0, c+e_p0+e_p1 and c+(1,1,1). kNoTet if the mesh has no such tet.
+inline TetId kuhn_tet(const TetMesh& m, int nx, int ny, std::array<int, 3> c,
+                      std::array<int, 3> p) {
+    std::array<VertexId, 4> want{};
+    want[0] = VertexId(grid_vertex(nx, ny, c[0], c[1], c[2]));
+    for (int k = 0; k < 3; ++k) {
+        ++c[p[k]];
+        want[k + 1] = VertexId(grid_vertex(nx, ny, c[0], c[1], c[2]));
+    }
+    for (TetId t : m.incident_tets(want[0])) {
+        int hits = 0;
+        for (VertexId v : want) hits += m.contains(t, v) ? 1 : 0;
+        if (hits == 4) return t;
+    }
+    return kNoTet;
+}
 
 //! \brief check_manifold() of the mesh with `set` removed as well (the mesh is not changed).
 inline ManifoldReport report_after_removing(const TetMesh& mesh, std::span<const TetId> set) {

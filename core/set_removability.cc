@@ -1,0 +1,407 @@
+#include "core/set_removability.h"
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+namespace cautery {
+
+namespace {
+
+constexpr std::uint32_t npos = static_cast<std::uint32_t>(-1);
+
+// What lies across a face of a tet of the set.
+enum class Across : std::uint8_t {
+    set,      //!< another tet of the set: the face goes with the set
+    rest,     //!< an alive tet that stays: the face becomes surface
+    surface,  //!< nothing alive: the face is on the surface now and goes with the set
+};
+
+// A tet of the set, its corners as indices into Scratch::vertices, and what lies across each of
+// its faces (face i is opposite corner i).
+struct SetTet {
+    TetId id;
+    std::array<std::uint32_t, 4> vertex;
+    std::array<Across, 4> across;
+};
+
+// An edge of the set (ends as indices into Scratch::vertices) and what is known of its fan.
+struct SetEdge {
+    std::uint32_t a, b;
+    TetId start;  //!< a tet of the set that has the edge
+    //! Faces containing the edge, of tets of the set, by what lies across them.
+    std::uint8_t rest_faces = 0, surface_faces = 0;
+    bool open = false;       //!< on the surface: the fan is a chain with two surface faces
+    bool lost = false;       //!< the fan is not as a manifold mesh has it (precondition broken)
+    bool connected = false;  //!< the tets of the fan that stay form one piece
+    //! When open: the two surface faces containing the edge, each as its tet, whether that tet
+    //! is in the set (then the face goes with it), and the face's third vertex (known when the
+    //! tet stays).
+    std::array<TetId, 2> end_tet{};
+    std::array<bool, 2> end_in_set{};
+    std::array<VertexId, 2> end_vertex{};
+};
+
+// A surface edge (p, next) of a vertex's link that stays, from a link vertex of the set (index
+// p into Scratch::vertices) to one that is not; `owner` has the surface face.
+struct Stub {
+    std::uint32_t p;
+    VertexId next;
+    TetId owner;
+    bool paired;
+};
+
+// Buffers reused from one call to the next (one set per thread): a test allocates nothing once
+// they have grown.
+struct Scratch {
+    std::vector<TetId> set;  // sorted, distinct
+    std::vector<SetTet> tets;
+    std::vector<VertexId> vertices;      // the set's vertices, in the order first met
+    std::vector<std::uint32_t> edge_of;  // vertices^2 table: the edge joining two vertices
+    std::vector<SetEdge> edges;
+    // Per vertex (CSR): its edges, and the faces at it between the set and the rest (as their
+    // other two vertices: the edges of its link that become surface).
+    std::vector<std::uint32_t> edge_begin, vertex_edges;
+    std::vector<std::uint32_t> rim_begin;
+    std::vector<std::array<std::uint32_t, 2>> rims;
+    std::vector<std::uint32_t> fill;  // CSR fill positions
+    // The vertex test: a union-find over the vertices (one link at a time), which link vertices
+    // lie on the link's surface edges after the removal, and the stubs of the surface cycle.
+    std::vector<std::uint32_t> parent;
+    std::vector<char> on_surface;
+    std::vector<Stub> stubs;
+};
+
+Scratch& scratch() {
+    thread_local Scratch s;
+    return s;
+}
+
+// Sets are small: a linear scan beats a binary search up to a few dozen tets.
+bool in_set(const Scratch& s, TetId t) {
+    if (s.set.size() > 32) return std::binary_search(s.set.begin(), s.set.end(), t);
+    return std::find(s.set.begin(), s.set.end(), t) != s.set.end();
+}
+
+// Where a walk around the fan of (a, b) ended.
+struct WalkEnd {
+    TetId tet;       //!< the last tet; its face opposite `exit` (on the surface) contains a, b
+    VertexId third;  //!< that face's vertex other than a and b
+    bool closed;     //!< came back to the start instead
+    bool lost;       //!< ran past `guard` steps, or into a tet without the edge
+};
+
+// Walks the fan of (a, b) from `start`, leaving each tet through its face that contains a and b
+// and is opposite `exit`; calls met(tet) for every tet met but the start.
+template <class Met>
+WalkEnd walk_fan(const TetMesh& mesh, TetId start, VertexId a, VertexId b, VertexId exit,
+                 std::size_t guard, Met&& met) {
+    TetId cur = start;
+    for (std::size_t steps = 0; steps <= guard; ++steps) {
+        int exit_face = -1;
+        VertexId w = kNoVertex;
+        for (int i = 0; i < 4; ++i) {
+            const VertexId x = mesh.vertex(cur, i);
+            if (x == exit)
+                exit_face = i;
+            else if (x != a && x != b)
+                w = x;
+        }
+        if (exit_face < 0) break;
+        const TetId n = mesh.neighbor(cur, exit_face);
+        if (!n.valid()) return {cur, w, false, false};
+        if (n == start) return {cur, w, true, false};
+        met(n);
+        exit = w;
+        cur = n;
+    }
+    return {cur, kNoVertex, false, true};
+}
+
+// Stage 2 of 3.3.2 for one edge, from the faces of the set's tets that contain it when they
+// tell enough, else by walking its fan. On a manifold mesh the fan is a cycle (the edge is
+// inside) or a chain that ends in the edge's two surface faces; the tets of the set in it form
+// runs, each bounded by faces towards tets that stay (`rest`) or by surface faces. With s of
+// the surface faces in the set and r faces towards the rest, the tets that stay form r/2 runs
+// around a cycle and (r - s)/2 + 1 along a chain (none when the set has it all).
+void judge_edge(const TetMesh& mesh, SetEdge& e, const Scratch& s) {
+    const VertexId a = s.vertices[e.a], b = s.vertices[e.b];
+    if (e.surface_faces > 2 || (e.surface_faces == 1 && e.rest_faces == 0)) {
+        e.lost = true;  // more than two surface faces, or a run of the set with one end
+        return;
+    }
+    if (e.surface_faces == 2) {  // a chain, both ends in the set
+        e.open = true;
+        e.end_in_set = {true, true};
+        e.connected = e.rest_faces <= 2;
+        return;
+    }
+    if (e.rest_faces == 0 ||
+        (e.surface_faces == 0 && (!mesh.is_surface_vertex(a) || !mesh.is_surface_vertex(b)))) {
+        e.connected = e.rest_faces <= 2;  // a cycle: wholly in the set, or inside the mesh
+        return;
+    }
+    // Walk: one way from the start, then, unless it came round, the other way, counting the
+    // runs of tets that stay (the start, in the set, separates the two ways and closes a cycle).
+    VertexId other[2];
+    int k = 0;
+    for (int i = 0; i < 4; ++i) {
+        const VertexId x = mesh.vertex(e.start, i);
+        if (x != a && x != b) other[k++] = x;
+    }
+    std::size_t staying = 0, runs = 0;
+    bool previous_stays = false;
+    auto met = [&](TetId t) {
+        const bool stays = !in_set(s, t);
+        staying += stays ? 1 : 0;
+        runs += stays && !previous_stays ? 1 : 0;
+        previous_stays = stays;
+    };
+    const std::size_t guard = mesh.incident_tets(a).size();
+    const WalkEnd one = walk_fan(mesh, e.start, a, b, other[0], guard, met);
+    e.lost = one.lost;
+    if (!one.closed && !one.lost) {
+        previous_stays = false;
+        const WalkEnd two = walk_fan(mesh, e.start, a, b, other[1], guard, met);
+        e.lost = two.lost || two.closed;
+        e.open = true;
+        e.end_tet = {one.tet, two.tet};
+        e.end_vertex = {one.third, two.third};
+        e.end_in_set = {in_set(s, one.tet), in_set(s, two.tet)};
+    }
+    e.connected = !e.lost && (staying <= 1 || runs == 1);
+}
+
+std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+}
+
+void unite(std::vector<std::uint32_t>& parent, std::uint32_t x, std::uint32_t y) {
+    parent[find_root(parent, x)] = find_root(parent, y);
+}
+
+// The index (into Scratch::vertices) of x if it is a link vertex of the set at vertex vi (an end
+// of one of the set's edges at vi), else npos.
+std::uint32_t link_vertex(const Scratch& s, std::uint32_t vi, VertexId x) {
+    for (std::uint32_t k = s.edge_begin[vi]; k < s.edge_begin[vi + 1]; ++k) {
+        const SetEdge& e = s.edges[s.vertex_edges[k]];
+        const std::uint32_t p = e.a == vi ? e.b : e.a;
+        if (s.vertices[p] == x) return p;
+    }
+    return npos;
+}
+
+// From a stub of v's surface cycle, follows the cycle (the surface faces at v) past the link
+// vertices the set does not touch, up to the next one it does touch; returns that one's index,
+// or npos if the walk does not end as on a manifold mesh. `last` gets the vertex before it.
+std::uint32_t follow_surface(const TetMesh& mesh, std::uint32_t vi, const Stub& stub,
+                             const Scratch& s, VertexId& last) {
+    const VertexId v = s.vertices[vi];
+    VertexId from = s.vertices[stub.p];
+    VertexId at = stub.next;
+    TetId cur = stub.owner;
+    const std::size_t guard = mesh.incident_tets(v).size();
+    for (std::uint32_t step = 0; step <= mesh.vertex_surface_face_count(v); ++step) {
+        // cur has the surface face (v, from, at); the fan of (v, at) ends in the next one.
+        const WalkEnd end = walk_fan(mesh, cur, v, at, from, guard, [](TetId) {});
+        if (end.lost || end.closed) return npos;
+        const std::uint32_t j = link_vertex(s, vi, end.third);
+        if (j != npos) {
+            last = at;
+            return j;
+        }
+        from = at;
+        at = end.third;
+        cur = end.tet;
+    }
+    return npos;
+}
+
+// Stage 3 of 3.3.2 for the set's vertex vi: after the removal, the surface triangles at v (as
+// edges of v's link) form at most one connected piece. They are the faces between the set and
+// the rest, plus the surface faces already at v that the set does not take. The latter form one
+// cycle around v's link disk (the mesh is manifold); it is looked at only where it meets a link
+// vertex of the set, through the fans of the set's edges at v, which end in its faces.
+bool vertex_keeps_one_cycle(const TetMesh& mesh, std::uint32_t vi, Scratch& s) {
+    const VertexId v = s.vertices[vi];
+    for (std::uint32_t k = s.edge_begin[vi]; k < s.edge_begin[vi + 1]; ++k) {
+        const SetEdge& e = s.edges[s.vertex_edges[k]];
+        const std::uint32_t p = e.a == vi ? e.b : e.a;
+        s.parent[p] = p;
+        s.on_surface[p] = 0;
+    }
+    auto add_edge = [&](std::uint32_t p, std::uint32_t q) {
+        unite(s.parent, p, q);
+        s.on_surface[p] = s.on_surface[q] = 1;
+    };
+
+    // Faces between the set and the rest become surface.
+    for (std::uint32_t k = s.rim_begin[vi]; k < s.rim_begin[vi + 1]; ++k)
+        add_edge(s.rims[k][0], s.rims[k][1]);
+
+    // The surface faces already at v that stay, where the set's link vertices lie on them.
+    std::size_t components = 0;
+    if (mesh.is_surface_vertex(v)) {
+        bool touches = false;
+        s.stubs.clear();
+        for (std::uint32_t k = s.edge_begin[vi]; k < s.edge_begin[vi + 1]; ++k) {
+            const SetEdge& e = s.edges[s.vertex_edges[k]];
+            if (e.lost) return false;
+            if (!e.open) continue;
+            touches = true;
+            const std::uint32_t p = e.a == vi ? e.b : e.a;
+            for (int end = 0; end < 2; ++end) {
+                if (e.end_in_set[end]) continue;  // that surface face goes with the set
+                s.on_surface[p] = 1;
+                const std::uint32_t q = link_vertex(s, vi, e.end_vertex[end]);
+                if (q != npos)
+                    add_edge(p, q);
+                else
+                    s.stubs.push_back({p, e.end_vertex[end], e.end_tet[end], false});
+            }
+        }
+        if (!touches) components = 1;  // the whole surface cycle at v stays, apart from the rest
+        if (s.stubs.size() == 2) {
+            unite(s.parent, s.stubs[0].p, s.stubs[1].p);  // the two ends of one stretch
+        } else if (s.stubs.size() > 2) {
+            for (Stub& stub : s.stubs) {
+                if (stub.paired) continue;
+                VertexId last;
+                const std::uint32_t q = follow_surface(mesh, vi, stub, s, last);
+                if (q == npos) return false;
+                unite(s.parent, stub.p, q);
+                stub.paired = true;
+                for (Stub& other : s.stubs)
+                    if (!other.paired && other.p == q && other.next == last) {
+                        other.paired = true;
+                        break;
+                    }
+            }
+        }
+    }
+    for (std::uint32_t k = s.edge_begin[vi]; k < s.edge_begin[vi + 1]; ++k) {
+        const SetEdge& e = s.edges[s.vertex_edges[k]];
+        const std::uint32_t p = e.a == vi ? e.b : e.a;
+        if (s.on_surface[p] && find_root(s.parent, p) == p) ++components;
+    }
+    return components <= 1;
+}
+
+// Stage 1 of 3.3.2: the vertices and edges of the set, and what lies across each face of its
+// tets (which the edges' counts of faces towards the rest and towards the surface come from).
+void collect(const TetMesh& mesh, Scratch& s) {
+    s.vertices.clear();
+    s.tets.resize(s.set.size());
+    for (std::size_t k = 0; k < s.set.size(); ++k) {
+        SetTet& t = s.tets[k];
+        t.id = s.set[k];
+        CAUTERY_ASSERT(mesh.alive(t.id), "set test of a dead tet");
+        for (int i = 0; i < 4; ++i) {
+            const VertexId v = mesh.vertex(t.id, i);
+            const auto it = std::find(s.vertices.begin(), s.vertices.end(), v);
+            t.vertex[i] = static_cast<std::uint32_t>(it - s.vertices.begin());
+            if (it == s.vertices.end()) s.vertices.push_back(v);
+            const TetId n = mesh.neighbor(t.id, i);
+            t.across[i] = !n.valid() ? Across::surface : in_set(s, n) ? Across::set : Across::rest;
+        }
+    }
+    const auto nv = static_cast<std::uint32_t>(s.vertices.size());
+    s.edge_of.assign(static_cast<std::size_t>(nv) * nv, npos);
+    s.edges.clear();
+    for (const SetTet& t : s.tets)
+        for (int i = 0; i < 4; ++i)
+            for (int j = i + 1; j < 4; ++j) {
+                const std::uint32_t lo = std::min(t.vertex[i], t.vertex[j]);
+                const std::uint32_t hi = std::max(t.vertex[i], t.vertex[j]);
+                std::uint32_t& id = s.edge_of[static_cast<std::size_t>(lo) * nv + hi];
+                if (id == npos) {
+                    id = static_cast<std::uint32_t>(s.edges.size());
+                    s.edges.push_back({lo, hi, t.id});
+                }
+                // The faces of t containing the edge are those opposite its other two corners.
+                SetEdge& e = s.edges[id];
+                for (int f = 0; f < 4; ++f) {
+                    if (f == i || f == j) continue;
+                    e.rest_faces += t.across[f] == Across::rest ? 1 : 0;
+                    e.surface_faces += t.across[f] == Across::surface ? 1 : 0;
+                }
+            }
+    s.edge_begin.assign(nv + 1, 0);
+    for (const SetEdge& e : s.edges) {
+        ++s.edge_begin[e.a + 1];
+        ++s.edge_begin[e.b + 1];
+    }
+    for (std::uint32_t i = 0; i < nv; ++i) s.edge_begin[i + 1] += s.edge_begin[i];
+    s.vertex_edges.resize(s.edge_begin[nv]);
+    s.fill.assign(nv, 0);
+    for (std::uint32_t id = 0; id < s.edges.size(); ++id) {
+        const SetEdge& e = s.edges[id];
+        s.vertex_edges[s.edge_begin[e.a] + s.fill[e.a]++] = id;
+        s.vertex_edges[s.edge_begin[e.b] + s.fill[e.b]++] = id;
+    }
+    s.rim_begin.assign(nv + 1, 0);
+    for (const SetTet& t : s.tets)
+        for (int f = 0; f < 4; ++f)
+            if (t.across[f] == Across::rest)
+                for (int i = 0; i < 4; ++i)
+                    if (i != f) ++s.rim_begin[t.vertex[i] + 1];
+    for (std::uint32_t i = 0; i < nv; ++i) s.rim_begin[i + 1] += s.rim_begin[i];
+    s.rims.resize(s.rim_begin[nv]);
+    s.fill.assign(nv, 0);
+    for (const SetTet& t : s.tets)
+        for (int f = 0; f < 4; ++f) {
+            if (t.across[f] != Across::rest) continue;
+            const auto& c = kFaceVertices[f];  // the face's corners, in t
+            for (int i = 0; i < 3; ++i) {
+                const std::uint32_t v = t.vertex[c[i]];
+                s.rims[s.rim_begin[v] + s.fill[v]++] = {t.vertex[c[(i + 1) % 3]],
+                                                        t.vertex[c[(i + 2) % 3]]};
+            }
+        }
+    s.parent.resize(nv);
+    s.on_surface.resize(nv);
+}
+
+SetTestResult run_set_test(const TetMesh& mesh, std::span<const TetId> tets, bool stop_early) {
+    SetTestResult result;
+    Scratch& s = scratch();
+    s.set.assign(tets.begin(), tets.end());
+    std::sort(s.set.begin(), s.set.end());
+    s.set.erase(std::unique(s.set.begin(), s.set.end()), s.set.end());
+    collect(mesh, s);
+
+    // Stage 2: every edge's fan.
+    for (SetEdge& e : s.edges) {
+        judge_edge(mesh, e, s);
+        if (!e.connected) {
+            result.removable = false;
+            result.bad_edges.emplace_back(s.vertices[e.a], s.vertices[e.b]);
+            if (stop_early) return result;
+        }
+    }
+    std::sort(result.bad_edges.begin(), result.bad_edges.end());
+    // Stage 3: every vertex's new surface.
+    for (std::uint32_t vi = 0; vi < s.vertices.size(); ++vi) {
+        if (!vertex_keeps_one_cycle(mesh, vi, s)) {
+            result.removable = false;
+            result.bad_vertices.push_back(s.vertices[vi]);
+            if (stop_early) return result;
+        }
+    }
+    std::sort(result.bad_vertices.begin(), result.bad_vertices.end());
+    return result;
+}
+
+}  // namespace
+
+bool is_removable_set(const TetMesh& mesh, std::span<const TetId> set) {
+    return run_set_test(mesh, set, true).removable;
+}
+
+SetTestResult test_removable_set(const TetMesh& mesh, std::span<const TetId> set) {
+    return run_set_test(mesh, set, false);
+}
+
+}  // namespace cautery
