@@ -332,14 +332,22 @@ void add_sim_flags(CLI::App& cmd, SimArgs& a) {
                    "Seed of the generated mesh, the gesture and the noise (default 1)");
     cmd.add_option("--radius", a.radius,
                    "Cautery radius in mesh units (default: a ball holding ~10 median tets)");
-    cmd.add_option("--report", a.report, "Write the tables as JSON to this file");
-    cmd.add_option("--save", a.save, "Write the carved mesh (.vtk/.vtu, removal step per tet)");
-    cmd.add_option("--frames", a.frames,
-                   "Write a .vtu frame of the alive tets every N steps into DIR");
+    // The outputs: a file (or directory) name each.
+    const struct {
+        const char* flag;
+        std::string SimArgs::*path;
+        const char* help;
+    } outputs[] = {
+        {"--report", &SimArgs::report, "Write the tables as JSON to this file"},
+        {"--save", &SimArgs::save, "Write the carved mesh (.vtk/.vtu, removal step per tet)"},
+        {"--frames", &SimArgs::frames,
+         "Write a .vtu frame of the alive tets every N steps into DIR"},
+        {"--png", &SimArgs::png, "Draw the carved surface with gnuplot into this PNG"},
+        {"--record", &SimArgs::record,
+         "Write the device readings as a gesture CSV (replays the run exactly)"},
+    };
+    for (const auto& o : outputs) cmd.add_option(o.flag, a.*o.path, o.help);
     cmd.add_option("--frame-every", a.frame_every, "Steps between frames (default 100)");
-    cmd.add_option("--png", a.png, "Draw the carved surface with gnuplot into this PNG");
-    cmd.add_option("--record", a.record,
-                   "Write the device readings as a gesture CSV (replays the run exactly)");
     cmd.add_flag("--validate", a.validate,
                  "Run the independent manifold validator after every step (and the conformality "
                  "check at the start and the end)");

@@ -44,7 +44,12 @@ struct Config {
     //! The same in full mode, where an unresolved target can cost a second: fewer strokes
     //! (0: not measured).
     int full_latency_strokes = 16;
+    //! The simulator's step budget in the step benchmark (0: none).
+    double step_budget_us = sim::kDefaultStepBudgetUs;
 };
+
+// The step budget of the step benchmark (Config::step_budget_us).
+double g_step_budget_us = sim::kDefaultStepBudgetUs;
 
 [[noreturn]] void usage_error(const std::string& problem) {
     std::fprintf(stderr,
@@ -53,7 +58,8 @@ struct Config {
                  "[--cautery_sizes=1000,10000,100000,1000000]\n"
                  "       [--cautery_seed=N] [--cautery_cache=DIR] [--cautery_step_strokes=N]\n"
                  "       [--cautery_latency_strokes=N]"
-                 " [--cautery_full_latency_strokes=N] [--benchmark_* flags]\n",
+                 " [--cautery_full_latency_strokes=N] [--cautery_step_budget_us=N]\n"
+                 "       [--benchmark_* flags]\n",
                  problem.c_str());
     std::exit(2);
 }
@@ -112,6 +118,8 @@ Config parse_flags(int& argc, char** argv) {
         } else if (name == "--cautery_cache") {
             if (value.empty()) usage_error(name + ": empty directory");
             c.cache = value;
+        } else if (name == "--cautery_step_budget_us") {
+            c.step_budget_us = static_cast<double>(parse_unsigned(name, value, 1000000000));
         } else if (name == "--cautery_step_strokes") {
             c.step_strokes = static_cast<int>(parse_unsigned(name, value, 100000));
         } else if (name == "--cautery_latency_strokes") {
@@ -370,8 +378,12 @@ std::size_t total_steps(const Workload& w) {
 // see every step of the run.
 void sim_step(benchmark::State& state, const std::string& shape, const SolverOptions& solver) {
     Workload& w = workload(shape, state.range(0));
-    const sim::SimOptions options = sim_options(w, solver);
+    sim::SimOptions options = sim_options(w, solver);
+    options.step_budget_us = g_step_budget_us;
     std::vector<double> step_us;
+    // The calibration of the budget's work units: a least-squares line of step time against
+    // the step's counted work (sums for the slope).
+    double su = 0, st = 0, suu = 0, sut = 0, max_units = 0;
     std::size_t next = 0, at = 0, attempts = 0, tets = 0, steps = 0, operations = 0;
     std::size_t retries = 0, fallbacks = 0, over_budget = 0, deferred = 0;
     StrokeTimes stroke;
@@ -389,7 +401,15 @@ void sim_step(benchmark::State& state, const std::string& shape, const SolverOpt
             retries += stroke.retries;
             fallbacks += stroke.cpu_fallbacks;
         }
-        const double us = stroke.us[at++];
+        const double us = stroke.us[at];
+        const double units =
+            at < stroke.log.step_work.size() ? static_cast<double>(stroke.log.step_work[at]) : 0;
+        ++at;
+        su += units;
+        st += us;
+        suu += units * units;
+        sut += units * us;
+        max_units = std::max(max_units, units);
         state.SetIterationTime(us * 1e-6);
         step_us.push_back(us);
     }
@@ -406,6 +426,12 @@ void sim_step(benchmark::State& state, const std::string& shape, const SolverOpt
     state.counters["max_us"] = step_us.empty() ? 0 : step_us.back();
     state.counters["steps"] = static_cast<double>(step_us.size());
     state.counters["steps_over_budget"] = static_cast<double>(over_budget);
+    const double k = static_cast<double>(step_us.size());
+    const double var = suu - su * su / std::max(1.0, k);
+    state.counters["us_per_work_unit"] = var > 0 ? (sut - su * st / k) / var : 0;
+    state.counters["work_units_per_step"] = su / std::max(1.0, k);
+    state.counters["max_work_units"] = max_units;
+    state.counters["budget_units"] = static_cast<double>(sim::budget_units(options.step_budget_us));
     state.counters["deferred"] = static_cast<double>(deferred);
 }
 
@@ -721,6 +747,7 @@ int main(int argc, char** argv) {
     WorkloadOptions options;
     options.seed = config.seed;
     options.step_strokes = config.step_strokes;
+    g_step_budget_us = config.step_budget_us;
     try {
         for (const auto& shape : config.shapes)
             for (std::size_t size : config.sizes) {
@@ -739,6 +766,9 @@ int main(int argc, char** argv) {
         return 1;
     }
     benchmark::AddCustomContext("cautery.seed", std::to_string(config.seed));
+    benchmark::AddCustomContext("cautery.step_budget_us", std::to_string(config.step_budget_us));
+    benchmark::AddCustomContext("cautery.step_budget_units",
+                                std::to_string(cautery::sim::budget_units(config.step_budget_us)));
     benchmark::AddCustomContext("cautery.cache", cache);
     benchmark::AddCustomContext("cautery.solver",
                                 "SolverOptions{} (mode full, cardinality, "

@@ -39,73 +39,72 @@ bool is_edge_problem(const Operation& op) { return op.kind == SingularityKind::e
 
 }  // namespace
 
+namespace {
+
+//! The counts behind one table row: operations, solved by the table's two strategies or by the
+//! exact search, unresolved, taken (solved by another operation's plan), and tets removed.
+struct Tally {
+    std::size_t count = 0, first = 0, second = 0, exact = 0, unresolved = 0, taken = 0, tets = 0;
+    void add(const Operation& op, Strategy a = Strategy::unresolved,
+             Strategy b = Strategy::unresolved) {
+        const bool solved = op.strategy != Strategy::unresolved;
+        ++count;
+        tets += op.cardinality;
+        unresolved += !solved;
+        taken += solved && op.taken;
+        first += solved && op.strategy == a;
+        second += solved && op.strategy == b;
+        exact += op.strategy == Strategy::exact;
+    }
+    // A taken operation's tets are another's: it is left out of the mean cardinality.
+    [[nodiscard]] std::optional<double> mean_cardinality() const {
+        return mean(tets, count - unresolved - taken);
+    }
+};
+
+//! The vertex or edge table's row: count, the two strategies, exact, unresolved, cardinality.
+template <class Row>
+Row problem_row(const Tally& t) {
+    return {t.count,
+            ratio(t.first, t.count),
+            ratio(t.second, t.count),
+            ratio(t.exact, t.count),
+            ratio(t.unresolved, t.count),
+            t.mean_cardinality()};
+}
+
+}  // namespace
+
 Report make_report(const RunLog& log, const std::string& name, const std::string& solver) {
     Report r;
     r.name = name;
     r.solver = solver;
     r.operations = log.operations.size();
-    std::size_t removable = 0, vertex = 0, edge = 0, other = 0;
-    std::size_t v_simple = 0, v_extended = 0, v_exact = 0, v_unres = 0, v_card = 0, v_taken = 0;
-    std::size_t e_half = 0, e_whole = 0, e_exact = 0, e_unres = 0, e_card = 0, e_taken = 0;
-    std::size_t o_unres = 0, o_card = 0, o_taken = 0;
-    std::size_t unresolved = 0, card = 0, problems_card = 0, taken = 0, problems_taken = 0;
-    // A taken operation is solved, but its tets are another operation's: it is left out of the
-    // mean cardinalities (their denominators count the solved operations that are not taken).
+    Tally all, problems, vertex, edge, other;
+    std::size_t removable = 0;
     for (const Operation& op : log.operations) {
-        const bool solved = op.strategy != Strategy::unresolved;
-        const bool tk = solved && op.taken;
-        unresolved += solved ? 0 : 1;
-        card += op.cardinality;
-        taken += tk;
+        all.add(op);
         if (op.kind == SingularityKind::none) {
             ++removable;
             continue;
         }
-        problems_card += op.cardinality;
-        problems_taken += tk;
-        if (is_vertex_problem(op)) {
-            ++vertex;
-            v_card += op.cardinality;
-            v_taken += tk;
-            v_simple += op.strategy == Strategy::simple_path;
-            v_extended += op.strategy == Strategy::extended_path;
-            v_exact += op.strategy == Strategy::exact;
-            v_unres += !solved;
-        } else if (is_edge_problem(op)) {
-            ++edge;
-            e_card += op.cardinality;
-            e_taken += tk;
-            e_half += op.strategy == Strategy::half_adjacency;
-            e_whole += op.strategy == Strategy::whole_adjacency;
-            e_exact += op.strategy == Strategy::exact;
-            e_unres += !solved;
-        } else {
-            ++other;
-            o_card += op.cardinality;
-            o_taken += tk;
-            o_unres += !solved;
-        }
+        problems.add(op);
+        if (is_vertex_problem(op))
+            vertex.add(op, Strategy::simple_path, Strategy::extended_path);
+        else if (is_edge_problem(op))
+            edge.add(op, Strategy::half_adjacency, Strategy::whole_adjacency);
+        else
+            other.add(op);
     }
-    const std::size_t n = r.operations, problems = vertex + edge + other;
-    r.importance = {ratio(removable, n), ratio(vertex, n), ratio(edge, n), ratio(other, n)};
-    r.vertex = {vertex,
-                ratio(v_simple, vertex),
-                ratio(v_extended, vertex),
-                ratio(v_exact, vertex),
-                ratio(v_unres, vertex),
-                mean(v_card, vertex - v_unres - v_taken)};
-    r.edge = {edge,
-              ratio(e_half, edge),
-              ratio(e_whole, edge),
-              ratio(e_exact, edge),
-              ratio(e_unres, edge),
-              mean(e_card, edge - e_unres - e_taken)};
-    r.other = {other, ratio(other - o_unres, other), ratio(o_unres, other),
-               mean(o_card, other - o_unres - o_taken)};
-    const std::size_t problems_unres = v_unres + e_unres + o_unres;
-    r.global = {ratio(unresolved, n), mean(card, n - unresolved - taken),
-                ratio(problems_unres, problems),
-                mean(problems_card, problems - problems_unres - problems_taken)};
+    const std::size_t n = r.operations;
+    r.importance = {ratio(removable, n), ratio(vertex.count, n), ratio(edge.count, n),
+                    ratio(other.count, n)};
+    r.vertex = problem_row<decltype(r.vertex)>(vertex);
+    r.edge = problem_row<decltype(r.edge)>(edge);
+    r.other = {other.count, ratio(other.count - other.unresolved, other.count),
+               ratio(other.unresolved, other.count), other.mean_cardinality()};
+    r.global = {ratio(all.unresolved, n), all.mean_cardinality(),
+                ratio(problems.unresolved, problems.count), problems.mean_cardinality()};
     r.step_time_us = tail(log.step_time_us);
     std::vector<double> clean;
     for (std::size_t i = 0; i < log.step_time_us.size(); ++i)

@@ -64,6 +64,23 @@ TEST(Report, TablesFollowTheDefinitions) {
     EXPECT_FALSE(r.manifold_after_every_step.has_value());
 }
 
+TEST(Report, ATakenOperationIsSolvedButOwnsNoTets) {
+    RunLog log = ten_operations();
+    // A vertex problem removed by another target's plan (a simple path) while deferred.
+    Operation taken = op(SingularityKind::vertex, 1, Strategy::simple_path, 0);
+    taken.taken = true;
+    log.operations.push_back(taken);
+    const Report r = make_report(log, "m", "full");
+    EXPECT_EQ(r.vertex.count, 3u);
+    EXPECT_DOUBLE_EQ(*r.vertex.simple_path, 2.0 / 3);  // solved, by that plan's strategy
+    EXPECT_DOUBLE_EQ(*r.vertex.unresolved, 1.0 / 3);
+    EXPECT_DOUBLE_EQ(*r.vertex.mean_cardinality, 3.0);  // still the one set of 3 tets
+    EXPECT_DOUBLE_EQ(*r.global.unsolved, 1.0 / 11);
+    EXPECT_DOUBLE_EQ(*r.global.mean_cardinality, (6 + 3 + 4 + 2) / 9.0);
+    EXPECT_DOUBLE_EQ(*r.global.problems_unsolved, 1.0 / 5);
+    EXPECT_DOUBLE_EQ(*r.global.problems_mean_cardinality, 3.0);
+}
+
 TEST(Report, TheTailIsNearestRank) {
     RunLog log;
     for (int i = 2000; i >= 1; --i) log.step_time_us.push_back(i);  // any order
