@@ -2,7 +2,8 @@
 # Builds the cautery fuzz targets the OSS-Fuzz way: $CXX with $CXXFLAGS (which carry the
 # sanitizer and coverage flags), linked with $LIB_FUZZING_ENGINE, into $OUT, with seed corpora,
 # dictionaries, options, and the pre-generated meshes in $OUT/cautery_meshes/. No CMake and no
-# TetGen or CGAL: core/, io/ and fuzz/ need only the standard library (tetgen_input is left out).
+# TetGen or CGAL: core/, io/ and fuzz/ need only the standard library and zlib (io/'s
+# compressed .vtu; tetgen_input is left out).
 #
 # Locally (clang + libFuzzer, libstdc++):
 #   CXX=clang++ CXXFLAGS="-O1 -g -fsanitize=address,undefined -fsanitize=fuzzer-no-link" \
@@ -50,7 +51,7 @@ targets=(removal_sequence differential_solver read_gmsh read_vtk read_vtu read_t
 for t in "${targets[@]}"; do
     # shellcheck disable=SC2086
     $CXX $CXXFLAGS -std=c++20 -I"$repo" "$repo/fuzz/$t.cc" "$work/libcautery_fuzz.a" \
-        $LIB_FUZZING_ENGINE -o "$OUT/$t"
+        $LIB_FUZZING_ENGINE -lz -o "$OUT/$t"
     if [[ -d "$repo/corpus/$t" ]]; then
         rm -f "$OUT/${t}_seed_corpus.zip"
         (cd "$repo/corpus/$t" && zip -q -r "$OUT/${t}_seed_corpus.zip" .)

@@ -89,8 +89,9 @@ void check_round_trip(const std::string& reader, const std::string& how, const M
         entities == EntitiesKept::kDropped                                      ? again.entities
         : entities == EntitiesKept::kLabelsStandIn && original.entities.empty() ? original.labels
                                                                                 : original.entities;
-    if (entities == EntitiesKept::kDropped ? !again.entities.empty()
-                                           : again.entities != want_entities)
+    if (entities != EntitiesKept::kNotCompared &&
+        (entities == EntitiesKept::kDropped ? !again.entities.empty()
+                                            : again.entities != want_entities))
         reader_fail(reader, how + ": entities differ after the round trip");
 }
 

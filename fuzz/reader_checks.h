@@ -30,8 +30,9 @@ void check_read_result(const std::string& reader, const ReadResult& r,
                        std::initializer_list<const char*> formats);
 
 //! \brief What a writer does with Gmsh's entities: keeps them (.vtk, .vtu), writes the labels in
-//! their place when there are none (.msh), or drops them (.mesh, .node/.ele).
-enum class EntitiesKept { kKept, kLabelsStandIn, kDropped };
+//! their place when there are none (.msh), drops them (.mesh, .node/.ele), or changes them in a
+//! way the caller does not check here (Gmsh 4.1 splitting an entity of several labels).
+enum class EntitiesKept { kKept, kLabelsStandIn, kDropped, kNotCompared };
 
 //! \brief `again` must equal `original`: points, tets, labels, removed_at when
 //! `keeps_removed_at`, entities as `entities` says.

@@ -60,9 +60,15 @@ TEST(ExternalFiles, GmshBoxInEveryGmshExport) {
     }
 }
 
-TEST(ExternalFiles, GmshBinaryIsRefusedClearly) {
-    EXPECT_TRUE(fails_with([] { external("gmsh_box_binary.msh"); }, 2,
-                           "binary .msh files are not supported"));
+TEST(ExternalFiles, GmshBinaryReadsAsItsAscii) {
+    const ReadResult binary = external("gmsh_box_binary.msh");  // gmsh -bin -format msh41
+    EXPECT_EQ(binary.format, "gmsh-4.1-binary");
+    EXPECT_EQ(binary.skipped_elements, 16u);
+    const MeshData ascii = external("gmsh_box_41.msh").mesh;
+    expect_close(binary.mesh, ascii);  // Gmsh's ascii keeps 16 digits
+    EXPECT_EQ(binary.mesh.labels, ascii.labels);
+    EXPECT_EQ(binary.mesh.entities, ascii.entities);
+    EXPECT_FALSE(ascii.labels.empty());
 }
 
 TEST(ExternalFiles, MeshioWritersWithRemovedAt) {
@@ -101,9 +107,49 @@ TEST(ExternalFiles, MeshioWritersWithRemovedAt) {
     expect_close(tetgen.mesh, without_removed(expected));
 }
 
-TEST(ExternalFiles, MeshioCompressedVtuIsRefused) {
-    EXPECT_TRUE(
-        fails_with([] { external("meshio_box_zlib.vtu"); }, 2, "compressed .vtu not supported"));
+// meshio's default .vtu: zlib blocks inline in base64, the same arrays as its uncompressed one.
+TEST(ExternalFiles, MeshioZlibVtuReadsAsItsUncompressedOne) {
+    const ReadResult zlib = external("meshio_box_zlib.vtu");
+    EXPECT_EQ(zlib.format, "vtu-zlib");
+    EXPECT_EQ(zlib.skipped_elements, 14u);
+    EXPECT_TRUE(same_mesh(zlib.mesh, external("meshio_box_binary.vtu").mesh));
+}
+
+// Written by io/clients/real_clients.py --write-test-data from gmsh_two_22.msh: VTK 9.1 (with
+// its <InformationKey> elements), Gmsh 4.8 binary and meshio, the two regions (labels 5, 7).
+TEST(ExternalFiles, TwoRegionsAsVtkGmshAndMeshioWriteThem) {
+    const MeshData ref = external("gmsh_two_22.msh").mesh;
+    struct Case {
+        const char* file;
+        const char* format;
+        double tol;     // the writer's decimal digits (0: the same doubles)
+        bool labels;    // meshio's 4.1 writer writes no physical groups
+        bool entities;  // the file has Gmsh's elementary tags
+    };
+    for (const Case& c : {Case{"vtk9_two_ascii.vtu", "vtu-ascii", 0, true, false},
+                          Case{"vtk9_two_binary.vtu", "vtu-binary", 0, true, false},
+                          Case{"vtk9_two_appended.vtu", "vtu-binary", 0, true, false},
+                          Case{"vtk9_two_appended-base64.vtu", "vtu-binary", 0, true, false},
+                          Case{"vtk9_two_zlib.vtu", "vtu-zlib", 0, true, false},
+                          Case{"vtk9_two_appended-zlib-be32.vtu", "vtu-zlib", 0, true, false},
+                          Case{"vtk9_two_ascii.vtk", "vtk-ascii", 1e-9, true, false},
+                          Case{"vtk9_two_binary.vtk", "vtk-binary", 0, true, false},
+                          Case{"gmsh_two_22_binary.msh", "gmsh-2.2-binary", 1e-15, true, true},
+                          Case{"gmsh_two_41_binary.msh", "gmsh-4.1-binary", 1e-15, true, true},
+                          Case{"meshio_two_zlib.vtu", "vtu-zlib", 0, true, false},
+                          Case{"meshio_two_22_binary.msh", "gmsh-2.2-binary", 0, true, true},
+                          Case{"meshio_two_41_binary.msh", "gmsh-4.1-binary", 0, false, false},
+                          Case{"meshio_two.mesh", "medit", 1e-15, true, false}}) {
+        SCOPED_TRACE(c.file);
+        const ReadResult r = external(c.file);
+        EXPECT_EQ(r.format, c.format);
+        expect_close(r.mesh, ref, c.tol);
+        EXPECT_EQ(r.mesh.labels, c.labels ? ref.labels : std::vector<std::int32_t>{});
+        if (c.entities) {
+            EXPECT_EQ(r.mesh.entities, ref.entities);
+        }
+        EXPECT_TRUE(r.mesh.removed_at.empty());
+    }
 }
 
 TEST(ExternalFiles, TetgenCubeLinearQuadraticAndItsVtk) {

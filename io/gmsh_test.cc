@@ -121,8 +121,10 @@ TEST(GmshErrors, DuplicateAndNonPositiveNodeIds) {
 }
 
 TEST(GmshErrors, UnsupportedFormats) {
-    EXPECT_TRUE(
-        fails_with(reading("$MeshFormat\n2.2 1 8\n"), 2, "binary .msh files are not supported"));
+    EXPECT_TRUE(fails_with(reading("$MeshFormat\n2.2 2 8\n"), 2, "bad file type 2"));
+    EXPECT_TRUE(fails_with(reading("$MeshFormat\n2.2 1 4\n"), 2, "unsupported data size 4"));
+    EXPECT_TRUE(fails_with(reading("$MeshFormat\n2.2 1 8\n"), 2,
+                           "unexpected end of file in binary endianness check"));
     EXPECT_TRUE(fails_with(reading("$MeshFormat\n3.0 0 8\n$EndMeshFormat\n"), 2,
                            "unsupported Gmsh format version '3.0'"));
     EXPECT_TRUE(fails_with(reading("$MeshFormat\n4 0 8\n$EndMeshFormat\n"), 2,

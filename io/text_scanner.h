@@ -33,6 +33,8 @@ class Scanner {
     //! \brief The line of the token read last.
     [[nodiscard]] std::size_t token_line() const noexcept { return token_line_; }
     [[nodiscard]] std::size_t remaining() const noexcept { return text_.size() - pos_; }
+    //! \brief The byte offset of the current position in the text (for binary data errors).
+    [[nodiscard]] std::size_t offset() const noexcept { return pos_; }
     //! \brief The number of the last line of the text (where end-of-file errors point).
     [[nodiscard]] std::size_t last_line() const;
 

@@ -10,6 +10,7 @@
 #include <limits>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <type_traits>
 #include <vector>
 
@@ -18,6 +19,7 @@
 #include "io/mesh_fields.h"
 #include "io/number_format.h"
 #include "io/text_scanner.h"
+#include "io/vtk_blocks.h"
 #include "io/vtk_types.h"
 #include "io/xml_tokenizer.h"
 
@@ -67,7 +69,7 @@ class VtuReader {
         if (pieces_.empty()) x_.fail(x_.line(), "no <Piece> in <UnstructuredGrid>");
         for (const PieceInfo& p : pieces_) assemble(p);
         fields_.give_to_tets(r_.mesh, tet_cells_);
-        r_.format = any_binary_ ? "vtu-binary" : "vtu-ascii";
+        r_.format = !any_binary_ ? "vtu-ascii" : blocks_.zlib ? "vtu-zlib" : "vtu-binary";
         return std::move(r_);
     }
 
@@ -171,17 +173,21 @@ class VtuReader {
         if (*type != "UnstructuredGrid")
             x_.fail(ev.line,
                     "unsupported VTK XML type " + quote(*type) + " (only UnstructuredGrid)");
-        if (const std::string* c = ev.attribute("compressor"); c != nullptr && !c->empty())
-            x_.fail(ev.line, "compressed .vtu not supported (compressor " + quote(*c) + ")");
+        if (const std::string* c = ev.attribute("compressor"); c != nullptr && !c->empty()) {
+            if (*c != "vtkZLibDataCompressor")
+                x_.fail(ev.line, "unsupported compressor " + quote(*c) +
+                                     " (only vtkZLibDataCompressor is read)");
+            blocks_.zlib = true;
+        }
         if (const std::string* bo = ev.attribute("byte_order")) {
             if (*bo == "BigEndian")
-                big_endian_ = true;
+                blocks_.big_endian = true;
             else if (*bo != "LittleEndian")
                 x_.fail(ev.line, "bad byte_order " + quote(*bo));
         }
         if (const std::string* ht = ev.attribute("header_type")) {
             if (*ht == "UInt64")
-                header_size_ = 8;
+                blocks_.header_bytes = 8;
             else if (*ht != "UInt32")
                 x_.fail(ev.line, "unsupported header_type " + quote(*ht));
         }
@@ -247,11 +253,12 @@ class VtuReader {
         return *t;
     }
 
-    // Exactly `count` values of `t` in binary form, from inline base64 or appended data.
+    // Exactly `count` values of `t` in binary form, from inline base64 or appended data
+    // (raw or base64), uncompressed or zlib-compressed.
     std::string_view payload(const ArrayInfo& a, const VtkScalarType& t, std::uint64_t count) {
         const auto want = checked_mul(count, t.size);
         if (!want) x_.fail(a.line, a.label() + " is too large");
-        std::string_view header_and_data;
+        io_detail::DecodedBlock block;
         if (a.format == "binary") {
             buffer_.clear();
             io_detail::Base64Decoder dec;
@@ -267,7 +274,12 @@ class VtuReader {
                 }
             }
             if (!dec.finish(buffer_)) x_.fail(a.line, "truncated base64 data in " + a.label());
-            header_and_data = buffer_;
+            block = io_detail::decode_block(
+                blocks_, [&](std::uint64_t) { return std::string_view(buffer_); }, *want,
+                inflated_);
+            if (block.problem.empty() && block.used != buffer_.size())
+                block.problem = "holds " + std::to_string(buffer_.size() - block.used) +
+                                " bytes after its data";
         } else {
             if (!have_appended_)
                 x_.fail(a.line, a.label() +
@@ -278,51 +290,39 @@ class VtuReader {
                 x_.fail(a.line, a.label() + " offset " + std::to_string(a.offset) +
                                     " is beyond the appended data");
             const std::string_view from = appended_.substr(static_cast<std::size_t>(a.offset));
-            std::size_t consumed = 0;  // bytes of the appended section this array takes
+            std::uint64_t used = 0;  // bytes of the appended section this array takes
             if (appended_base64_) {
                 buffer_.clear();
                 io_detail::Base64Decoder dec;
+                std::size_t consumed = 0;
                 bool bad = false;
-                consumed = dec.feed(from, buffer_, bad, header_size_);
-                if (!bad && buffer_.size() >= header_size_) {
-                    const std::uint64_t n =
-                        io_detail::load_uint(buffer_.data(), header_size_, big_endian_);
-                    if (n <= from.size())  // base64 never holds more bytes than characters
+                // Decodes on until `n` bytes are there: headers first, then what they announce.
+                const auto more = [&](std::uint64_t n) {
+                    if (!bad && buffer_.size() < n && consumed < from.size())
                         consumed += dec.feed(from.substr(consumed), buffer_, bad,
-                                             header_size_ + static_cast<std::size_t>(n));
-                }
-                if (bad) x_.fail(appended_line_, "invalid base64 in appended data of " + a.label());
-                dec.finish(buffer_);
-                header_and_data = buffer_;
+                                             static_cast<std::size_t>(std::min<std::uint64_t>(
+                                                 n, std::numeric_limits<std::size_t>::max())));
+                    if (bad)
+                        x_.fail(appended_line_, "invalid base64 in appended data of " + a.label());
+                    return std::string_view(buffer_);
+                };
+                block = io_detail::decode_block(blocks_, more, *want, inflated_);
+                used = consumed;
             } else {
-                header_and_data = from;
-                if (from.size() >= header_size_)
-                    consumed = header_size_ +
-                               static_cast<std::size_t>(std::min<std::uint64_t>(
-                                   io_detail::load_uint(from.data(), header_size_, big_endian_),
-                                   from.size()));
+                block = io_detail::decode_block(
+                    blocks_, [&](std::uint64_t) { return from; }, *want, inflated_);
+                used = block.used;
             }
-            // Arrays of a valid file do not share bytes; refusing overlap keeps the work and
-            // the mesh linear in the size of the file.
-            appended_used_ += consumed;
-            if (appended_used_ > appended_.size())
-                x_.fail(a.line, a.label() + ": appended arrays overlap or overrun the data");
+            if (block.problem.empty()) {
+                // Arrays of a valid file do not share bytes; refusing overlap keeps the work and
+                // the mesh linear in the size of the file.
+                appended_used_ += used;
+                if (appended_used_ > appended_.size())
+                    x_.fail(a.line, a.label() + ": appended arrays overlap or overrun the data");
+            }
         }
-        if (header_and_data.size() < header_size_)
-            x_.fail(a.line, a.label() + " is shorter than its " + std::to_string(header_size_) +
-                                "-byte header");
-        const std::uint64_t n =
-            io_detail::load_uint(header_and_data.data(), header_size_, big_endian_);
-        const std::string_view data = header_and_data.substr(header_size_);
-        const bool inline_data = a.format == "binary";
-        if (n > data.size() || (inline_data && n < data.size()))
-            x_.fail(a.line, a.label() + " header announces " + std::to_string(n) + " bytes, but " +
-                                std::to_string(data.size()) + " follow");
-        if (n != *want)
-            x_.fail(a.line, a.label() + " holds " + std::to_string(n) + " bytes, expected " +
-                                std::to_string(count) + " values of " + std::to_string(t.size) +
-                                " bytes");
-        return data.substr(0, static_cast<std::size_t>(n));
+        if (!block.problem.empty()) x_.fail(a.line, a.label() + " " + block.problem);
+        return block.data;
     }
 
     // Calls f(index, value, line) for the `count` values of `a`; T is int64 or double.
@@ -356,16 +356,17 @@ class VtuReader {
             x_.fail(a.line, a.label() + " has unknown format " + quote(a.format));
         any_binary_ = true;
         const std::string_view data = payload(a, t, count);
+        const bool big_endian = blocks_.big_endian;
         for (std::uint64_t i = 0; i < count; ++i) {
             const char* p = data.data() + i * t.size;
             std::int64_t iv = 0;
             if (t.is_float) {
-                const double d = io_detail::load_float(p, t.size, big_endian_);
+                const double d = io_detail::load_float(p, t.size, big_endian);
                 if (!std::isfinite(d)) x_.fail(a.line, "non-finite value in " + a.label());
                 if constexpr (!kInt) f(i, d, a.line);
                 continue;
             }
-            if (!io_detail::load_int(p, t, big_endian_, iv))
+            if (!io_detail::load_int(p, t, big_endian, iv))
                 x_.fail(a.line, "value out of range in " + a.label());
             f(i, static_cast<T>(iv), a.line);
         }
@@ -462,8 +463,7 @@ class VtuReader {
     std::size_t current_depth_ = 0;          // its depth in stack_ (0 until it is pushed)
     std::optional<std::size_t> open_piece_;  // stack index of the open <Piece>, if any
     bool root_done_ = false, saw_grid_ = false;
-    bool big_endian_ = false;
-    std::size_t header_size_ = 4;
+    io_detail::BlockFormat blocks_;  // header size, byte order, compression
     bool have_appended_ = false, appended_base64_ = false;
     std::string_view appended_;
     std::size_t appended_line_ = 0;
@@ -473,13 +473,18 @@ class VtuReader {
     std::vector<std::uint64_t> tet_cells_;  // the cell (across pieces) of each tet
     io_detail::CellFields fields_;          // removed_at, labels, entities per cell
     std::string buffer_;                    // decoded base64
+    std::string inflated_;                  // decompressed data
 };
 
 // --- writer ---------------------------------------------------------------------------
 
 class VtuWriter {
    public:
-    VtuWriter(std::string& out, bool binary) : out_(out), binary_(binary) {}
+    VtuWriter(std::string& out, const VtuWriteOptions& o)
+        : out_(out),
+          o_(o),
+          binary_(o.encoding != VtuWriteOptions::Encoding::kAscii),
+          blocks_{o.header64 ? 8u : 4u, o.big_endian, o.zlib} {}
 
     //! `count` values of `size` bytes will follow (for the binary buffer).
     void begin_array(std::string_view type, std::string_view name, int components,
@@ -494,40 +499,72 @@ class VtuWriter {
             io_detail::append_int(out_, components);
             out_ += '"';
         }
-        out_ += binary_ ? " format=\"binary\">\n" : " format=\"ascii\">\n";
         bytes_.clear();
-        if (binary_) {
-            bytes_.reserve(8 + count * size);
-            bytes_.append(8, '\0');  // the UInt64 size header, filled in by end_array
-        }
         in_line_ = 0;
+        if (!binary_) {
+            out_ += " format=\"ascii\">\n";
+            return;
+        }
+        bytes_.reserve(count * size);
+        if (appended()) {
+            out_ += " format=\"appended\" offset=\"";
+            io_detail::append_int(out_, static_cast<std::int64_t>(appended_.size()));
+            out_ += "\"/>\n";
+        } else {
+            out_ += " format=\"binary\">\n";
+        }
     }
 
     // One value; `per_line` values make a line of ascii text.
     void value(double d, int per_line) {
-        if (binary_) return io_detail::store_double(bytes_, d, false);
+        if (binary_) return io_detail::store_double(bytes_, d, o_.big_endian);
         separator(per_line);
         io_detail::append_double(out_, d);
     }
     void value(std::int64_t v, std::size_t size, int per_line) {
         if (binary_)
-            return io_detail::store_uint(bytes_, static_cast<std::uint64_t>(v), size, false);
+            return io_detail::store_uint(bytes_, static_cast<std::uint64_t>(v), size,
+                                         o_.big_endian);
         separator(per_line);
         io_detail::append_int(out_, v);
     }
 
     void end_array() {
-        if (binary_) {
-            std::string header;
-            io_detail::store_uint(header, bytes_.size() - 8, 8, false);
-            bytes_.replace(0, 8, header);
-            out_ += "          ";
-            io_detail::base64_encode(bytes_, out_);
+        if (!binary_) {
+            out_ += "\n        </DataArray>\n";
+            return;
         }
-        out_ += "\n        </DataArray>\n";
+        std::string header, body;
+        io_detail::encode_block(blocks_, bytes_, o_.block_size, header, body);
+        if (o_.encoding == VtuWriteOptions::Encoding::kAppendedRaw) {
+            appended_ += header;
+            appended_ += body;
+            return;
+        }
+        // base64: the header and the data each on its own, as VTK writes them.
+        std::string& out = appended() ? appended_ : out_;
+        if (!appended()) out += "          ";
+        io_detail::base64_encode(header, out);
+        io_detail::base64_encode(body, out);
+        if (!appended()) out_ += "\n        </DataArray>\n";
+    }
+
+    //! After the last piece: the appended section, if any.
+    void finish() {
+        if (!appended()) return;
+        const bool raw = o_.encoding == VtuWriteOptions::Encoding::kAppendedRaw;
+        out_ += raw ? "  <AppendedData encoding=\"raw\">\n   _"
+                    : "  <AppendedData encoding=\"base64\">\n   _";
+        out_ += appended_;
+        out_ += "\n  </AppendedData>\n";
     }
 
    private:
+    [[nodiscard]] bool appended() const {
+        return o_.encoding == VtuWriteOptions::Encoding::kAppendedRaw ||
+               o_.encoding == VtuWriteOptions::Encoding::kAppendedBase64;
+    }
+
     void separator(int per_line) {
         if (in_line_ == 0) {
             out_ += "          ";
@@ -540,8 +577,11 @@ class VtuWriter {
     }
 
     std::string& out_;
+    const VtuWriteOptions& o_;
     bool binary_;
-    std::string bytes_;
+    io_detail::BlockFormat blocks_;
+    std::string bytes_;     // the current array's values, in binary
+    std::string appended_;  // the appended section (raw bytes, or base64 text)
     long long in_line_ = 0;
 };
 
@@ -552,17 +592,28 @@ ReadResult read_vtu(std::string_view text, const std::string& name) {
 }
 
 std::string to_vtu(const MeshData& mesh, bool binary) {
+    VtuWriteOptions o;
+    o.encoding = binary ? VtuWriteOptions::Encoding::kBinary : VtuWriteOptions::Encoding::kAscii;
+    return to_vtu(mesh, o);
+}
+
+std::string to_vtu(const MeshData& mesh, const VtuWriteOptions& o) {
     io_detail::check_writable(mesh);
+    if (o.zlib && o.encoding == VtuWriteOptions::Encoding::kAscii)
+        throw std::invalid_argument("zlib compression needs a binary or appended encoding");
     std::string out;
     out.reserve(512 + mesh.points.size() * 64 + mesh.tets.size() * 64);
     out += "<?xml version=\"1.0\"?>\n";
-    out += "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\"";
-    out += " header_type=\"UInt64\">\n  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"";
+    out += "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"";
+    out += o.big_endian ? "BigEndian" : "LittleEndian";
+    out += o.header64 ? "\" header_type=\"UInt64\"" : "\" header_type=\"UInt32\"";
+    if (o.zlib) out += " compressor=\"vtkZLibDataCompressor\"";
+    out += ">\n  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"";
     io_detail::append_int(out, static_cast<std::int64_t>(mesh.points.size()));
     out += "\" NumberOfCells=\"";
     io_detail::append_int(out, static_cast<std::int64_t>(mesh.tets.size()));
     out += "\">\n      <Points>\n";
-    VtuWriter w(out, binary);
+    VtuWriter w(out, o);
     w.begin_array("Float64", "Points", 3, 3 * mesh.points.size(), 8);
     for (const Point3& p : mesh.points)
         for (const double c : {p.x, p.y, p.z}) w.value(c, 3);
@@ -592,7 +643,9 @@ std::string to_vtu(const MeshData& mesh, bool binary) {
         }
         out += "      </CellData>\n";
     }
-    out += "    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+    out += "    </Piece>\n  </UnstructuredGrid>\n";
+    w.finish();
+    out += "</VTKFile>\n";
     return out;
 }
 

@@ -123,10 +123,12 @@ TEST(VtuErrors, BadBase64) {
                            "invalid base64 character '*' in DataArray 'offsets'"));
 }
 
-TEST(VtuErrors, CompressedIsRefused) {
+TEST(VtuErrors, OtherCompressorsAreRefused) {
     EXPECT_TRUE(fails_with(reading("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" "
-                                   "compressor=\"vtkZLibDataCompressor\">\n"),
-                           2, "compressed .vtu not supported"));
+                                   "compressor=\"vtkLZ4DataCompressor\">\n"),
+                           2,
+                           "unsupported compressor 'vtkLZ4DataCompressor' (only "
+                           "vtkZLibDataCompressor is read)"));
 }
 
 TEST(VtuErrors, MalformedXml) {

@@ -1,7 +1,8 @@
 // Property 8: every writer of io/ with its reader gives the mesh back exactly: the same points
 // (bit for bit), the same tets in the same order and corner order, removed_at where the format
 // keeps it (.vtk, .vtu), the labels everywhere and Gmsh's entities where the format has them
-// (.vtk, .vtu, .msh). In memory for each writer variant, and through files by extension.
+// (.vtk, .vtu, .msh). In memory for each writer and every encoding (Gmsh binary, .vtu zlib...),
+// and through files by extension.
 #include <unistd.h>
 
 #include <bit>
@@ -9,6 +10,8 @@
 #include <cstring>
 #include <filesystem>
 #include <functional>
+#include <map>
+#include <set>
 #include <string>
 
 #include "io/mesh_io.h"
@@ -157,6 +160,73 @@ CAUTERY_PROP(RoundTrip, EveryWriterWithItsReader, 100, ()) {
         expect_same(what_the_format_keeps(d, f), f.round_trip(d), f);
         count("round trips", f.name);
     }
+}
+
+//! Gmsh 4.1 gives a physical group to an entity, not to a tet. Where an entity of `want` holds
+//! tets of several labels, what comes back must still tell the (entity, label) pairs apart:
+//! the tets of a pair share an entity, different pairs have different ones, and the first pair
+//! of an entity (in tet order) keeps its tag. Returns the problem, or "".
+std::string split_entities_problem(const MeshData& want, const MeshData& got) {
+    if (want.entities.empty() || got.entities.size() != want.entities.size())
+        return want.entities == got.entities ? "" : "entities differ";
+    std::map<std::pair<std::int32_t, std::int32_t>, std::int32_t> by_pair;
+    std::map<std::int32_t, std::pair<std::int32_t, std::int32_t>> by_got;
+    std::set<std::int32_t> first_seen;
+    for (std::size_t t = 0; t < want.entities.size(); ++t) {
+        const std::pair<std::int32_t, std::int32_t> pair{want.entities[t],
+                                                         want.labels.empty() ? 0 : want.labels[t]};
+        const std::int32_t e = got.entities[t];
+        const auto [a, fresh_pair] = by_pair.emplace(pair, e);
+        const auto [b, fresh_entity] = by_got.emplace(e, pair);
+        if (a->second != e || b->second != pair)
+            return "tet " + std::to_string(t) + ": entities mix up (entity, label) pairs";
+        if (fresh_pair && first_seen.insert(pair.first).second && e != pair.first)
+            return "tet " + std::to_string(t) + ": the first pair of entity " +
+                   std::to_string(pair.first) + " came back as entity " + std::to_string(e);
+    }
+    return "";
+}
+
+//! Every encoding of the two writers that have options: Gmsh 2.2 and 4.1, ASCII and binary in
+//! both byte orders; .vtu ascii, inline, appended raw and base64, zlib with small and large
+//! blocks, UInt32 and UInt64 headers, both byte orders.
+CAUTERY_PROP(RoundTrip, EveryEncoding, 60, ()) {
+    const Scenario s = *gen_scenario().as("scenario");
+    const MeshData d = mesh_to_write(s);
+    GmshWriteOptions g;
+    g.version = *rc::gen::arbitrary<bool>() ? GmshWriteOptions::Version::k41
+                                            : GmshWriteOptions::Version::k22;
+    g.binary = *rc::gen::arbitrary<bool>();
+    g.big_endian = g.binary && *rc::gen::arbitrary<bool>();
+    const bool v41 = g.version == GmshWriteOptions::Version::k41;
+    const std::string gname = std::string(v41 ? "gmsh 4.1" : "gmsh 2.2") +
+                              (g.binary ? (g.big_endian ? " binary BE" : " binary LE") : "");
+    count("gmsh", gname);
+    const Format gmsh{"gmsh", false, Format::Entities::kLabelsStandIn, nullptr,
+                      v41 ? (g.binary ? "gmsh-4.1-binary" : "gmsh-4.1")
+                          : (g.binary ? "gmsh-2.2-binary" : "gmsh-2.2")};
+    MeshData want = what_the_format_keeps(d, gmsh);
+    const ReadResult back = read_gmsh(to_gmsh(d, g), "p.msh");
+    if (v41) {
+        if (const std::string why = split_entities_problem(want, back.mesh); !why.empty())
+            throw CheckFailure(gname + " round trip: " + why);
+        want.entities = back.mesh.entities;  // checked just above
+    }
+    expect_same(want, back, gmsh);
+
+    using E = VtuWriteOptions::Encoding;
+    VtuWriteOptions v;
+    v.encoding = static_cast<E>(*choice(0, 4).as("vtu encoding"));
+    v.zlib = v.encoding != E::kAscii && *rc::gen::arbitrary<bool>();
+    v.header64 = *rc::gen::arbitrary<bool>();
+    v.big_endian = *rc::gen::arbitrary<bool>();
+    v.block_size = std::array<std::size_t, 3>{3, 64, 32768}[*choice(0, 3)];
+    count("vtu", std::to_string(static_cast<int>(v.encoding)) + (v.zlib ? " zlib" : ""));
+    const Format vtu{"vtu", true, Format::Entities::kKept, nullptr,
+                     v.encoding == E::kAscii ? "vtu-ascii"
+                     : v.zlib                ? "vtu-zlib"
+                                             : "vtu-binary"};
+    expect_same(what_the_format_keeps(d, vtu), read_vtu(to_vtu(d, v), "p.vtu"), vtu);
 }
 
 CAUTERY_PROP(RoundTrip, ThroughFilesByExtension, 20, ()) {

@@ -1,6 +1,8 @@
-// Writes the seed corpora of the reader fuzz targets: the real files of data/meshes and
-// data/io-tests, the small reference meshes converted by every writer, and truncated and
-// corrupted variants (cut files, huge counts, a flipped byte, a dropped line).
+// Writes the seed corpora of the reader fuzz targets: the real files of data/meshes,
+// data/io-tests and data/io-tests/external (Gmsh, VTK 9, meshio and TetGen wrote those), the
+// small reference meshes converted by every writer in every encoding (Gmsh binary in both byte
+// orders, .vtu appended and zlib) with region labels, and truncated and corrupted variants
+// (cut files, huge counts, a flipped byte, a dropped line).
 // Usage: fuzz_make_reader_seeds REPO_DIR (writes REPO_DIR/corpus/read_*/).
 #include <cstdio>
 #include <exception>
@@ -8,6 +10,7 @@
 #include <fstream>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "io/mesh_io.h"
@@ -49,11 +52,12 @@ std::string without_middle_line(const std::string& text) {
     return text.substr(0, mid) + (next == std::string::npos ? "" : text.substr(next));
 }
 
-// Seeds and their variants for one target; small files only get variants.
+// Seeds and their variants for one target; small files only get variants, and only when
+// `variants` (the encodings of one writer share them: one set is enough).
 void add(std::map<std::string, std::string>& seeds, const std::string& name,
-         const std::string& text) {
+         const std::string& text, bool variants = true) {
     seeds[name] = text;
-    if (text.size() > 40000) return;
+    if (text.size() > 40000 || !variants) return;
     seeds[name + ".cut-third"] = text.substr(0, text.size() / 3);
     seeds[name + ".cut-two-thirds"] = text.substr(0, 2 * text.size() / 3);
     seeds[name + ".huge-count"] = with_count(text, "4000000000");
@@ -84,8 +88,9 @@ int main(int argc, char** argv) {
     try {
         // Real files.
         std::vector<MeshData> small;
-        for (const char* dir : {"data/meshes", "data/io-tests"}) {
+        for (const char* dir : {"data/meshes", "data/io-tests", "data/io-tests/external"}) {
             for (const auto& e : fs::directory_iterator(repo / dir)) {
+                if (!e.is_regular_file()) continue;
                 const std::string ext = e.path().extension().string();
                 const std::string stem = e.path().stem().string();
                 if (ext == ".node") {
@@ -104,11 +109,27 @@ int main(int argc, char** argv) {
                 }
             }
         }
-        // Every writer on the small reference meshes; vtk/vtu with removed_at as well.
+        // Every writer on the small reference meshes, with three regions; vtk/vtu with
+        // removed_at as well.
         for (std::size_t i = 0; i < small.size(); ++i) {
             MeshData m = small[i];
             const std::string n = "ref" + std::to_string(i);
+            m.labels.assign(m.tets.size(), 0);
+            for (std::size_t t = 0; t < m.tets.size(); ++t)
+                m.labels[t] = static_cast<std::int32_t>(1 + t % 3);
             add(targets["read_gmsh"], n + ".to_gmsh", to_gmsh(m));
+            for (const auto version :
+                 {GmshWriteOptions::Version::k22, GmshWriteOptions::Version::k41})
+                for (const int order : {0, 1, 2}) {  // ascii, binary LE, binary BE
+                    const GmshWriteOptions o{version, order > 0, order == 2};
+                    const std::string v = version == GmshWriteOptions::Version::k41 ? "41" : "22";
+                    add(targets["read_gmsh"],
+                        n + ".to_gmsh" + v +
+                            (order == 0   ? ""
+                             : order == 1 ? "-le"
+                                          : "-be"),
+                        to_gmsh(m, o), order == 1);
+                }
             add(targets["read_medit"], n + ".to_medit", to_medit(m));
             const TetgenText tg = to_tetgen(m);
             add(targets["read_tetgen"], n + ".to_tetgen", tg.node + std::string(1, '\0') + tg.ele);
@@ -120,6 +141,16 @@ int main(int argc, char** argv) {
                 add(targets["read_vtk"], n + ".to_vtk" + b, to_vtk(m, binary));
                 add(targets["read_vtu"], n + ".to_vtu" + b, to_vtu(m, binary));
             }
+            using E = VtuWriteOptions::Encoding;
+            const std::pair<const char*, VtuWriteOptions> vtu[] = {
+                {".appended", {E::kAppendedRaw, false, true, false, 32768}},
+                {".appended-base64-be32", {E::kAppendedBase64, false, false, true, 32768}},
+                {".zlib", {E::kBinary, true, true, false, 32768}},
+                {".zlib-blocks-be32", {E::kBinary, true, false, true, 256}},
+                {".appended-zlib", {E::kAppendedRaw, true, true, false, 512}}};
+            for (const auto& [suffix, o] : vtu)
+                add(targets["read_vtu"], n + ".to_vtu" + suffix, to_vtu(m, o),
+                    std::string_view(suffix) == ".zlib");
         }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "make_reader_seeds: %s\n", e.what());
