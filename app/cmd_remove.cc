@@ -203,6 +203,8 @@ void run_remove(RemoveOptions o) {
     }
 
     MeshData carved = mesh.to_data();
+    carved.labels = data.labels;  // tet ids are stable: the regions stay as they were read
+    carved.entities = data.entities;
     bool verified = false;
     if (!o.no_verify && !changed.empty()) {
         const ManifoldReport around = check_manifold_after(carved, changed);
@@ -212,8 +214,7 @@ void run_remove(RemoveOptions o) {
         verified = true;
     }
 
-    if (!o.output.empty())
-        save_mesh(o.output, keeps_removed_at(o.output) ? carved : mesh.alive_data(), "remove");
+    if (!o.output.empty()) save_mesh(o.output, carved, "remove");
 
     if (o.json) {
         nlohmann::json plans = nlohmann::json::array();
@@ -247,7 +248,7 @@ void run_remove(RemoveOptions o) {
         if (!o.output.empty())
             std::cout << "wrote " << o.output
                       << (keeps_removed_at(o.output) ? " (every tet, with removed_at cell data)"
-                                                     : " (alive tets only, vertices renumbered)")
+                                                     : " (alive tets only, every vertex kept)")
                       << '\n';
     }
     if (unresolved) exit_with(kExitUnresolved);

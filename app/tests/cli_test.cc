@@ -2,6 +2,7 @@
 // codes and key output lines, and judge the files it writes with the io readers and the
 // independent validators (core/manifold_validator.h, geom/conformal_geometry.h).
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -416,6 +417,31 @@ TEST(CliRemove, AliveOnlyFormatsGetTheAliveTets) {
     EXPECT_EQ(carved.mesh.tets.size(), j.at("alive_tets").get<std::size_t>());
     EXPECT_LT(carved.mesh.tets.size(), 596u);
     expect_valid_mesh_file(out.string());
+}
+
+// .msh, .mesh and .node keep every vertex (so vertex ids stay those of the input) and the
+// region labels of the tets they keep.
+TEST(CliRemove, AliveOnlyFormatsKeepVertexIdsAndLabels) {
+    const std::string input = std::string(CAUTERY_DATA_DIR) + "/io-tests/external/gmsh_two_22.msh";
+    const MeshData in = read_mesh(input).mesh;
+    ASSERT_FALSE(in.labels.empty());
+    std::map<std::array<std::uint32_t, 4>, std::int32_t> label_of;
+    for (std::size_t t = 0; t < in.tets.size(); ++t) label_of[in.tets[t]] = in.labels[t];
+    for (const char* ext : {".msh", ".mesh", ".node"}) {
+        SCOPED_TRACE(ext);
+        const fs::path out = scratch() / (std::string("carved") + ext);
+        const Outcome r = cautery({"remove", input, "--tet", "5", "-o", out.string()});
+        ASSERT_EQ(r.code, 0) << r.err;
+        const MeshData carved = read_mesh(out.string()).mesh;
+        EXPECT_EQ(carved.points, in.points);
+        EXPECT_LT(carved.tets.size(), in.tets.size());
+        ASSERT_EQ(carved.labels.size(), carved.tets.size());
+        for (std::size_t t = 0; t < carved.tets.size(); ++t) {
+            const auto it = label_of.find(carved.tets[t]);
+            ASSERT_NE(it, label_of.end()) << "tet " << t << " is not a tet of the input";
+            EXPECT_EQ(carved.labels[t], it->second) << t;
+        }
+    }
 }
 
 TEST(CliRemove, EverySolverAndCriterionKeepsTheMeshValid) {
