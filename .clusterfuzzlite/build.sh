@@ -5,7 +5,8 @@
 # removal targets read ($OUT/cautery_meshes/). No CMake. TetGen is compiled from its source (the
 # distribution's source package, fetched by the Dockerfile into $SRC/tetgen-*; TETGEN_SRC
 # overrides) with the same compiler and standard library but without instrumentation; CGAL is
-# header-only, over the C libraries GMP and MPFR, linked statically.
+# header-only, over the C libraries GMP and MPFR, linked statically; zlib (io/'s compressed
+# .vtu) is the one more library.
 #
 # Locally, with Debian's clang, libc++ (libc++-14-dev, libc++abi-14-dev) and a TetGen source tree:
 #   CXX=clang++ CXXFLAGS="-O1 -g -stdlib=libc++ -fsanitize=address,undefined -fsanitize=fuzzer-no-link" \
@@ -104,7 +105,7 @@ for t in "${targets[@]}"; do
     [[ "$t" == removal_fast || "$t" == removal_sequence ]] && own+=("$repo/fuzz/removal_mutator_hooks.cc")
     # shellcheck disable=SC2086
     $CXX $CXXFLAGS -std=c++20 -I"$repo" "${own[@]}" "$work/libcautery_fuzz.a" "${gmp_libs[@]}" \
-        $LIB_FUZZING_ENGINE -o "$OUT/$t"
+        $LIB_FUZZING_ENGINE -lz -o "$OUT/$t"
     if [[ -d "$repo/corpus/$t" ]]; then
         rm -f "$OUT/${t}_seed_corpus.zip"
         (cd "$repo/corpus/$t" && zip -q -r "$OUT/${t}_seed_corpus.zip" .)
