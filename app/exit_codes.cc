@@ -29,8 +29,7 @@ void fail_with(const std::string& command, int code, const std::string& message,
                const nlohmann::json& document, bool prefixed) {
     std::cout << std::flush;
     if (prefixed) std::cerr << "cautery " << command << ": ";
-    std::cerr << message
-              << (!message.empty() && message.back() == '\n' ? "" : "\n");
+    std::cerr << message << (!message.empty() && message.back() == '\n' ? "" : "\n");
     if (g_json_errors) std::cout << document.dump(2) << '\n';
     exit_with(code);
 }

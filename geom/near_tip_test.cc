@@ -19,8 +19,7 @@ std::vector<TetId> brute_within(const MeshData& d, const Point3& p, double r, Al
     for (std::uint32_t i = 0; i < d.tets.size(); ++i) {
         if (!alive(i)) continue;
         const auto& v = d.tets[i];
-        const Point3 c =
-            0.25 * (d.points[v[0]] + d.points[v[1]] + d.points[v[2]] + d.points[v[3]]);
+        const Point3 c = 0.25 * (d.points[v[0]] + d.points[v[1]] + d.points[v[2]] + d.points[v[3]]);
         const double d2 = squared_distance(c, p);
         if (d2 <= r * r) hits.emplace_back(d2, i);
     }
@@ -42,7 +41,8 @@ std::vector<Point3> probes() {
     std::vector<Point3> p;
     for (int i = -1; i <= 13; ++i)
         for (int j = -1; j <= 9; j += 2)
-            for (int k = -1; k <= 7; k += 3) p.push_back({0.5 * i, 0.5 * j + 0.25 * (i % 2), 0.5 * k});
+            for (int k = -1; k <= 7; k += 3)
+                p.push_back({0.5 * i, 0.5 * j + 0.25 * (i % 2), 0.5 * k});
     return p;
 }
 
@@ -60,9 +60,11 @@ TEST(NearTip, MatchesBruteForceWhileTetsDie) {
             const double r = 0.3 + 0.45 * static_cast<double>((q + round) % 5);
             const auto alive = [&](std::uint32_t t) { return mesh.alive(TetId(t)); };
             const std::vector<TetHit> got = index.within(p, r, mesh);
-            ASSERT_EQ(ids(got), brute_within(data, p, r, alive)) << "round " << round << " query " << q;
+            ASSERT_EQ(ids(got), brute_within(data, p, r, alive))
+                << "round " << round << " query " << q;
             for (const TetHit& h : got)
-                EXPECT_DOUBLE_EQ(h.distance, std::sqrt(squared_distance(tet_centroid(mesh, h.tet), p)));
+                EXPECT_DOUBLE_EQ(h.distance,
+                                 std::sqrt(squared_distance(tet_centroid(mesh, h.tet), p)));
             const auto all = brute_within(data, p, 1e9, alive);
             const TetHit n = index.nearest(p, mesh);
             ASSERT_FALSE(all.empty());
@@ -91,7 +93,8 @@ TEST(NearTip, TheCallersOwnLivenessAndMeshData) {
     const auto is_alive = [&](std::uint32_t t) { return alive[t] != 0; };
     std::vector<TetHit> out{{TetId(0), 42}};  // replaced, not appended to
     for (const Point3& p : probes()) {
-        index.within(p, 1.1, [&](TetId t) { return alive[t.value()] != 0; }, out);
+        index.within(
+            p, 1.1, [&](TetId t) { return alive[t.value()] != 0; }, out);
         EXPECT_EQ(ids(out), brute_within(data, p, 1.1, is_alive));
     }
     EXPECT_EQ(tet_centroid(data, 7).x, index.centroid(TetId(7)).x);
