@@ -12,6 +12,7 @@ option(CAUTERY_SANITIZE "Build with address and undefined-behaviour sanitizers" 
 option(CAUTERY_FUZZ "Build libFuzzer targets (clang only)" OFF)
 option(CAUTERY_BENCH "Build Google Benchmark targets" ON)
 option(CAUTERY_TESTS "Build tests" ON)
+option(CAUTERY_TOOLS "Build the measuring and corpus-writing tools (gen_measure, props_gap_report, fuzz tools)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CAUTERY_WERROR)
@@ -32,8 +33,21 @@ if(CAUTERY_TESTS)
 endif()
 
 # Layers: core depends on nothing; everything else depends on core.
-foreach(dir core io geom gen sim app tests props fuzz bench)
+foreach(dir core io geom gen sim app props fuzz bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The installable package (find_package(cautery): cautery::core, cautery::io) and its test.
+include(cmake/package.cmake)
+
+# Tools no test runs: left out of `all` when CAUTERY_TOOLS is off (the asan preset), so the
+# sanitizer build compiles only what the tests need.
+if(NOT CAUTERY_TOOLS)
+  foreach(tool gen_measure props_gap_report fuzz_make_reader_seeds fuzz_pregenerate_meshes)
+    if(TARGET ${tool})
+      set_target_properties(${tool} PROPERTIES EXCLUDE_FROM_ALL ON)
+    endif()
+  endforeach()
+endif()

@@ -10,9 +10,7 @@ target_include_directories(cautery_core PUBLIC
 target_compile_features(cautery_core PUBLIC cxx_std_20)
 set_target_properties(cautery_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
 
-install(TARGETS cautery_core EXPORT cauteryTargets ARCHIVE DESTINATION lib)
-install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION include/core FILES_MATCHING PATTERN "*.h")
-install(EXPORT cauteryTargets NAMESPACE cautery:: DESTINATION lib/cmake/cautery)
+# Installed with io/ by cmake/package.cmake (headers as <cautery/x.h>).
 
 if(CAUTERY_TESTS)
   file(GLOB CAUTERY_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)

@@ -1,6 +1,6 @@
 // The tetrahedral mesh: vertices, tets, face adjacency (the neighbour opposite each vertex of
 // each tet), vertex-to-tet incidence, and the surface bookkeeping that removal keeps current.
-// Removal marks a tet dead; ids stay stable until compact() is asked for.
+// Removal marks a tet dead; ids stay stable until compacted() is asked for.
 #pragma once
 
 #include <array>

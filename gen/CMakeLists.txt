@@ -19,9 +19,6 @@ target_link_libraries(cautery_gen PUBLIC cautery::core PRIVATE ${TETGEN_LIBRARY}
 target_compile_features(cautery_gen PUBLIC cxx_std_20)
 set_target_properties(cautery_gen PROPERTIES EXPORT_NAME gen POSITION_INDEPENDENT_CODE ON)
 
-install(TARGETS cautery_gen EXPORT cauteryTargets ARCHIVE DESTINATION lib)
-install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/generators.h DESTINATION include/gen)
-
 # Measurements (timings, counts, sheet thickness); not installed.
 add_executable(gen_measure ${CMAKE_CURRENT_SOURCE_DIR}/tools/gen_measure.cc)
 target_link_libraries(gen_measure PRIVATE cautery::gen)

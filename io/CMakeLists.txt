@@ -13,9 +13,7 @@ target_include_directories(cautery_io PUBLIC
 target_compile_features(cautery_io PUBLIC cxx_std_20)
 set_target_properties(cautery_io PROPERTIES EXPORT_NAME io POSITION_INDEPENDENT_CODE ON)
 
-install(TARGETS cautery_io EXPORT cauteryTargets ARCHIVE DESTINATION lib)
-install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION include/io FILES_MATCHING PATTERN "*.h"
-  PATTERN "test_helpers.h" EXCLUDE)
+# Installed with core/ by cmake/package.cmake (headers as <cautery/io/x.h>).
 
 if(CAUTERY_TESTS)
   file(GLOB CAUTERY_IO_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
