@@ -32,6 +32,8 @@ if(CAUTERY_TESTS)
   include(GoogleTest)
 endif()
 
+include(cmake/cautery_targets.cmake)
+
 # Layers: core depends on nothing; everything else depends on core.
 foreach(dir core io geom gen sim app props fuzz bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

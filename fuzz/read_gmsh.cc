@@ -26,15 +26,12 @@ bool one_label_per_entity(const cautery::MeshData& m) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace cautery;
-    const std::string reader = "read_gmsh";
-    const std::string name = "input.msh";
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     ReadResult r;
-    if (!fuzz::run_reader(
-            reader, [&] { return read_gmsh(text, name); }, {{name, text}}, r))
+    if (!fuzz::read_input(
+            "read_gmsh", read_gmsh, "msh", text,
+            {"gmsh-legacy", "gmsh-2.2", "gmsh-2.2-binary", "gmsh-4.1", "gmsh-4.1-binary"}, r))
         return 0;
-    fuzz::check_read_result(
-        reader, r, {"gmsh-legacy", "gmsh-2.2", "gmsh-2.2-binary", "gmsh-4.1", "gmsh-4.1-binary"});
 
     static constexpr GmshWriteOptions kVariants[] = {{GmshWriteOptions::Version::k22, false, false},
                                                      {GmshWriteOptions::Version::k22, true, false},
@@ -46,16 +43,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string how = std::string("to_gmsh ") +
                             (o.version == GmshWriteOptions::Version::k41 ? "4.1" : "2.2") +
                             (o.binary ? (o.big_endian ? " binary BE" : " binary LE") : "");
-    const std::string again_text = to_gmsh(r.mesh, o);
-    ReadResult again;
-    if (!fuzz::run_reader(
-            reader, [&] { return read_gmsh(again_text, "again.msh"); }, {{"again.msh", again_text}},
-            again))
-        fuzz::reader_fail(reader, "rejects what " + how + " wrote from its own result");
     // 4.1 splits an entity that holds several labels (and gives the parts new tags).
     const bool split = o.version == GmshWriteOptions::Version::k41 && !one_label_per_entity(r.mesh);
-    fuzz::check_round_trip(
-        reader, how, r.mesh, again.mesh, false,
+    fuzz::check_reads_back(
+        "read_gmsh", read_gmsh, "msh", how, to_gmsh(r.mesh, o), r.mesh, false,
         split ? fuzz::EntitiesKept::kNotCompared : fuzz::EntitiesKept::kLabelsStandIn);
     return 0;
 }

@@ -10,22 +10,10 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace cautery;
-    const std::string reader = "read_medit";
-    const std::string name = "input.mesh";
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     ReadResult r;
-    if (!fuzz::run_reader(
-            reader, [&] { return read_medit(text, name); }, {{name, text}}, r))
-        return 0;
-    fuzz::check_read_result(reader, r, {"medit"});
-
-    const std::string again_text = to_medit(r.mesh);
-    ReadResult again;
-    if (!fuzz::run_reader(
-            reader, [&] { return read_medit(again_text, "again.mesh"); },
-            {{"again.mesh", again_text}}, again))
-        fuzz::reader_fail(reader, "rejects what to_medit wrote from its own result");
-    fuzz::check_round_trip(reader, "to_medit", r.mesh, again.mesh, false,
-                           fuzz::EntitiesKept::kDropped);
+    if (!fuzz::read_input("read_medit", read_medit, "mesh", text, {"medit"}, r)) return 0;
+    fuzz::check_reads_back("read_medit", read_medit, "mesh", "to_medit", to_medit(r.mesh), r.mesh,
+                           false, fuzz::EntitiesKept::kDropped);
     return 0;
 }

@@ -112,4 +112,26 @@ bool run_reader(const std::string& reader, const std::function<ReadResult()>& re
     return false;
 }
 
+bool read_input(const std::string& reader, OneFileReader read, const std::string& extension,
+                std::string_view text, std::initializer_list<const char*> formats,
+                ReadResult& out) {
+    const std::string name = "input." + extension;
+    if (!run_reader(
+            reader, [&] { return read(text, name); }, {{name, text}}, out))
+        return false;
+    check_read_result(reader, out, formats);
+    return true;
+}
+
+void check_reads_back(const std::string& reader, OneFileReader read, const std::string& extension,
+                      const std::string& how, const std::string& written, const MeshData& original,
+                      bool keeps_removed_at, EntitiesKept entities) {
+    const std::string name = "again." + extension;
+    ReadResult again;
+    if (!run_reader(
+            reader, [&] { return read(written, name); }, {{name, written}}, again))
+        reader_fail(reader, "rejects what " + how + " wrote from its own result");
+    check_round_trip(reader, how, original, again.mesh, keeps_removed_at, entities);
+}
+
 }  // namespace cautery::fuzz

@@ -45,4 +45,19 @@ bool run_reader(const std::string& reader, const std::function<ReadResult()>& re
                 std::initializer_list<std::pair<std::string, std::string_view>> files,
                 ReadResult& out);
 
+//! A reader of one file: read_gmsh, read_vtk, read_vtu, read_medit.
+using OneFileReader = ReadResult (*)(std::string_view text, const std::string& name);
+
+//! \brief The first half of a one-file reader's target: `read` on the fuzzer's bytes as file
+//! "input.<extension>" (run_reader), and its result checked (check_read_result). Returns
+//! whether a mesh was read (into `out`).
+bool read_input(const std::string& reader, OneFileReader read, const std::string& extension,
+                std::string_view text, std::initializer_list<const char*> formats, ReadResult& out);
+
+//! \brief The second half: `written`, what the writer `how` made of `original`, must be read
+//! back (as "again.<extension>") to `original` (check_round_trip).
+void check_reads_back(const std::string& reader, OneFileReader read, const std::string& extension,
+                      const std::string& how, const std::string& written, const MeshData& original,
+                      bool keeps_removed_at, EntitiesKept entities);
+
 }  // namespace cautery::fuzz
