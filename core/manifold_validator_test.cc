@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "testkit/grid_mesh.h"
+
 namespace cautery {
 namespace {
 
@@ -58,28 +60,7 @@ struct Grid {
     }
 };
 
-Grid make_grid(int n) {
-    Grid g{n, {}};
-    for (int k = 0; k <= n; ++k)
-        for (int j = 0; j <= n; ++j)
-            for (int i = 0; i <= n; ++i) g.data.points.push_back({double(i), double(j), double(k)});
-    const std::array<std::array<int, 3>, 6> perms = {
-        {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};
-    for (int k = 0; k < n; ++k)
-        for (int j = 0; j < n; ++j)
-            for (int i = 0; i < n; ++i)
-                for (const auto& p : perms) {
-                    std::array<int, 3> c = {i, j, k};
-                    Tet t{};
-                    t[0] = g.id(c[0], c[1], c[2]);
-                    for (int s = 0; s < 3; ++s) {
-                        ++c[static_cast<std::size_t>(p[static_cast<std::size_t>(s)])];
-                        t[static_cast<std::size_t>(s + 1)] = g.id(c[0], c[1], c[2]);
-                    }
-                    g.data.tets.push_back(t);
-                }
-    return g;
-}
+Grid make_grid(int n) { return Grid{n, testkit::grid_mesh(n, n, n)}; }
 
 //! The unit cube split into 5 tets (corner index x + 2y + 4z).
 MeshData five_tet_cube() {
