@@ -15,20 +15,19 @@ const char* to_string(SingularityKind k) {
 }
 
 Classification classify(const TetMesh& mesh, TetId t) {
-    CAUTERY_ASSERT(mesh.alive(t), "classify() of a dead tet");
+    // One 3.3.1 case analysis: its verdict says whether there is a singularity, its faces where.
+    const SingleTetCase test = test_single_tet(mesh, t);
     Classification c;
-    int faces[4];
-    for (int f = 0; f < 4; ++f)
-        if (mesh.is_surface_face(t, f)) faces[c.surface_faces++] = f;
-    if (is_removable(mesh, t)) return c;
+    c.surface_faces = test.surface_faces;
+    if (test.removable) return c;
     switch (c.surface_faces) {
         case 1:
             c.kind = SingularityKind::vertex;
-            c.vertex = mesh.vertex(t, faces[0]);
+            c.vertex = mesh.vertex(t, test.faces[0]);
             return c;
         case 2:
             c.kind = SingularityKind::edge;
-            c.edge = Edge(mesh.vertex(t, faces[0]), mesh.vertex(t, faces[1]));
+            c.edge = Edge(mesh.vertex(t, test.faces[0]), mesh.vertex(t, test.faces[1]));
             return c;
         default: break;
     }

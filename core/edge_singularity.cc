@@ -6,7 +6,7 @@ namespace {
 
 // Walks around e from `start`, leaving through its face opposite corner `exit_corner`, and
 // collects the tets met until the surface (or, on a closed fan, the start) is reached.
-std::vector<TetId> walk_fan(const TetMesh& mesh, TetId start, int exit_corner, Edge e) {
+std::vector<TetId> fan_side(const TetMesh& mesh, TetId start, int exit_corner, Edge e) {
     std::vector<TetId> side;
     TetId prev = start;
     TetId cur = mesh.neighbor(start, exit_corner);
@@ -29,7 +29,7 @@ std::vector<TetId> walk_fan(const TetMesh& mesh, TetId start, int exit_corner, E
 }  // namespace
 
 void solve_edge_singularity(const TetMesh& mesh, TetId target, Edge e, const SolverOptions& options,
-                            BestCandidate& best) {
+                            CandidateSink& sink) {
     const int ia = mesh.local_index(target, e.a);
     const int ib = mesh.local_index(target, e.b);
     CAUTERY_ASSERT(ia >= 0 && ib >= 0, "edge is not an edge of the target");
@@ -38,8 +38,8 @@ void solve_edge_singularity(const TetMesh& mesh, TetId target, Edge e, const Sol
     for (int f = 0; f < 4; ++f)
         if (f != ia && f != ib) exits[n++] = f;
 
-    TetSet left(walk_fan(mesh, target, exits[0], e));
-    TetSet right(walk_fan(mesh, target, exits[1], e));
+    TetSet left(fan_side(mesh, target, exits[0], e));
+    TetSet right(fan_side(mesh, target, exits[1], e));
     left.insert(target);
     right.insert(target);
     const bool left_first = options.criterion == Criterion::cardinality
@@ -47,11 +47,11 @@ void solve_edge_singularity(const TetMesh& mesh, TetId target, Edge e, const Sol
                                 : set_volume(mesh, left) <= set_volume(mesh, right);
     const TetSet& first = left_first ? left : right;
     const TetSet& second = left_first ? right : left;
-    if (best.offer(first, Strategy::half_adjacency)) return;
-    if (best.offer(second, Strategy::half_adjacency)) return;
+    if (sink.offer(first, Strategy::half_adjacency)) return;
+    if (sink.offer(second, Strategy::half_adjacency)) return;
     TetSet whole = left;
     whole.insert_all(right.tets());
-    best.offer(std::move(whole), Strategy::whole_adjacency);
+    sink.offer(std::move(whole), Strategy::whole_adjacency);
 }
 
 }  // namespace cautery

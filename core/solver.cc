@@ -1,11 +1,74 @@
 #include "core/solver.h"
 
-#include "core/candidate.h"
+#include "core/candidate_sink.h"
 #include "core/edge_singularity.h"
 #include "core/exact_solver.h"
+#include "core/set_removability.h"
+#include "core/tet_set.h"
 #include "core/vertex_singularity.h"
 
 namespace cautery {
+
+namespace {
+
+// The solver's running best, the sink its remedies offer to: candidate sets are compared by
+// the chosen criterion (3.4: minimum cardinality, or minimum volume as the paper's option);
+// one that could improve is tested with 3.3.2 and kept when removable.
+class BestCandidate final : public CandidateSink {
+   public:
+    BestCandidate(const TetMesh& mesh, const SolverOptions& options)
+        : mesh_(mesh), options_(options) {}
+
+    //! Past options.max_set_tests, nothing more is tested and stopped() turns true.
+    bool offer(TetSet s, Strategy strategy) override {
+        if (!could_improve(s)) return false;
+        if (options_.max_set_tests > 0 && tested_ >= options_.max_set_tests) {
+            cut_short_ = true;
+            return false;
+        }
+        ++tested_;
+        if (!is_removable_set(mesh_, s.tets())) return false;
+        best_volume_ = set_volume(mesh_, s);
+        best_tets_ = std::move(s);
+        best_strategy_ = strategy;
+        return true;
+    }
+    //! The cardinality criterion: no set of `size` tets or more beats the best.
+    [[nodiscard]] bool settled_below(std::size_t size) const override {
+        return found() && options_.criterion == Criterion::cardinality && size >= best_tets_.size();
+    }
+    //! A candidate was refused untested because the set-test cap was reached.
+    [[nodiscard]] bool stopped() const override { return cut_short_; }
+
+    [[nodiscard]] bool found() const { return best_strategy_ != Strategy::unresolved; }
+    [[nodiscard]] std::size_t tested() const { return tested_; }
+    //! Moves the best found (if any) and the work done into the plan.
+    void fill(Plan& plan) {
+        plan.candidates_tested = tested_;
+        plan.cut_short = cut_short_;
+        if (!found()) return;
+        plan.tets = best_tets_.tets();
+        plan.strategy = best_strategy_;
+    }
+
+   private:
+    // Would a set of this size/volume beat the current best? (cheap: no set test)
+    [[nodiscard]] bool could_improve(const TetSet& s) const {
+        if (!found()) return true;
+        if (options_.criterion == Criterion::cardinality) return s.size() < best_tets_.size();
+        return set_volume(mesh_, s) < best_volume_;
+    }
+
+    const TetMesh& mesh_;
+    const SolverOptions& options_;
+    TetSet best_tets_;
+    Strategy best_strategy_ = Strategy::unresolved;
+    double best_volume_ = 0;
+    std::size_t tested_ = 0;
+    bool cut_short_ = false;
+};
+
+}  // namespace
 
 ExactOptions fallback_exact_options(const SolverOptions& options) {
     ExactOptions eo;
@@ -47,12 +110,7 @@ Plan solve_heuristics(const TetMesh& mesh, TetId target, const SolverOptions& op
             break;
         case SingularityKind::none: break;
     }
-    plan.candidates_tested = best.tested();
-    plan.cut_short = best.cut_short();
-    if (best.best()) {
-        plan.tets = best.best()->tets.tets();
-        plan.strategy = best.best()->strategy;
-    }
+    best.fill(plan);
     return plan;
 }
 

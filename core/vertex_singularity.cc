@@ -1,7 +1,8 @@
 #include "core/vertex_singularity.h"
 
 #include <algorithm>
-#include <deque>
+
+#include "core/locality.h"
 
 namespace cautery {
 
@@ -57,7 +58,7 @@ std::vector<std::vector<TetId>> star_components(const TetMesh& mesh, VertexId u,
 // 3.4.2's additional heuristic: the path may split the star of one of the vertices it touches
 // into components; try the path extended with each component.
 void offer_extended_paths(const TetMesh& mesh, TetId target, const TetSet& path,
-                          const SolverOptions& options, BestCandidate& best) {
+                          const SolverOptions& options, CandidateSink& sink) {
     std::vector<VertexId> verts;
     for (VertexId v : mesh.vertices(target)) verts.push_back(v);  // the target's first
     for (TetId t : path)
@@ -67,11 +68,11 @@ void offer_extended_paths(const TetMesh& mesh, TetId target, const TetSet& path,
         const auto comps = star_components(mesh, u, path);
         if (comps.size() < 2) continue;
         for (const auto& comp : comps) {
-            if (best.cut_short()) return;
+            if (sink.stopped()) return;
             TetSet extended = path;
             extended.insert_all(comp);
             if (options.restrict_to_target_vertices && !is_local(mesh, target, extended)) continue;
-            best.offer(std::move(extended), Strategy::extended_path);
+            sink.offer(std::move(extended), Strategy::extended_path);
         }
     }
 }
@@ -79,7 +80,7 @@ void offer_extended_paths(const TetMesh& mesh, TetId target, const TetSet& path,
 }  // namespace
 
 void solve_vertex_singularity(const TetMesh& mesh, TetId target, VertexId v,
-                              const SolverOptions& options, BestCandidate& best) {
+                              const SolverOptions& options, CandidateSink& sink) {
     // Breadth-first search in the star of v, through faces that contain v. Each tet that has a
     // surface face at v ends a candidate path (the tree path back to the target).
     struct Node {
@@ -91,16 +92,16 @@ void solve_vertex_singularity(const TetMesh& mesh, TetId target, VertexId v,
     std::vector<Node> nodes{{target, npos, 1}};
     std::vector<TetId> visited{target};
     std::size_t head = 0;
-    while (head < nodes.size() && !best.cut_short()) {
+    while (head < nodes.size() && !sink.stopped()) {
         const Node node = nodes[head];
         const std::size_t self = head++;
         if (node.tet != target && touches_surface_at(mesh, node.tet, v)) {
             TetSet path;
             for (std::size_t i = self; i != npos; i = nodes[i].parent) path.insert(nodes[i].tet);
             // Paths come in non-decreasing size; extended ones are larger than their path.
-            if (best.settled_below(path.size())) return;
-            if (!best.offer(path, Strategy::simple_path) && options.extended_paths)
-                offer_extended_paths(mesh, target, path, options, best);
+            if (sink.settled_below(path.size())) return;
+            if (!sink.offer(path, Strategy::simple_path) && options.extended_paths)
+                offer_extended_paths(mesh, target, path, options, sink);
             continue;  // a path leaves the star here; do not search beyond the surface
         }
         if (node.depth >= options.max_path_depth) continue;

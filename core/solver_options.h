@@ -1,0 +1,33 @@
+// The solver's options (3.4): the criterion, the paper's limits, the locality criterion and the
+// exact search's budget. Below the remedies (3.4.2, 3.4.3), which read their part of it.
+#pragma once
+
+#include <cstddef>
+
+namespace cautery {
+
+//! The paper's first criterion is minimum cardinality; minimum volume is its stated option.
+enum class Criterion { cardinality, volume };
+
+//! `paper`: the algorithm as published (3.4.2 for a single singular vertex, 3.4.3 for a single
+//! singular edge, anything else unresolved). `full`: also the 0-surface-face cases with several
+//! singularities, and the exact solver as a fallback when the heuristics find nothing.
+enum class SolverMode { paper, full };
+
+struct SolverOptions {
+    SolverMode mode = SolverMode::full;
+    Criterion criterion = Criterion::cardinality;
+    int max_path_depth = 10;                  //!< 3.4.2: BFS depth limit, in tets
+    bool restrict_to_target_vertices = true;  //!< 3.4: every planned tet contains a vertex of T
+    bool extended_paths = true;               //!< 3.4.2: the extended-path heuristic
+    int exact_bound = 6;                      //!< exact solver: largest set size searched
+    //! Exact fallback: search nodes before giving up. Every success seen on carved grids took
+    //! <= 4334 nodes, while a fruitless search runs to the limit, so a failure costs ~the limit
+    //! (about 1 us a node): 5000 keeps the haptic step bounded.
+    std::size_t exact_node_limit = 5000;
+    //! The heuristics (3.4.2, 3.4.3): at most this many 3.3.2 set tests per solve, 0 for no cap.
+    //! Counted work, never the clock. When the cap stops them, Plan::cut_short says so.
+    std::size_t max_set_tests = 0;
+};
+
+}  // namespace cautery

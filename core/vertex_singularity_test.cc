@@ -1,0 +1,281 @@
+// 3.4.2 on its own: solve_vertex_singularity() hands its candidates to a recording sink, and
+// they are checked against the star of the singular vertex read from the raw arrays by brute
+// force (paths found breadth first, by non-decreasing size, as deep as allowed; extended paths
+// made of a path and a component of a star it splits); with the independent validator as the
+// judge, the remedy finds the solver's plan. Cases: the paper's figure 4 situation (a tet
+// on the top of a slab whose opposite corner is on the bottom) and carved grids.
+#include "core/vertex_singularity.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+#include "core/classification.h"
+#include "core/solver.h"
+#include "testkit/carving.h"
+#include "testkit/grid_mesh.h"
+#include "testkit/remedies.h"
+
+namespace cautery {
+namespace {
+
+// The star of vertex `u` in the raw arrays: alive tets containing u, adjacent when they share
+// a face containing u (three corners, u among them).
+struct RawStar {
+    std::vector<std::uint32_t> tets;
+    std::vector<std::vector<std::size_t>> adjacent;  // indices into tets
+};
+
+int common_corners(const MeshData& d, std::uint32_t s, std::uint32_t t) {
+    int n = 0;
+    for (std::uint32_t a : d.tets[s])
+        for (std::uint32_t b : d.tets[t]) n += a == b ? 1 : 0;
+    return n;
+}
+
+bool has_corner(const MeshData& d, std::uint32_t t, std::uint32_t u) {
+    return std::find(d.tets[t].begin(), d.tets[t].end(), u) != d.tets[t].end();
+}
+
+RawStar raw_star(const MeshData& d, std::uint32_t u, const std::set<std::uint32_t>& without = {}) {
+    RawStar s;
+    for (std::uint32_t t = 0; t < d.tets.size(); ++t)
+        if (is_alive(d, t) && has_corner(d, t, u) && !without.count(t)) s.tets.push_back(t);
+    s.adjacent.resize(s.tets.size());
+    for (std::size_t i = 0; i < s.tets.size(); ++i)
+        for (std::size_t j = 0; j < s.tets.size(); ++j)
+            if (i != j && common_corners(d, s.tets[i], s.tets[j]) == 3) s.adjacent[i].push_back(j);
+    return s;
+}
+
+// Does tet t have a surface face containing u?
+bool raw_touches(const MeshData& d, const std::set<std::array<std::uint32_t, 3>>& surface,
+                 std::uint32_t t, std::uint32_t u) {
+    for (const auto& f : surface) {
+        if (std::find(f.begin(), f.end(), u) == f.end()) continue;
+        int in = 0;
+        for (std::uint32_t x : f) in += has_corner(d, t, x) ? 1 : 0;
+        if (in == 3) return true;
+    }
+    return false;
+}
+
+std::set<std::uint32_t> ids_of(const TetSet& s) {
+    std::set<std::uint32_t> r;
+    for (TetId t : s) r.insert(t.value());
+    return r;
+}
+
+// Checks the remedy's offers for target t singular at v, with a sink that refuses everything.
+// Returns the number of extended paths offered.
+int check_offers(const TetMesh& m, TetId target, VertexId v, const SolverOptions& o) {
+    const MeshData d = m.to_data();
+    const auto surface = testkit::raw_surface_faces(d);
+    const RawStar star = raw_star(d, v.value());
+    // Breadth first from the target; a tet touching the surface at v ends a path (the search
+    // does not go past it), and no path is longer than max_path_depth tets.
+    std::map<std::uint32_t, int> dist;
+    std::vector<std::size_t> queue;
+    for (std::size_t i = 0; i < star.tets.size(); ++i)
+        if (star.tets[i] == target.value()) queue.push_back(i);
+    EXPECT_EQ(queue.size(), 1u) << "the target is not in the star of v";
+    dist[target.value()] = 0;
+    std::multiset<std::size_t> want_sizes;  // one path per reachable end, by its size
+    for (std::size_t h = 0; h < queue.size(); ++h) {
+        const std::uint32_t t = star.tets[queue[h]];
+        const int dt = dist[t];
+        if (t != target.value() && raw_touches(d, surface, t, v.value())) {
+            want_sizes.insert(static_cast<std::size_t>(dt + 1));
+            continue;
+        }
+        if (dt + 1 >= o.max_path_depth) continue;
+        for (std::size_t j : star.adjacent[queue[h]])
+            if (!dist.count(star.tets[j])) {
+                dist[star.tets[j]] = dt + 1;
+                queue.push_back(j);
+            }
+    }
+
+    testkit::RecordingSink sink;
+    solve_vertex_singularity(m, target, v, o, sink);
+    std::multiset<std::size_t> got_sizes;
+    std::size_t last_size = 0;
+    const TetSet* last_path = nullptr;
+    int extended = 0;
+    for (const auto& offer : sink.offers) {
+        const std::set<std::uint32_t> ids = ids_of(offer.set);
+        EXPECT_TRUE(ids.count(target.value()));
+        if (offer.strategy == Strategy::simple_path) {
+            got_sizes.insert(offer.set.size());
+            EXPECT_GE(offer.set.size(), last_size) << "paths not by non-decreasing size";
+            last_size = offer.set.size();
+            last_path = &offer.set;
+            // In the star, exactly one tet touching the surface at v, and a chain: every tet
+            // but the two ends has two neighbours in the path, through faces containing v.
+            int touching = 0;
+            for (std::uint32_t t : ids) {
+                EXPECT_TRUE(has_corner(d, t, v.value()));
+                touching += raw_touches(d, surface, t, v.value()) ? 1 : 0;
+                EXPECT_EQ(dist.count(t), 1u) << "tet " << t << " not reached breadth first";
+            }
+            EXPECT_EQ(touching, 1);
+            continue;
+        }
+        EXPECT_EQ(offer.strategy, Strategy::extended_path);
+        if (last_path == nullptr) {
+            ADD_FAILURE() << "an extended path before any path";
+            continue;
+        }
+        ++extended;
+        // The path plus one component of the star of a vertex of the target or of the path,
+        // split by the path; local when asked.
+        const std::set<std::uint32_t> path = ids_of(*last_path);
+        std::set<std::uint32_t> extra;
+        for (std::uint32_t t : ids)
+            if (!path.count(t)) extra.insert(t);
+        EXPECT_FALSE(extra.empty());
+        EXPECT_TRUE(std::includes(ids.begin(), ids.end(), path.begin(), path.end()));
+        bool is_component = false;
+        std::set<std::uint32_t> vertices;
+        for (std::uint32_t t : path) vertices.insert(d.tets[t].begin(), d.tets[t].end());
+        for (std::uint32_t u : vertices) {
+            const RawStar rest = raw_star(d, u, path);
+            // Components of what the path leaves of u's star.
+            std::vector<int> comp(rest.tets.size(), -1);
+            int n = 0;
+            for (std::size_t s = 0; s < rest.tets.size(); ++s) {
+                if (comp[s] >= 0) continue;
+                std::vector<std::size_t> stack{s};
+                comp[s] = n;
+                while (!stack.empty()) {
+                    const std::size_t x = stack.back();
+                    stack.pop_back();
+                    for (std::size_t y : rest.adjacent[x])
+                        if (comp[y] < 0) comp[y] = n, stack.push_back(y);
+                }
+                ++n;
+            }
+            if (n < 2) continue;
+            for (int k = 0; k < n; ++k) {
+                std::set<std::uint32_t> c;
+                for (std::size_t s = 0; s < rest.tets.size(); ++s)
+                    if (comp[s] == k) c.insert(rest.tets[s]);
+                is_component = is_component || c == extra;
+            }
+        }
+        EXPECT_TRUE(is_component) << "the extension is no component of a split star";
+        if (o.restrict_to_target_vertices) {
+            for (std::uint32_t t : extra) {
+                bool local = false;
+                for (VertexId tv : m.vertices(target))
+                    local = local || has_corner(d, t, tv.value());
+                EXPECT_TRUE(local) << "extension tet " << t << " touches no vertex of the target";
+            }
+        }
+    }
+    EXPECT_EQ(got_sizes, want_sizes);
+    return extended;
+}
+
+// Vertex-singular targets of carved grids, each with its mesh and singular vertex.
+template <class F>
+void for_each_vertex_target(F&& f) {
+    SolverOptions carve;
+    carve.exact_bound = 0;
+    for (unsigned seed = 1; seed <= 6; ++seed) {
+        const TetMesh m = testkit::carved_grid(3, 3, 2, seed, 40, carve);
+        for (std::uint32_t i = 0; i < m.num_tets(); ++i) {
+            if (!m.alive(TetId(i))) continue;
+            const Classification c = classify(m, TetId(i));
+            if (c.kind == SingularityKind::vertex) f(m, TetId(i), c.vertex);
+        }
+    }
+}
+
+// The flattened map of figure 4: the target's face is on the top of a 2x2x1 slab, its opposite
+// corner the centre of the bottom, whose link is a disk the target would pierce.
+TEST(VertexSingularity, Figure4PathsOutOfTheStar) {
+    const TetMesh m = TetMesh::build(testkit::grid_mesh(2, 2, 1));
+    const TetId t = testkit::kuhn_tet(m, 2, 2, {1, 1, 0}, {2, 0, 1});
+    const VertexId centre(testkit::grid_vertex(2, 2, 1, 1, 0));
+    ASSERT_EQ(classify(m, t).vertex, centre);
+    for (int depth : {10, 3, 2, 1}) {
+        SolverOptions o;
+        o.max_path_depth = depth;
+        SCOPED_TRACE("depth " + std::to_string(depth));
+        check_offers(m, t, centre, o);
+    }
+    // check_offers() compared the path sizes with the raw star's breadth-first distances; the
+    // search starts with a simple path.
+    testkit::RecordingSink sink;
+    solve_vertex_singularity(m, t, centre, {}, sink);
+    ASSERT_FALSE(sink.offers.empty());
+    EXPECT_EQ(sink.offers.front().strategy, Strategy::simple_path);
+}
+
+TEST(VertexSingularity, ASinkThatKeepsOrStopsEndsTheSearch) {
+    const TetMesh m = TetMesh::build(testkit::grid_mesh(2, 2, 1));
+    const TetId t = testkit::kuhn_tet(m, 2, 2, {1, 1, 0}, {2, 0, 1});
+    const VertexId centre(testkit::grid_vertex(2, 2, 1, 1, 0));
+    testkit::RecordingSink all;
+    solve_vertex_singularity(m, t, centre, {}, all);
+    ASSERT_GE(all.offers.size(), 3u);
+    // Kept at once and settled at that size: no other path is offered.
+    testkit::RecordingSink keep;
+    std::size_t kept = 0;
+    keep.settled = [&](std::size_t size) { return kept > 0 && size >= kept; };
+    keep.accept = [&](const TetSet& s) { return (kept = s.size()) > 0; };
+    solve_vertex_singularity(m, t, centre, {}, keep);
+    EXPECT_EQ(keep.offers.size(), 1u);
+    // A sink that stops after k offers gets k, the first k of the whole sequence.
+    for (std::size_t k : {1u, 2u, 3u}) {
+        testkit::RecordingSink capped;
+        capped.stop_after = k;
+        solve_vertex_singularity(m, t, centre, {}, capped);
+        ASSERT_EQ(capped.offers.size(), k);
+        for (std::size_t i = 0; i < k; ++i) EXPECT_EQ(capped.offers[i].set, all.offers[i].set);
+    }
+}
+
+TEST(VertexSingularity, CarvedGridsAgainstTheRawStar) {
+    int targets = 0, extended = 0;
+    for_each_vertex_target([&](const TetMesh& m, TetId t, VertexId v) {
+        SCOPED_TRACE("target " + std::to_string(t.value()));
+        SolverOptions o;
+        extended += check_offers(m, t, v, o);
+        o.restrict_to_target_vertices = false;
+        o.max_path_depth = 3;
+        extended += check_offers(m, t, v, o);
+        ++targets;
+    });
+    EXPECT_GT(targets, 20);
+    EXPECT_GT(extended, 0);
+}
+
+// The solver keeps the first path (or extended path) that passes the set test and is smaller
+// than what it holds. With the validator in the set test's place the remedy must end with the
+// same set: the solver's plan for a vertex singularity.
+TEST(VertexSingularity, JudgedByTheValidatorItFindsTheSolversPlan) {
+    int resolved = 0, unresolved = 0;
+    for_each_vertex_target([&](const TetMesh& m, TetId t, VertexId v) {
+        SolverOptions paper;
+        paper.mode = SolverMode::paper;
+        testkit::ValidatorJudgedSink judge(m);
+        solve_vertex_singularity(m, t, v, paper, judge);
+        const Plan p = solve_heuristics(m, t, paper);
+        ASSERT_EQ(judge.best.has_value(), p.resolved()) << "target " << t.value();
+        if (!p.resolved()) {
+            ++unresolved;
+            return;
+        }
+        ++resolved;
+        EXPECT_EQ(judge.best->tets(), p.tets) << "target " << t.value();
+        EXPECT_EQ(judge.best_strategy, p.strategy) << "target " << t.value();
+    });
+    EXPECT_GT(resolved, 20);
+    EXPECT_GT(unresolved, 0);
+}
+
+}  // namespace
+}  // namespace cautery

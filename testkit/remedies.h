@@ -1,0 +1,96 @@
+// Test helpers for the remedies of 3.4.2 and 3.4.3 run on their own: a sink that records what a
+// remedy offers (and answers as the test says), one that keeps the best candidate under the
+// cardinality criterion judged by the independent validator instead of the set test, and the
+// surface read from the raw arrays by brute force. Header-only, for the unit tests of core/.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "core/candidate_sink.h"
+#include "core/tet_mesh.h"
+#include "testkit/carving.h"
+
+namespace cautery::testkit {
+
+//! Records every offer in order. Accepts a candidate when `accept` says so (never by default);
+//! settled_below() and stopped() answer from `settled` and `stop_after` (never by default).
+class RecordingSink final : public CandidateSink {
+   public:
+    struct Offer {
+        TetSet set;
+        Strategy strategy;
+    };
+    std::function<bool(const TetSet&)> accept;
+    std::function<bool(std::size_t)> settled;
+    std::size_t stop_after = 0;  //!< stopped() once this many offers were made (0: never)
+    std::vector<Offer> offers;
+
+    bool offer(TetSet s, Strategy strategy) override {
+        const bool kept = accept && accept(s);
+        offers.push_back({std::move(s), strategy});
+        return kept;
+    }
+    [[nodiscard]] bool settled_below(std::size_t size) const override {
+        return settled && settled(size);
+    }
+    [[nodiscard]] bool stopped() const override {
+        return stop_after > 0 && offers.size() >= stop_after;
+    }
+};
+
+//! The solver's policy under the cardinality criterion (keep a strictly smaller candidate that
+//! is removable; settled at the kept size), with the validator judging removability.
+class ValidatorJudgedSink final : public CandidateSink {
+   public:
+    explicit ValidatorJudgedSink(const TetMesh& mesh) : mesh_(mesh) {}
+    bool offer(TetSet s, Strategy strategy) override {
+        if (best && s.size() >= best->size()) return false;
+        if (!report_after_removing(mesh_, s.tets()).ok()) return false;
+        best = std::move(s);
+        best_strategy = strategy;
+        return true;
+    }
+    [[nodiscard]] bool settled_below(std::size_t size) const override {
+        return best && size >= best->size();
+    }
+    [[nodiscard]] bool stopped() const override { return false; }
+
+    std::optional<TetSet> best;
+    Strategy best_strategy = Strategy::unresolved;
+
+   private:
+    const TetMesh& mesh_;
+};
+
+//! The surface of the alive tets of `data`, by brute force: each face (sorted corners) that
+//! belongs to exactly one alive tet.
+inline std::set<std::array<std::uint32_t, 3>> raw_surface_faces(const MeshData& data) {
+    std::map<std::array<std::uint32_t, 3>, int> count;
+    for (std::size_t i = 0; i < data.tets.size(); ++i) {
+        if (!is_alive(data, i)) continue;
+        for (int skip = 0; skip < 4; ++skip) {
+            std::array<std::uint32_t, 3> f{};
+            int k = 0;
+            for (int c = 0; c < 4; ++c)
+                if (c != skip)
+                    f[static_cast<std::size_t>(k++)] = data.tets[i][static_cast<std::size_t>(c)];
+            std::sort(f.begin(), f.end());
+            ++count[f];
+        }
+    }
+    std::set<std::array<std::uint32_t, 3>> surface;
+    for (const auto& [f, n] : count)
+        if (n == 1) surface.insert(f);
+    return surface;
+}
+
+}  // namespace cautery::testkit
