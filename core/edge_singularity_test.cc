@@ -155,16 +155,10 @@ TEST(EdgeSingularity, AKeptSideEndsTheRemedy) {
 // Edge-singular targets of carved grids, each with its mesh and singular edge.
 template <class F>
 void for_each_edge_target(F&& f) {
-    SolverOptions carve;
-    carve.exact_bound = 0;
-    for (unsigned seed = 1; seed <= 8; ++seed) {
-        const TetMesh m = testkit::carved_grid(3, 3, 2, seed, 40, carve);
-        for (std::uint32_t i = 0; i < m.num_tets(); ++i) {
-            if (!m.alive(TetId(i))) continue;
-            const Classification c = classify(m, TetId(i));
-            if (c.kind == SingularityKind::edge) f(m, TetId(i), c.edge);
-        }
-    }
+    testkit::for_each_carved_singular_target(
+        8, 40, [&](const TetMesh& m, TetId t, const Classification& c) {
+            if (c.kind == SingularityKind::edge) f(m, t, c.edge);
+        });
 }
 
 TEST(EdgeSingularity, CarvedGridsAgainstTheRawFan) {

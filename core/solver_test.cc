@@ -12,6 +12,7 @@
 #include "core/removability.h"
 #include "testkit/carving.h"
 #include "testkit/grid_mesh.h"
+#include "testkit/remedies.h"
 
 namespace cautery {
 namespace {
@@ -307,13 +308,8 @@ namespace {
 // Singular targets of carved grids, each with the mesh it is singular in.
 template <class F>
 void for_each_singular_target(F&& f) {
-    SolverOptions carve;
-    carve.exact_bound = 0;
-    for (unsigned seed = 1; seed <= 6; ++seed) {
-        const TetMesh m = testkit::carved_grid(3, 3, 2, seed, 40, carve);
-        for (std::uint32_t i = 0; i < m.num_tets(); ++i)
-            if (m.alive(TetId(i)) && !is_removable(m, TetId(i))) f(m, TetId(i));
-    }
+    testkit::for_each_carved_singular_target(
+        6, 40, [&](const TetMesh& m, TetId t, const Classification&) { f(m, t); });
 }
 
 TEST(Solver, TheSetTestCapIsCountedAndSaysWhenItCut) {

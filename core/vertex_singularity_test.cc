@@ -181,16 +181,10 @@ int check_offers(const TetMesh& m, TetId target, VertexId v, const SolverOptions
 // Vertex-singular targets of carved grids, each with its mesh and singular vertex.
 template <class F>
 void for_each_vertex_target(F&& f) {
-    SolverOptions carve;
-    carve.exact_bound = 0;
-    for (unsigned seed = 1; seed <= 6; ++seed) {
-        const TetMesh m = testkit::carved_grid(3, 3, 2, seed, 40, carve);
-        for (std::uint32_t i = 0; i < m.num_tets(); ++i) {
-            if (!m.alive(TetId(i))) continue;
-            const Classification c = classify(m, TetId(i));
-            if (c.kind == SingularityKind::vertex) f(m, TetId(i), c.vertex);
-        }
-    }
+    testkit::for_each_carved_singular_target(
+        6, 40, [&](const TetMesh& m, TetId t, const Classification& c) {
+            if (c.kind == SingularityKind::vertex) f(m, t, c.vertex);
+        });
 }
 
 // The flattened map of figure 4: the target's face is on the top of a 2x2x1 slab, its opposite

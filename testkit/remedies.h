@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "core/candidate_sink.h"
+#include "core/classification.h"
+#include "core/solver_options.h"
 #include "core/tet_mesh.h"
 #include "testkit/carving.h"
 
@@ -70,6 +72,22 @@ class ValidatorJudgedSink final : public CandidateSink {
    private:
     const TetMesh& mesh_;
 };
+
+//! \brief f(mesh, target, classification) for every singular alive tet of the 3x3x2 Kuhn grids
+//! carved by `steps` solver removals (no exact search) with seeds 1..seeds.
+template <class F>
+void for_each_carved_singular_target(unsigned seeds, int steps, F&& f) {
+    SolverOptions carve;
+    carve.exact_bound = 0;
+    for (unsigned seed = 1; seed <= seeds; ++seed) {
+        const TetMesh m = carved_grid(3, 3, 2, seed, steps, carve);
+        for (std::uint32_t i = 0; i < m.num_tets(); ++i) {
+            if (!m.alive(TetId(i))) continue;
+            const Classification c = classify(m, TetId(i));
+            if (c.kind != SingularityKind::none) f(m, TetId(i), c);
+        }
+    }
+}
 
 //! The surface of the alive tets of `data`, by brute force: each face (sorted corners) that
 //! belongs to exactly one alive tet.
