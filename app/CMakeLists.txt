@@ -2,6 +2,7 @@
 # and its end-to-end tests, which run the built binary on data/meshes/ and on bad inputs.
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
 
 file(GLOB CAUTERY_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(FILTER CAUTERY_APP_SOURCES EXCLUDE REGEX "_test\\.cc$")
@@ -9,7 +10,7 @@ add_executable(cautery ${CAUTERY_APP_SOURCES})
 target_include_directories(cautery PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(cautery PRIVATE
   cautery::core cautery::io cautery::geom cautery::gen cautery::sim
-  CLI11::CLI11 nlohmann_json::nlohmann_json)
+  CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(cautery PRIVATE CAUTERY_VERSION="${PROJECT_VERSION}")
 install(TARGETS cautery RUNTIME DESTINATION bin)
 

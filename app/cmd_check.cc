@@ -9,6 +9,7 @@
 #include "app/exit_codes.h"
 #include "app/mesh_files.h"
 #include "app/validity.h"
+#include "core/text.h"
 
 namespace cautery::app {
 
@@ -17,30 +18,35 @@ namespace {
 struct CheckOptions {
     std::string mesh;
     bool json = false;
+    bool allow_inverted = false;
     std::size_t max_lines = 20;
 };
 
 void run_check(const CheckOptions& o) {
-    const ReadResult read = load_mesh(o.mesh, "check");
+    MeshCheck check("check", o.mesh);
+    const ReadResult read = check.read();
     const MeshData& data = read.mesh;
-    const AdmissionReport report = admit(data);
+    const AdmissionReport report = check.admit(data, o.allow_inverted);
 
     if (o.json) {
         nlohmann::json j = to_json(report);
-        j["file"] = o.mesh;
-        j["format"] = read.format;
-        j["vertices"] = data.points.size();
-        j["tets"] = data.tets.size();
-        j["skipped_elements"] = read.skipped_elements;
+        j.update(read_json(o.mesh, read));
+        j["seconds"] = check.seconds();
         std::cout << j.dump(2) << '\n';
     } else {
         std::cout << o.mesh << ": " << read.format << ", " << data.points.size() << " vertices, "
-                  << data.tets.size() << (data.tets.size() == 1 ? " tet" : " tets");
-        if (read.skipped_elements)
-            std::cout << " (" << read.skipped_elements << " other elements skipped)";
-        std::cout << '\n';
+                  << plural(data.tets.size(), "tet") << read_notes(read) << '\n';
         std::cout << "conformal: " << (report.conformal_ok() ? "yes" : "NO") << " ("
-                  << report.conformal.problems.size() << " problems)\n";
+                  << plural(report.conformal.problems.size(), "problem") << "; "
+                  << report.intersecting_pairs << " intersecting of "
+                  << plural(report.intersection_candidates, "pair") << " with touching boxes)\n";
+        std::cout << "orientation: ";
+        if (report.inverted.empty())
+            std::cout << "every tet positive\n";
+        else
+            std::cout << report.inverted_text()
+                      << (report.inverted_allowed ? " (allowed)\n"
+                                                  : " (--allow-inverted accepts them)\n");
         std::cout << "manifold: ";
         if (!report.manifold_checked)
             std::cout << "NOT CHECKED (vertex index out of range)\n";
@@ -63,11 +69,21 @@ void register_check_command(CLI::App& app) {
         "Is the mesh conformal and manifold? Prints the offending vertices, edges and tets.");
     sub->add_option("MESH", o->mesh, "mesh file (.msh, .vtk, .vtu, .node/.ele, .mesh)")->required();
     sub->add_flag("--json", o->json, "print the full report as JSON on stdout");
+    sub->add_flag("--allow-inverted", o->allow_inverted,
+                  "accept tets with a negative orientation (still listed)");
     sub->add_option("--max-lines", o->max_lines, "problems printed before the count of the rest")
         ->capture_default_str();
     sub->footer(
-        "Exit status: 0 valid, 1 not manifold or not conformal, 2 unreadable.\n"
-        "Vertex and tet numbers are 0-based indices in file order.");
+        "Valid: at least one tet; conformal (no repeated vertex or index out of range, no\n"
+        "duplicate tets, no face in three tets, no flat tet, every inner face between its two "
+        "tets,\n"
+        "no two tets meeting outside their shared face, edge or vertex: exact predicates); every\n"
+        "tet positively oriented (det[b-a, c-a, d-a] > 0, as VTK, Gmsh and MEDIT order corners);\n"
+        "manifold (vertex links spheres or disks, edge fans connected). Higher-order tets are "
+        "read\n"
+        "by their 4 corners, and said so.\n"
+        "Exit status: 0 valid, 1 not valid (no tets, not manifold, not conformal, inverted tets),\n"
+        "2 unreadable. Vertex and tet numbers are 0-based indices in file order.");
     sub->callback([o] { run_check(*o); });
 }
 

@@ -1,8 +1,11 @@
-// `cautery info MESH [--json]`: what is in a mesh file (counts, surface, components, bounding
-// box, format, skipped elements). Works on any readable mesh, valid or not.
+// `cautery info MESH [--json]`: what is in a mesh file (counts, surface, components, regions,
+// bounding box, format, skipped and higher-order elements). Works on any readable mesh, valid or
+// not.
 #include <iostream>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -10,6 +13,8 @@
 #include "app/exit_codes.h"
 #include "app/mesh_files.h"
 #include "app/mesh_stats.h"
+#include "app/validity.h"
+#include "core/text.h"
 
 namespace cautery::app {
 
@@ -20,55 +25,78 @@ struct InfoOptions {
     bool json = false;
 };
 
+nlohmann::json info_json(const std::string& path, const ReadResult& read, const MeshStats& s) {
+    nlohmann::json j = read_json(path, read);
+    j["vertices"] = s.points;
+    j["used_vertices"] = s.used_vertices;
+    j["alive_tets"] = s.alive_tets;
+    j["removed_tets"] = s.removed_tets;
+    j["bad_tets"] = s.bad_tets;
+    j["surface_faces"] = s.surface_faces;
+    j["surface_vertices"] = s.surface_vertices;
+    j["overfull_faces"] = s.overfull_faces;
+    j["components"] = s.components;
+    nlohmann::json regions = nlohmann::json::array();
+    for (const auto& [label, count] : s.regions)
+        regions.push_back({{"label", label}, {"tets", count.tets}, {"alive_tets", count.alive}});
+    j["regions"] = regions;
+    if (s.has_points)
+        j["bounding_box"] = {{"min", {s.lo.x, s.lo.y, s.lo.z}}, {"max", {s.hi.x, s.hi.y, s.hi.z}}};
+    else
+        j["bounding_box"] = nullptr;
+    return j;
+}
+
+//! The text form: one "name: value" row each, the values aligned.
+std::vector<std::pair<std::string, std::string>> info_rows(const std::string& path,
+                                                           const ReadResult& read,
+                                                           const MeshStats& s) {
+    std::vector<std::pair<std::string, std::string>> rows = {{"file", path},
+                                                             {"format", read.format}};
+    rows.emplace_back(
+        "vertices",
+        cat(s.points,
+            s.used_vertices != s.points ? cat(" (", s.used_vertices, " used by alive tets)") : ""));
+    rows.emplace_back(
+        "tets", cat(s.alive_tets, s.removed_tets ? cat(" alive, ", s.removed_tets, " removed (",
+                                                       s.tets, " in the file)")
+                                                 : ""));
+    if (read.higher_order_tets)
+        rows.emplace_back("higher order", cat(read.higher_order_tets,
+                                              " tets read by their 4 corners (straight-sided)"));
+    if (s.bad_tets)
+        rows.emplace_back("bad tets",
+                          cat(s.bad_tets, " (vertex index out of range or repeated, ignored)"));
+    rows.emplace_back("skipped elements", cat(read.skipped_elements, " (not tetrahedra)"));
+    rows.emplace_back("surface", cat(s.surface_faces, " faces, ", s.surface_vertices, " vertices"));
+    if (s.overfull_faces)
+        rows.emplace_back("overfull faces", cat(s.overfull_faces, " (in more than two tets)"));
+    rows.emplace_back("components", cat(s.components, " (tets connected through faces)"));
+    if (s.regions.empty()) rows.emplace_back("regions", "none (no region labels)");
+    for (const auto& [label, count] : s.regions)
+        rows.emplace_back(label == 0 ? std::string("region 0 (none)") : cat("region ", label),
+                          cat(plural(count.alive, "tet"),
+                              count.alive != count.tets ? cat(" alive of ", count.tets) : ""));
+    if (s.has_points)
+        rows.emplace_back("bounding box", cat("[", s.lo.x, ", ", s.hi.x, "] x [", s.lo.y, ", ",
+                                              s.hi.y, "] x [", s.lo.z, ", ", s.hi.z, "]"));
+    else
+        rows.emplace_back("bounding box", "none (no alive tets)");
+    return rows;
+}
+
 void run_info(const InfoOptions& o) {
     const ReadResult read = load_mesh(o.mesh, "info");
     const MeshStats s = compute_stats(read.mesh);
     if (o.json) {
-        nlohmann::json j = {
-            {"file", o.mesh},
-            {"format", read.format},
-            {"skipped_elements", read.skipped_elements},
-            {"vertices", s.points},
-            {"used_vertices", s.used_vertices},
-            {"tets", s.tets},
-            {"alive_tets", s.alive_tets},
-            {"removed_tets", s.removed_tets},
-            {"bad_tets", s.bad_tets},
-            {"surface_faces", s.surface_faces},
-            {"surface_vertices", s.surface_vertices},
-            {"overfull_faces", s.overfull_faces},
-            {"components", s.components},
-        };
-        if (s.has_points)
-            j["bounding_box"] = {{"min", {s.lo.x, s.lo.y, s.lo.z}},
-                                 {"max", {s.hi.x, s.hi.y, s.hi.z}}};
-        else
-            j["bounding_box"] = nullptr;
-        std::cout << j.dump(2) << '\n';
+        std::cout << info_json(o.mesh, read, s).dump(2) << '\n';
         return;
     }
-    std::cout << "file:             " << o.mesh << '\n'
-              << "format:           " << read.format << '\n'
-              << "vertices:         " << s.points;
-    if (s.used_vertices != s.points) std::cout << " (" << s.used_vertices << " used by alive tets)";
-    std::cout << '\n' << "tets:             " << s.alive_tets;
-    if (s.removed_tets)
-        std::cout << " alive, " << s.removed_tets << " removed (" << s.tets << " in the file)";
-    std::cout << '\n';
-    if (s.bad_tets)
-        std::cout << "bad tets:         " << s.bad_tets
-                  << " (vertex index out of range, ignored)\n";
-    std::cout << "skipped elements: " << read.skipped_elements << " (not tetrahedra)\n"
-              << "surface:          " << s.surface_faces << " faces, " << s.surface_vertices
-              << " vertices\n";
-    if (s.overfull_faces)
-        std::cout << "overfull faces:   " << s.overfull_faces << " (in more than two tets)\n";
-    std::cout << "components:       " << s.components << " (tets connected through faces)\n";
-    if (s.has_points)
-        std::cout << "bounding box:     [" << s.lo.x << ", " << s.hi.x << "] x [" << s.lo.y << ", "
-                  << s.hi.y << "] x [" << s.lo.z << ", " << s.hi.z << "]\n";
-    else
-        std::cout << "bounding box:     none (no alive tets)\n";
+    const auto rows = info_rows(o.mesh, read, s);
+    std::size_t width = 0;
+    for (const auto& [name, value] : rows) width = std::max(width, name.size());
+    for (const auto& [name, value] : rows)
+        std::cout << name << ":" << std::string(width + 2 - name.size(), ' ') << value << '\n';
 }
 
 }  // namespace
@@ -76,7 +104,7 @@ void run_info(const InfoOptions& o) {
 void register_info_command(CLI::App& app) {
     auto o = std::make_shared<InfoOptions>();
     CLI::App* sub = app.add_subcommand(
-        "info", "Counts, surface size, connected components and bounding box of a mesh.");
+        "info", "Counts, surface size, connected components, regions and bounding box of a mesh.");
     sub->add_option("MESH", o->mesh, "mesh file (.msh, .vtk, .vtu, .node/.ele, .mesh)")->required();
     sub->add_flag("--json", o->json, "print the numbers as JSON on stdout");
     sub->footer("Exit status: 0 done, 2 unreadable.");

@@ -37,6 +37,7 @@ struct RemoveOptions {
     int exact_bound = SolverOptions{}.exact_bound;
     bool any_vertex = false;
     bool no_verify = false;
+    bool allow_inverted = false;
     std::size_t max_lines = 20;
 };
 
@@ -124,7 +125,8 @@ void run_remove(RemoveOptions o) {
              o.output + ": unknown output format (use .vtk, .vtu, .msh, .mesh or .node/.ele)");
     if (!o.output.empty())
         check_outputs("remove", {{"-o", mesh_files(o.output)}}, mesh_files(o.mesh), o.in_place);
-    ReadResult read = load_mesh(o.mesh, "remove");
+    MeshCheck check("remove", o.mesh);
+    ReadResult read = check.read();
     MeshData& data = read.mesh;
 
     // Every id is checked before anything is solved, so a bad one leaves nothing written.
@@ -138,7 +140,7 @@ void run_remove(RemoveOptions o) {
 
     // --no-verify trusts the input: no admission check before, no region check after.
     if (!o.no_verify) {
-        const AdmissionReport validity = admit(data);
+        const AdmissionReport validity = check.admit(data, o.allow_inverted);
         if (!validity.valid()) {
             const std::string message =
                 cat("refusing ", o.mesh, ": ", validity.verdict(), "\n",
@@ -166,9 +168,10 @@ void run_remove(RemoveOptions o) {
     options.exact_bound = o.exact_bound;
     options.restrict_to_target_vertices = !o.any_vertex;
 
+    check.finish();
     if (!o.json)
-        std::cout << o.mesh << ": " << read.format << ", " << data.points.size() << " vertices, "
-                  << mesh.num_alive_tets() << " alive tets; "
+        std::cout << o.mesh << ": " << read.format << read_notes(read) << ", " << data.points.size()
+                  << " vertices, " << mesh.num_alive_tets() << " alive tets; "
                   << (o.no_verify ? "not checked (--no-verify)" : "valid (conformal, manifold)")
                   << '\n';
 
@@ -202,6 +205,8 @@ void run_remove(RemoveOptions o) {
         results.push_back(std::move(r));
     }
 
+    // The carved mesh keeps every tet (removed_at says which are gone) and the file's regions;
+    // a format without cell data gets the alive tets, every vertex kept (ids stay).
     MeshData carved = mesh.to_data();
     carved.labels = data.labels;  // tet ids are stable: the regions stay as they were read
     carved.entities = data.entities;
@@ -285,6 +290,8 @@ void register_remove_command(CLI::App& app) {
         ->check(CLI::Range(0, 64));
     sub->add_flag("--any-vertex", o->any_vertex,
                   "candidates need not share a vertex with the target");
+    sub->add_flag("--allow-inverted", o->allow_inverted,
+                  "accept a mesh with negatively oriented tets");
     sub->add_flag("--no-verify", o->no_verify,
                   "trust the input: skip the admission check of the mesh and the final manifold "
                   "check of the carved part");
@@ -297,7 +304,8 @@ void register_remove_command(CLI::App& app) {
         "edge); full (default): also 0-surface-face tets with several singularities, and the "
         "exact\n"
         "solver when the heuristics find nothing. -o: .vtk/.vtu keep every tet, with removed_at\n"
-        "cell data (-1 alive, else the step); .msh/.mesh/.node get the alive tets only.\n"
+        "cell data (-1 alive, else the step); .msh/.mesh/.node get the alive tets only (every\n"
+        "vertex kept, so vertex ids stay). Region labels are kept in every format.\n"
         "Exit status: 0 every target removed, 1 the mesh is not conformal or not manifold "
         "(refused),\n"
         "2 unreadable file, bad arguments (e.g. a tet id out of range: nothing is written) or "

@@ -56,6 +56,7 @@ struct SimArgs {
     std::size_t operations = 0;     //!< --operations N (stop after N operations)
     bool in_place = false;          //!< --in-place: an output may name an input
     double step_budget_us = kDefaultStepBudgetUs;  //!< --step-budget-us US (0: no budget)
+    bool allow_inverted = false;                   //!< --allow-inverted
 };
 
 constexpr std::size_t kMaxSteps = 100'000'000;
@@ -181,6 +182,7 @@ void run_single(const SimArgs& a, std::ostream& out, std::ostream& err) {
     spec.radius = a.radius.value_or(0);
     spec.solver = solver_of(a.solver);
     spec.validate = a.validate;
+    spec.allow_inverted = a.allow_inverted;
     spec.noise_counts = a.noise;
     spec.max_operations = a.operations;
     spec.step_budget_us = a.step_budget_us;
@@ -227,7 +229,10 @@ void run_single(const SimArgs& a, std::ostream& out, std::ostream& err) {
     }
     if (!a.save.empty()) {
         try {
-            write_mesh(a.save, r.mesh.to_data());  // atomic
+            MeshData carved = r.mesh.to_data();  // with the input's regions
+            carved.labels = r.input.labels;
+            carved.entities = r.input.entities;
+            write_mesh(a.save, carved);  // atomic
         } catch (const std::exception& e) {
             throw InputError(std::string("--save: ") + e.what());
         }
@@ -357,6 +362,8 @@ void add_sim_flags(CLI::App& cmd, SimArgs& a) {
                  "Run the paper's experiment on its five meshes and print our tables beside its");
     cmd.add_option("--noise", a.noise, "Encoder noise, standard deviation in counts (default 0)");
     cmd.add_option("--operations", a.operations, "Stop after this many operations");
+    cmd.add_flag("--allow-inverted", a.allow_inverted,
+                 "Accept a mesh with negatively oriented tets");
     cmd.add_flag("--in-place", a.in_place,
                  "Allow an output (--save, --record, ...) to name an input file");
     cmd.add_option("--step-budget-us", a.step_budget_us,

@@ -1,12 +1,12 @@
-// compute_stats: faces are found by sorting (face, tet) pairs; components by union-find over
-// the tets that share a face.
+// compute_stats: faces from core's grouped_faces (a counting sort, no map); components by
+// union-find over the tets that share a face.
 #include "app/mesh_stats.h"
 
 #include <algorithm>
-#include <array>
-#include <cstdint>
 #include <numeric>
 #include <vector>
+
+#include "core/conformal_validator.h"
 
 namespace cautery::app {
 
@@ -31,11 +31,6 @@ class UnionFind {
     std::vector<std::uint32_t> parent_;
 };
 
-struct FaceRef {
-    std::array<std::uint32_t, 3> key;  // sorted vertex indices
-    std::uint32_t tet;
-};
-
 }  // namespace
 
 MeshStats compute_stats(const MeshData& data) {
@@ -43,53 +38,40 @@ MeshStats compute_stats(const MeshData& data) {
     s.points = data.points.size();
     s.tets = data.tets.size();
 
-    std::vector<std::uint32_t> alive;  // alive tets with valid indices
-    alive.reserve(data.tets.size());
+    std::vector<char> used(s.points, 0);
+    std::vector<std::uint32_t> alive;  // alive, well-formed tets
     for (std::size_t t = 0; t < data.tets.size(); ++t) {
-        if (t < data.removed_at.size() && data.removed_at[t] >= 0) {
+        const bool is = is_alive(data, t);
+        if (!data.labels.empty()) {
+            RegionCount& r = s.regions[t < data.labels.size() ? data.labels[t] : 0];
+            ++r.tets;
+            r.alive += is ? 1 : 0;
+        }
+        if (!is) {
             ++s.removed_tets;
             continue;
         }
         ++s.alive_tets;
-        const auto& tet = data.tets[t];
-        if (std::any_of(tet.begin(), tet.end(), [&](std::uint32_t v) { return v >= s.points; })) {
+        if (!is_well_formed(data, t)) {
             ++s.bad_tets;
             continue;
         }
         alive.push_back(static_cast<std::uint32_t>(t));
+        for (auto v : data.tets[t]) used[v] = 1;
     }
-
-    std::vector<char> used(s.points, 0);
-    std::vector<FaceRef> faces;
-    faces.reserve(4 * alive.size());
-    for (std::uint32_t t : alive) {
-        auto v = data.tets[t];
-        for (auto x : v) used[x] = 1;
-        std::sort(v.begin(), v.end());
-        faces.push_back({{v[1], v[2], v[3]}, t});
-        faces.push_back({{v[0], v[2], v[3]}, t});
-        faces.push_back({{v[0], v[1], v[3]}, t});
-        faces.push_back({{v[0], v[1], v[2]}, t});
-    }
-    std::sort(faces.begin(), faces.end(), [](const FaceRef& a, const FaceRef& b) {
-        return a.key < b.key || (a.key == b.key && a.tet < b.tet);
-    });
 
     UnionFind components(data.tets.size());
     std::vector<char> on_surface(s.points, 0);
-    for (std::size_t i = 0; i < faces.size();) {
-        std::size_t j = i + 1;
-        while (j < faces.size() && faces[j].key == faces[i].key) ++j;
-        const std::size_t count = j - i;
+    for_each_face_group(grouped_faces(data), [&](const TetFace* first, const TetFace* last) {
+        const auto count = last - first;
         if (count == 1) {
             ++s.surface_faces;
-            for (auto x : faces[i].key) on_surface[x] = 1;
+            for (auto x : first->v) on_surface[x] = 1;
         } else if (count > 2) {
             ++s.overfull_faces;
         }
-        for (std::size_t k = i + 1; k < j; ++k) components.unite(faces[i].tet, faces[k].tet);
-        i = j;
-    }
+        for (const TetFace* f = first + 1; f != last; ++f) components.unite(first->tet, f->tet);
+    });
     for (std::uint32_t t : alive)
         if (components.find(t) == t) ++s.components;
 

@@ -112,5 +112,78 @@ TEST(conformal_validator, SummaryHasOneLinePerProblem) {
     EXPECT_NE(s.find("tets 0, 3: duplicate tets"), std::string::npos) << s;
 }
 
+//! Odd number of inversions: the test's own parity, by counting, not by sorting swaps.
+bool odd_permutation(const std::array<std::uint32_t, 4>& order,
+                     const std::array<std::uint32_t, 4>& of) {
+    std::array<std::size_t, 4> position{};  // where each of order's entries sits in `of`
+    for (std::size_t i = 0; i < 4; ++i)
+        position[i] =
+            static_cast<std::size_t>(std::find(of.begin(), of.end(), order[i]) - of.begin());
+    int inversions = 0;
+    for (std::size_t i = 0; i < 4; ++i)
+        for (std::size_t j = i + 1; j < 4; ++j) inversions += position[i] > position[j] ? 1 : 0;
+    return inversions % 2 == 1;
+}
+
+TEST(conformal_validator, GroupedFacesHoldEveryFaceOnceGroupedWithItsParity) {
+    // Every order of the corners of two tets sharing the face (1, 2, 3), and a third tet far off.
+    std::array<std::uint32_t, 4> a = {0, 1, 2, 3};
+    do {
+        const MeshData d = with_points(9, {a, {4, 3, 2, 1}, {5, 6, 7, 8}});
+        const std::vector<TetFace> faces = grouped_faces(d);
+        ASSERT_EQ(faces.size(), 12u);
+        std::size_t groups = 0, shared = 0;
+        for_each_face_group(faces, [&](const TetFace* first, const TetFace* last) {
+            ++groups;
+            if (last - first == 2) {
+                ++shared;
+                EXPECT_EQ(first->v, (std::array<std::uint32_t, 3>{1, 2, 3}));
+                EXPECT_EQ(first[0].tet, 0u);  // by tet id within a group
+                EXPECT_EQ(first[1].tet, 1u);
+            }
+        });
+        EXPECT_EQ(groups, 11u);
+        EXPECT_EQ(shared, 1u);
+        for (std::size_t i = 1; i < faces.size(); ++i) EXPECT_LE(faces[i - 1].v, faces[i].v);
+        for (const TetFace& f : faces) {
+            const auto& tet = d.tets[f.tet];
+            EXPECT_TRUE(std::is_sorted(f.v.begin(), f.v.end()));
+            EXPECT_EQ(std::count(tet.begin(), tet.end(), f.opposite), 1);
+            const std::array<std::uint32_t, 4> order = {f.v[0], f.v[1], f.v[2], f.opposite};
+            EXPECT_EQ(f.odd, odd_permutation(order, tet)) << f.tet << " " << f.opposite;
+        }
+    } while (std::next_permutation(a.begin(), a.end()));
+}
+
+TEST(conformal_validator, GroupedFacesLeaveOutWhatCannotBeMatched) {
+    MeshData d = with_points(5, {{0, 1, 2, 3}, {0, 1, 1, 2}, {0, 1, 2, 7}, {1, 2, 3, 4}});
+    d.removed_at = {-1, -1, -1, 5};  // removed
+    const std::vector<TetFace> faces = grouped_faces(d);
+    ASSERT_EQ(faces.size(), 4u);
+    for (const TetFace& f : faces) EXPECT_EQ(f.tet, 0u);
+    EXPECT_TRUE(is_well_formed(d, 0));
+    EXPECT_FALSE(is_well_formed(d, 1));
+    EXPECT_FALSE(is_well_formed(d, 2));
+    EXPECT_FALSE(is_well_formed(d, 3));
+}
+
+TEST(conformal_validator, ManyDuplicatesAndCrowdedFacesAreEachReportedOnce) {
+    // Three copies of one tet (in different orders) and a fourth tet on one of its faces.
+    const ConformalReport r = check_conformal_combinatorial(
+        with_points(5, {{0, 1, 2, 3}, {3, 2, 1, 0}, {1, 0, 3, 2}, {0, 1, 2, 4}}));
+    std::size_t duplicates = 0, crowded = 0;
+    for (const auto& p : r.problems) {
+        if (p.why.find("duplicate tets: 3 tets with vertices (0,1,2,3)") != std::string::npos) {
+            ++duplicates;
+            EXPECT_EQ(p.tets, (std::vector<std::uint32_t>{0, 1, 2}));
+        }
+        if (p.why.find(" in 3 tets") != std::string::npos) ++crowded;
+        if (p.why.find("face (0,1,2) in 4 tets") != std::string::npos) ++crowded;
+    }
+    EXPECT_EQ(duplicates, 1u) << r.summary();
+    EXPECT_EQ(crowded, 4u) << r.summary();  // (0,1,2) in 4; (0,1,3), (0,2,3), (1,2,3) in 3
+    EXPECT_EQ(r.problems.size(), 5u) << r.summary();
+}
+
 }  // namespace
 }  // namespace cautery

@@ -123,6 +123,24 @@ struct Incidence {
     }
 };
 
+//! Sorts (vertex, tet) entries that were appended in ascending tet order: a counting sort by
+//! vertex (stable, so each vertex's tets stay ascending: the same order as std::sort), unless
+//! the labels are too sparse for one counter each.
+void sort_by_vertex(std::vector<std::pair<std::uint32_t, std::uint32_t>>& entries) {
+    std::uint32_t top = 0;
+    for (const auto& e : entries) top = std::max(top, e.first);
+    if (entries.empty() || top > 4 * entries.size() + 1024) {
+        std::sort(entries.begin(), entries.end());
+        return;
+    }
+    std::vector<std::size_t> next(std::size_t{top} + 2, 0);
+    for (const auto& e : entries) ++next[std::size_t{e.first} + 1];
+    for (std::size_t k = 1; k < next.size(); ++k) next[k] += next[k - 1];
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> sorted(entries.size());
+    for (const auto& e : entries) sorted[next[e.first]++] = e;
+    entries.swap(sorted);
+}
+
 //! The incidence of the alive tets of `data` for which keep(t) holds.
 template <class Keep>
 Incidence build_incidence(const MeshData& data, Keep keep) {
@@ -138,7 +156,7 @@ Incidence build_incidence(const MeshData& data, Keep keep) {
             for (auto v : tet) inc.tets_of.emplace_back(v, id);
         }
     }
-    std::sort(inc.tets_of.begin(), inc.tets_of.end());
+    sort_by_vertex(inc.tets_of);
     std::sort(inc.degenerate_of.begin(), inc.degenerate_of.end());
     return inc;
 }
@@ -332,7 +350,11 @@ void check_edge_fan(const MeshData& data, const Pair& edge, const std::vector<st
 ManifoldReport check_vertices(const MeshData& data, const Incidence& inc,
                               const std::vector<std::uint32_t>& vertices) {
     ManifoldReport report;
-    std::vector<Pair> edges;  // edges incident to the checked vertices
+    // The edges at a checked vertex v are (v, u) for the other corners u of v's tets, and the
+    // tets of (v, u) are those of v's tets that hold u: grouped per vertex, each edge once (from
+    // its smaller end when both ends are checked), then reported in ascending edge order.
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> around;  // (u, tet) over v's tets
+    std::vector<std::uint32_t> tets;
     for (auto v : vertices) {
         for (const auto& entry : Incidence::run(inc.degenerate_of, v))
             report.vertices.push_back(
@@ -341,23 +363,25 @@ ManifoldReport check_vertices(const MeshData& data, const Incidence& inc,
         if (star.empty()) continue;
         for (auto& why : analyse_link(data, v, star).problems)
             report.vertices.push_back({v, std::move(why)});
+        around.clear();
         for (auto t : star)
             for (auto u : data.tets[t])
-                if (u != v) edges.push_back(make_pair_sorted(v, u));
-    }
-    std::sort(edges.begin(), edges.end());
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-    // The tets of edge (a, b) are those around a that also contain b.
-    std::vector<std::uint32_t> tets;
-    for (const Pair& e : edges) {
-        tets.clear();
-        for (const auto& entry : Incidence::run(inc.tets_of, e.first)) {
-            const Tet& tet = data.tets[entry.second];
-            if (std::find(tet.begin(), tet.end(), e.second) != tet.end())
-                tets.push_back(entry.second);
+                if (u != v) around.emplace_back(u, t);
+        std::sort(around.begin(), around.end());
+        for (std::size_t i = 0, j = 0; i < around.size(); i = j) {
+            const std::uint32_t u = around[i].first;
+            j = i + 1;
+            while (j < around.size() && around[j].first == u) ++j;
+            if (u < v && std::binary_search(vertices.begin(), vertices.end(), u)) continue;
+            tets.clear();
+            for (std::size_t k = i; k < j; ++k) tets.push_back(around[k].second);
+            check_edge_fan(data, make_pair_sorted(v, u), tets, report);
         }
-        check_edge_fan(data, e, tets, report);
     }
+    std::stable_sort(report.edges.begin(), report.edges.end(),
+                     [](const EdgeProblem& x, const EdgeProblem& y) {
+                         return std::pair(x.a, x.b) < std::pair(y.a, y.b);
+                     });
     return report;
 }
 
@@ -379,10 +403,17 @@ std::string ManifoldReport::summary() const {
 
 ManifoldReport check_manifold(const MeshData& data) {
     const Incidence inc = build_incidence(data);
+    // Both lists are sorted by vertex: their distinct vertices, merged.
     std::vector<std::uint32_t> vertices;
-    for (const auto& [v, t] : inc.tets_of) vertices.push_back(v);
-    for (const auto& [v, t] : inc.degenerate_of) vertices.push_back(v);
-    return check_vertices(data, inc, distinct(std::move(vertices)));
+    for (const auto* list : {&inc.tets_of, &inc.degenerate_of}) {
+        const std::size_t mid = vertices.size();
+        for (const auto& [v, t] : *list)
+            if (vertices.size() == mid || vertices.back() != v) vertices.push_back(v);
+        std::inplace_merge(vertices.begin(), vertices.begin() + static_cast<std::ptrdiff_t>(mid),
+                           vertices.end());
+    }
+    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+    return check_vertices(data, inc, vertices);
 }
 
 ManifoldReport check_manifold_around(const MeshData& data,

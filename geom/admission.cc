@@ -6,6 +6,7 @@
 
 #include "core/text.h"
 #include "geom/conformal_geometry.h"
+#include "geom/intersections.h"
 
 namespace cautery {
 
@@ -24,19 +25,25 @@ std::size_t count_alive(const MeshData& data) {
     return n;
 }
 
-std::string tets_text(const std::vector<std::uint32_t>& tets) {
-    if (tets.empty()) return "mesh";
-    return cat(tets.size() == 1 ? "tet " : "tets ",
-               join(tets, ", ", [](std::uint32_t t) { return t; }));
-}
-
 }  // namespace
 
 std::string AdmissionReport::verdict() const {
     if (valid()) return "valid";
     if (empty()) return "no tetrahedra";
-    if (!conformal_ok() && !manifold_ok()) return "not manifold and not conformal";
-    return conformal_ok() ? "not manifold" : "not conformal";
+    std::vector<std::string> failed;
+    if (!manifold_ok()) failed.push_back("not manifold");
+    if (!conformal_ok()) failed.push_back("not conformal");
+    if (!orientation_ok()) failed.push_back(plural(inverted.size(), "inverted tet"));
+    return join(failed, " and ", [](const std::string& s) { return s; });
+}
+
+std::string AdmissionReport::inverted_text(std::size_t max_ids) const {
+    std::vector<std::uint32_t> first(
+        inverted.begin(),
+        inverted.begin() + static_cast<std::ptrdiff_t>(std::min(max_ids, inverted.size())));
+    return cat(plural(inverted.size(), "inverted tet"),
+               " (negative orientation): ", join(first, ", ", [](std::uint32_t t) { return t; }),
+               inverted.size() > first.size() ? ", ..." : "");
 }
 
 std::vector<std::uint32_t> AdmissionReport::bad_vertices() const {
@@ -74,7 +81,8 @@ std::vector<std::string> AdmissionReport::problem_lines() const {
         lines.push_back(cat("edge (", e.first, ", ", e.second, "): ", why));
     if (!manifold_checked)
         lines.push_back("manifold check skipped: a tet has a vertex index out of range");
-    for (const auto& p : conformal.problems) lines.push_back(tets_text(p.tets) + ": " + p.why);
+    for (const auto& p : conformal.problems) lines.push_back(p.line());
+    if (!orientation_ok()) lines.push_back(inverted_text());
     return lines;
 }
 
@@ -90,11 +98,26 @@ std::string AdmissionReport::problems_text(std::size_t max_lines, const std::str
     return out;
 }
 
-AdmissionReport admit(const MeshData& data) {
+AdmissionReport admit(const MeshData& data, const AdmissionOptions& options) {
+    auto starting = [&](std::string_view check) {
+        if (options.on_check) options.on_check(check);
+    };
     AdmissionReport report;
     report.alive_tets = count_alive(data);
-    report.conformal = check_conformal(data);
+    report.inverted_allowed = options.allow_inverted;
+    starting("conformal");
+    report.conformal = check_conformal_combinatorial(data);
+    starting("geometry");
+    GeometryReport geometry = check_geometry(data);
+    for (auto& p : geometry.problems) report.conformal.problems.push_back(std::move(p));
+    report.inverted = std::move(geometry.inverted);
+    starting("intersections");
+    const IntersectionReport overlaps = find_intersections(data);
+    report.intersecting_pairs = overlaps.found;
+    report.intersection_candidates = overlaps.candidates;
+    overlaps.append_to(report.conformal);
     report.manifold_checked = indices_in_range(data);
+    starting("manifold");
     if (report.manifold_checked) report.manifold = check_manifold(data);
     return report;
 }

@@ -1,12 +1,15 @@
 // Admission: is a mesh fit to be carved? The one check that `cautery check`, `cautery remove` and
 // the simulator run on a mesh before they trust it. It only runs the independent validators
-// (core's combinatorial conformality and manifold checks, geom's exact geometry) and words
-// their findings; it shares no code with the fast path (TetMesh, the solver).
+// (core's combinatorial conformality and manifold checks, geom's exact geometry and global
+// intersection search) and words their findings; it shares no code with the fast path
+// (TetMesh, the solver).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -16,9 +19,23 @@
 
 namespace cautery {
 
+struct AdmissionOptions {
+    //! Accept tets with a negative orientation (still listed in the report).
+    bool allow_inverted = false;
+    //! Called as each check starts ("conformal", "geometry", "intersections", "manifold"), for a
+    //! progress display.
+    std::function<void(std::string_view check)> on_check;
+};
+
 struct AdmissionReport {
     std::size_t alive_tets = 0;  //!< removed_at < 0 (all when there is no removed_at)
-    ConformalReport conformal;   //!< combinatorial problems first, then geometric ones
+    //! Combinatorial problems first, then the local geometric ones, then intersecting pairs.
+    ConformalReport conformal;
+    std::size_t intersecting_pairs = 0;       //!< all of them (conformal lists the first ones)
+    std::size_t intersection_candidates = 0;  //!< pairs whose bounding boxes touch
+    //! Alive tets with a negative orientation (geom's check_geometry), ascending.
+    std::vector<std::uint32_t> inverted;
+    bool inverted_allowed = false;
     ManifoldReport manifold;
     //! The manifold check needs every vertex index in range; when one is not, it is skipped
     //! (the conformal report names the tets) and the mesh counts as not manifold.
@@ -28,15 +45,21 @@ struct AdmissionReport {
     [[nodiscard]] bool empty() const { return alive_tets == 0; }
     [[nodiscard]] bool conformal_ok() const { return conformal.ok(); }
     [[nodiscard]] bool manifold_ok() const { return manifold_checked && manifold.ok(); }
-    [[nodiscard]] bool valid() const { return !empty() && conformal_ok() && manifold_ok(); }
-    //! "valid", "no tetrahedra", "not manifold", "not conformal" or
-    //! "not manifold and not conformal".
+    [[nodiscard]] bool orientation_ok() const { return inverted.empty() || inverted_allowed; }
+    [[nodiscard]] bool valid() const {
+        return !empty() && conformal_ok() && manifold_ok() && orientation_ok();
+    }
+    //! "valid", "no tetrahedra", or what failed: "not manifold", "not conformal",
+    //! "N inverted tets", joined by " and ".
     [[nodiscard]] std::string verdict() const;
     //! The distinct failing vertices, and edges as (a, b) with a < b, sorted.
     [[nodiscard]] std::vector<std::uint32_t> bad_vertices() const;
     [[nodiscard]] std::vector<std::pair<std::uint32_t, std::uint32_t>> bad_edges() const;
+    //! "N inverted tets (negative orientation): 3, 17, 20, ..." with the first `max_ids`.
+    [[nodiscard]] std::string inverted_text(std::size_t max_ids = 10) const;
     //! One line per failing vertex or edge (with every reason found for it), then one per
-    //! conformality problem. Vertex and tet numbers are 0-based, in file order.
+    //! conformality problem, then one for inverted tets unless they are allowed. Vertex and tet
+    //! numbers are 0-based, in file order.
     [[nodiscard]] std::vector<std::string> problem_lines() const;
     //! The first `max_lines` of problem_lines(), each after `indent` and ending in a newline,
     //! then "... and N more" and `more_hint` when some were left out.
@@ -44,9 +67,9 @@ struct AdmissionReport {
                                             const std::string& more_hint = "") const;
 };
 
-//! \brief Judges the alive tets of `data`: at least one; conformal (check_conformal: the
-//! combinatorial and the exact geometric half); manifold (check_manifold), when every vertex
-//! index is in range.
-[[nodiscard]] AdmissionReport admit(const MeshData& data);
+//! \brief Judges the alive tets of `data`: at least one; conformal (core's combinatorial check,
+//! check_geometry, find_intersections); manifold (check_manifold), when every vertex index is in
+//! range; and positively oriented unless `options.allow_inverted`.
+[[nodiscard]] AdmissionReport admit(const MeshData& data, const AdmissionOptions& options = {});
 
 }  // namespace cautery

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace cautery {
@@ -22,7 +24,7 @@ MeshData two_tets() {
 MeshData bowtie() {
     MeshData d;
     d.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, {0, -1, 0}, {0, 0, -1}};
-    d.tets = {{0, 1, 2, 3}, {0, 4, 5, 6}};
+    d.tets = {{0, 1, 2, 3}, {0, 4, 6, 5}};  // both positively oriented
     return d;
 }
 
@@ -78,9 +80,47 @@ TEST(Admission, AFoldIsNotConformal) {
     MeshData d = two_tets();
     d.points[4] = {0.2, 0.2, 0.5};  // both opposite vertices above the shared face
     const AdmissionReport r = admit(d);
-    EXPECT_EQ(r.verdict(), "not conformal");
+    EXPECT_EQ(r.verdict(), "not conformal and 1 inverted tet");  // the folded tet turned over
     EXPECT_NE(r.problems_text(100).find("tets 0, 1: on the same side"), std::string::npos)
         << r.problems_text(100);
+}
+
+TEST(Admission, InvertedTetsFailUnlessAllowed) {
+    MeshData d = two_tets();
+    std::swap(d.tets[0][1], d.tets[0][2]);  // tet 0 listed in the other orientation
+    AdmissionReport r = admit(d);
+    EXPECT_FALSE(r.valid());
+    EXPECT_TRUE(r.conformal_ok()) << r.problems_text(100);  // the geometry is sound
+    EXPECT_TRUE(r.manifold_ok());
+    EXPECT_EQ(r.inverted, std::vector<std::uint32_t>{0});
+    EXPECT_EQ(r.verdict(), "1 inverted tet");
+    ASSERT_EQ(r.problem_lines().size(), 1u);
+    EXPECT_EQ(r.problem_lines()[0], "1 inverted tet (negative orientation): 0");
+    AdmissionOptions allow;
+    allow.allow_inverted = true;
+    r = admit(d, allow);
+    EXPECT_TRUE(r.valid());
+    EXPECT_EQ(r.inverted, std::vector<std::uint32_t>{0});  // still listed
+    EXPECT_TRUE(r.problem_lines().empty());
+    // All of them inverted: every tet counted, the first ten named.
+    MeshData many;
+    for (std::uint32_t k = 0; k < 12; ++k) {
+        for (const Point3& p : two_tets().points) many.points.push_back({p.x + 3.0 * k, p.y, p.z});
+        many.tets.push_back({5 * k, 5 * k + 2, 5 * k + 1, 5 * k + 3});
+    }
+    const AdmissionReport all = admit(many);
+    EXPECT_EQ(all.inverted.size(), 12u);
+    EXPECT_EQ(all.inverted_text(),
+              "12 inverted tets (negative orientation): 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, ...");
+}
+
+TEST(Admission, ChecksAreAnnouncedInOrder) {
+    std::vector<std::string> seen;
+    AdmissionOptions options;
+    options.on_check = [&](std::string_view c) { seen.emplace_back(c); };
+    (void)admit(two_tets(), options);
+    EXPECT_EQ(seen,
+              (std::vector<std::string>{"conformal", "geometry", "intersections", "manifold"}));
 }
 
 TEST(Admission, TheTextIsCappedAndCountsTheRest) {

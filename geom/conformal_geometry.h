@@ -1,6 +1,7 @@
 // The geometric half of conformality (definition 2.1 of the paper), judged with exact
 // predicates: every alive tet has a non-empty interior, and every inner face separates its two
-// tets. Together with core's check_conformal_combinatorial this is the full conformality check.
+// tets; and, in geom/intersections.h, no two tets meeting outside what they share. Together with
+// core's check_conformal_combinatorial this is the full conformality check.
 // CGAL is an implementation detail: nothing here exposes it.
 #pragma once
 
@@ -11,18 +12,16 @@
 #include "core/conformal_validator.h"
 #include "core/geometry.h"
 #include "core/mesh_data.h"
+#include "geom/orientation.h"
 
 namespace cautery {
 
-//! \brief Exact sign of the orientation determinant det[b-a, c-a, d-a]: +1 when d lies on the
-//! positive side of the plane through a, b, c (the same sign convention as signed_volume()),
-//! -1 on the negative side, 0 when the four points are exactly coplanar. The coordinates are
-//! taken as the exact values of their doubles. Precondition: all coordinates are finite.
-[[nodiscard]] int orientation_sign(const Point3& a, const Point3& b, const Point3& c,
-                                   const Point3& d);
-
 struct GeometryReport {
     std::vector<ConformalProblem> problems;  //!< tets involved and the reason
+    //! Tets with a negative orientation (det[b-a, c-a, d-a] < 0 for corners a, b, c, d in file
+    //! order): sound as geometry, but against the convention of VTK, Gmsh and MEDIT (the fourth
+    //! corner on the positive side of the first three). Not a problem above: a policy.
+    std::vector<std::uint32_t> inverted;
     [[nodiscard]] bool ok() const { return problems.empty(); }
     //! One line per problem, for people.
     [[nodiscard]] std::string summary() const;
@@ -36,12 +35,13 @@ struct GeometryReport {
 //! out-of-range vertex index are skipped silently, and faces in more than two tets are not
 //! judged: both are check_conformal_combinatorial's to report. Tets repeating a vertex are
 //! reported as flat. A flat tet takes no part in the face test (it is reported already).
-//! This is the local half of "two tets meet only in a common face, edge or vertex": it does
-//! not look for overlaps between tets that share no face (a mesh folded back onto itself far
-//! away), which would need a global intersection search.
+//! Tets with a negative orientation are listed in `inverted`.
+//! This is the local half of "two tets meet only in a common face, edge or vertex"; the global
+//! half, overlaps between tets that share no face, is find_intersections (geom/intersections.h).
 [[nodiscard]] GeometryReport check_geometry(const MeshData& data);
 
-//! \brief check_conformal_combinatorial followed by check_geometry, in one report.
+//! \brief check_conformal_combinatorial, check_geometry and find_intersections, in one report
+//! (inverted tets are not a conformality problem).
 [[nodiscard]] ConformalReport check_conformal(const MeshData& data);
 
 //! \brief Whether `data` is conformal: combinatorially and geometrically.

@@ -99,6 +99,7 @@ RunSpec spec_for(const std::string& mesh, const std::string& gesture, std::size_
     s.gesture = gesture;
     s.steps = steps;
     s.seed = 3;
+    s.allow_inverted = true;  // the reference meshes as written (SOFA's single_tetra is inverted)
     return s;
 }
 

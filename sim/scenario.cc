@@ -52,7 +52,9 @@ MeshData load_input(const RunSpec& spec) {
                              ErrorKind::internal);
         }
     }
-    const AdmissionReport admission = admit(data);
+    AdmissionOptions admission_options;
+    admission_options.allow_inverted = spec.allow_inverted;
+    const AdmissionReport admission = admit(data, admission_options);
     if (admission.empty())
         throw InputError(name + ": the mesh has no tetrahedron", ErrorKind::invalid_mesh);
     if (!admission.valid())

@@ -54,7 +54,8 @@ struct RunSpec {
     std::size_t max_operations = 0;
     SolverMode solver = SolverMode::full;
     bool validate = false;
-    double noise_counts = 0;  //!< encoder noise (ignored for a CSV gesture: replays exactly)
+    bool allow_inverted = false;  //!< admit a mesh with negatively oriented tets
+    double noise_counts = 0;      //!< encoder noise (ignored for a CSV gesture: replays exactly)
     bool record_readings = false;
     bool record_plans = false;
     //! The solver's work budget per step, microseconds (counted units, see budgeted_solver.h);

@@ -36,6 +36,24 @@ std::string vertex_line(std::uint32_t v) {
     return s;
 }
 
+//! The tets whose signed volume (floating point, computed here) is negative, in id order.
+std::vector<std::uint32_t> negative_tets(const MeshData& d) {
+    std::vector<std::uint32_t> out;
+    for (std::size_t t = 0; t < d.tets.size(); ++t) {
+        const auto& k = d.tets[t];
+        if (signed_volume(d.points[k[0]], d.points[k[1]], d.points[k[2]], d.points[k[3]]) < 0)
+            out.push_back(static_cast<std::uint32_t>(t));
+    }
+    return out;
+}
+
+//! `d` with its negative tets listed the other way round (two corners swapped): ids unchanged.
+//! The test grids alternate orientations, and remove admits no inverted tet by default.
+MeshData oriented(MeshData d) {
+    for (const auto t : negative_tets(d)) std::swap(d.tets[t][1], d.tets[t][2]);
+    return d;
+}
+
 std::vector<std::string> lines_starting(const std::string& text, const std::string& prefix) {
     std::vector<std::string> out;
     std::istringstream in(text);
@@ -113,19 +131,33 @@ class CliReferenceMesh : public ::testing::TestWithParam<Reference> {};
 
 TEST_P(CliReferenceMesh, CheckGivesTheDocumentedVerdict) {
     const Reference& ref = GetParam();
+    // Orientation is not in the README: counted here from signed volumes (SOFA's single_tetra
+    // and one tet of 6_tetra_bad are listed negatively).
+    const std::size_t inverted = negative_tets(read_mesh(kMeshes + ref.file).mesh).size();
+    const bool valid = ref.manifold && inverted == 0;
     const Outcome r = cautery({"check", kMeshes + ref.file});
-    EXPECT_EQ(r.code, ref.manifold ? 0 : 1) << r.out << r.err;
-    EXPECT_TRUE(contains(r.out, ref.manifold ? "verdict: valid" : "verdict: not manifold"))
+    EXPECT_EQ(r.code, valid ? 0 : 1) << r.out << r.err;
+    EXPECT_TRUE(contains(r.out, valid          ? "verdict: valid"
+                                : ref.manifold ? "verdict: "
+                                               : "verdict: not manifold"))
         << r.out;
+    EXPECT_EQ(contains(r.out, "inverted tet"), inverted > 0) << r.out;
     EXPECT_TRUE(contains(r.out, std::to_string(ref.vertices) + " vertices")) << r.out;
+    // Accepting them leaves the rest of the verdict.
+    const Outcome allowed = cautery({"check", "--allow-inverted", kMeshes + ref.file});
+    EXPECT_EQ(allowed.code, ref.manifold ? 0 : 1) << allowed.out << allowed.err;
 }
 
 TEST_P(CliReferenceMesh, CheckJsonHasTheFields) {
     const Reference& ref = GetParam();
+    const std::vector<std::uint32_t> inverted = negative_tets(read_mesh(kMeshes + ref.file).mesh);
+    const bool valid = ref.manifold && inverted.empty();
     const Outcome r = cautery({"check", "--json", kMeshes + ref.file});
-    EXPECT_EQ(r.code, ref.manifold ? 0 : 1) << r.err;
+    EXPECT_EQ(r.code, valid ? 0 : 1) << r.err;
     const json j = parse_json(r.out);
-    EXPECT_EQ(j.at("valid").get<bool>(), ref.manifold);
+    EXPECT_EQ(j.at("valid").get<bool>(), valid);
+    EXPECT_EQ(j.at("inverted").at("count").get<std::size_t>(), inverted.size());
+    EXPECT_EQ(j.at("inverted").at("tets").get<std::vector<std::uint32_t>>(), inverted);
     EXPECT_EQ(j.at("manifold").at("ok").get<bool>(), ref.manifold);
     EXPECT_TRUE(j.at("conformal").at("ok").get<bool>());  // all the references are conformal
     EXPECT_TRUE(j.at("conformal").at("problems").is_array());
@@ -169,7 +201,13 @@ TEST(CliCheck, SixTetraBadNamesTheVerticesWhereTetsTouch) {
     const json j = parse_json(cautery({"check", "--json", kMeshes + "6_tetra_bad.msh"}).out);
     EXPECT_EQ(j.at("manifold").at("bad_vertices").get<std::set<std::uint32_t>>(), expected);
     EXPECT_TRUE(j.at("manifold").at("bad_edges").empty());
-    EXPECT_EQ(j.at("verdict").get<std::string>(), "not manifold");
+    // Tet 5 is listed negatively: nodes 16, 5, 17, 15 = (6,6,0), (3,3,0), (6,3,3), (6,3,0),
+    // det[b-a, c-a, d-a] = (-9, 9, 9) . (0, -3, 0) = -27 by hand; the other five are positive.
+    EXPECT_EQ(negative_tets(read_mesh(kMeshes + "6_tetra_bad.msh").mesh),
+              std::vector<std::uint32_t>{5});
+    EXPECT_EQ(j.at("verdict").get<std::string>(), "not manifold and 1 inverted tet");
+    EXPECT_EQ(j.at("inverted").at("tets").get<std::vector<std::uint32_t>>(),
+              std::vector<std::uint32_t>{5});
 }
 
 TEST(CliCheck, ArmadilloNamesTheVertexWithADisconnectedLink) {
@@ -198,7 +236,7 @@ TEST(CliCheck, TextIsCappedButJsonListsEveryProblem) {
                                          {x, -1, 0},
                                          {x, 0, -1}});
         d.tets.push_back({base, base + 1, base + 2, base + 3});
-        d.tets.push_back({base, base + 4, base + 5, base + 6});
+        d.tets.push_back({base, base + 4, base + 6, base + 5});  // both positively oriented
     }
     const fs::path file = scratch() / "pinched.vtk";
     write_mesh(file.string(), d);
@@ -463,7 +501,7 @@ TEST(CliRemove, EverySolverAndCriterionKeepsTheMeshValid) {
 TEST(CliRemove, UnresolvedTargetExitsThreeAndKeepsTheRest) {
     // The carved grid of core's figure-3 test: tet 70 has no local solution (core proves it by
     // brute force). Tets removed there carry removed_at 0, so this run's steps start at 1.
-    const MeshData d = testkit::figure3_grid();
+    const MeshData d = oriented(testkit::figure3_grid());
     ASSERT_TRUE(check_manifold(d).ok());
     const fs::path dir = scratch();
     const fs::path in = dir / "figure3.vtu";
@@ -545,7 +583,7 @@ TEST(CliRemove, BadInputsExitTwo) {
 
 TEST(CliRemove, StepsContinueAfterTheFileOnesAndNeverOverflow) {
     const fs::path dir = scratch();
-    MeshData d = testkit::grid_mesh(3, 3, 3);  // 162 tets
+    MeshData d = oriented(testkit::grid_mesh(3, 3, 3));  // 162 tets
     d.removed_at.assign(d.tets.size(), -1);
     d.removed_at[161] = 41;  // a corner tet removed at step 41 by an earlier run
     const fs::path in = dir / "earlier.vtu";
@@ -587,7 +625,7 @@ TEST(CliRemove, StepsContinueAfterTheFileOnesAndNeverOverflow) {
 TEST(CliRemove, AnOutputNamingTheInputIsRefusedUnlessInPlace) {
     const fs::path dir = scratch();
     const fs::path in = dir / "m.vtu";
-    write_mesh(in.string(), testkit::grid_mesh(2, 2, 2));
+    write_mesh(in.string(), oriented(testkit::grid_mesh(2, 2, 2)));
     const std::string before = slurp(in);
     fs::create_hard_link(in, dir / "hard.vtu");
     fs::create_symlink("m.vtu", dir / "link.vtu");

@@ -41,9 +41,11 @@ TEST(CliSim, BadInputGivesAClearErrorAndNonZeroExit) {
     };
     const std::vector<Case> cases{
         {{"--mesh", (dir / "missing.msh").string()}, 2, "missing.msh:0: cannot open"},
-        {{"--mesh", data_file("6_tetra_bad.msh")},
+        {{"--mesh", data_file("6_tetra_bad.msh"), "--allow-inverted"},
          1,
          "not manifold; the simulator needs a manifold, conformal mesh"},
+        {{"--mesh", data_file("6_tetra_bad.msh")}, 1, "not manifold and 1 inverted tet;"},
+        {{"--mesh", data_file("single_tetra.msh")}, 1, "1 inverted tet; the simulator needs"},
         {{"--mesh", data_file("Armadillo_Tetra_4406.vtu")},
          1,
          "not manifold; the simulator needs a manifold, conformal mesh"},
