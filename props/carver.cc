@@ -9,21 +9,15 @@
 #include <random>
 #include <sstream>
 
-#include "core/classification.h"
 #include "core/manifold_validator.h"
 #include "geom/conformal_geometry.h"
+#include "geom/near_tip.h"
 #include "io/mesh_io.h"
+#include "props/judges.h"
 
 namespace cautery::props {
 
 namespace {
-
-std::string tets_text(const std::vector<TetId>& tets) {
-    std::string s = "{";
-    for (std::size_t i = 0; i < tets.size(); ++i)
-        s += (i ? ", " : "") + std::to_string(tets[i].value());
-    return s + "}";
-}
 
 const char* mode_code(SolverMode m) { return m == SolverMode::paper ? "paper" : "full"; }
 const char* criterion_code(Criterion c) {
@@ -151,7 +145,10 @@ std::string reproducer(const MeshData& state, std::uint32_t target, const Solver
 }
 
 Carver::Carver(std::shared_ptr<const MeshData> base)
-    : base_(std::move(base)), mesh_(TetMesh::build(*base_)), model_(*base_) {
+    : base_(std::move(base)),
+      mesh_(TetMesh::build(*base_)),
+      model_(*base_),
+      near_tip_(std::make_shared<const NearTipIndex>(*base_)) {
     // The tool moves half a mean edge length per step.
     double sum = 0;
     std::size_t n = 0;
@@ -164,24 +161,7 @@ Carver::Carver(std::shared_ptr<const MeshData> base)
     tool_step_ = n ? 0.5 * sum / static_cast<double>(n) : 0.1;
 }
 
-Point3 Carver::centroid(std::uint32_t t) const {
-    Point3 c;
-    for (std::uint32_t v : base_->tets[t]) c = c + 0.25 * base_->points[v];
-    return c;
-}
-
-std::vector<std::uint32_t> Carver::near(const Point3& p, double radius) const {
-    std::vector<std::pair<double, std::uint32_t>> found;
-    for (std::uint32_t t = 0; t < model_.num_tets(); ++t)
-        if (model_.alive(t)) {
-            const double d2 = squared_distance(centroid(t), p);
-            if (d2 <= radius * radius) found.emplace_back(d2, t);
-        }
-    std::sort(found.begin(), found.end());
-    std::vector<std::uint32_t> out;
-    for (const auto& [d2, t] : found) out.push_back(t);
-    return out;
-}
+Point3 Carver::centroid(std::uint32_t t) const { return tet_centroid(*base_, t); }
 
 std::optional<std::uint32_t> Carver::choose(const Pick& pick) {
     const std::vector<std::uint32_t> alive = model_.alive_tets();
@@ -212,16 +192,12 @@ std::optional<std::uint32_t> Carver::choose(const Pick& pick) {
                 const double r = std::sqrt(std::max(0.0, 1 - cz * cz));
                 *tip_ = *tip_ + tool_step_ * Point3{r * std::cos(phi), r * std::sin(phi), cz};
             }
-            std::uint32_t best = alive.front();
-            double best_d2 = squared_distance(centroid(best), *tip_);
-            for (std::uint32_t t : alive)
-                if (const double d2 = squared_distance(centroid(t), *tip_); d2 < best_d2) {
-                    best = t;
-                    best_d2 = d2;
-                }
+            // The shared near-tip query (geom/near_tip.h), with the model's liveness.
+            const TetHit hit =
+                near_tip_->nearest(*tip_, [this](TetId t) { return model_.alive(t.value()); });
             // A tip that wandered out of the material comes back to it.
-            if (best_d2 > 4 * tool_step_ * tool_step_) tip_ = centroid(best);
-            return best;
+            if (hit.distance > 2 * tool_step_) tip_ = centroid(hit.tet.value());
+            return hit.tet.value();
         }
         case PickKind::undo: break;
     }
@@ -263,7 +239,7 @@ void Carver::check_region(const std::vector<std::uint32_t>& tets,
                      std::to_string(model_.vertex_surface_faces(v)),
                  before(), target, options);
     }
-    if (const ManifoldReport r = model_.report_around(corners); !r.ok())
+    if (const ManifoldReport r = model_.report_after(tets); !r.ok())
         fail("not manifold after the step:\n" + r.summary(), before(), target, options);
     // Small meshes are cheap to check whole after every step.
     if (model_.num_alive() <= kWholeCheckTets) {
@@ -292,38 +268,12 @@ const StepRecord& Carver::remove(std::uint32_t target, const SolverOptions& opti
     };
     auto bad = [&](const std::string& why) {
         fail("plan for tet " + std::to_string(target) + " (" + to_string(plan.strategy) +
-                 ", tets " + tets_text(plan.tets) + "): " + why,
+                 ", tets " + ids_text(ids_of(plan.tets)) + "): " + why,
              before(), target, options);
     };
-    if (plan.classification.kind != classify(mesh_, TetId(target)).kind)
-        bad("plan.classification is not classify(target)");
-    // Property 2: the plan's contract.
-    if (plan.target != TetId(target)) bad("plan.target is not the target");
-    if (plan.resolved()) {
-        if (std::find(plan.tets.begin(), plan.tets.end(), TetId(target)) == plan.tets.end())
-            bad("a resolved plan without its target");
-        if (std::adjacent_find(plan.tets.begin(), plan.tets.end(),
-                               [](TetId x, TetId y) { return !(x < y); }) != plan.tets.end())
-            bad("plan tets not sorted and distinct");
-        for (TetId t : plan.tets)
-            if (t.value() >= model_.num_tets() || !model_.alive(t.value()))
-                bad("plan lists tet " + std::to_string(t.value()) + ", which is not alive");
-        // Property 5: with the paper's restriction every tet touches a corner of the target.
-        if (options.restrict_to_target_vertices)
-            for (TetId t : plan.tets)
-                if (!model_.touches(t.value(), target))
-                    bad("tet " + std::to_string(t.value()) + " shares no vertex with the target");
-        if (plan.strategy == Strategy::simple_path &&
-            plan.tets.size() > static_cast<std::size_t>(std::max(options.max_path_depth, 1)))
-            bad("a simple path longer than max_path_depth " +
-                std::to_string(options.max_path_depth));
-        if (options.mode == SolverMode::paper && plan.strategy == Strategy::exact)
-            bad("the paper mode used the exact solver");
-        if (!options.extended_paths && plan.strategy == Strategy::extended_path)
-            bad("an extended path with extended_paths off");
-    } else if (!plan.tets.empty()) {
-        bad("an unresolved plan with tets");
-    }
+    // Properties 2 and 5: the plan's contract and shape.
+    if (const std::string why = judge_plan(mesh_, model_, target, plan, options); !why.empty())
+        fail(why, before(), target, options);
     // Only a plan that must be refused needs a copy to compare with.
     const TetMesh snapshot = plan.resolved() ? TetMesh() : mesh_;
     rec.applied = apply_plan(mesh_, plan, step_);
@@ -341,9 +291,7 @@ const StepRecord& Carver::remove(std::uint32_t target, const SolverOptions& opti
         if (mesh_.num_alive_tets() != model_.num_alive())
             bad("the mesh counts " + std::to_string(mesh_.num_alive_tets()) + " alive tets, not " +
                 std::to_string(model_.num_alive()));
-        std::vector<std::uint32_t> ids;
-        for (TetId t : plan.tets) ids.push_back(t.value());
-        check_region(ids, before, target, options);
+        check_region(ids_of(plan.tets), before, target, options);
         history_.push_back(plan);
         ++step_;
     }

@@ -17,6 +17,7 @@
 #include "core/plan.h"
 #include "core/solver.h"
 #include "core/tet_mesh.h"
+#include "geom/near_tip.h"
 #include "props/mesh_pool.h"
 #include "props/reference_mesh.h"
 
@@ -141,8 +142,6 @@ class Carver {
 
     //! Centroid of tet t.
     [[nodiscard]] Point3 centroid(std::uint32_t t) const;
-    //! The alive tets whose centroid lies within `radius` of `p`, nearest first.
-    [[nodiscard]] std::vector<std::uint32_t> near(const Point3& p, double radius) const;
     [[nodiscard]] const std::optional<Point3>& tool_tip() const { return tip_; }
     [[nodiscard]] double tool_step() const { return tool_step_; }
 
@@ -159,6 +158,8 @@ class Carver {
     std::int32_t step_ = 0;
     std::optional<Point3> tip_;
     double tool_step_ = 0;
+    // Over the base mesh's tets, shared by the copies (the liveness is the model's).
+    std::shared_ptr<const NearTipIndex> near_tip_;
 };
 
 //! \brief The base mesh of `spec` carved by `carve` (every step checked), cached per process.

@@ -13,6 +13,7 @@
 #include "core/solver.h"
 #include "props/carver.h"
 #include "props/mesh_pool.h"
+#include "props/small_meshes.h"
 
 namespace cautery::props {
 
@@ -34,21 +35,28 @@ inline rc::Gen<std::uint32_t> any_u32() {
     return rc::gen::resize(100, rc::gen::arbitrary<std::uint32_t>());
 }
 
+//! \brief A base mesh: a grid (kinds 0-2), a small star with an inner vertex or edge (3-4, so
+//! that even the smallest cases have inner vertices and edges), a gen/ shape (5-10) or a
+//! reference file (11).
 inline rc::Gen<MeshSpec> gen_mesh_spec() {
     return rc::gen::apply(
-        [](int kind, int x, int y, int z, int shape, int target, int seed, int file) {
+        [](int kind, int x, int y, int z, int shape, int target, int seed, int file, int small) {
             if (kind < 3) return MeshSpec::grid(x, y, z);
-            if (kind < 9) {
+            if (kind < 5) {
+                const auto& names = small_base_mesh_names();
+                return MeshSpec::small(names[static_cast<std::size_t>(small) % names.size()]);
+            }
+            if (kind < 11) {
                 const std::string name = kShapes[static_cast<std::size_t>(shape)];
                 std::size_t tets = kTargets[static_cast<std::size_t>(target)];
                 return MeshSpec::shape(name, tets, static_cast<std::uint64_t>(seed));
             }
             return MeshSpec::reference(kReferenceFiles[static_cast<std::size_t>(file)]);
         },
-        choice(0, 10), rc::gen::inRange(1, 5), rc::gen::inRange(1, 5), rc::gen::inRange(1, 4),
+        choice(0, 12), rc::gen::inRange(1, 5), rc::gen::inRange(1, 5), rc::gen::inRange(1, 4),
         choice(0, static_cast<int>(kShapes.size())),
         rc::gen::scale(1.6, rc::gen::inRange(0, static_cast<int>(kTargets.size()))), choice(0, 4),
-        rc::gen::inRange(0, static_cast<int>(std::size(kReferenceFiles))));
+        rc::gen::inRange(0, static_cast<int>(std::size(kReferenceFiles))), choice(0, 1000));
 }
 
 inline rc::Gen<CarveSpec> gen_carve_spec() {
@@ -97,17 +105,18 @@ inline rc::Gen<SolverOptions> gen_options() {
         choice(0, 4), choice(0, 5), choice(0, 10), choice(0, 4), choice(0, 5), choice(0, 4));
 }
 
-//! \brief Options for the paper's algorithm only (cardinality criterion, restriction on).
+//! \brief Options for the paper's algorithm only (restriction on; either criterion).
 inline rc::Gen<SolverOptions> gen_paper_options() {
     return rc::gen::apply(
-        [](int depth_cut, bool no_extended) {
+        [](int depth_cut, bool no_extended, int criterion) {
             SolverOptions o = small_exact_options();
             o.mode = SolverMode::paper;
             o.max_path_depth = 10 - depth_cut;
             o.extended_paths = !no_extended;
+            o.criterion = criterion < 2 ? Criterion::cardinality : Criterion::volume;
             return o;
         },
-        choice(0, 10), rc::gen::arbitrary<bool>());
+        choice(0, 10), rc::gen::arbitrary<bool>(), choice(0, 3));
 }
 
 //! Targets for the solver properties: mostly singular tets, so the heuristics run.

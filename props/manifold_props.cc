@@ -17,6 +17,7 @@ const char* mesh_kind(const MeshSpec& s) {
         case MeshSpec::Kind::grid: return "grid";
         case MeshSpec::Kind::shape: return "gen";
         case MeshSpec::Kind::reference: return "data/meshes";
+        case MeshSpec::Kind::small: return "small star";
     }
     return "?";
 }

@@ -7,6 +7,7 @@
 #include "gen/generators.h"
 #include "geom/conformal_geometry.h"
 #include "io/mesh_io.h"
+#include "props/small_meshes.h"
 #include "testkit/grid_mesh.h"
 
 #ifndef CAUTERY_DATA_DIR
@@ -24,6 +25,7 @@ std::string to_code(const MeshSpec& spec) {
             return "MeshSpec::shape(\"" + spec.name + "\", " + std::to_string(spec.target) + ", " +
                    std::to_string(spec.seed) + ")";
         case MeshSpec::Kind::reference: return "MeshSpec::reference(\"" + spec.name + "\")";
+        case MeshSpec::Kind::small: return "MeshSpec::small(\"" + spec.name + "\")";
     }
     return "?";
 }
@@ -40,6 +42,7 @@ MeshData make_mesh(const MeshSpec& spec) {
         case MeshSpec::Kind::grid: m = testkit::grid_mesh(spec.nx, spec.ny, spec.nz); break;
         case MeshSpec::Kind::shape: m = gen::generate(spec.name, spec.target, spec.seed); break;
         case MeshSpec::Kind::reference: m = read_mesh(data_mesh_path(spec.name)).mesh; break;
+        case MeshSpec::Kind::small: m = small_mesh(spec.name).mesh; break;
     }
     // A base mesh has every tet alive.
     m.removed_at.clear();

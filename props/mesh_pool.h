@@ -1,6 +1,7 @@
 // Where the property tests get their meshes: hand-built grids (testkit), TetGen meshes from gen/
-// (cached per shape, size and seed, since TetGen runs cost milliseconds each), and the manifold
-// reference meshes of data/meshes. Each base mesh is checked manifold and conformal once.
+// (cached per shape, size and seed, since TetGen runs cost milliseconds each), the manifold
+// reference meshes of data/meshes, and the small stars of props/small_meshes.h (inner vertices
+// and edges at the smallest sizes). Each base mesh is checked manifold and conformal once.
 #pragma once
 
 #include <cstdint>
@@ -14,12 +15,13 @@ namespace cautery::props {
 
 //! \brief A recipe for a base mesh; small values make small meshes (shrinking ends there).
 struct MeshSpec {
-    enum class Kind { grid, shape, reference };
+    enum class Kind { grid, shape, reference, small };
     Kind kind = Kind::grid;
     int nx = 1, ny = 1, nz = 1;  //!< grid: cells per axis (6 tets per cell)
-    std::string name;            //!< shape: a gen::shape_names() entry; reference: a file
-    std::size_t target = 0;      //!< shape: the tet count asked of gen::generate
-    std::uint64_t seed = 0;      //!< shape: gen's seed
+    //! shape: a gen::shape_names() entry; reference: a file; small: a small_meshes.h name
+    std::string name;
+    std::size_t target = 0;  //!< shape: the tet count asked of gen::generate
+    std::uint64_t seed = 0;  //!< shape: gen's seed
 
     static MeshSpec grid(int x, int y, int z) { return {Kind::grid, x, y, z, {}, 0, 0}; }
     static MeshSpec shape(std::string n, std::size_t tets, std::uint64_t s) {
@@ -27,6 +29,10 @@ struct MeshSpec {
     }
     static MeshSpec reference(std::string file) {
         return {Kind::reference, 1, 1, 1, std::move(file), 0, 0};
+    }
+    //! A geometric mesh of the small-mesh catalogue (stars of inner vertices and edges).
+    static MeshSpec small(std::string name) {
+        return {Kind::small, 1, 1, 1, std::move(name), 0, 0};
     }
     friend bool operator==(const MeshSpec&, const MeshSpec&) = default;
 };

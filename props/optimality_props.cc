@@ -7,24 +7,11 @@
 #include "core/exact_solver.h"
 #include "core/solver.h"
 #include "props/generators.h"
+#include "props/judges.h"
 #include "props/prop_runner.h"
 
 namespace cautery::props {
 namespace {
-
-using Ids = std::vector<std::uint32_t>;
-
-Ids ids_of(const std::vector<TetId>& tets) {
-    Ids out;
-    for (TetId t : tets) out.push_back(t.value());
-    return out;
-}
-
-std::string ids_text(const Ids& s) {
-    std::string out = "{";
-    for (std::size_t i = 0; i < s.size(); ++i) out += (i ? ", " : "") + std::to_string(s[i]);
-    return out + "}";
-}
 
 CAUTERY_PROP(Optimality, NeverBelowExactMinimum, 80, ()) {
     const Scenario s = *gen_scenario().as("scenario");

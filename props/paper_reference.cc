@@ -1,6 +1,7 @@
 #include "props/paper_reference.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace cautery::props {
@@ -31,28 +32,7 @@ std::vector<Set> star_pieces(const ReferenceMesh& m, std::uint32_t u, const Set&
     Set star;
     for (std::uint32_t t : m.incident(u))
         if (m.alive(t) && !contains(cut, t)) star.push_back(t);
-    std::vector<Set> pieces;
-    Set done;
-    for (std::uint32_t s : star) {
-        if (contains(done, s)) continue;
-        Set piece{s}, todo{s};
-        done.push_back(s);
-        while (!todo.empty()) {
-            const std::uint32_t t = todo.back();
-            todo.pop_back();
-            for (int f = 0; f < 4; ++f) {
-                if (f == m.corner(t, u)) continue;
-                const std::uint32_t n = m.alive_across(t, f);
-                if (n == kNone || !contains(star, n) || contains(done, n)) continue;
-                done.push_back(n);
-                piece.push_back(n);
-                todo.push_back(n);
-            }
-        }
-        std::sort(piece.begin(), piece.end());
-        pieces.push_back(std::move(piece));
-    }
-    return pieces;
+    return m.pieces_around(u, star);
 }
 
 bool local(const ReferenceMesh& m, std::uint32_t target, const Set& s) {
@@ -61,7 +41,7 @@ bool local(const ReferenceMesh& m, std::uint32_t target, const Set& s) {
 
 // 3.4.2: breadth-first paths inside the star of v, then the extended paths.
 void vertex_search(const ReferenceMesh& m, std::uint32_t target, std::uint32_t v, int max_depth,
-                   bool extended, bool restrict, ReferenceResult& out) {
+                   bool extended, bool restrict, Criterion criterion, ReferenceResult& out) {
     struct Node {
         std::uint32_t tet;
         std::size_t parent;
@@ -70,14 +50,23 @@ void vertex_search(const ReferenceMesh& m, std::uint32_t target, std::uint32_t v
     constexpr std::size_t kRoot = std::numeric_limits<std::size_t>::max();
     std::vector<Node> nodes{{target, kRoot, 1}};
     Set seen{target};
-    auto better = [&](const Set& s) { return !out.found || s.size() < out.tets.size(); };
+    const bool by_size = criterion == Criterion::cardinality;
+    auto better = [&](const Set& s) {
+        if (!out.found) return true;
+        return by_size ? s.size() < out.tets.size()
+                       : reference_volume(m, s) < reference_volume(m, out.tets);
+    };
     for (std::size_t i = 0; i < nodes.size(); ++i) {
         const Node node = nodes[i];
         if (node.tet != target && touches_surface_at(m, node.tet, v)) {
             Set path;
             for (std::size_t k = i; k != kRoot; k = nodes[k].parent) path.push_back(nodes[k].tet);
             std::sort(path.begin(), path.end());
-            if (!better(path)) break;  // breadth first: every later candidate is as large
+            // Breadth first: every later path is as large, though not as voluminous.
+            if (!better(path)) {
+                if (by_size) break;
+                continue;
+            }
             if (m.manifold_after_removing(path)) {
                 out = {true, path, Strategy::simple_path, out.singularity};
             } else if (extended) {
@@ -130,13 +119,15 @@ Set fan_side(const ReferenceMesh& m, std::uint32_t target, int exit, std::uint32
 
 // 3.4.3: the two sides of the fan around the edge, then the whole fan.
 void edge_search(const ReferenceMesh& m, std::uint32_t target, std::uint32_t a, std::uint32_t b,
-                 ReferenceResult& out) {
+                 Criterion criterion, ReferenceResult& out) {
     std::vector<int> exits;
     for (int f = 0; f < 4; ++f)
         if (f != m.corner(target, a) && f != m.corner(target, b)) exits.push_back(f);
     const Set left = sorted_union(fan_side(m, target, exits[0], a, b), {target});
     const Set right = sorted_union(fan_side(m, target, exits[1], a, b), {target});
-    const bool left_first = left.size() <= right.size();
+    const bool left_first = criterion == Criterion::cardinality
+                                ? left.size() <= right.size()
+                                : reference_volume(m, left) <= reference_volume(m, right);
     for (const Set* s : {left_first ? &left : &right, left_first ? &right : &left})
         if (m.manifold_after_removing(*s)) {
             out = {true, *s, Strategy::half_adjacency, out.singularity};
@@ -149,8 +140,23 @@ void edge_search(const ReferenceMesh& m, std::uint32_t target, std::uint32_t a, 
 
 }  // namespace
 
+double reference_volume(const ReferenceMesh& m, const Set& s) {
+    double sum = 0;
+    for (std::uint32_t t : s) {
+        const auto& c = m.tet(t);
+        const Point3& a = m.point(c[0]);
+        const double u[3] = {m.point(c[1]).x - a.x, m.point(c[1]).y - a.y, m.point(c[1]).z - a.z};
+        const double v[3] = {m.point(c[2]).x - a.x, m.point(c[2]).y - a.y, m.point(c[2]).z - a.z};
+        const double w[3] = {m.point(c[3]).x - a.x, m.point(c[3]).y - a.y, m.point(c[3]).z - a.z};
+        const double det = u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+                           u[2] * (v[0] * w[1] - v[1] * w[0]);
+        sum += std::abs(det) / 6;
+    }
+    return sum;
+}
+
 ReferenceResult paper_solve(const ReferenceMesh& m, std::uint32_t target, int max_depth,
-                            bool extended, bool restrict) {
+                            bool extended, bool restrict, Criterion criterion) {
     ReferenceResult out;
     const Set alone{target};
     if (m.manifold_after_removing(alone)) {
@@ -165,12 +171,12 @@ ReferenceResult paper_solve(const ReferenceMesh& m, std::uint32_t target, int ma
     if (faces.size() == 1) {
         const std::uint32_t v = c[static_cast<std::size_t>(faces[0])];
         out.singularity = "vertex " + std::to_string(v);
-        vertex_search(m, target, v, max_depth, extended, restrict, out);
+        vertex_search(m, target, v, max_depth, extended, restrict, criterion, out);
     } else if (faces.size() == 2) {
         const std::uint32_t a = c[static_cast<std::size_t>(faces[0])];
         const std::uint32_t b = c[static_cast<std::size_t>(faces[1])];
         out.singularity = "edge (" + std::to_string(a) + "," + std::to_string(b) + ")";
-        edge_search(m, target, a, b, out);
+        edge_search(m, target, a, b, criterion, out);
     } else if (faces.empty()) {
         // Inside the mesh but touching the surface: one touching corner is a vertex problem.
         Set touching;
@@ -178,7 +184,7 @@ ReferenceResult paper_solve(const ReferenceMesh& m, std::uint32_t target, int ma
             if (m.surface_vertex(v)) touching.push_back(v);
         if (touching.size() == 1) {
             out.singularity = "vertex " + std::to_string(touching[0]);
-            vertex_search(m, target, touching[0], max_depth, extended, restrict, out);
+            vertex_search(m, target, touching[0], max_depth, extended, restrict, criterion, out);
         } else {
             out.singularity = "multiple";
         }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/plan.h"
+#include "core/solver.h"
 #include "props/reference_mesh.h"
 
 namespace cautery::props {
@@ -26,10 +27,16 @@ struct ReferenceResult {
     std::string singularity;  //!< "none", "vertex V", "edge (A,B)" or "multiple"
 };
 
-//! \brief The paper's algorithm for `target` (cardinality criterion, the paper's locality
-//! restriction when `restrict`), in the paper mode: tets with several singularities are not
-//! resolved. \pre the model is manifold and target alive.
+//! \brief The paper's algorithm for `target` (the paper's locality restriction when
+//! `restrict`), in the paper mode: tets with several singularities are not resolved. Under the
+//! volume criterion (the paper's stated option) the smallest volume wins: every path is
+//! considered, and the fan side of smaller volume is tried first. \pre the model is manifold
+//! and target alive.
 [[nodiscard]] ReferenceResult paper_solve(const ReferenceMesh& m, std::uint32_t target,
-                                          int max_depth, bool extended, bool restrict);
+                                          int max_depth, bool extended, bool restrict,
+                                          Criterion criterion = Criterion::cardinality);
+
+//! The sum of the tets' volumes, each |det(b - a, c - a, d - a)| / 6 from m's points.
+[[nodiscard]] double reference_volume(const ReferenceMesh& m, const std::vector<std::uint32_t>& s);
 
 }  // namespace cautery::props

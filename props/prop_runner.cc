@@ -1,5 +1,6 @@
 #include "props/prop_runner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -45,6 +46,18 @@ void print_counts() {
     counts().clear();
 }
 
+bool smoke_pass() {
+    static const bool smoke = [] {
+        const char* s = std::getenv("CAUTERY_PROPS_SMOKE");
+        if (s == nullptr || *s == '\0' || std::string(s) == "0") return false;
+        if (std::string(s) != "1")
+            throw std::invalid_argument(std::string("CAUTERY_PROPS_SMOKE='") + s +
+                                        "': expected 0 or 1");
+        return true;
+    }();
+    return smoke;
+}
+
 double case_scale() {
 #ifdef CAUTERY_PROPS_SANITIZED
     constexpr double kDefault = 0.25;  // ASan + UBSan at -O1 run the same cases about 4x slower
@@ -59,7 +72,9 @@ int case_count(int n) { return std::max(1, static_cast<int>(std::lround(n * case
 
 rc::detail::TestParams test_params(int n) {
     rc::detail::TestParams params = rc::detail::configuration().testParams;
-    if (!rc_params_set("max_success")) params.maxSuccess = case_count(n);
+    if (!rc_params_set("max_success"))
+        params.maxSuccess = smoke_pass() ? std::min(case_count(n), kSmokeCases) : case_count(n);
+    if (smoke_pass() && !rc_params_set("max_size")) params.maxSize = kSmokeSize;
     if (!rc_params_set("seed")) {
         static const std::uint64_t seed =
             static_cast<std::uint64_t>(env_double("CAUTERY_PROPS_SEED", 1));
@@ -69,9 +84,10 @@ rc::detail::TestParams test_params(int n) {
     if (!printed) {
         printed = true;
         std::printf(
-            "props: seed %llu, case scale %g (replay: RC_PARAMS=\"seed=%llu\"; more cases: "
+            "props: seed %llu, case scale %g%s (replay: RC_PARAMS=\"seed=%llu\"; more cases: "
             "RC_PARAMS=\"max_success=N\" or CAUTERY_PROPS_SCALE)\n",
             static_cast<unsigned long long>(params.seed), case_scale(),
+            smoke_pass() ? ", smoke pass (CAUTERY_PROPS_SMOKE=1)" : "",
             static_cast<unsigned long long>(params.seed));
     }
     return params;

@@ -2,6 +2,8 @@
 // for the build: RC_PARAMS (max_success, seed, ...) always wins; otherwise each property's default
 // count is multiplied by CAUTERY_PROPS_SCALE (default 1, or 0.25 in sanitizer builds), and the
 // seed is fixed (CAUTERY_PROPS_SEED, default 1) so a CI run is reproducible. The seed is printed.
+// CAUTERY_PROPS_SMOKE=1 makes every property run its smoke pass instead: a few small cases, so
+// that a pass over all of them takes seconds (ctest runs it before the full counts).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -21,6 +23,11 @@ TestListener& globalTestListener();
 
 namespace cautery::props {
 
+//! The smoke pass: at most this many cases per property, of sizes up to kSmokeSize.
+inline constexpr int kSmokeCases = 30;
+inline constexpr int kSmokeSize = 50;
+//! Is this run the smoke pass (CAUTERY_PROPS_SMOKE set to 1)?
+[[nodiscard]] bool smoke_pass();
 //! The factor applied to every default case count.
 [[nodiscard]] double case_scale();
 //! The number of cases a property with default `n` runs (at least 1).

@@ -24,6 +24,7 @@ std::array<std::uint32_t, 3> face_key(const std::array<std::uint32_t, 4>& tet, i
 
 ReferenceMesh::ReferenceMesh(const MeshData& base) : removed_at_(base.tets.size(), -1) {
     auto topo = std::make_shared<Topology>();
+    topo->points = base.points;
     topo->tets = base.tets;
     topo->across.resize(base.tets.size());
     topo->incident.resize(base.points.size());
@@ -51,6 +52,8 @@ ReferenceMesh::ReferenceMesh(const MeshData& base) : removed_at_(base.tets.size(
         }
     }
     topo_ = std::move(topo);
+    scratch_ = std::make_shared<MeshData>();
+    scratch_->tets = base.tets;
 }
 
 std::size_t ReferenceMesh::num_alive() const {
@@ -113,30 +116,44 @@ std::size_t ReferenceMesh::total_surface_faces() const {
     return n;
 }
 
-MeshData ReferenceMesh::region(std::span<const std::uint32_t> vertices,
-                               std::span<const std::uint32_t> without) const {
-    std::vector<std::uint32_t> picked;
-    for (std::uint32_t v : vertices)
-        for (std::uint32_t t : incident(v))
-            if (alive(t) && std::find(without.begin(), without.end(), t) == without.end())
-                picked.push_back(t);
-    std::sort(picked.begin(), picked.end());
-    picked.erase(std::unique(picked.begin(), picked.end()), picked.end());
-    MeshData d;
-    d.tets.reserve(picked.size());
-    for (std::uint32_t t : picked) d.tets.push_back(tet(t));
-    return d;
-}
-
-ManifoldReport ReferenceMesh::report_around(std::span<const std::uint32_t> vertices,
-                                            std::span<const std::uint32_t> without) const {
-    const std::vector<std::uint32_t> vs(vertices.begin(), vertices.end());
-    return check_manifold_around(region(vertices, without), vs);
+ManifoldReport ReferenceMesh::report_after(std::span<const std::uint32_t> changed) const {
+    scratch_->removed_at = removed_at_;
+    return check_manifold_after(*scratch_, changed);
 }
 
 ManifoldReport ReferenceMesh::report_after_removing(std::span<const std::uint32_t> set) const {
-    const std::vector<std::uint32_t> vs = corners_of(set);
-    return report_around(vs, set);
+    scratch_->removed_at = removed_at_;
+    for (std::uint32_t t : set) scratch_->removed_at[t] = 0;
+    return check_manifold_after(*scratch_, set);
+}
+
+std::vector<std::vector<std::uint32_t>> ReferenceMesh::pieces_around(
+    std::uint32_t v, std::span<const std::uint32_t> tets) const {
+    std::vector<std::vector<std::uint32_t>> pieces;
+    std::vector<char> done(tets.size(), 0);
+    auto index = [&](std::uint32_t t) -> std::size_t {
+        return static_cast<std::size_t>(std::find(tets.begin(), tets.end(), t) - tets.begin());
+    };
+    for (std::size_t s = 0; s < tets.size(); ++s) {
+        if (done[s]) continue;
+        std::vector<std::uint32_t> piece{tets[s]}, todo{tets[s]};
+        done[s] = 1;
+        while (!todo.empty()) {
+            const std::uint32_t t = todo.back();
+            todo.pop_back();
+            for (int f = 0; f < 4; ++f) {
+                if (f == corner(t, v)) continue;
+                const std::size_t n = index(across(t, f));
+                if (n == tets.size() || done[n]) continue;
+                done[n] = 1;
+                piece.push_back(tets[n]);
+                todo.push_back(tets[n]);
+            }
+        }
+        std::sort(piece.begin(), piece.end());
+        pieces.push_back(std::move(piece));
+    }
+    return pieces;
 }
 
 std::vector<std::uint32_t> ReferenceMesh::corners_of(std::span<const std::uint32_t> set) const {

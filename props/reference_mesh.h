@@ -1,6 +1,6 @@
 // The property tests' own view of a mesh: face pairing, incidence and the surface recomputed
 // from the raw MeshData arrays with std::map, sharing no code with TetMesh. The properties use it
-// to judge the fast mesh's surface bookkeeping and to cut out the region a removal can change.
+// to judge the fast mesh's surface bookkeeping, and to ask the validator about a removal.
 #pragma once
 
 #include <array>
@@ -30,6 +30,7 @@ class ReferenceMesh {
     [[nodiscard]] const std::array<std::uint32_t, 4>& tet(std::uint32_t t) const {
         return topo_->tets[t];
     }
+    [[nodiscard]] const Point3& point(std::uint32_t v) const { return topo_->points[v]; }
     [[nodiscard]] bool alive(std::uint32_t t) const { return removed_at_[t] < 0; }
     [[nodiscard]] std::int32_t removed_at(std::uint32_t t) const { return removed_at_[t]; }
     void kill(std::uint32_t t, std::int32_t step) { removed_at_[t] = step; }
@@ -60,20 +61,19 @@ class ReferenceMesh {
     [[nodiscard]] bool surface_edge(std::uint32_t a, std::uint32_t b) const;
     [[nodiscard]] std::size_t total_surface_faces() const;
 
-    //! \brief The alive tets with a corner in `vertices`, minus `without`, as MeshData with no
-    //! points (the manifold check only reads indices). Links and edge fans at those vertices
-    //! are the same here as in the whole mesh.
-    [[nodiscard]] MeshData region(std::span<const std::uint32_t> vertices,
-                                  std::span<const std::uint32_t> without = {}) const;
-    //! \brief check_manifold_around the given vertices, as if `without` were also removed.
-    [[nodiscard]] ManifoldReport report_around(std::span<const std::uint32_t> vertices,
-                                               std::span<const std::uint32_t> without = {}) const;
-    //! \brief Brute force: would the mesh be manifold around `set` once `set` is removed?
-    //! (Only the links and fans at the set's vertices can change.)
+    //! \brief The validator's check after the given tets changed (were removed or restored):
+    //! check_manifold_after on the model's own state, which cuts out its region itself.
+    [[nodiscard]] ManifoldReport report_after(std::span<const std::uint32_t> changed) const;
+    //! \brief Brute force: the same check as if `set` (alive tets) were removed now.
     [[nodiscard]] ManifoldReport report_after_removing(std::span<const std::uint32_t> set) const;
     [[nodiscard]] bool manifold_after_removing(std::span<const std::uint32_t> set) const {
         return report_after_removing(set).ok();
     }
+
+    //! \brief The pieces of `tets` (all containing v) connected through faces that contain v,
+    //! each ascending, in the order of their first tet in `tets`.
+    [[nodiscard]] std::vector<std::vector<std::uint32_t>> pieces_around(
+        std::uint32_t v, std::span<const std::uint32_t> tets) const;
 
     //! The distinct corners of the given tets, ascending.
     [[nodiscard]] std::vector<std::uint32_t> corners_of(std::span<const std::uint32_t> set) const;
@@ -83,12 +83,16 @@ class ReferenceMesh {
    private:
     // The parts that never change are shared between copies (carved states are copied a lot).
     struct Topology {
+        std::vector<Point3> points;
         std::vector<std::array<std::uint32_t, 4>> tets;
         std::vector<std::array<std::uint32_t, 4>> across;
         std::vector<std::vector<std::uint32_t>> incident;
     };
     std::shared_ptr<const Topology> topo_;
     std::vector<std::int32_t> removed_at_;
+    // The base's tets with removed_at filled in for each check (the validator reads MeshData);
+    // shared by the copies, which run one check at a time.
+    std::shared_ptr<MeshData> scratch_;
 };
 
 }  // namespace cautery::props

@@ -1,51 +1,20 @@
 // Property 5 and the paper reference: with the paper's restriction every planned tet touches the
 // target, and each strategy's plan has its shape (a path in the singular vertex's star, a fan
-// around the singular edge); and the paper mode finds sets of the same size and strategy as an
-// independent implementation of 3.4 written from the paper (paper_reference.h).
+// around the singular edge); and the paper mode finds sets of the same size and strategy (of the
+// same volume, under the volume criterion) as an independent implementation of 3.4 written from
+// the paper (paper_reference.h).
 #include <algorithm>
+#include <cmath>
 #include <string>
 
-#include "core/classification.h"
 #include "core/solver.h"
 #include "props/generators.h"
+#include "props/judges.h"
 #include "props/paper_reference.h"
 #include "props/prop_runner.h"
 
 namespace cautery::props {
 namespace {
-
-using Ids = std::vector<std::uint32_t>;
-
-Ids ids_of(const std::vector<TetId>& tets) {
-    Ids out;
-    for (TetId t : tets) out.push_back(t.value());
-    return out;
-}
-
-std::string ids_text(const Ids& s) {
-    std::string out = "{";
-    for (std::size_t i = 0; i < s.size(); ++i) out += (i ? ", " : "") + std::to_string(s[i]);
-    return out + "}";
-}
-
-//! Are the tets of s connected through faces that contain vertex v?
-bool connected_around(const ReferenceMesh& m, const Ids& s, std::uint32_t v) {
-    Ids reached{s.front()}, todo{s.front()};
-    while (!todo.empty()) {
-        const std::uint32_t t = todo.back();
-        todo.pop_back();
-        for (int f = 0; f < 4; ++f) {
-            if (f == m.corner(t, v)) continue;
-            const std::uint32_t n = m.across(t, f);
-            if (n == kNone || std::find(s.begin(), s.end(), n) == s.end() ||
-                std::find(reached.begin(), reached.end(), n) != reached.end())
-                continue;
-            reached.push_back(n);
-            todo.push_back(n);
-        }
-    }
-    return reached.size() == s.size();
-}
 
 CAUTERY_PROP(Solver, PaperModeMatchesReference, 500, ()) {
     const Scenario s = *gen_scenario().as("scenario");
@@ -57,17 +26,28 @@ CAUTERY_PROP(Solver, PaperModeMatchesReference, 500, ()) {
         const std::uint32_t t = *chosen;
         const Plan plan = solve(c.mesh(), TetId(t), o);
         const ReferenceResult ref =
-            paper_solve(c.model(), t, o.max_path_depth, o.extended_paths, true);
+            paper_solve(c.model(), t, o.max_path_depth, o.extended_paths, true, o.criterion);
         count("reference strategies", to_string(ref.strategy));
-        const bool same =
-            plan.resolved() == ref.found &&
-            (!ref.found || (plan.tets.size() == ref.tets.size() && plan.strategy == ref.strategy));
+        // By size: the same size and strategy. By volume: the same volume (sets of equal volume
+        // may be found in another order, and then with another strategy).
+        bool same = plan.resolved() == ref.found;
+        if (same && ref.found && o.criterion == Criterion::cardinality)
+            same = plan.tets.size() == ref.tets.size() && plan.strategy == ref.strategy;
+        if (same && ref.found && o.criterion == Criterion::volume) {
+            const double want = reference_volume(c.model(), ref.tets);
+            same = std::abs(reference_volume(c.model(), ids_of(plan.tets)) - want) <= 1e-9 * want;
+        }
         if (!same)
-            c.fail("tet " + std::to_string(t) + " (" + ref.singularity + "): solve() gives " +
-                       to_string(plan.strategy) + " " + ids_text(ids_of(plan.tets)) +
-                       ", the paper reference " + to_string(ref.strategy) + " " +
-                       ids_text(ref.tets),
-                   c.state(), t, o);
+            c.fail(
+                "tet " + std::to_string(t) + " (" + ref.singularity + "): solve() gives " +
+                    to_string(plan.strategy) + " " + ids_text(ids_of(plan.tets)) +
+                    ", the paper reference " + to_string(ref.strategy) + " " + ids_text(ref.tets) +
+                    (o.criterion == Criterion::volume
+                         ? " (volumes " +
+                               std::to_string(reference_volume(c.model(), ids_of(plan.tets))) +
+                               " and " + std::to_string(reference_volume(c.model(), ref.tets)) + ")"
+                         : std::string()),
+                c.state(), t, o);
         if (*choice(0, 3) > 0) c.remove(t, o);
     }
 }
@@ -89,46 +69,12 @@ CAUTERY_PROP(Solver, LocalAndShapedPlans, 100, ()) {
                   to_string(plan.strategy));
             if (!plan.resolved()) continue;
             const Ids set = ids_of(plan.tets);
-            auto bad = [&](const std::string& why) {
-                c.fail("plan " + ids_text(set) + " (" + to_string(plan.strategy) + ") for tet " +
-                           std::to_string(t) + ": " + why,
-                       c.state(), t, o);
-            };
-            for (std::uint32_t x : set)
-                if (!m.touches(x, t))
-                    bad("tet " + std::to_string(x) + " shares no vertex with the target");
-            if (!m.manifold_after_removing(set))
-                bad("not removable:\n" + m.report_after_removing(set).summary());
-            const Classification& cl = plan.classification;
-            if (plan.strategy == Strategy::single && set.size() != 1)
-                bad("a single plan of several tets");
-            if (plan.strategy == Strategy::simple_path) {
-                const std::uint32_t v = cl.vertex.value();
-                if (cl.kind != SingularityKind::vertex && cl.kind != SingularityKind::multiple)
-                    bad("a path for a tet without a vertex singularity");
-                if (cl.kind == SingularityKind::vertex) {
-                    for (std::uint32_t x : set)
-                        if (!m.has(x, v))
-                            bad("path tet " + std::to_string(x) + " misses vertex " +
-                                std::to_string(v));
-                    if (!connected_around(m, set, v))
-                        bad("the path is not connected around its vertex");
-                    bool exits = false;
-                    for (std::uint32_t x : set)
-                        for (int f = 0; f < 4; ++f)
-                            exits =
-                                exits || (x != t && f != m.corner(x, v) && m.surface_face(x, f));
-                    if (!exits) bad("the path never reaches the surface at its vertex");
-                }
-                if (set.size() > static_cast<std::size_t>(o.max_path_depth))
-                    bad("longer than max_path_depth " + std::to_string(o.max_path_depth));
-            }
-            if ((plan.strategy == Strategy::half_adjacency ||
-                 plan.strategy == Strategy::whole_adjacency) &&
-                cl.kind == SingularityKind::edge)
-                for (std::uint32_t x : set)
-                    if (!m.has(x, cl.edge.a.value()) || !m.has(x, cl.edge.b.value()))
-                        bad("fan tet " + std::to_string(x) + " is not around the singular edge");
+            std::string why = judge_plan(c.mesh(), m, t, plan, o);
+            if (why.empty() && !m.manifold_after_removing(set))
+                why = "plan " + ids_text(set) + " (" + to_string(plan.strategy) + ") for tet " +
+                      std::to_string(t) + ": not removable:\n" +
+                      m.report_after_removing(set).summary();
+            if (!why.empty()) c.fail(why, c.state(), t, o);
         }
         if (*choice(0, 2)) c.remove(t, s.options);
     }

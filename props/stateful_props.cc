@@ -15,8 +15,10 @@
 #include "core/plan.h"
 #include "core/solver.h"
 #include "geom/conformal_geometry.h"
+#include "geom/near_tip.h"
 #include "io/mesh_io.h"
 #include "props/generators.h"
+#include "props/judges.h"
 #include "props/prop_runner.h"
 
 namespace cautery::props {
@@ -24,8 +26,9 @@ namespace {
 
 struct Model {
     std::shared_ptr<const MeshData> base;
-    ReferenceMesh ref;                        //!< alive flags and stamps
-    std::vector<std::vector<TetId>> applied;  //!< plans, last on top
+    std::shared_ptr<const NearTipIndex> near_tip;  //!< over base's tets
+    ReferenceMesh ref;                             //!< alive flags and stamps
+    std::vector<std::vector<TetId>> applied;       //!< plans, last on top
     std::int32_t next_step = 0;
     SolverOptions options;
 
@@ -56,24 +59,21 @@ struct Model {
         }
         return plan;
     }
-    //! The alive tets near the centroid of alive tet number a, nearest first.
+    //! The alive tets near the centroid of alive tet number a, nearest first (at most 12): the
+    //! shared near-tip query (geom/near_tip.h) with the model's liveness.
     [[nodiscard]] std::vector<std::uint32_t> batch(std::uint32_t a, int reach) const {
         const auto alive = ref.alive_tets();
         if (alive.empty()) return {};
-        auto centroid = [&](std::uint32_t t) {
-            Point3 c;
-            for (std::uint32_t v : base->tets[t]) c = c + 0.25 * base->points[v];
-            return c;
-        };
-        const Point3 p = centroid(alive[a % alive.size()]);
-        // The radius: `reach` times the distance to the nearest other centroid (at least).
-        std::vector<std::pair<double, std::uint32_t>> by_distance;
-        for (std::uint32_t t : alive) by_distance.emplace_back(squared_distance(centroid(t), p), t);
-        std::sort(by_distance.begin(), by_distance.end());
-        const double unit = by_distance.size() > 1 ? by_distance[1].first : 1.0;
+        const std::uint32_t centre = alive[a % alive.size()];
+        const Point3 p = tet_centroid(*base, centre);
+        // The radius: `reach` times the distance to the nearest other centroid (1 if none).
+        const TetHit other = near_tip->nearest(
+            p, [&](TetId t) { return t.value() != centre && ref.alive(t.value()); });
+        const double unit = other.tet.valid() ? other.distance : 1.0;
         std::vector<std::uint32_t> out;
-        for (const auto& [d2, t] : by_distance)
-            if (d2 <= reach * reach * unit && out.size() < 12) out.push_back(t);
+        for (const TetHit& h :
+             near_tip->within(p, reach * unit, [&](TetId t) { return ref.alive(t.value()); }))
+            if (out.size() < 12) out.push_back(h.tet.value());
         return out;
     }
 };
@@ -92,9 +92,7 @@ void expect_matches(const Model& s1, const Sut& sut, const std::vector<TetId>& t
     const MeshData d = s1.data();
     if (!(sut.mesh == TetMesh::build(d)))
         throw CheckFailure(what + ": the mesh differs from a fresh build of the model's state");
-    std::vector<std::uint32_t> ids;
-    for (TetId t : touched) ids.push_back(t.value());
-    const ManifoldReport r = s1.ref.report_around(s1.ref.corners_of(ids));
+    const ManifoldReport r = s1.ref.report_after(ids_of(touched));
     if (!r.ok()) throw CheckFailure(what + ": not manifold:\n" + r.summary());
     if (s1.ref.num_alive() <= Carver::kWholeCheckTets) {
         if (const ManifoldReport all = check_manifold(d); !all.ok())
@@ -223,6 +221,7 @@ CAUTERY_PROP(Stateful, CommandsKeepTheModel, 80, ()) {
     const auto carved_state = carved(spec, carve);
     Model s0;
     s0.base = base_mesh(spec);
+    s0.near_tip = std::make_shared<const NearTipIndex>(*s0.base);
     s0.ref = carved_state->model();
     s0.next_step = carved_state->next_step();
     s0.options = *gen_options().as("options");

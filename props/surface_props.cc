@@ -2,10 +2,12 @@
 // fast mesh equals the surface recomputed from scratch (ReferenceMesh), and so does the whole
 // mesh rebuilt from its own data; the same scenario gives the same plans and the same mesh, also
 // when the mesh is rebuilt from its data halfway (no hidden state), and generation is repeatable.
+#include <algorithm>
 #include <string>
 
 #include "core/invariants.h"
 #include "props/generators.h"
+#include "props/judges.h"
 #include "props/prop_runner.h"
 
 namespace cautery::props {
@@ -60,6 +62,25 @@ void compare_surface(const Carver& c) {
     if (compact.num_tets() != m.num_alive() ||
         compact.num_surface_faces() != m.total_surface_faces())
         bad("compacted() has other tets or another surface");
+    // alive_data() (what compacted() builds from, and what the tools save): the alive tets in
+    // id order, each corner at the point it had, every point used.
+    const MeshData alive = mesh.alive_data();
+    const Ids alive_tets = m.alive_tets();
+    if (alive.tets.size() != alive_tets.size() || !alive.removed_at.empty())
+        bad("alive_data() has " + std::to_string(alive.tets.size()) + " tets for " +
+            std::to_string(alive_tets.size()) + " alive");
+    std::vector<char> used(alive.points.size(), 0);
+    for (std::size_t k = 0; k < alive.tets.size(); ++k)
+        for (std::size_t i = 0; i < 4; ++i) {
+            const std::uint32_t v = alive.tets[k][i];
+            if (v >= alive.points.size() ||
+                !(alive.points[v] == c.base().points[m.tet(alive_tets[k])[i]]))
+                bad("alive_data(): corner " + std::to_string(i) + " of alive tet " +
+                    std::to_string(alive_tets[k]) + " is not at its point");
+            used[v] = 1;
+        }
+    if (std::find(used.begin(), used.end(), 0) != used.end())
+        bad("alive_data() keeps a point no alive tet uses");
 }
 
 CAUTERY_PROP(Surface, BookkeepingMatchesRecount, 100, ()) {

@@ -1,0 +1,491 @@
+// The catalogue is built from three kinds of pieces: hand-placed geometric meshes (regular rings,
+// bipyramids, grids, the paper's figures), meshes enumerated combinatorially (cones over every
+// small triangulated sphere and disk), and one TetGen sheet. Enumerated meshes isomorphic to a
+// geometric one are left out, so no mesh is explored twice.
+#include "props/small_meshes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <numeric>
+#include <set>
+#include <stdexcept>
+
+#include "core/manifold_validator.h"
+#include "gen/generators.h"
+#include "testkit/grid_mesh.h"
+
+namespace cautery::props {
+
+namespace {
+
+constexpr std::uint32_t kNo = 0xffffffffu;
+
+template <std::size_t N>
+using Simplex = std::array<std::uint32_t, N>;
+
+// For each simplex and each corner i, the simplex across the ridge opposite i, or kNo.
+template <std::size_t N>
+std::vector<Simplex<N>> ridge_neighbours(const std::vector<Simplex<N>>& s) {
+    std::map<std::array<std::uint32_t, N - 1>, std::vector<std::pair<std::uint32_t, int>>> ridges;
+    for (std::uint32_t t = 0; t < s.size(); ++t)
+        for (std::size_t i = 0; i < N; ++i) {
+            std::array<std::uint32_t, N - 1> key{};
+            for (std::size_t k = 0, j = 0; k < N; ++k)
+                if (k != i) key[j++] = s[t][k];
+            std::sort(key.begin(), key.end());
+            ridges[key].emplace_back(t, static_cast<int>(i));
+        }
+    std::vector<Simplex<N>> nb(s.size());
+    for (auto& n : nb) n.fill(kNo);
+    for (const auto& [key, in] : ridges) {
+        if (in.size() > 2) throw std::invalid_argument("small_meshes: a ridge in 3 or more cells");
+        if (in.size() == 2) {
+            nb[in[0].first][static_cast<std::size_t>(in[0].second)] = in[1].first;
+            nb[in[1].first][static_cast<std::size_t>(in[1].second)] = in[0].first;
+        }
+    }
+    return nb;
+}
+
+template <std::size_t N>
+struct Relabelling {
+    std::vector<Simplex<N>> code;      // the simplices in the new labels, each and all sorted
+    std::vector<std::uint32_t> label;  // new label of each old vertex (kNo if unused)
+};
+
+// Labels the corners of simplex `start` 0..N-1 in `order`, then walks the simplices breadth
+// first across ridges, the ridges of each simplex taken by the label of the corner they omit;
+// each newly met vertex takes the next label. Two flags related by an isomorphism give the same
+// code, so the least code over all flags is a canonical form. False if not ridge-connected.
+template <std::size_t N>
+bool relabel(const std::vector<Simplex<N>>& s, const std::vector<Simplex<N>>& nb,
+             std::size_t num_vertices, std::uint32_t start, const std::array<int, N>& order,
+             Relabelling<N>& out) {
+    out.label.assign(num_vertices, kNo);
+    std::uint32_t next = 0;
+    for (std::size_t k = 0; k < N; ++k)
+        out.label[s[start][static_cast<std::size_t>(order[k])]] = next++;
+    std::vector<char> seen(s.size(), 0);
+    std::vector<std::uint32_t> queue{start};
+    seen[start] = 1;
+    for (std::size_t q = 0; q < queue.size(); ++q) {
+        const std::uint32_t t = queue[q];
+        std::array<std::size_t, N> corners{};
+        std::iota(corners.begin(), corners.end(), std::size_t{0});
+        std::sort(corners.begin(), corners.end(), [&](std::size_t a, std::size_t b) {
+            return out.label[s[t][a]] < out.label[s[t][b]];
+        });
+        for (std::size_t i : corners) {
+            const std::uint32_t n = nb[t][i];
+            if (n == kNo || seen[n]) continue;
+            for (std::uint32_t v : s[n])
+                if (out.label[v] == kNo) out.label[v] = next++;
+            seen[n] = 1;
+            queue.push_back(n);
+        }
+    }
+    if (queue.size() != s.size()) return false;
+    out.code.clear();
+    for (const auto& x : s) {
+        Simplex<N> y{};
+        for (std::size_t k = 0; k < N; ++k) y[k] = out.label[x[k]];
+        std::sort(y.begin(), y.end());
+        out.code.push_back(y);
+    }
+    std::sort(out.code.begin(), out.code.end());
+    return true;
+}
+
+template <std::size_t N>
+std::vector<std::array<int, N>> orders() {
+    std::array<int, N> p{};
+    std::iota(p.begin(), p.end(), 0);
+    std::vector<std::array<int, N>> all;
+    do all.push_back(p);
+    while (std::next_permutation(p.begin(), p.end()));
+    return all;
+}
+
+template <std::size_t N>
+std::size_t vertex_count(const std::vector<Simplex<N>>& s) {
+    std::uint32_t n = 0;
+    for (const auto& x : s)
+        for (std::uint32_t v : x) n = std::max(n, v + 1);
+    return n;
+}
+
+template <std::size_t N>
+std::vector<Simplex<N>> canonical(const std::vector<Simplex<N>>& s) {
+    const auto nb = ridge_neighbours(s);
+    const std::size_t nv = vertex_count(s);
+    std::vector<Simplex<N>> best;
+    Relabelling<N> r;
+    for (std::uint32_t t = 0; t < s.size(); ++t)
+        for (const auto& o : orders<N>())
+            if (relabel(s, nb, nv, t, o, r) && (best.empty() || r.code < best)) best = r.code;
+    return best;
+}
+
+// --- enumerated triangulations ---
+
+std::vector<Triangle> bipyramid(int ring) {
+    std::vector<Triangle> tris;
+    const auto r = [&](int i) { return static_cast<std::uint32_t>(2 + (i % ring)); };
+    for (int i = 0; i < ring; ++i) {
+        tris.push_back({0, r(i), r(i + 1)});
+        tris.push_back({1, r(i), r(i + 1)});
+    }
+    return tris;
+}
+
+// Every flip of an edge (a, b) whose triangles are (a, b, c), (a, b, d) into (c, d), where
+// that keeps the surface simplicial (no edge (c, d) yet, a and b keep degree 3 or more).
+std::vector<std::vector<Triangle>> flips(const std::vector<Triangle>& tris) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::size_t>> edges;
+    std::map<std::uint32_t, int> degree;
+    for (std::size_t t = 0; t < tris.size(); ++t)
+        for (int i = 0; i < 3; ++i)
+            for (int j = i + 1; j < 3; ++j) {
+                auto a = tris[t][static_cast<std::size_t>(i)];
+                auto b = tris[t][static_cast<std::size_t>(j)];
+                edges[{std::min(a, b), std::max(a, b)}].push_back(t);
+            }
+    for (const auto& [e, ts] : edges) {
+        ++degree[e.first];
+        ++degree[e.second];
+    }
+    std::vector<std::vector<Triangle>> out;
+    for (const auto& [e, ts] : edges) {
+        if (ts.size() != 2 || degree[e.first] < 4 || degree[e.second] < 4) continue;
+        auto third = [&](std::size_t t) {
+            for (std::uint32_t v : tris[t])
+                if (v != e.first && v != e.second) return v;
+            return kNo;
+        };
+        const std::uint32_t c = third(ts[0]), d = third(ts[1]);
+        if (edges.count({std::min(c, d), std::max(c, d)})) continue;
+        std::vector<Triangle> next;
+        for (std::size_t t = 0; t < tris.size(); ++t)
+            if (t != ts[0] && t != ts[1]) next.push_back(tris[t]);
+        next.push_back({e.first, c, d});
+        next.push_back({e.second, c, d});
+        out.push_back(std::move(next));
+    }
+    return out;
+}
+
+// --- meshes ---
+
+Point3 on_circle(double angle, double radius, double z) {
+    return {radius * std::cos(angle), radius * std::sin(angle), z};
+}
+
+// Orients every tet positively (for the meshes whose points embed them).
+void orient(MeshData& m) {
+    for (auto& t : m.tets)
+        if (signed_volume(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]) < 0)
+            std::swap(t[2], t[3]);
+}
+
+// The cone from a new vertex over a triangulated surface (a sphere gives an inner vertex's
+// star, a disk a surface vertex's star). Points: the surface on the unit sphere (or the upper
+// half for a disk), the apex at the origin: a layout, not an embedding.
+MeshData cone(const std::vector<Triangle>& tris) {
+    MeshData m;
+    const auto n = static_cast<std::uint32_t>(vertex_count(tris));
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const double z = 1 - 2 * (i + 0.5) / n;
+        const double r = std::sqrt(std::max(0.0, 1 - z * z));
+        m.points.push_back(on_circle(i * std::numbers::pi * (3 - std::sqrt(5.0)), r, z));
+    }
+    m.points.push_back({0, 0, 0});
+    for (const auto& t : tris) m.tets.push_back({n, t[0], t[1], t[2]});
+    return m;
+}
+
+// The cone from (0, 0, 1) over a planar triangulated disk in z = 0 (an embedding).
+MeshData planar_cone(std::vector<Point3> disk, const std::vector<Triangle>& tris) {
+    MeshData m;
+    m.points = std::move(disk);
+    const auto apex = static_cast<std::uint32_t>(m.points.size());
+    m.points.push_back({0.1, 0.05, 1});
+    for (const auto& t : tris) m.tets.push_back({apex, t[0], t[1], t[2]});
+    orient(m);
+    return m;
+}
+
+// k tets around the edge (0, 1) from (0, 0, -1) to (0, 0, 1); closed: a ring (an inner edge),
+// open: a half fan (the edge on the surface).
+MeshData edge_fan(int k, bool closed) {
+    MeshData m;
+    m.points = {{0, 0, -1}, {0, 0, 1}};
+    const int ring = closed ? k : k + 1;
+    const double step = closed ? 2 * std::numbers::pi / k : 0.9 * std::numbers::pi / k;
+    for (int i = 0; i < ring; ++i) m.points.push_back(on_circle(i * step, 1, 0));
+    for (int i = 0; i < k; ++i)
+        m.tets.push_back({0, 1, static_cast<std::uint32_t>(2 + i),
+                          static_cast<std::uint32_t>(2 + (i + 1) % ring)});
+    orient(m);
+    return m;
+}
+
+// The star of the centre of a bipyramid over a regular `ring`-gon (an octahedron for 4).
+MeshData bipyramid_star(int ring) {
+    MeshData m;
+    m.points = {{0, 0, 1}, {0, 0, -1}};
+    for (int i = 0; i < ring; ++i)
+        m.points.push_back(on_circle(2 * std::numbers::pi * i / ring, 1, 0));
+    m.points.push_back({0.01, 0.02, 0.03});
+    for (const auto& t : bipyramid(ring))
+        m.tets.push_back({static_cast<std::uint32_t>(ring + 2), t[0], t[1], t[2]});
+    orient(m);
+    return m;
+}
+
+MeshData tetrahedron_star() {
+    MeshData m;
+    m.points = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}, {0.01, 0.02, 0.03}};
+    m.tets = {{4, 1, 2, 3}, {4, 0, 2, 3}, {4, 0, 1, 3}, {4, 0, 1, 2}};
+    orient(m);
+    return m;
+}
+
+// Figure 2, right: a triangle cut into four, coned from a vertex above it; the middle tet has
+// one face on the surface and its opposite corner (the apex) on the surface.
+MeshData fig2_vertex() {
+    return planar_cone(
+        {{0, 0, 0}, {2, 0, 0}, {1, 1.7, 0}, {1, 0, 0}, {1.5, 0.85, 0}, {0.5, 0.85, 0}},
+        {{3, 4, 5}, {0, 3, 5}, {3, 1, 4}, {5, 4, 2}});
+}
+
+// Figure 4: a surface vertex whose star is a planisphere of two rings (6 + 18 triangles);
+// removing a tet over the middle makes a hole the vertex search must lead to the border.
+MeshData planisphere() {
+    std::vector<Point3> disk{{0, 0, 0}};
+    for (int i = 0; i < 6; ++i) disk.push_back(on_circle(std::numbers::pi * i / 3, 1, 0));
+    for (int j = 0; j < 12; ++j) disk.push_back(on_circle(std::numbers::pi * j / 6, 2, 0));
+    const auto r1 = [](int i) { return static_cast<std::uint32_t>(1 + (i % 6)); };
+    const auto r2 = [](int j) { return static_cast<std::uint32_t>(7 + (j % 12)); };
+    std::vector<Triangle> tris;
+    for (int i = 0; i < 6; ++i) {
+        tris.push_back({0, r1(i), r1(i + 1)});
+        tris.push_back({r1(i), r2(2 * i), r2(2 * i + 1)});
+        tris.push_back({r1(i), r2(2 * i + 1), r1(i + 1)});
+        tris.push_back({r1(i + 1), r2(2 * i + 1), r2(2 * i + 2)});
+    }
+    return planar_cone(std::move(disk), tris);
+}
+
+// The tets of `cell` of a grid, ascending.
+std::vector<std::uint32_t> cell_tets(int nx, int ny, int x, int y, int z) {
+    const std::uint32_t first = testkit::grid_cell_first_tet(nx, ny, x, y, z);
+    return {first, first + 1, first + 2, first + 3, first + 4, first + 5};
+}
+
+// The first (in lexicographic order) set of `k` tets of `cell` whose removal leaves the mesh
+// manifold: a start state from which the rest of the cell is a few steps away.
+std::vector<std::uint32_t> manifold_part(const MeshData& m, const std::vector<std::uint32_t>& cell,
+                                         std::size_t k) {
+    std::vector<char> pick(cell.size(), 0);
+    std::fill(pick.begin(), pick.begin() + static_cast<std::ptrdiff_t>(k), 1);
+    do {
+        MeshData d = m;
+        d.removed_at.assign(d.tets.size(), -1);
+        std::vector<std::uint32_t> part;
+        for (std::size_t i = 0; i < cell.size(); ++i)
+            if (pick[i]) {
+                part.push_back(cell[i]);
+                d.removed_at[cell[i]] = 0;
+            }
+        if (check_manifold(d).ok()) return part;
+    } while (std::prev_permutation(pick.begin(), pick.end()));
+    throw std::logic_error("small_meshes: no manifold part of the cell");
+}
+
+std::vector<SmallMesh> build_catalogue() {
+    std::vector<SmallMesh> out;
+    // Depths: the default run's, the sanitizer build's, scripts/exhaustive's.
+    struct Depths {
+        int normal, sanitized, deep;
+    };
+    constexpr Depths kAll{kEveryState, kEveryState, kEveryState};
+    auto add = [&](std::string name, std::string family, MeshData m, Depths d, bool geometric,
+                   std::vector<std::uint32_t> start = {}) {
+        out.push_back({std::move(name), std::move(family), std::move(m), std::move(start), d.normal,
+                       d.sanitized, d.deep, geometric});
+    };
+    const std::string vstar = "stars of an inner vertex";
+    const std::string estar = "stars of an inner edge";
+    const std::string sstar = "stars of a surface vertex";
+    const std::string fans = "fans around a surface edge";
+    const std::string blocks = "grids and sheets";
+    const std::string paper = "the paper's figures";
+
+    add("vertex-star-tetrahedron", vstar, tetrahedron_star(), kAll, true);
+    for (int ring = 3; ring <= 6; ++ring)
+        add(ring == 4 ? "vertex-star-octahedron" : "vertex-star-bipyramid-" + std::to_string(ring),
+            vstar, bipyramid_star(ring), kAll, true);
+    // edge-star-6 is also the 1 x 1 x 1 grid (the six Kuhn tets around the cube's diagonal).
+    for (int k = 3; k <= 12; ++k)
+        add(k == 4 ? "edge-star-4-octahedron" : "edge-star-" + std::to_string(k), estar,
+            edge_fan(k, true), kAll, true);
+    add("fig2-edge", paper, edge_fan(3, false), kAll, true);
+    add("fig2-vertex", paper, fig2_vertex(), kAll, true);
+    add("fig4-planisphere", paper, planisphere(), {3, 1, 5}, true);
+    for (int k = 2; k <= 8; ++k)
+        if (k != 3)
+            add("surface-edge-fan-" + std::to_string(k), fans, edge_fan(k, false), kAll, true);
+
+    // Cones over every sphere with at most 8 vertices (at most 12 tets around the inner
+    // vertex), and over the disks they give: minus one vertex's star, or minus one triangle
+    // (those of 8-vertex spheres, 11 tets each, only in the long run).
+    std::set<std::vector<std::array<std::uint32_t, 4>>> known;
+    for (const auto& e : out) known.insert(canonical_tets(e.mesh));
+    auto add_new = [&](std::string name, const std::string& family, MeshData m, Depths d) {
+        if (known.insert(canonical_tets(m)).second)
+            add(std::move(name), family, std::move(m), d, false);
+    };
+    int disks = 0;
+    for (int n = 4; n <= 8; ++n) {
+        const auto spheres = sphere_triangulations(n);
+        for (std::size_t i = 0; i < spheres.size(); ++i) {
+            const auto& s = spheres[i];
+            add_new("vertex-star-" + std::to_string(n) + "v-" + std::to_string(i + 1), vstar,
+                    cone(s), kAll);
+            for (std::uint32_t w = 0; w < static_cast<std::uint32_t>(n); ++w) {
+                std::vector<Triangle> disk;
+                for (const auto& t : s)
+                    if (t[0] != w && t[1] != w && t[2] != w) disk.push_back(t);
+                // Relabel densely: w's number goes to the last vertex.
+                for (auto& t : disk)
+                    for (auto& v : t)
+                        if (v == static_cast<std::uint32_t>(n - 1)) v = w;
+                add_new("surface-star-" + std::to_string(++disks), sstar, cone(disk), kAll);
+            }
+            for (std::size_t t = 0; t < s.size(); ++t) {
+                std::vector<Triangle> disk = s;
+                disk.erase(disk.begin() + static_cast<std::ptrdiff_t>(t));
+                add_new("surface-star-" + std::to_string(++disks), sstar, cone(disk),
+                        n < 8 ? kAll : Depths{kSkip, kSkip, kEveryState});
+            }
+        }
+    }
+
+    // Under the sanitizers (about five times slower) the stars of 12 tets are left out.
+    for (auto& e : out)
+        if (e.mesh.tets.size() >= 12 && e.sanitized_depth == kEveryState) e.sanitized_depth = kSkip;
+
+    add("grid-2x1x1", blocks, testkit::grid_mesh(2, 1, 1), kAll, true);
+    add("grid-2x2x1", blocks, testkit::grid_mesh(2, 2, 1), {3, 2, 6}, true);
+    add("grid-2x2x2", blocks, testkit::grid_mesh(2, 2, 2), {2, 0, 3}, true);
+    {
+        MeshData sheet = gen::generate("sheet", 50, 1);
+        sheet.removed_at.clear();
+        add("sheet-two-tets-thick", blocks, std::move(sheet), {1, kSkip, 2}, true);
+    }
+    // 3.1: piercing right through a slab (the middle cell of a 3 x 3 x 1 grid) and cutting a
+    // bar in two (the middle cell of a 3 x 1 x 1 grid) cannot be done one tet at a time; the
+    // explorations start with part of the middle cell gone.
+    {
+        MeshData slab = testkit::grid_mesh(3, 3, 1);
+        auto start = manifold_part(slab, cell_tets(3, 3, 1, 1, 0), 4);
+        add("pierce-through", paper, std::move(slab), {2, 1, 4}, true, std::move(start));
+        MeshData bar = testkit::grid_mesh(3, 1, 1);
+        auto half = manifold_part(bar, cell_tets(3, 1, 1, 0, 0), 3);
+        add("two-components", paper, std::move(bar), {5, 3, 8}, true, std::move(half));
+    }
+    return out;
+}
+
+}  // namespace
+
+std::vector<std::vector<Triangle>> sphere_triangulations(int n) {
+    if (n < 4 || n > 9) throw std::invalid_argument("sphere_triangulations: n must be 4..9");
+    std::vector<Triangle> first =
+        n == 4 ? std::vector<Triangle>{{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}}
+               : bipyramid(n - 2);
+    // Any two triangulations with n vertices are joined by flips (Wagner), so a search over flips
+    // from one of them meets every class.
+    std::set<std::vector<Triangle>> seen{canonical(first)};
+    std::vector<std::vector<Triangle>> todo{*seen.begin()};
+    while (!todo.empty()) {
+        const auto t = std::move(todo.back());
+        todo.pop_back();
+        for (auto& f : flips(t)) {
+            auto c = canonical(f);
+            if (seen.insert(c).second) todo.push_back(std::move(c));
+        }
+    }
+    return {seen.begin(), seen.end()};
+}
+
+std::vector<std::array<std::uint32_t, 4>> canonical_tets(const MeshData& mesh) {
+    return canonical<4>(mesh.tets);
+}
+
+std::vector<std::vector<std::uint32_t>> tet_symmetries(const MeshData& mesh) {
+    const auto& s = mesh.tets;
+    if (s.empty()) return {};
+    const auto nb = ridge_neighbours<4>(s);
+    const std::size_t nv = std::max(mesh.points.size(), vertex_count<4>(s));
+    std::map<std::array<std::uint32_t, 4>, std::uint32_t> index;
+    for (std::uint32_t t = 0; t < s.size(); ++t) {
+        auto k = s[t];
+        std::sort(k.begin(), k.end());
+        index[k] = t;
+    }
+    Relabelling<4> base, other;
+    if (!relabel<4>(s, nb, nv, 0, {0, 1, 2, 3}, base)) return {};
+    std::vector<std::vector<std::uint32_t>> out;
+    for (std::uint32_t t = 0; t < s.size(); ++t)
+        for (const auto& o : orders<4>()) {
+            if (!relabel<4>(s, nb, nv, t, o, other) || other.code != base.code) continue;
+            // sigma(v) = the vertex whose label here is v's label in the base relabelling.
+            std::vector<std::uint32_t> by_label(nv, kNo), sigma(nv, kNo);
+            for (std::uint32_t v = 0; v < nv; ++v)
+                if (other.label[v] != kNo) by_label[other.label[v]] = v;
+            for (std::uint32_t v = 0; v < nv; ++v)
+                if (base.label[v] != kNo) sigma[v] = by_label[base.label[v]];
+            std::vector<std::uint32_t> perm(s.size());
+            for (std::uint32_t x = 0; x < s.size(); ++x) {
+                std::array<std::uint32_t, 4> image{};
+                for (int k = 0; k < 4; ++k)
+                    image[static_cast<std::size_t>(k)] = sigma[s[x][static_cast<std::size_t>(k)]];
+                std::sort(image.begin(), image.end());
+                perm[x] = index.at(image);
+            }
+            out.push_back(std::move(perm));
+        }
+    // The identity first.
+    std::vector<std::uint32_t> id(s.size());
+    std::iota(id.begin(), id.end(), 0u);
+    auto it = std::find(out.begin(), out.end(), id);
+    if (it != out.end()) std::iter_swap(out.begin(), it);
+    return out;
+}
+
+const std::vector<SmallMesh>& small_mesh_catalogue() {
+    static const std::vector<SmallMesh> catalogue = build_catalogue();
+    return catalogue;
+}
+
+const SmallMesh& small_mesh(const std::string& name) {
+    for (const auto& m : small_mesh_catalogue())
+        if (m.name == name) return m;
+    throw std::invalid_argument("no small mesh called '" + name + "'");
+}
+
+const std::vector<std::string>& small_base_mesh_names() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> n;
+        for (const auto& m : small_mesh_catalogue())
+            if (m.geometric && (m.family.rfind("stars", 0) == 0 || m.name == "fig4-planisphere"))
+                n.push_back(m.name);
+        return n;
+    }();
+    return names;
+}
+
+}  // namespace cautery::props
