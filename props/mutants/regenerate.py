@@ -91,6 +91,72 @@ MUTANTS = [
      "const std::uint64_t begin = i == 0 ? 0 : off[i - 1];",
      "const std::uint64_t begin = i <= 1 ? 0 : off[i - 1];",
      "io: the .vtu reader starts the second cell at offset 0 (off by one in the offsets)"),
+    # Mutants 19 on: kinds the suite of 2026-12-14 (66a7fd1) let through; each kill is named in
+    # props/README.md.
+    ("19-set-test-skips-interior-vertices", "core/set_removability.cc",
+     "    for (std::uint32_t vi = 0; vi < s.vertices.size(); ++vi) {\n",
+     "    for (std::uint32_t vi = 0; vi < s.vertices.size(); ++vi) {\n"
+     "        if (!mesh.is_surface_vertex(s.vertices[vi])) continue;\n",
+     "3.3.2 vertex test: skipped at vertices that were inside the mesh (a bow-tie of tets sharing "
+     "only such a vertex leaves its link an annulus)"),
+    ("20-alive-data-reads-point-at-new-index", "core/tet_mesh.cc",
+     "                d.points.push_back(points_[v]);",
+     "                d.points.push_back(points_[remap[v]]);",
+     "alive_data()/compacted(): the point of a renumbered vertex is read at its new index"),
+    ("21-edge-solver-volume-orders-by-size", "core/edge_singularity.cc",
+     ": set_volume(mesh, left) <= set_volume(mesh, right);",
+     ": left.size() <= right.size();",
+     "3.4.3 under the volume criterion: the fan sides are ordered by size, not volume"),
+    ("22-exact-search-always-restricted", "core/exact_solver.cc",
+     "    if (!options_.restrict_to_target_vertices) return true;\n", "",
+     "exact search: searches the target's stars even when the restriction is off"),
+    ("23-tetgen-reader-assumes-one-based", "io/tetgen_format.cc",
+     "            const auto index = ids.find(node);",
+     "            const auto index = node >= 1 && static_cast<std::uint64_t>(node) <= ids.size()\n"
+     "                                   ? std::optional<std::uint32_t>(node - 1)\n"
+     "                                   : std::nullopt;",
+     "io: the TetGen .ele reader takes node numbers as 1-based positions (right for TetGen's "
+     "default output and our writer, wrong for -z files and any other first index)"),
+    ("24-node-ids-lose-the-first-when-not-consecutive", "io/node_id_map.h",
+     "for (std::uint64_t i = 0; i < count_; ++i)",
+     "for (std::uint64_t i = 1; i < count_; ++i)",
+     "io: node ids that stop being consecutive move to the hash table without the first one "
+     "(Gmsh and TetGen files with gaps in their numbering lose a node)"),
+    ("25-set-volume-signed", "core/tet_set.h",
+     "        v += std::abs(\n            signed_volume(",
+     "        v += (\n            signed_volume(",
+     "the volume criterion sums signed volumes: negatively oriented tets count negative"),
+    ("26-restore-reads-the-adjacency-as-built", "core/tet_mesh.cc",
+     "    for (int f = 0; f < 4; ++f) add_tet_surface(t, f, neighbor(t, f).valid() ? -1 : +1);\n"
+     "    removed_at_[t.value()] = kAlive;",
+     "    for (int f = 0; f < 4; ++f) add_tet_surface(t, f, raw_neighbor(t, f).valid() ? -1 : +1);\n"
+     "    removed_at_[t.value()] = kAlive;",
+     "restore(): a face towards a dead neighbour is taken as shared (the adjacency as built, not "
+     "as alive): undoing a plan of two face neighbours, or restoring beside a cavity, miscounts"),
+    ("27-restore-forgets-the-alive-count", "core/tet_mesh.cc",
+     "    removed_at_[t.value()] = kAlive;\n    ++alive_count_;",
+     "    removed_at_[t.value()] = kAlive;",
+     "restore(): the count of alive tets is not raised again (a counter after undo)"),
+    ("28-undo-plan-leaves-the-last-tet-dead", "core/plan.cc",
+     "    for (TetId t : plan.tets) mesh.restore(t);",
+     "    for (std::size_t i = 0; i + 1 < plan.tets.size(); ++i) mesh.restore(plan.tets[i]);",
+     "undo_plan(): the plan's last tet stays removed (undo of a one-tet plan does nothing)"),
+    ("29-exact-search-skips-every-other-bound", "core/exact_solver.cc",
+     "    else\n        ++bound_;",
+     "    else\n        bound_ += 2;",
+     "exact search: the iterative deepening goes 1, 3, 5: a minimum of 2, 4 or 6 tets is missed "
+     "and a larger set (or none) is returned as the minimum"),
+    ("30-set-test-forgets-the-surface-cycle-it-misses", "core/set_removability.cc",
+     "        if (!touches) components = 1;",
+     "        if (!touches) components = 0;",
+     "3.3.2 vertex test: at a surface vertex where no edge of the set is on the surface, the "
+     "surface already there is not counted (a cavity opened under the surface, or a tunnel's "
+     "second mouth, passes)"),
+    ("31-set-test-inner-edge-fans-always-whole", "core/set_removability.cc",
+     "        e.connected = e.rest_faces <= 2;  // a cycle: wholly in the set, or inside the mesh",
+     "        e.connected = true;  // a cycle: wholly in the set, or inside the mesh",
+     "3.3.2 edge test: the fan of an inner edge is taken as connected whatever the set takes of "
+     "it (two tets sharing only that edge split it)"),
 ]
 
 
