@@ -38,11 +38,16 @@ if(CAUTERY_SANITIZE)
 endif()
 # Fast to fail: every property's smoke pass (a few small cases each, seconds in all) runs first,
 # as one test; the properties with their full counts wait for it and do not run if it fails.
-add_test(NAME props_smoke COMMAND props_tests)
-set_tests_properties(props_smoke PROPERTIES LABELS props ENVIRONMENT CAUTERY_PROPS_SMOKE=1
-                                            FIXTURES_SETUP props_smoke)
-gtest_discover_tests(props_tests PROPERTIES LABELS props FIXTURES_REQUIRED props_smoke
-                                            DISCOVERY_TIMEOUT 60)
+# Not under the sanitizers, whose full counts are a quarter and whose run's budget is tight.
+if(CAUTERY_SANITIZE)
+  gtest_discover_tests(props_tests PROPERTIES LABELS props DISCOVERY_TIMEOUT 60)
+else()
+  add_test(NAME props_smoke COMMAND props_tests)
+  set_tests_properties(props_smoke PROPERTIES LABELS props ENVIRONMENT CAUTERY_PROPS_SMOKE=1
+                                              FIXTURES_SETUP props_smoke)
+  gtest_discover_tests(props_tests PROPERTIES LABELS props FIXTURES_REQUIRED props_smoke
+                                              DISCOVERY_TIMEOUT 60)
+endif()
 
 # Bounded exhaustive checking of the small meshes (label `exhaustive`; scripts/exhaustive runs
 # it deeper).

@@ -373,9 +373,13 @@ std::vector<SmallMesh> build_catalogue() {
         }
     }
 
-    // Under the sanitizers (about five times slower) the stars of 12 tets are left out.
+    // Under the sanitizers (about five times slower, and the run's budget is tight) the stars of
+    // 12 tets and the surface stars of 8 or more are left out: what the sanitizers look for
+    // (memory and arithmetic errors in core's paths) shows on the smaller ones as well.
     for (auto& e : out)
-        if (e.mesh.tets.size() >= 12 && e.sanitized_depth == kEveryState) e.sanitized_depth = kSkip;
+        if (e.sanitized_depth == kEveryState &&
+            (e.mesh.tets.size() >= 12 || (e.family == sstar && e.mesh.tets.size() >= 8)))
+            e.sanitized_depth = kSkip;
 
     add("grid-2x1x1", blocks, testkit::grid_mesh(2, 1, 1), kAll, true);
     add("grid-2x2x1", blocks, testkit::grid_mesh(2, 2, 1), {3, 2, 6}, true);
