@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "app/cli_numbers.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/mesh_files.h"
@@ -72,6 +73,7 @@ void register_check_command(CLI::App& app) {
     sub->add_flag("--allow-inverted", o->allow_inverted,
                   "accept tets with a negative orientation (still listed)");
     sub->add_option("--max-lines", o->max_lines, "problems printed before the count of the rest")
+        ->check(whole_number())
         ->capture_default_str();
     sub->footer(
         "Valid: at least one tet; conformal (no repeated vertex or index out of range, no\n"

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "app/cli_numbers.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/mesh_files.h"
@@ -63,8 +64,10 @@ void register_gen_command(CLI::App& app) {
         ->required()
         ->check(CLI::IsMember(gen::shape_names()));
     sub->add_option("--tets", o->tets, "about how many tets (0: the shape's default)")
+        ->check(whole_number())
         ->capture_default_str();
     sub->add_option("--seed", o->seed, "perturbs the input points; same seed, same mesh")
+        ->check(whole_number())
         ->capture_default_str();
     sub->add_option("-o,--output", o->output, "output file (.vtk, .vtu, .msh, .mesh, .node)")
         ->required();

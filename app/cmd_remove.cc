@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/cli_numbers.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/mesh_files.h"
@@ -27,7 +28,8 @@ namespace {
 
 struct RemoveOptions {
     std::string mesh;
-    std::vector<std::int64_t> targets;
+    std::vector<std::string> target_texts;  //!< --tet as given: ids or comma lists of them
+    std::vector<std::int64_t> targets;      //!< parsed from target_texts
     std::string output;
     bool in_place = false;
     bool json = false;
@@ -266,9 +268,9 @@ void register_remove_command(CLI::App& app) {
     CLI::App* sub = app.add_subcommand(
         "remove", "Remove tets and keep the mesh manifold: solve and apply each target in turn.");
     sub->add_option("MESH", o->mesh, "mesh file (.msh, .vtk, .vtu, .node/.ele, .mesh)")->required();
-    sub->add_option("--tet", o->targets, "target tet id (0-based); repeat, or give a comma list")
+    sub->add_option("--tet", o->target_texts,
+                    "target tet id (0-based); repeat, or give a comma list")
         ->required()
-        ->delimiter(',')
         ->allow_extra_args(false);
     sub->add_option("-o,--output", o->output,
                     "write the carved mesh (.vtk, .vtu, .msh, .mesh, .node); never the input, "
@@ -296,6 +298,7 @@ void register_remove_command(CLI::App& app) {
                   "trust the input: skip the admission check of the mesh and the final manifold "
                   "check of the carved part");
     sub->add_option("--max-lines", o->max_lines, "problems printed when refusing a mesh")
+        ->check(whole_number())
         ->capture_default_str();
     sub->footer(
         "Targets are solved and applied in turn: target i at step i (after any removal steps the\n"
@@ -311,7 +314,10 @@ void register_remove_command(CLI::App& app) {
         "2 unreadable file, bad arguments (e.g. a tet id out of range: nothing is written) or "
         "cannot\n"
         "write, 3 some target unresolved (the others are applied and written), 4 internal error.");
-    sub->callback([o] { run_remove(*o); });
+    sub->callback([o] {
+        o->targets = whole_number_list(o->target_texts, "--tet");
+        run_remove(*o);
+    });
 }
 
 }  // namespace cautery::app

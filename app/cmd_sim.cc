@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli_numbers.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/mesh_files.h"
@@ -325,6 +326,7 @@ void add_sim_flags(CLI::App& cmd, SimArgs& a) {
                                  "liver, liver3970, liver8454, liver9933, points");
     mesh->excludes(shape);
     cmd.add_option("--tets", a.tets, "Tets of the generated shape (default: the shape's)")
+        ->check(whole_number())
         ->needs(shape);
     cmd.add_option(
         "--gesture", a.gesture,
@@ -332,9 +334,11 @@ void add_sim_flags(CLI::App& cmd, SimArgs& a) {
         "states (time,pitch,yaw,insertion,roll,pedal)");
     cmd.add_option("--steps", a.steps,
                    "Simulation steps at 1 kHz (default 8000; all of a CSV; 30000 for the default "
-                   "scenario)");
+                   "scenario)")
+        ->check(positive_whole_number());
     cmd.add_option("--seed", a.seed,
-                   "Seed of the generated mesh, the gesture and the noise (default 1)");
+                   "Seed of the generated mesh, the gesture and the noise (default 1)")
+        ->check(whole_number());
     cmd.add_option("--radius", a.radius,
                    "Cautery radius in mesh units (default: a ball holding ~10 median tets)");
     // The outputs: a file (or directory) name each.
@@ -352,7 +356,8 @@ void add_sim_flags(CLI::App& cmd, SimArgs& a) {
          "Write the device readings as a gesture CSV (replays the run exactly)"},
     };
     for (const auto& o : outputs) cmd.add_option(o.flag, a.*o.path, o.help);
-    cmd.add_option("--frame-every", a.frame_every, "Steps between frames (default 100)");
+    cmd.add_option("--frame-every", a.frame_every, "Steps between frames (default 100)")
+        ->check(positive_whole_number());
     cmd.add_flag("--validate", a.validate,
                  "Run the independent manifold validator after every step (and the conformality "
                  "check at the start and the end)");
@@ -361,7 +366,8 @@ void add_sim_flags(CLI::App& cmd, SimArgs& a) {
     cmd.add_flag("--paper", a.paper,
                  "Run the paper's experiment on its five meshes and print our tables beside its");
     cmd.add_option("--noise", a.noise, "Encoder noise, standard deviation in counts (default 0)");
-    cmd.add_option("--operations", a.operations, "Stop after this many operations");
+    cmd.add_option("--operations", a.operations, "Stop after this many operations")
+        ->check(whole_number());
     cmd.add_flag("--allow-inverted", a.allow_inverted,
                  "Accept a mesh with negatively oriented tets");
     cmd.add_flag("--in-place", a.in_place,

@@ -552,7 +552,7 @@ TEST(CliRemove, RefusesANonManifoldMesh) {
 
 TEST(CliRemove, OutOfRangeIdExitsTwoAndWritesNothing) {
     const fs::path out = scratch() / "out.vtu";
-    for (const char* id : {"596", "-1", "4000000000"}) {
+    for (const char* id : {"596", "4000000000"}) {  // -1: NumbersAreParsedStrictly
         const Outcome r = cautery(
             {"remove", kMeshes + "liver.msh", "--tet", "1", "--tet", id, "-o", out.string()});
         EXPECT_EQ(r.code, 2) << id << "\n" << r.out << r.err;
@@ -768,6 +768,49 @@ TEST(CliCommand, HelpAndVersion) {
         EXPECT_TRUE(contains(h.out, std::string("cautery ") + sub)) << h.out;
         EXPECT_TRUE(contains(h.out, "Exit status")) << h.out;
     }
+}
+
+TEST(CliCommand, NumbersAreParsedStrictly) {
+    // A sign, an empty list item or a zero where a count must be positive is a usage error
+    // naming the option (CLI11 alone read -1 into an unsigned as 2^64 - 1 and dropped empty
+    // items), with an error object under --json; nothing is solved, nothing written.
+    const std::string liver = kMeshes + "liver.msh";
+    const fs::path out = scratch() / "out.vtu";
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+        {{"remove", liver, "--tet", "1,,2"}, "--tet: an empty value"},
+        {{"remove", liver, "--tet", ",1"}, "--tet: an empty value"},
+        {{"remove", liver, "--tet", "1,"}, "--tet: an empty value"},
+        {{"remove", liver, "--tet", "3", "--tet", ""}, "--tet: an empty value"},
+        {{"remove", liver, "--tet", "-1"}, "--tet: '-1' is not a whole number"},
+        {{"remove", liver, "--tet", "+1"}, "--tet: '+1' is not a whole number"},
+        {{"remove", liver, "--tet", "1e2"}, "--tet: '1e2' is not a whole number"},
+        {{"remove", liver, "--tet", "99999999999999999999"}, "is too large"},
+        {{"remove", liver, "--tet", "1", "--max-lines", "-1"}, "--max-lines: '-1'"},
+        {{"check", liver, "--max-lines", "-1"}, "--max-lines: '-1'"},
+        {{"gen", "cube", "--tets", "-3", "-o", out.string()}, "--tets: '-3'"},
+        {{"gen", "cube", "--seed", "-1", "-o", out.string()}, "--seed: '-1'"},
+    };
+    for (const auto& [args, message] : cases) {
+        std::string joined;
+        for (const auto& a : args) joined += a + " ";
+        SCOPED_TRACE(joined);
+        const Outcome r = cautery(args);
+        EXPECT_EQ(r.code, 2);
+        EXPECT_TRUE(contains(r.err, message)) << r.err;
+        EXPECT_FALSE(contains(r.out, "target ")) << r.out;
+        std::vector<std::string> with_json = args;
+        with_json.push_back("--json");
+        const Outcome j = cautery(with_json);
+        EXPECT_EQ(j.code, 2);
+        const json doc = parse_json(j.out);
+        EXPECT_EQ(doc.at("error").at("exit_code"), 2);
+        EXPECT_TRUE(contains(doc.at("error").at("message").get<std::string>(), message)) << j.out;
+    }
+    EXPECT_FALSE(fs::exists(out));
+    // Lists and repeats still work: 1,2 and 3 are three targets.
+    const json ok =
+        parse_json(cautery({"remove", liver, "--tet", "1,2", "--tet", "3", "--json"}).out);
+    EXPECT_EQ(ok.at("plans").size(), 3u);
 }
 
 TEST(CliCommand, UsageErrorsExitTwo) {

@@ -63,6 +63,15 @@ TEST(CliSim, BadInputGivesAClearErrorAndNonZeroExit) {
         {{"--shape", "cube", "--solver", "fast"}, 2, "--solver must be full or paper"},
         {{"--shape", "cube", "--steps", "1000000000000"}, 2, "--steps is above the limit"},
         {{"--paper", "--shape", "cube"}, 2, "--paper runs the paper's own setup"},
+        // Strict numbers: no sign turned into a huge count, no zero meaning "the default".
+        {{"--shape", "cube", "--steps", "0"}, 2, "--steps: must be at least 1"},
+        {{"--shape", "cube", "--steps", "-5"}, 2, "--steps: '-5' is not a whole number"},
+        {{"--shape", "cube", "--tets", "-5"}, 2, "--tets: '-5' is not a whole number"},
+        {{"--shape", "cube", "--seed", "-1"}, 2, "--seed: '-1' is not a whole number"},
+        {{"--shape", "cube", "--operations", "-1"}, 2, "--operations: '-1'"},
+        {{"--shape", "cube", "--frames", (dir / "f").string(), "--frame-every", "0"},
+         2,
+         "--frame-every: must be at least 1"},
     };
     for (const Case& c : cases) {
         std::string joined;
