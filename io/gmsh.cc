@@ -111,6 +111,17 @@ class Values {
     void end(std::string_view after) {
         if (!binary_) s_.end_line(after);
     }
+    //! A 2.x element's `count` tags: its physical group and its elementary entity (0 when
+    //! absent); the partition tags after them are read past.
+    std::pair<std::int32_t, std::int32_t> element_tags(std::uint64_t count) {
+        std::int32_t physical = 0, elementary = 0;
+        for (std::uint64_t k = 0; k < count; ++k) {
+            const std::int32_t t = int32("tag");
+            if (k == 0) physical = t;
+            if (k == 1) elementary = t;
+        }
+        return {physical, elementary};
+    }
 
     //! Fails unless `count` records fit in what is left: at least `ascii_bytes` each in ASCII
     //! (separators included), exactly `binary_bytes` each in binary.
@@ -361,13 +372,7 @@ class GmshReader {
                 v.end("element nodes");
             } else if (want != 0) {
                 // Tags: the physical group, the elementary entity, then partitions.
-                const std::uint64_t tags = v.size("tag count");
-                std::int32_t physical = 0, elementary = 0;
-                for (std::uint64_t k = 0; k < tags; ++k) {
-                    const std::int32_t t = v.int32("tag");
-                    if (k == 0) physical = t;
-                    if (k == 1) elementary = t;
-                }
+                const auto [physical, elementary] = v.element_tags(v.size("tag count"));
                 read_tet(v, id, want, physical, elementary);
                 v.end("tetrahedron nodes");
             } else {
@@ -400,12 +405,8 @@ class GmshReader {
             v.check_fits(static_cast<std::uint64_t>(n), 0, per, "element");
             for (std::int64_t j = 0; j < n; ++j) {
                 const std::int64_t id = v.integer("element id");
-                std::int32_t physical = 0, elementary = 0;
-                for (std::int64_t k = 0; k < tags; ++k) {
-                    const std::int32_t t = v.int32("tag");
-                    if (k == 0) physical = t;
-                    if (k == 1) elementary = t;
-                }
+                const auto [physical, elementary] =
+                    v.element_tags(static_cast<std::uint64_t>(tags));
                 if (is_tet(type)) {
                     read_tet(v, id, nodes, physical, elementary);
                 } else {
