@@ -110,14 +110,24 @@ class Judge {
         };
         // A plane through v and an edge of one cone with the other cone strictly beyond it.
         // (Its side of the cone's own third vertex is the cone's orientation: a cyclic order.)
+        // One FacePlane per plane answers its three questions (kept in memo for later).
         for (std::size_t side = 0; side < 2; ++side) {
             const std::size_t own = 3 * side, other = 3 - own;
             for (std::size_t k = 0; k < 3; ++k) {
                 const std::size_t i = own + (k + 1) % 3, j = own + (k + 2) % 3;
                 const int inside = o(i, j, own + k);
-                if (o(i, j, other) == -inside && o(i, j, other + 1) == -inside &&
-                    o(i, j, other + 2) == -inside)
-                    return false;
+                const FacePlane plane(pts_[v], pts_[pt[i]], pts_[pt[j]]);
+                auto beyond = [&](std::size_t m) {
+                    signed char& slot = memo[(1u << i) | (1u << j) | (1u << m)];
+                    const bool flip = ((i > j) + (j > m) + (i > m)) % 2 == 1;
+                    if (slot == 2) {
+                        const int got = plane.side(pts_[pt[m]]);
+                        slot = static_cast<signed char>(flip ? -got : got);
+                        return got == -inside;
+                    }
+                    return (flip ? -slot : slot) == -inside;
+                };
+                if (beyond(other) && beyond(other + 1) && beyond(other + 2)) return false;
             }
         }
         // The origin in the convex hull of w[0..2] = a_m - v and w[3..5] = -(b_m - v): four of
