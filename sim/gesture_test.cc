@@ -58,7 +58,7 @@ TEST(GestureCsv, AcceptsCommentsBlankLinesSpacesAndCrlf) {
 }
 
 struct BadCsv {
-    const char* text;
+    std::string text;
     std::size_t line;
     const char* problem;  // a piece of the expected problem text
 };
@@ -83,28 +83,25 @@ TEST_P(GestureCsvErrors, NameTheFileTheLineAndTheProblem) {
     }
 }
 
+// The header every valid file starts with.
+const std::string kHeader = "time,pitch,yaw,insertion,roll,pedal\n";
+
 INSTANTIATE_TEST_SUITE_P(
     Cases, GestureCsvErrors,
-    ::testing::Values(
-        BadCsv{"", 1, "empty"}, BadCsv{"# only a comment\n\n", 1, "empty"},
-        BadCsv{"t,p,y,i,r,pedal\n0,0,0,0,0,0\n", 1, "expected the header"},
-        BadCsv{"time,pitch,yaw,insertion,roll,pedal\n", 1, "no samples"},
-        BadCsv{"time,pitch,yaw,insertion,roll,pedal\n0,0,0,1,0,0\n0.1,0,0,1,0\n", 3, "found 5"},
-        BadCsv{"time,pitch,yaw,insertion,roll,pedal\n0,0,0,1,0,0,7\n", 2, "found 7"},
-        BadCsv{"time,pitch,yaw,insertion,roll,pedal\n0,abc,0,1,0,0\n", 2,
-               "pitch: 'abc' is not a number"},
-        BadCsv{"time,pitch,yaw,insertion,roll,pedal\n0,0,0,1.5x,0,0\n", 2, "insertion"},
-        BadCsv{"time,pitch,yaw,insertion,roll,pedal\n0,0,,1,0,0\n", 2, "yaw"},
-        BadCsv{"time,pitch,yaw,insertion,roll,pedal\n0,inf,0,1,0,0\n", 2, "not finite"},
-        BadCsv{"time,pitch,yaw,insertion,roll,pedal\n0,0,0,1,0,2\n", 2, "pedal must be 0 or 1"},
-        BadCsv{"time,pitch,yaw,insertion,roll,pedal\n0.2,0,0,1,0,0\n0.1,0,0,1,0,0\n", 3,
-               "does not increase"},
-        BadCsv{"time,pitch,yaw,insertion,roll,pedal\n0.2,0,0,1,0,0\n0.2,0,0,1,0,0\n", 3,
-               "does not increase"},
-        BadCsv{"time,pitch,yaw,insertion,roll,pedal\n-1,0,0,1,0,0\n", 2,
-               "time must not be negative"},
-        BadCsv{"time,pitch,yaw,insertion,roll,pedal\n0,0,0,-1,0,0\n", 2,
-               "insertion must not be negative"}));
+    ::testing::Values(BadCsv{"", 1, "empty"}, BadCsv{"# only a comment\n\n", 1, "empty"},
+                      BadCsv{"t,p,y,i,r,pedal\n0,0,0,0,0,0\n", 1, "expected the header"},
+                      BadCsv{kHeader, 1, "no samples"},
+                      BadCsv{kHeader + "0,0,0,1,0,0\n0.1,0,0,1,0\n", 3, "found 5"},
+                      BadCsv{kHeader + "0,0,0,1,0,0,7\n", 2, "found 7"},
+                      BadCsv{kHeader + "0,abc,0,1,0,0\n", 2, "pitch: 'abc' is not a number"},
+                      BadCsv{kHeader + "0,0,0,1.5x,0,0\n", 2, "insertion"},
+                      BadCsv{kHeader + "0,0,,1,0,0\n", 2, "yaw"},
+                      BadCsv{kHeader + "0,inf,0,1,0,0\n", 2, "not finite"},
+                      BadCsv{kHeader + "0,0,0,1,0,2\n", 2, "pedal must be 0 or 1"},
+                      BadCsv{kHeader + "0.2,0,0,1,0,0\n0.1,0,0,1,0,0\n", 3, "does not increase"},
+                      BadCsv{kHeader + "0.2,0,0,1,0,0\n0.2,0,0,1,0,0\n", 3, "does not increase"},
+                      BadCsv{kHeader + "-1,0,0,1,0,0\n", 2, "time must not be negative"},
+                      BadCsv{kHeader + "0,0,0,-1,0,0\n", 2, "insertion must not be negative"}));
 
 TEST(GestureCsv, UnreadableFileIsLineZero) {
     try {
