@@ -92,30 +92,65 @@ void ExactSearch::evaluate(TetSet s) {
         finish(true);
         return;
     }
-    // Branch on the failing element with the fewest choices (the first such, edges before
-    // vertices); an element with none cannot be mended inside the search space.
-    std::vector<TetId> best;
-    bool have = false;
-    std::vector<TetId> c;
-    auto consider = [&] {
-        if (!have || c.size() < best.size()) {
-            best.swap(c);
-            have = true;
-        }
-    };
+    // Every failing element must be mended by a tet still to add that contains it (a vertex's
+    // link and an edge's fan change only with the tets around them): its choices. Branch on the
+    // element with the fewest (the first such, edges before vertices); one with none cannot be
+    // mended inside the search space.
+    std::vector<std::vector<TetId>>& lists = choice_lists_;
+    lists.resize(test.bad_edges.size() + test.bad_vertices.size());
+    std::size_t n = 0, best = 0;
     for (const Edge& e : test.bad_edges) {
+        std::vector<TetId>& c = lists[n];
         c.clear();
         for (TetId t : mesh_.incident_tets(e.a))
             if (allowed(t) && !s.contains(t) && mesh_.contains(t, e.b)) c.push_back(t);
-        consider();
+        if (c.size() < lists[best].size()) best = n;
+        ++n;
     }
     for (VertexId v : test.bad_vertices) {
+        std::vector<TetId>& c = lists[n];
         c.clear();
         for (TetId t : mesh_.incident_tets(v))
             if (allowed(t) && !s.contains(t)) c.push_back(t);
-        consider();
+        if (c.size() < lists[best].size()) best = n;
+        ++n;
     }
-    if (!best.empty()) stack_.push_back(Frame{std::move(s), std::move(best), 0});
+    if (n == 0 || lists[best].empty()) return;
+    auto in = [](const std::vector<TetId>& list, TetId t) {
+        return std::find(list.begin(), list.end(), t) != list.end();
+    };
+    const std::size_t room = static_cast<std::size_t>(bound_) - s.size();  // tets still to add
+    std::vector<TetId> choices = lists[best];
+    if (room == 1) {
+        // The last tet must mend every failing element: only those in every list can succeed
+        // (the others would fail their set test; the order, and so the set found, is kept).
+        std::erase_if(choices, [&](TetId t) {
+            for (std::size_t i = 0; i < n; ++i)
+                if (!in(lists[i], t)) return true;
+            return false;
+        });
+        if (choices.empty()) return;
+    } else {
+        // Failing elements with pairwise disjoint choices need a tet each: more than `room`
+        // of them and no set within the bound extends this one.
+        std::size_t disjoint = 0;
+        picked_.assign(n, false);
+        for (std::size_t i = 0; i < n; ++i) {
+            bool apart = true;
+            for (std::size_t j = 0; j < i && apart; ++j) {
+                if (!picked_[j]) continue;
+                for (TetId t : lists[i])
+                    if (in(lists[j], t)) {
+                        apart = false;
+                        break;
+                    }
+            }
+            picked_[i] = apart;
+            disjoint += apart ? 1 : 0;
+        }
+        if (disjoint > room) return;
+    }
+    stack_.push_back(Frame{std::move(s), std::move(choices), 0});
 }
 
 void ExactSearch::end_bound() {

@@ -95,6 +95,9 @@ class ExactSearch {
     TetSet pending_;  // the next node to evaluate, when have_pending_
     std::vector<Frame> stack_;
     std::set<std::vector<TetId>> visited_;
+    // evaluate()'s scratch: the choices of each failing element, which of them are disjoint.
+    std::vector<std::vector<TetId>> choice_lists_;
+    std::vector<bool> picked_;
 };
 
 //! \brief Runs an ExactSearch to the end. \pre mesh is manifold and mesh.alive(target).

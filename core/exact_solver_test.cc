@@ -10,6 +10,7 @@
 #include "core/solver.h"
 #include "testkit/carving.h"
 #include "testkit/grid_mesh.h"
+#include "testkit/remedies.h"
 
 namespace cautery {
 namespace {
@@ -193,6 +194,47 @@ TEST(ExactSearch, FindsTheMinimumOfFigure2Edge) {
         EXPECT_EQ(r.tets.size(), brute) << "tet " << i;
         EXPECT_TRUE(testkit::report_after_removing(m, r.tets).ok());
     }
+}
+
+// The search prunes a set that cannot be extended within the bound (its last tet must mend every
+// failing element; failing elements with disjoint choices need a tet each). Nothing it prunes
+// may hide a set: on carved grids, with bound 3, what it finds is the smallest of every set of
+// up to 3 tets around the target that passes the set test (tried one by one), and a complete
+// search that finds nothing means there is none.
+TEST(ExactSearch, PruningLosesNoSetWithinTheBound) {
+    int found = 0, none = 0;
+    for (unsigned seed = 1; seed <= 4; ++seed) {
+        const TetMesh m = carved(3, 3, 2, seed, 40);
+        for (TetId t : singular_targets(m)) {
+            ExactOptions eo;
+            eo.bound = 3;
+            const ExactResult r = solve_exact(m, t, eo);
+            ASSERT_TRUE(r.complete);
+            const std::vector<TetId> local = testkit::tets_around(m, t);
+            std::size_t smallest = 99;
+            for (std::size_t a = 0; a < local.size() && smallest > 2; ++a) {
+                const TetId two[] = {std::min(t, local[a]), std::max(t, local[a])};
+                if (is_removable_set(m, two)) smallest = 2;
+            }
+            for (std::size_t a = 0; a < local.size() && smallest > 3; ++a)
+                for (std::size_t b = a + 1; b < local.size() && smallest > 3; ++b) {
+                    std::vector<TetId> three{t, local[a], local[b]};
+                    std::sort(three.begin(), three.end());
+                    if (is_removable_set(m, three)) smallest = 3;
+                }
+            if (smallest == 99) {
+                EXPECT_FALSE(r.found) << "target " << t.value();
+                ++none;
+                continue;
+            }
+            ASSERT_TRUE(r.found) << "target " << t.value() << ": a set of " << smallest;
+            EXPECT_EQ(r.tets.size(), smallest) << "target " << t.value();
+            EXPECT_TRUE(testkit::report_after_removing(m, r.tets).ok());
+            ++found;
+        }
+    }
+    EXPECT_GT(found, 20);
+    EXPECT_GT(none, 5);
 }
 
 }  // namespace

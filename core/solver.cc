@@ -1,5 +1,7 @@
 #include "core/solver.h"
 
+#include <algorithm>
+
 #include "core/candidate_sink.h"
 #include "core/edge_singularity.h"
 #include "core/exact_solver.h"
@@ -114,9 +116,20 @@ Plan solve_heuristics(const TetMesh& mesh, TetId target, const SolverOptions& op
     return plan;
 }
 
+ExactOptions exact_options_for(const Plan& plan, const SolverOptions& options) {
+    ExactOptions eo = fallback_exact_options(options);
+    if (plan.resolved() && !plan.tets.empty())
+        eo.bound = std::min(eo.bound, static_cast<int>(plan.tets.size()) - 1);
+    return eo;
+}
+
 bool exact_search_wanted(const Plan& plan, const SolverOptions& options) {
-    return options.mode == SolverMode::full && options.exact_bound > 0 &&
-           plan.classification.kind != SingularityKind::none && !plan.resolved();
+    if (options.mode != SolverMode::full || options.exact_bound <= 0 ||
+        plan.classification.kind == SingularityKind::none)
+        return false;
+    if (!plan.resolved()) return true;
+    // A large plan: the exact search looks for a smaller set.
+    return options.exact_above > 0 && plan.tets.size() > options.exact_above;
 }
 
 void adopt_exact(Plan& plan, const ExactResult& exact) {
@@ -131,7 +144,7 @@ void adopt_exact(Plan& plan, const ExactResult& exact) {
 Plan solve(const TetMesh& mesh, TetId target, const SolverOptions& options) {
     Plan plan = solve_heuristics(mesh, target, options);
     if (exact_search_wanted(plan, options))
-        adopt_exact(plan, solve_exact(mesh, target, fallback_exact_options(options)));
+        adopt_exact(plan, solve_exact(mesh, target, exact_options_for(plan, options)));
     return plan;
 }
 

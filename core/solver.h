@@ -17,9 +17,14 @@
 
 namespace cautery {
 
-//! \brief The options of full mode's exact fallback (bound, node limit and restriction taken
+//! \brief The options of full mode's exact search (bound, node limit and restriction taken
 //! from `options`): what solve() runs when the heuristics find nothing.
 [[nodiscard]] ExactOptions fallback_exact_options(const SolverOptions& options);
+
+//! \brief The exact search solve() runs after these heuristics: fallback_exact_options(), and
+//! for a resolved plan a bound below its size (only a smaller set can replace it).
+[[nodiscard]] ExactOptions exact_options_for(const Plan& heuristic_plan,
+                                             const SolverOptions& options);
 
 //! \brief The cheap part of a solve: classification (3.4.1), the single-tet case (3.3.1) and the
 //! paper's remedies (3.4.2, 3.4.3; in full mode also each element of a several-singularities
@@ -30,7 +35,8 @@ namespace cautery {
                                     const SolverOptions& options = {});
 
 //! \brief Would solve() ask the exact search after these heuristics? Full mode only, with
-//! options.exact_bound > 0, for a singular target the heuristics left unresolved.
+//! options.exact_bound > 0, for a singular target the heuristics left unresolved, or resolved
+//! with more than options.exact_above tets (when exact_above > 0).
 [[nodiscard]] bool exact_search_wanted(const Plan& heuristic_plan, const SolverOptions& options);
 
 //! \brief Folds an exact search's result into a heuristic plan: its nodes are added to the
@@ -38,7 +44,7 @@ namespace cautery {
 void adopt_exact(Plan& plan, const ExactResult& exact);
 
 //! \brief solve_heuristics(), then, when exact_search_wanted(), solve_exact() with
-//! fallback_exact_options() and adopt_exact(): the whole solve in one call.
+//! exact_options_for() and adopt_exact(): the whole solve in one call.
 //! \pre mesh is manifold and mesh.alive(target).
 [[nodiscard]] Plan solve(const TetMesh& mesh, TetId target, const SolverOptions& options = {});
 

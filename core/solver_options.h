@@ -11,7 +11,7 @@ enum class Criterion { cardinality, volume };
 
 //! `paper`: the algorithm as published (3.4.2 for a single singular vertex, 3.4.3 for a single
 //! singular edge, anything else unresolved). `full`: also the 0-surface-face cases with several
-//! singularities, and the exact solver as a fallback when the heuristics find nothing.
+//! singularities, and the exact solver when the heuristics find nothing or a large set.
 enum class SolverMode { paper, full };
 
 struct SolverOptions {
@@ -25,6 +25,10 @@ struct SolverOptions {
     //! <= 4334 nodes, while a fruitless search runs to the limit, so a failure costs ~the limit
     //! (about 1 us a node): 5000 keeps the haptic step bounded.
     std::size_t exact_node_limit = 5000;
+    //! Full mode: the exact search also runs when the heuristics' plan has more than this many
+    //! tets, for a smaller set only (bound min(exact_bound, plan size - 1), the same node limit);
+    //! 0: only when the heuristics find nothing.
+    std::size_t exact_above = 3;
     //! The heuristics (3.4.2, 3.4.3): at most this many 3.3.2 set tests per solve, 0 for no cap.
     //! Counted work, never the clock. When the cap stops them, Plan::cut_short says so.
     std::size_t max_set_tests = 0;

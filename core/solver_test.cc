@@ -259,14 +259,7 @@ TEST(Solver, NoLocalSolutionFigure3) {
     ASSERT_TRUE(m.alive(target));
     EXPECT_FALSE(is_removable(m, target));
 
-    std::vector<TetId> local;  // alive tets sharing a vertex with the target, target excluded
-    for (std::uint32_t i = 0; i < m.num_tets(); ++i) {
-        const TetId t(i);
-        if (t == target || !m.alive(t)) continue;
-        bool touches = false;
-        for (VertexId v : m.vertices(target)) touches = touches || m.contains(t, v);
-        if (touches) local.push_back(t);
-    }
+    const std::vector<TetId> local = testkit::tets_around(m, target);
     ASSERT_LE(local.size(), 12u);
     int removable_sets = 0;
     for (std::uint32_t mask = 0; mask < (1u << local.size()); ++mask) {
@@ -351,7 +344,7 @@ TEST(Solver, SolveIsTheHeuristicsThenTheResumedExactSearch) {
         Plan p = solve_heuristics(m, t, o);
         if (exact_search_wanted(p, o)) {
             ++exact_runs;
-            ExactSearch search(m, t, fallback_exact_options(o));
+            ExactSearch search(m, t, exact_options_for(p, o));
             while (!search.advance(5)) {
             }
             adopt_exact(p, search.result());
@@ -368,6 +361,60 @@ TEST(Solver, SolveIsTheHeuristicsThenTheResumedExactSearch) {
         EXPECT_FALSE(exact_search_wanted(solve_heuristics(m, t, paper), paper));
     });
     EXPECT_GT(exact_runs, 5);
+}
+
+// Full mode asks the exact search for a set smaller than a large heuristic plan (more than
+// exact_above tets): the plan is then the exact search's set, a proven minimum when that search
+// is complete; plans of exact_above tets or fewer are the heuristics' own, and paper mode never
+// searches.
+TEST(Solver, ALargeHeuristicPlanMeetsTheExactSearch) {
+    int improved = 0, kept = 0, small = 0;
+    for_each_singular_target([&](const TetMesh& m, TetId t) {
+        SolverOptions o;
+        o.exact_above = 2;
+        const Plan h = solve_heuristics(m, t, o);
+        const Plan p = solve(m, t, o);
+        if (!h.resolved()) return;
+        SolverOptions never = o;
+        never.exact_above = 0;
+        EXPECT_FALSE(exact_search_wanted(h, never));
+        SolverOptions paper = o;
+        paper.mode = SolverMode::paper;
+        EXPECT_FALSE(exact_search_wanted(h, paper));
+        if (h.tets.size() <= o.exact_above) {
+            EXPECT_FALSE(exact_search_wanted(h, o));
+            EXPECT_EQ(p.tets, h.tets);
+            EXPECT_EQ(p.exact_nodes, 0u);
+            ++small;
+            return;
+        }
+        ASSERT_TRUE(exact_search_wanted(h, o));
+        const ExactOptions eo = exact_options_for(h, o);
+        EXPECT_EQ(eo.bound, std::min(o.exact_bound, static_cast<int>(h.tets.size()) - 1));
+        const ExactResult ex = solve_exact(m, t, eo);
+        EXPECT_GT(p.exact_nodes, 0u);
+        expect_valid_plan(m, p);
+        if (ex.found) {
+            EXPECT_EQ(p.strategy, Strategy::exact);
+            EXPECT_EQ(p.tets, ex.tets);
+            EXPECT_LT(p.tets.size(), h.tets.size());
+            ++improved;
+        } else {
+            EXPECT_EQ(p.tets, h.tets);
+            EXPECT_EQ(p.strategy, h.strategy);
+            ++kept;
+        }
+        // A complete reference search with the full bound finds no smaller set than the plan.
+        ExactOptions reference = fallback_exact_options(o);
+        reference.node_limit = 200000;
+        const ExactResult min = solve_exact(m, t, reference);
+        if (min.complete && min.found && ex.complete) {
+            EXPECT_EQ(p.tets.size(), std::min(h.tets.size(), min.tets.size()));
+        }
+    });
+    EXPECT_GT(improved, 0);
+    EXPECT_GT(kept, 0);
+    EXPECT_GT(small, 0);
 }
 
 TEST(Solver, RevalidatePlanChecksTheCurrentMesh) {

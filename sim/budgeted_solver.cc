@@ -151,7 +151,7 @@ bool BudgetedSolver::work_on(Pending& p, std::size_t& exact_quota) {
                                    options_.solver.exact_bound > 0;
         if (exact_search_wanted(p.plan, options_.solver) || may_be_larger)
             p.search = std::make_unique<ExactSearch>(mesh_, p.target,
-                                                     fallback_exact_options(options_.solver));
+                                                     exact_options_for(p.plan, options_.solver));
     }
     if (p.search) {
         const std::size_t quota = std::min(left(), exact_quota);

@@ -89,6 +89,20 @@ void for_each_carved_singular_target(unsigned seeds, int steps, F&& f) {
     }
 }
 
+//! The alive tets other than `target` that share a vertex with it (the search space of the
+//! locality criterion), by id.
+inline std::vector<TetId> tets_around(const TetMesh& m, TetId target) {
+    std::vector<TetId> local;
+    for (std::uint32_t i = 0; i < m.num_tets(); ++i) {
+        const TetId t(i);
+        if (t == target || !m.alive(t)) continue;
+        bool touches = false;
+        for (VertexId v : m.vertices(target)) touches = touches || m.contains(t, v);
+        if (touches) local.push_back(t);
+    }
+    return local;
+}
+
 //! The surface of the alive tets of `data`, by brute force: each face (sorted corners) that
 //! belongs to exactly one alive tet.
 inline std::set<std::array<std::uint32_t, 3>> raw_surface_faces(const MeshData& data) {
