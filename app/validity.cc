@@ -53,7 +53,7 @@ nlohmann::json MeshCheck::seconds() const {
 std::string read_notes(const ReadResult& read) {
     std::vector<std::string> notes;
     if (read.skipped_elements)
-        notes.push_back(cat(read.skipped_elements, " other elements skipped"));
+        notes.push_back(cat(plural(read.skipped_elements, "other element"), " skipped"));
     if (read.higher_order_tets)
         notes.push_back(cat(plural(read.higher_order_tets, "higher-order tet"),
                             " read by their 4 corners (straight-sided; the other nodes unused)"));

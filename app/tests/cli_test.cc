@@ -271,6 +271,48 @@ TEST(CliCheck, FlatTetIsNotConformal) {
     EXPECT_EQ(j.at("conformal").at("problems")[0].at("tets"), json::array({0}));
 }
 
+//! A Gmsh 2.2 ASCII file of `nodes` ("id x y z" lines) and `elements` (element lines).
+std::string gmsh22(const std::vector<std::string>& nodes,
+                   const std::vector<std::string>& elements) {
+    std::string s =
+        "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n" + std::to_string(nodes.size()) + "\n";
+    for (const auto& n : nodes) s += n + "\n";
+    s += "$EndNodes\n$Elements\n" + std::to_string(elements.size()) + "\n";
+    for (const auto& e : elements) s += e + "\n";
+    return s + "$EndElements\n";
+}
+
+TEST(CliCheck, NoTetIsInvalid) {
+    // Three nodes and one triangle (element type 2): a file with no tet is not a tet mesh.
+    const fs::path file = scratch() / "triangle.msh";
+    std::ofstream(file) << gmsh22({"1 0 0 0", "2 1 0 0", "3 0 1 0"}, {"1 2 2 0 1 1 2 3"});
+    const Outcome r = cautery({"check", file.string()});
+    EXPECT_EQ(r.code, 1) << r.out << r.err;
+    EXPECT_TRUE(contains(r.out, "0 tets (1 other element skipped)")) << r.out;
+    EXPECT_TRUE(contains(r.out, "verdict: no tetrahedra")) << r.out;
+    const json j = parse_json(cautery({"check", "--json", file.string()}).out);
+    EXPECT_EQ(j.at("valid"), false);
+    EXPECT_EQ(j.at("alive_tets"), 0);
+    EXPECT_EQ(j.at("skipped_elements"), 1);
+}
+
+TEST(CliCheck, HigherOrderTetsAreReadByTheirCornersAndSaidSo) {
+    // One 10-node tet (Gmsh type 11): corners 1-4, positively oriented, then the six mid-edge
+    // nodes. Read as the straight tet of its corners; the output says so.
+    const fs::path file = scratch() / "tet10.msh";
+    std::ofstream(file) << gmsh22(
+        {"1 0 0 0", "2 1 0 0", "3 0 1 0", "4 0 0 1", "5 0.5 0 0", "6 0.5 0.5 0", "7 0 0.5 0",
+         "8 0 0 0.5", "9 0 0.5 0.5", "10 0.5 0 0.5"},
+        {"1 11 2 0 1 1 2 3 4 5 6 7 8 9 10"});
+    const Outcome r = cautery({"check", file.string()});
+    EXPECT_EQ(r.code, 0) << r.out << r.err;
+    EXPECT_TRUE(contains(r.out, "1 higher-order tet read by their 4 corners")) << r.out;
+    const json j = parse_json(cautery({"check", "--json", file.string()}).out);
+    EXPECT_EQ(j.at("higher_order_tets"), 1);
+    EXPECT_EQ(j.at("tets"), 1);
+    EXPECT_EQ(j.at("valid"), true);
+}
+
 TEST(CliCheck, MissingFileIsUnreadable) {
     const std::string path = (scratch() / "missing.msh").string();
     const Outcome r = cautery({"check", path});
