@@ -836,14 +836,14 @@ TEST(CliCommand, NumbersAreParsedStrictly) {
         std::string joined;
         for (const auto& a : args) joined += a + " ";
         SCOPED_TRACE(joined);
-        const Outcome r = cautery(args);
-        EXPECT_EQ(r.code, 2);
-        EXPECT_TRUE(contains(r.err, message)) << r.err;
-        EXPECT_FALSE(contains(r.out, "target ")) << r.out;
+        // One run (binaries are slow to start under the sanitizers): the message on stderr,
+        // the error object on stdout.
         std::vector<std::string> with_json = args;
         with_json.push_back("--json");
         const Outcome j = cautery(with_json);
         EXPECT_EQ(j.code, 2);
+        EXPECT_TRUE(contains(j.err, message)) << j.err;
+        EXPECT_FALSE(contains(j.out, "\"plans\"")) << j.out;
         const json doc = parse_json(j.out);
         EXPECT_EQ(doc.at("error").at("exit_code"), 2);
         EXPECT_TRUE(contains(doc.at("error").at("message").get<std::string>(), message)) << j.out;
