@@ -1,13 +1,15 @@
 #include "core/edge_singularity.h"
 
+#include "core/tet_list.h"
+
 namespace cautery {
 
 namespace {
 
 // Walks around e from `start`, leaving through its face opposite corner `exit_corner`, and
 // collects the tets met until the surface (or, on a closed fan, the start) is reached.
-std::vector<TetId> fan_side(const TetMesh& mesh, TetId start, int exit_corner, Edge e) {
-    std::vector<TetId> side;
+TetList fan_side(const TetMesh& mesh, TetId start, int exit_corner, Edge e) {
+    TetList side;
     TetId prev = start;
     TetId cur = mesh.neighbor(start, exit_corner);
     while (cur.valid() && cur != start) {

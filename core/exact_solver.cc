@@ -10,6 +10,52 @@ namespace cautery {
 ExactSearch::ExactSearch(const TetMesh& mesh, TetId target, const ExactOptions& options)
     : mesh_(mesh), target_(target), options_(options), target_vertices_(mesh.vertices(target)) {}
 
+namespace {
+
+std::uint64_t hash_of(const TetList& s) {
+    std::uint64_t h = 0x9E3779B97F4A7C15ULL;
+    for (TetId t : s) {
+        h = (h ^ t.value()) * 0xFF51AFD7ED558CCDULL;
+        h ^= h >> 29;
+    }
+    return h;
+}
+
+}  // namespace
+
+bool ExactSearch::SeenSets::insert(const TetList& s) {
+    if (2 * (count_ + 1) > slots_.size()) grow();
+    const std::size_t mask = slots_.size() - 1;
+    for (std::size_t i = hash_of(s) & mask;; i = (i + 1) & mask) {
+        if (epoch_of_[i] != epoch_) {
+            slots_[i] = s;
+            epoch_of_[i] = epoch_;
+            ++count_;
+            return true;
+        }
+        if (slots_[i] == s) return false;
+    }
+}
+
+void ExactSearch::SeenSets::clear() {
+    count_ = 0;
+    if (++epoch_ == 0) {  // wrapped: every stamp is stale, and 0 is never current
+        std::fill(epoch_of_.begin(), epoch_of_.end(), 0);
+        epoch_ = 1;
+    }
+}
+
+void ExactSearch::SeenSets::grow() {
+    std::vector<TetList> old_slots = std::move(slots_);
+    std::vector<std::uint32_t> old_epoch = std::move(epoch_of_);
+    const std::size_t n = std::max<std::size_t>(64, 2 * old_slots.size());
+    slots_.assign(n, TetList());
+    epoch_of_.assign(n, 0);
+    count_ = 0;
+    for (std::size_t i = 0; i < old_slots.size(); ++i)
+        if (old_epoch[i] == epoch_) (void)insert(old_slots[i]);
+}
+
 bool ExactSearch::allowed(TetId t) const {
     if (!mesh_.alive(t)) return false;
     if (!options_.restrict_to_target_vertices) return true;
@@ -28,6 +74,7 @@ bool ExactSearch::advance(std::size_t node_quota) {
         // The target went with another plan: nothing left to search for.
         finished_ = true;
         stack_.clear();
+        choice_pool_.clear();
         visited_.clear();
         return true;
     }
@@ -40,6 +87,7 @@ bool ExactSearch::advance(std::size_t node_quota) {
             }
             visited_.clear();
             stack_.clear();
+            choice_pool_.clear();
             hit_limit_ = false;
             pending_ = TetSet();
             pending_.insert(target_);
@@ -53,6 +101,7 @@ bool ExactSearch::advance(std::size_t node_quota) {
             if (++result_.nodes > options_.node_limit) {
                 hit_limit_ = true;  // unwind the whole bound, as the recursion did
                 stack_.clear();
+                choice_pool_.clear();
                 end_bound();
                 continue;
             }
@@ -61,15 +110,18 @@ bool ExactSearch::advance(std::size_t node_quota) {
         }
         if (!stack_.empty()) {
             Frame& f = stack_.back();
-            while (f.next < f.choices.size()) {
+            while (f.next < f.last) {
                 TetSet next = f.set;
-                next.insert(f.choices[f.next++]);
-                if (!visited_.insert(next.tets()).second) continue;
+                next.insert(choice_pool_[f.next++]);
+                if (!visited_.insert(next.tets())) continue;
                 pending_ = std::move(next);
                 have_pending_ = true;
                 break;
             }
-            if (!have_pending_) stack_.pop_back();
+            if (!have_pending_) {
+                choice_pool_.resize(f.first);
+                stack_.pop_back();
+            }
             continue;
         }
         end_bound();  // this bound searched to the end without a removable set
@@ -86,7 +138,8 @@ void ExactSearch::evaluate(TetSet s) {
         }
         return;
     }
-    const SetTestResult test = test_removable_set(mesh_, s.tets());
+    SetTestResult& test = test_;
+    test_removable_set(mesh_, s.tets(), test);
     if (test.removable) {
         pending_ = std::move(s);
         finish(true);
@@ -120,16 +173,16 @@ void ExactSearch::evaluate(TetSet s) {
         return std::find(list.begin(), list.end(), t) != list.end();
     };
     const std::size_t room = static_cast<std::size_t>(bound_) - s.size();  // tets still to add
-    std::vector<TetId> choices = lists[best];
+    const std::vector<TetId>& choices = lists[best];
+    const std::size_t first = choice_pool_.size();
     if (room == 1) {
         // The last tet must mend every failing element: only those in every list can succeed
         // (the others would fail their set test; the order, and so the set found, is kept).
-        std::erase_if(choices, [&](TetId t) {
-            for (std::size_t i = 0; i < n; ++i)
-                if (!in(lists[i], t)) return true;
-            return false;
-        });
-        if (choices.empty()) return;
+        for (TetId t : choices)
+            if (std::all_of(lists.begin(), lists.begin() + static_cast<std::ptrdiff_t>(n),
+                            [&](const std::vector<TetId>& list) { return in(list, t); }))
+                choice_pool_.push_back(t);
+        if (choice_pool_.size() == first) return;
     } else {
         // Failing elements with pairwise disjoint choices need a tet each: more than `room`
         // of them and no set within the bound extends this one.
@@ -149,8 +202,9 @@ void ExactSearch::evaluate(TetSet s) {
             disjoint += apart ? 1 : 0;
         }
         if (disjoint > room) return;
+        choice_pool_.insert(choice_pool_.end(), choices.begin(), choices.end());
     }
-    stack_.push_back(Frame{std::move(s), std::move(choices), 0});
+    stack_.push_back(Frame{std::move(s), first, choice_pool_.size(), first});
 }
 
 void ExactSearch::end_bound() {
@@ -174,6 +228,7 @@ void ExactSearch::finish(bool found) {
     }
     have_pending_ = false;
     stack_.clear();
+    choice_pool_.clear();
     visited_.clear();
 }
 

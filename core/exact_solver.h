@@ -7,9 +7,11 @@
 
 #include <array>
 #include <cstddef>
-#include <set>
+#include <cstdint>
 #include <vector>
 
+#include "core/set_removability.h"
+#include "core/tet_list.h"
 #include "core/tet_mesh.h"
 #include "core/tet_set.h"
 
@@ -68,11 +70,26 @@ class ExactSearch {
     [[nodiscard]] const ExactOptions& options() const { return options_; }
 
    private:
-    // One branching node of the depth-first search: its set and the tets to add next.
+    // One branching node of the depth-first search: its set and the tets to add next, which are
+    // choice_pool_[next, last) (frames are stacked, so their choices are too).
     struct Frame {
         TetSet set;
-        std::vector<TetId> choices;
-        std::size_t next = 0;
+        std::size_t first = 0, last = 0, next = 0;
+    };
+    // The sets met in the current bound: an open-addressing hash set that keeps its storage from
+    // one bound to the next (a slot is taken when it holds the current epoch).
+    class SeenSets {
+       public:
+        //! Inserts s; false when it was there already.
+        bool insert(const TetList& s);
+        void clear();
+
+       private:
+        void grow();
+        std::vector<TetList> slots_;
+        std::vector<std::uint32_t> epoch_of_;
+        std::uint32_t epoch_ = 1;
+        std::size_t count_ = 0;
     };
 
     bool allowed(TetId t) const;
@@ -94,8 +111,11 @@ class ExactSearch {
     bool have_pending_ = false;
     TetSet pending_;  // the next node to evaluate, when have_pending_
     std::vector<Frame> stack_;
-    std::set<std::vector<TetId>> visited_;
-    // evaluate()'s scratch: the choices of each failing element, which of them are disjoint.
+    std::vector<TetId> choice_pool_;
+    SeenSets visited_;
+    // evaluate()'s scratch: the set test's findings, the choices of each failing element, which
+    // of them are disjoint.
+    SetTestResult test_;
     std::vector<std::vector<TetId>> choice_lists_;
     std::vector<bool> picked_;
 };

@@ -1,6 +1,8 @@
 // The independent, brute-force manifold check. Everything here is rebuilt from the raw
 // MeshData arrays with sorted std::vectors (runs of equal keys stand for map entries); nothing from
-// the fast path (TetMesh, removability, solver) is used, on purpose.
+// the fast path (TetMesh, removability, solver) is used, on purpose. The vectors are per-thread
+// buffers (Scratch), cleared and refilled on every use, so that the post-removal check a fuzzer
+// runs after every operation allocates nothing; the logic is the same as with fresh ones.
 //
 // Definitions used (see manifold_validator.h):
 //  * A tet is alive when removed_at is empty, or shorter than the tet list (missing entries
@@ -56,27 +58,36 @@ bool repeats_a_vertex(const Tet& tet) {
 
 Pair make_pair_sorted(std::uint32_t a, std::uint32_t b) { return a < b ? Pair{a, b} : Pair{b, a}; }
 
-//! Plain union-find over 0..n-1.
+//! Plain union-find over 0..n-1 (held on the stack up to kInline elements: links and fans are
+//! small, and the check makes one per link vertex and per edge).
 class UnionFind {
    public:
-    explicit UnionFind(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
+    explicit UnionFind(std::size_t n) : n_(n) {
+        if (n > kInline) heap_.resize(n);
+        std::iota(parent(), parent() + n, std::size_t{0});
+    }
     std::size_t find(std::size_t i) {
-        while (parent_[i] != i) {
-            parent_[i] = parent_[parent_[i]];
-            i = parent_[i];
+        std::size_t* p = parent();
+        while (p[i] != i) {
+            p[i] = p[p[i]];
+            i = p[i];
         }
         return i;
     }
-    void unite(std::size_t a, std::size_t b) { parent_[find(a)] = find(b); }
+    void unite(std::size_t a, std::size_t b) { parent()[find(a)] = find(b); }
     std::size_t count() {
         std::size_t roots = 0;
-        for (std::size_t i = 0; i < parent_.size(); ++i)
+        for (std::size_t i = 0; i < n_; ++i)
             if (find(i) == i) ++roots;
         return roots;
     }
 
    private:
-    std::vector<std::size_t> parent_;
+    static constexpr std::size_t kInline = 64;
+    std::size_t* parent() { return n_ > kInline ? heap_.data() : inline_.data(); }
+    std::size_t n_;
+    std::array<std::size_t, kInline> inline_{};
+    std::vector<std::size_t> heap_;
 };
 
 //! Number of vertex labels two tets (or triangles) have in common.
@@ -114,37 +125,70 @@ struct Incidence {
         const auto [lo, hi] = std::equal_range(list.begin(), list.end(), v, ByVertex{});
         return {lo, hi};
     }
-    //! The tets of `v` in `list`, in id order, as a list of their own.
-    static std::vector<std::uint32_t> tets(
-        const std::vector<std::pair<std::uint32_t, std::uint32_t>>& list, std::uint32_t v) {
-        std::vector<std::uint32_t> out;
+    //! The tets of `v` in `list`, in id order, into `out`.
+    static void tets(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& list,
+                     std::uint32_t v, std::vector<std::uint32_t>& out) {
+        out.clear();
         for (const auto& entry : run(list, v)) out.push_back(entry.second);
-        return out;
     }
 };
+
+//! Buffers the check reuses from one call to the next (one set per thread), so that the
+//! post-removal check allocates nothing once they have grown. Only storage: every list is
+//! cleared and rebuilt from the raw arrays on every use.
+struct Scratch {
+    // analyse_link()
+    std::vector<Tri> all, tris;
+    std::vector<std::pair<Pair, std::size_t>> edge_list;
+    std::vector<std::pair<std::uint32_t, std::size_t>> vertex_list;
+    std::vector<std::size_t> in;
+    std::vector<Pair> boundary;
+    std::vector<std::uint32_t> ends, verts;
+    // check_vertices()
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> around;
+    std::vector<std::uint32_t> star, edge_tets;
+    // check_manifold_after(), and sort_by_vertex() for its incidence
+    Incidence incidence;
+    std::vector<std::uint32_t> vertices;
+    std::vector<char> marked;
+    std::vector<std::size_t> counts;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> sorted;
+};
+
+Scratch& scratch() {
+    thread_local Scratch s;
+    return s;
+}
 
 //! Sorts (vertex, tet) entries that were appended in ascending tet order: a counting sort by
 //! vertex (stable, so each vertex's tets stay ascending: the same order as std::sort), unless
 //! the labels are too sparse for one counter each.
-void sort_by_vertex(std::vector<std::pair<std::uint32_t, std::uint32_t>>& entries) {
+//! `next` and `sorted` are its buffers (their contents do not matter).
+void sort_by_vertex(std::vector<std::pair<std::uint32_t, std::uint32_t>>& entries,
+                    std::vector<std::size_t>& next,
+                    std::vector<std::pair<std::uint32_t, std::uint32_t>>& sorted) {
     std::uint32_t top = 0;
     for (const auto& e : entries) top = std::max(top, e.first);
     if (entries.empty() || top > 4 * entries.size() + 1024) {
         std::sort(entries.begin(), entries.end());
         return;
     }
-    std::vector<std::size_t> next(std::size_t{top} + 2, 0);
+    next.assign(std::size_t{top} + 2, 0);
     for (const auto& e : entries) ++next[std::size_t{e.first} + 1];
     for (std::size_t k = 1; k < next.size(); ++k) next[k] += next[k - 1];
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> sorted(entries.size());
+    sorted.resize(entries.size());
     for (const auto& e : entries) sorted[next[e.first]++] = e;
     entries.swap(sorted);
 }
 
-//! The incidence of the alive tets of `data` for which keep(t) holds.
+//! The incidence of the alive tets of `data` for which keep(t) holds, into `inc` (`counts`
+//! and `sorted`: sort_by_vertex()'s buffers).
 template <class Keep>
-Incidence build_incidence(const MeshData& data, Keep keep) {
-    Incidence inc;
+void build_incidence(const MeshData& data, Keep keep, Incidence& inc,
+                     std::vector<std::size_t>& counts,
+                     std::vector<std::pair<std::uint32_t, std::uint32_t>>& sorted) {
+    inc.tets_of.clear();
+    inc.degenerate_of.clear();
     for (std::size_t t = 0; t < data.tets.size(); ++t) {
         if (!is_alive(data, t) || !keep(t)) continue;
         const Tet& tet = data.tets[t];
@@ -156,13 +200,18 @@ Incidence build_incidence(const MeshData& data, Keep keep) {
             for (auto v : tet) inc.tets_of.emplace_back(v, id);
         }
     }
-    sort_by_vertex(inc.tets_of);
+    sort_by_vertex(inc.tets_of, counts, sorted);
     std::sort(inc.degenerate_of.begin(), inc.degenerate_of.end());
-    return inc;
 }
 
+//! The incidence of every alive tet, in buffers of its own (a whole mesh's: not kept).
 Incidence build_incidence(const MeshData& data) {
-    return build_incidence(data, [](std::size_t) { return true; });
+    Incidence inc;
+    std::vector<std::size_t> counts;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> sorted;
+    build_incidence(
+        data, [](std::size_t) { return true; }, inc, counts, sorted);
+    return inc;
 }
 
 //! The end of the run of elements of `sorted` that have the key of sorted[i].
@@ -200,9 +249,10 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v,
     LinkAnalysis out;
     if (tets.empty()) return out;
 
+    Scratch& s = scratch();
     // Link triangles, with multiplicity: sorted, then each run of equal triangles is one.
-    std::vector<Tri> all;
-    all.reserve(tets.size());
+    std::vector<Tri>& all = s.all;
+    all.clear();
     for (auto t : tets) {
         Tri tri{};
         int k = 0;
@@ -212,7 +262,8 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v,
         all.push_back(tri);
     }
     std::sort(all.begin(), all.end());
-    std::vector<Tri> tris;  // distinct, ascending
+    std::vector<Tri>& tris = s.tris;  // distinct, ascending
+    tris.clear();
     for (std::size_t i = 0, j = 0; i < all.size(); i = j) {
         j = run_end(all, i, itself);
         tris.push_back(all[i]);
@@ -223,10 +274,10 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v,
 
     // Link edges and link vertices, each with the (distinct) triangles containing them, as
     // sorted (simplex, triangle) lists.
-    std::vector<std::pair<Pair, std::size_t>> edge_list;
-    std::vector<std::pair<std::uint32_t, std::size_t>> vertex_list;
-    edge_list.reserve(3 * tris.size());
-    vertex_list.reserve(3 * tris.size());
+    std::vector<std::pair<Pair, std::size_t>>& edge_list = s.edge_list;
+    std::vector<std::pair<std::uint32_t, std::size_t>>& vertex_list = s.vertex_list;
+    edge_list.clear();
+    vertex_list.clear();
     for (std::size_t i = 0; i < tris.size(); ++i) {
         const Tri& t = tris[i];
         edge_list.emplace_back(make_pair_sorted(t[0], t[1]), i);
@@ -236,12 +287,13 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v,
     }
     std::sort(edge_list.begin(), edge_list.end());
     std::sort(vertex_list.begin(), vertex_list.end());
-    std::vector<std::size_t> in;  // the triangles of the current run
+    std::vector<std::size_t>& in = s.in;  // the triangles of the current run
 
     int boundary_edges = 0;
     int ne = 0;
-    UnionFind by_edge(tris.size());  // connectivity through shared edges
-    std::vector<Pair> boundary;      // edges in exactly one triangle
+    UnionFind by_edge(tris.size());            // connectivity through shared edges
+    std::vector<Pair>& boundary = s.boundary;  // edges in exactly one triangle
+    boundary.clear();
     for_each_run(edge_list, in, [&](const Pair& e, const std::vector<std::size_t>& run) {
         ++ne;
         if (run.size() == 1) {
@@ -295,13 +347,15 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v,
     // The boundary of a disk is one simple cycle: every boundary vertex on exactly two
     // boundary edges, and the boundary edges connected.
     if (has_boundary) {
-        std::vector<std::uint32_t> ends;  // each boundary vertex once per boundary edge at it
+        std::vector<std::uint32_t>& ends = s.ends;  // each boundary vertex once per boundary edge
+        ends.clear();
         for (const Pair& e : boundary) {
             ends.push_back(e.first);
             ends.push_back(e.second);
         }
         std::sort(ends.begin(), ends.end());
-        std::vector<std::uint32_t> verts = ends;
+        std::vector<std::uint32_t>& verts = s.verts;
+        verts.assign(ends.begin(), ends.end());
         verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
         auto index = [&](std::uint32_t u) {
             return static_cast<std::size_t>(std::lower_bound(verts.begin(), verts.end(), u) -
@@ -353,13 +407,15 @@ ManifoldReport check_vertices(const MeshData& data, const Incidence& inc,
     // The edges at a checked vertex v are (v, u) for the other corners u of v's tets, and the
     // tets of (v, u) are those of v's tets that hold u: grouped per vertex, each edge once (from
     // its smaller end when both ends are checked), then reported in ascending edge order.
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> around;  // (u, tet) over v's tets
-    std::vector<std::uint32_t> tets;
+    Scratch& s = scratch();
+    auto& around = s.around;  // (u, tet) over v's tets
+    std::vector<std::uint32_t>& star = s.star;
+    std::vector<std::uint32_t>& tets = s.edge_tets;
     for (auto v : vertices) {
         for (const auto& entry : Incidence::run(inc.degenerate_of, v))
             report.vertices.push_back(
                 {v, cat("in tet ", entry.second, ", which repeats a vertex")});
-        const std::vector<std::uint32_t> star = Incidence::tets(inc.tets_of, v);
+        Incidence::tets(inc.tets_of, v, star);
         if (star.empty()) continue;
         for (auto& why : analyse_link(data, v, star).problems)
             report.vertices.push_back({v, std::move(why)});
@@ -423,33 +479,45 @@ ManifoldReport check_manifold_around(const MeshData& data,
 }
 
 ManifoldReport check_manifold_after(const MeshData& data, std::span<const std::uint32_t> changed) {
-    std::vector<std::uint32_t> vertices;
+    Scratch& s = scratch();
+    std::vector<std::uint32_t>& vertices = s.vertices;
+    vertices.clear();
     for (const auto t : changed) {
         if (t >= data.tets.size())
             throw std::out_of_range(cat("check_manifold_after: tet ", t, " of ", data.tets.size()));
         for (const auto v : data.tets[t]) vertices.push_back(v);
     }
-    vertices = distinct(std::move(vertices));
+    std::sort(vertices.begin(), vertices.end());
+    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
     if (vertices.empty()) return {};
     // The region: the alive tets with a corner among `vertices` (marks for labels that index
-    // points, a binary search for any other label), in their original ids.
-    std::vector<char> marked(data.points.size(), 0);
+    // points, a binary search for any other label), in their original ids. The marks are all
+    // clear between calls.
+    std::vector<char>& marked = s.marked;
+    if (marked.size() < data.points.size()) marked.resize(data.points.size(), 0);
+    const std::size_t points = data.points.size();
     for (const auto v : vertices)
-        if (v < marked.size()) marked[v] = 1;
+        if (v < points) marked[v] = 1;
     const auto touched = [&](std::uint32_t v) {
-        return v < marked.size() ? marked[v] != 0
-                                 : std::binary_search(vertices.begin(), vertices.end(), v);
+        return v < points ? marked[v] != 0
+                          : std::binary_search(vertices.begin(), vertices.end(), v);
     };
-    const Incidence inc = build_incidence(data, [&](std::size_t t) {
-        const Tet& tet = data.tets[t];
-        return touched(tet[0]) || touched(tet[1]) || touched(tet[2]) || touched(tet[3]);
-    });
-    return check_vertices(data, inc, vertices);
+    build_incidence(
+        data,
+        [&](std::size_t t) {
+            const Tet& tet = data.tets[t];
+            return touched(tet[0]) || touched(tet[1]) || touched(tet[2]) || touched(tet[3]);
+        },
+        s.incidence, s.counts, s.sorted);
+    for (const auto v : vertices)
+        if (v < points) marked[v] = 0;
+    return check_vertices(data, s.incidence, vertices);
 }
 
 LinkSummary describe_link(const MeshData& data, std::uint32_t vertex) {
     const Incidence inc = build_incidence(data);
-    const std::vector<std::uint32_t> star = Incidence::tets(inc.tets_of, vertex);
+    std::vector<std::uint32_t> star;
+    Incidence::tets(inc.tets_of, vertex, star);
     const bool degenerate = !Incidence::run(inc.degenerate_of, vertex).empty();
     if (star.empty()) {
         LinkSummary s;

@@ -67,7 +67,8 @@ struct LinkSummary {
 //! on the alive tets of `data` that touch them. `data` holds the mesh after the change (its
 //! removed_at says which tets are dead); nothing else can have changed, so this equals
 //! check_manifold(data) on a mesh that was manifold before. Cost: one pass over data.tets plus
-//! the region. \throws std::out_of_range for a changed tet id not in data.tets.
+//! the region; no allocation once its per-thread buffers have grown (but for the problems it
+//! reports). \throws std::out_of_range for a changed tet id not in data.tets.
 [[nodiscard]] ManifoldReport check_manifold_after(const MeshData& data,
                                                   std::span<const std::uint32_t> changed);
 

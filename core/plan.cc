@@ -1,7 +1,6 @@
 #include "core/plan.h"
 
 #include <algorithm>
-#include <functional>
 
 #include "core/removability.h"
 
@@ -23,20 +22,22 @@ const char* to_string(Strategy s) {
 namespace {
 
 // A resolved plan whose tets are distinct, in range and alive. Plans from solve() are sorted,
-// so strictly increasing ids (no duplicates) are checked in place; others are sorted first.
+// so strictly increasing ids (no duplicates) are checked in the same pass as the rest; others
+// are sorted first.
 bool distinct_and_alive(const TetMesh& mesh, const Plan& plan) {
     if (!plan.resolved() || plan.tets.empty()) return false;
-    const auto strictly_increasing = [](const std::vector<TetId>& v) {
-        return std::adjacent_find(v.begin(), v.end(), std::greater_equal<TetId>()) == v.end();
-    };
-    if (!strictly_increasing(plan.tets)) {
-        std::vector<TetId> sorted = plan.tets;
-        std::sort(sorted.begin(), sorted.end());
-        if (!strictly_increasing(sorted)) return false;
+    const std::size_t n = mesh.num_tets();
+    bool increasing = true;
+    TetId previous = kNoTet;
+    for (TetId t : plan.tets) {
+        if (t.value() >= n || !mesh.alive(t)) return false;
+        increasing = increasing && (!previous.valid() || previous < t);
+        previous = t;
     }
-    for (TetId t : plan.tets)
-        if (t.value() >= mesh.num_tets() || !mesh.alive(t)) return false;
-    return true;
+    if (increasing) return true;
+    TetList sorted = plan.tets;
+    std::sort(sorted.begin(), sorted.end());
+    return std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
 }
 
 }  // namespace

@@ -3,9 +3,9 @@
 
 #include <cstdint>
 #include <string>
-#include <vector>
 
 #include "core/classification.h"
+#include "core/tet_list.h"
 #include "core/tet_mesh.h"
 
 namespace cautery {
@@ -26,7 +26,9 @@ enum class Strategy {
 
 struct Plan {
     TetId target = kNoTet;
-    std::vector<TetId> tets;  //!< contains target unless unresolved; sorted by id
+    //! Contains target unless unresolved; sorted by id. Held inline up to TetList::kInline
+    //! tets: a solve allocates nothing for them.
+    TetList tets;
     Classification classification;
     Strategy strategy = Strategy::unresolved;
     //! Work done: the set tests the heuristics ran plus the exact search's nodes.

@@ -364,8 +364,10 @@ void collect(const TetMesh& mesh, Scratch& s) {
     s.on_surface.resize(nv);
 }
 
-SetTestResult run_set_test(const TetMesh& mesh, std::span<const TetId> tets, bool stop_early) {
-    SetTestResult result;
+// The test; with `detail`, every failing edge and vertex is listed there, without, it stops at
+// the first (and allocates nothing).
+bool run_set_test(const TetMesh& mesh, std::span<const TetId> tets, SetTestResult* detail) {
+    bool removable = true;
     Scratch& s = scratch();
     s.set.assign(tets.begin(), tets.end());
     std::sort(s.set.begin(), s.set.end());
@@ -376,32 +378,44 @@ SetTestResult run_set_test(const TetMesh& mesh, std::span<const TetId> tets, boo
     for (SetEdge& e : s.edges) {
         judge_edge(mesh, e, s);
         if (!e.connected) {
-            result.removable = false;
-            result.bad_edges.emplace_back(s.vertices[e.a], s.vertices[e.b]);
-            if (stop_early) return result;
+            removable = false;
+            if (!detail) return false;
+            detail->bad_edges.emplace_back(s.vertices[e.a], s.vertices[e.b]);
         }
     }
-    std::sort(result.bad_edges.begin(), result.bad_edges.end());
     // Stage 3: every vertex's new surface.
     for (std::uint32_t vi = 0; vi < s.vertices.size(); ++vi) {
         if (!vertex_keeps_one_cycle(mesh, vi, s)) {
-            result.removable = false;
-            result.bad_vertices.push_back(s.vertices[vi]);
-            if (stop_early) return result;
+            removable = false;
+            if (!detail) return false;
+            detail->bad_vertices.push_back(s.vertices[vi]);
         }
     }
-    std::sort(result.bad_vertices.begin(), result.bad_vertices.end());
-    return result;
+    if (detail) {
+        detail->removable = removable;
+        std::sort(detail->bad_edges.begin(), detail->bad_edges.end());
+        std::sort(detail->bad_vertices.begin(), detail->bad_vertices.end());
+    }
+    return removable;
 }
 
 }  // namespace
 
 bool is_removable_set(const TetMesh& mesh, std::span<const TetId> set) {
-    return run_set_test(mesh, set, true).removable;
+    return run_set_test(mesh, set, nullptr);
 }
 
 SetTestResult test_removable_set(const TetMesh& mesh, std::span<const TetId> set) {
-    return run_set_test(mesh, set, false);
+    SetTestResult result;
+    run_set_test(mesh, set, &result);
+    return result;
+}
+
+void test_removable_set(const TetMesh& mesh, std::span<const TetId> set, SetTestResult& out) {
+    out.removable = true;
+    out.bad_vertices.clear();
+    out.bad_edges.clear();
+    run_set_test(mesh, set, &out);
 }
 
 }  // namespace cautery

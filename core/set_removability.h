@@ -32,4 +32,8 @@ struct SetTestResult {
 //! \brief As is_removable_set, but lists every failing vertex and edge.
 [[nodiscard]] SetTestResult test_removable_set(const TetMesh& mesh, std::span<const TetId> set);
 
+//! \brief test_removable_set() into `out`, whose lists are reused (a search that tests many sets
+//! allocates nothing for them once they have grown).
+void test_removable_set(const TetMesh& mesh, std::span<const TetId> set, SetTestResult& out);
+
 }  // namespace cautery

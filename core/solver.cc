@@ -5,6 +5,7 @@
 #include "core/candidate_sink.h"
 #include "core/edge_singularity.h"
 #include "core/exact_solver.h"
+#include "core/removability.h"
 #include "core/set_removability.h"
 #include "core/tet_set.h"
 #include "core/vertex_singularity.h"
@@ -84,13 +85,17 @@ Plan solve_heuristics(const TetMesh& mesh, TetId target, const SolverOptions& op
     CAUTERY_ASSERT(mesh.alive(target), "solve() of a dead tet");
     Plan plan;
     plan.target = target;
-    plan.classification = classify(mesh, target);
-    const Classification& c = plan.classification;
-    if (c.kind == SingularityKind::none) {
-        plan.tets = {target};
+    // The common case first, from the 3.3.1 case analysis alone: a removable target is its own
+    // plan (classify() would add nothing but the face count).
+    const SingleTetCase single = test_single_tet(mesh, target);
+    if (single.removable) {
+        plan.classification.surface_faces = single.surface_faces;
+        plan.tets.push_back(target);
         plan.strategy = Strategy::single;
         return plan;
     }
+    plan.classification = classify(mesh, target);
+    const Classification& c = plan.classification;
 
     BestCandidate best(mesh, options);
     switch (c.kind) {

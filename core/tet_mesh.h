@@ -91,7 +91,8 @@ class TetMesh {
         return neighbors_[4 * t.value() + i];
     }
 
-    //! \brief Every tet built with v as a corner, dead ones included (filter with alive()).
+    //! \brief Every tet built with v as a corner, dead ones included (filter with alive()), in
+    //! increasing id order.
     [[nodiscard]] std::span<const TetId> incident_tets(VertexId v) const {
         CAUTERY_ASSERT(v.value() < num_vertices(), "vertex id out of range");
         return {incidence_.data() + incidence_offsets_[v.value()],

@@ -5,6 +5,7 @@
 #include <map>
 #include <random>
 #include <set>
+#include <vector>
 
 #include "testkit/grid_mesh.h"
 
@@ -81,6 +82,20 @@ TEST(TetMesh, GridAdjacencyIsSymmetricAndSurfaceIsTheBoxBoundary) {
     EXPECT_FALSE(m.is_surface_vertex(centre));
     EXPECT_EQ(m.incident_tets(centre).size(), 24u);
     expect_bookkeeping_fresh(m);
+}
+
+// The remedies look tets up in a star by binary search: each vertex's incidence is exactly the
+// tets that have it as a corner, in increasing id order.
+TEST(TetMesh, IncidenceListsEveryTetOfAVertexInIdOrder) {
+    const MeshData d = grid_mesh(3, 2, 2);
+    const TetMesh m = TetMesh::build(d);
+    std::map<std::uint32_t, std::vector<TetId>> want;
+    for (std::uint32_t t = 0; t < d.tets.size(); ++t)
+        for (auto v : d.tets[t]) want[v].push_back(TetId(t));
+    for (std::uint32_t v = 0; v < m.num_vertices(); ++v) {
+        const auto got = m.incident_tets(VertexId(v));
+        EXPECT_EQ(std::vector<TetId>(got.begin(), got.end()), want[v]) << "vertex " << v;
+    }
 }
 
 TEST(TetMesh, RemoveAndRestoreKeepTheSurfaceCurrent) {

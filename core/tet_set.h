@@ -1,5 +1,7 @@
-// A small set of tets kept as a sorted vector: the candidate sets of the solver hold a handful
-// of tets, where a sorted vector beats any hash set.
+// A small set of tets kept as a sorted list: the candidate sets of the solver hold a handful
+// of tets, where a sorted list beats any hash set. The list is a TetList, so a set of up to
+// TetList::kInline tets (every candidate of the paper's remedies on a sane mesh) is copied and
+// offered without an allocation.
 #pragma once
 
 #include <algorithm>
@@ -7,6 +9,7 @@
 #include <vector>
 
 #include "core/ids.h"
+#include "core/tet_list.h"
 #include "core/tet_mesh.h"
 
 namespace cautery {
@@ -14,8 +17,7 @@ namespace cautery {
 class TetSet {
    public:
     TetSet() = default;
-    explicit TetSet(std::span<const TetId> tets) : tets_(tets.begin(), tets.end()) { normalize(); }
-    explicit TetSet(std::vector<TetId> tets) : tets_(std::move(tets)) { normalize(); }
+    explicit TetSet(std::span<const TetId> tets) : tets_(tets) { normalize(); }
 
     [[nodiscard]] bool contains(TetId t) const {
         return std::binary_search(tets_.begin(), tets_.end(), t);
@@ -32,7 +34,7 @@ class TetSet {
     }
     [[nodiscard]] std::size_t size() const { return tets_.size(); }
     [[nodiscard]] bool empty() const { return tets_.empty(); }
-    [[nodiscard]] const std::vector<TetId>& tets() const { return tets_; }
+    [[nodiscard]] const TetList& tets() const { return tets_; }
     [[nodiscard]] auto begin() const { return tets_.begin(); }
     [[nodiscard]] auto end() const { return tets_.end(); }
 
@@ -44,7 +46,7 @@ class TetSet {
         std::sort(tets_.begin(), tets_.end());
         tets_.erase(std::unique(tets_.begin(), tets_.end()), tets_.end());
     }
-    std::vector<TetId> tets_;
+    TetList tets_;
 };
 
 //! Sum of the absolute volumes of the tets (the paper's alternative criterion).

@@ -1,12 +1,57 @@
 #include "core/vertex_singularity.h"
 
 #include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "core/locality.h"
 
 namespace cautery {
 
 namespace {
+
+// The tets a search has met: an open-addressing set keyed by tet id, in a table on the stack
+// big enough for a vertex star of a few dozen tets, on the heap beyond (no allocation per solve
+// on a sane mesh, and a constant-time test where a list took a scan of everything met).
+class MetTets {
+   public:
+    //! Adds t; false when it was met already.
+    bool add(TetId t) {
+        if (2 * (count_ + 1) > capacity_) grow();
+        return place(t);
+    }
+
+   private:
+    static constexpr std::size_t kInline = 128;  // slots; a power of two
+    TetId* slots() { return heap_.empty() ? inline_.data() : heap_.data(); }
+    bool place(TetId t) {
+        TetId* s = slots();
+        const std::size_t mask = capacity_ - 1;
+        const std::uint64_t hash = std::uint64_t{t.value()} * 0x9E3779B97F4A7C15ULL;
+        for (std::size_t i = static_cast<std::size_t>(hash >> 32) & mask;; i = (i + 1) & mask) {
+            if (!s[i].valid()) {
+                s[i] = t;
+                ++count_;
+                return true;
+            }
+            if (s[i] == t) return false;
+        }
+    }
+    void grow() {
+        std::vector<TetId> old(slots(), slots() + capacity_);
+        heap_.assign(2 * capacity_, kNoTet);
+        capacity_ *= 2;
+        count_ = 0;
+        for (TetId t : old)
+            if (t.valid()) place(t);
+    }
+    std::array<TetId, kInline> inline_;  // every slot starts as kNoTet (free)
+    std::vector<TetId> heap_;
+    std::size_t capacity_ = kInline;
+    std::size_t count_ = 0;
+};
 
 // Does t have a surface face containing v (its triangle in v's link touches the link's
 // boundary along an edge)?
@@ -25,9 +70,10 @@ std::vector<std::vector<TetId>> star_components(const TetMesh& mesh, VertexId u,
         if (mesh.alive(t) && !removed.contains(t)) star.push_back(t);
     std::vector<std::vector<TetId>> components;
     std::vector<char> seen(star.size(), 0);
+    // The star is in id order, as incident_tets() lists it.
     auto index_of = [&](TetId t) -> std::ptrdiff_t {
-        const auto it = std::find(star.begin(), star.end(), t);
-        return it == star.end() ? -1 : it - star.begin();
+        const auto it = std::lower_bound(star.begin(), star.end(), t);
+        return it == star.end() || *it != t ? -1 : it - star.begin();
     };
     for (std::size_t s = 0; s < star.size(); ++s) {
         if (seen[s]) continue;
@@ -89,8 +135,12 @@ void solve_vertex_singularity(const TetMesh& mesh, TetId target, VertexId v,
         int depth;           // tets on the path from the target, this one included
     };
     constexpr std::size_t npos = static_cast<std::size_t>(-1);
-    std::vector<Node> nodes{{target, npos, 1}};
-    std::vector<TetId> visited{target};
+    // Room for a star of this size without regrowing: one allocation.
+    std::vector<Node> nodes;
+    nodes.reserve(mesh.incident_tets(v).size());
+    nodes.push_back({target, npos, 1});
+    MetTets met;
+    met.add(target);
     std::size_t head = 0;
     while (head < nodes.size() && !sink.stopped()) {
         const Node node = nodes[head];
@@ -109,9 +159,7 @@ void solve_vertex_singularity(const TetMesh& mesh, TetId target, VertexId v,
         for (int f = 0; f < 4; ++f) {
             if (f == iv) continue;
             const TetId n = mesh.neighbor(node.tet, f);
-            if (!n.valid() || std::find(visited.begin(), visited.end(), n) != visited.end())
-                continue;
-            visited.push_back(n);
+            if (!n.valid() || !met.add(n)) continue;
             nodes.push_back({n, self, node.depth + 1});
         }
     }
