@@ -39,13 +39,23 @@ endif()
 # Fast to fail: every property's smoke pass (a few small cases each, seconds in all) runs first,
 # as one test; the properties with their full counts wait for it and do not run if it fails.
 # Not under the sanitizers, whose full counts are a quarter and whose run's budget is tight.
+# The gen/ base meshes are made by TetGen once per ctest run, not once per process: the first
+# process to need one keeps it in props-meshes/ (props/mesh_pool.cc), which a setup test empties
+# first (gen/ may have changed since the last run).
+set(CAUTERY_PROPS_MESH_CACHE ${CMAKE_CURRENT_BINARY_DIR}/props-meshes)
+add_test(NAME props_mesh_cache COMMAND ${CMAKE_COMMAND} -E rm -rf ${CAUTERY_PROPS_MESH_CACHE})
+set_tests_properties(props_mesh_cache PROPERTIES LABELS props FIXTURES_SETUP props_meshes)
 if(CAUTERY_SANITIZE)
-  gtest_discover_tests(props_tests PROPERTIES LABELS props DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(props_tests PROPERTIES LABELS props FIXTURES_REQUIRED props_meshes
+                                              ENVIRONMENT CAUTERY_PROPS_MESH_CACHE=${CAUTERY_PROPS_MESH_CACHE}
+                                              DISCOVERY_TIMEOUT 60)
 else()
   add_test(NAME props_smoke COMMAND props_tests)
-  set_tests_properties(props_smoke PROPERTIES LABELS props ENVIRONMENT CAUTERY_PROPS_SMOKE=1
-                                              FIXTURES_SETUP props_smoke)
+  set_tests_properties(props_smoke PROPERTIES LABELS props
+    ENVIRONMENT "CAUTERY_PROPS_SMOKE=1;CAUTERY_PROPS_MESH_CACHE=${CAUTERY_PROPS_MESH_CACHE}"
+    FIXTURES_SETUP props_smoke FIXTURES_REQUIRED props_meshes)
   gtest_discover_tests(props_tests PROPERTIES LABELS props FIXTURES_REQUIRED props_smoke
+                                              ENVIRONMENT CAUTERY_PROPS_MESH_CACHE=${CAUTERY_PROPS_MESH_CACHE}
                                               DISCOVERY_TIMEOUT 60)
 endif()
 

@@ -2,17 +2,20 @@
 // catalogue (props/small_meshes.h), every state reachable from its start by removals the
 // validator accepts (one tet, a set of two or three tets, or a plan of the solver), up to a
 // number of removed tets, each state once up to the mesh's symmetries. At every state:
+//  - TetMesh::build of the state: its alive count and every vertex's surface faces against the
+//    recount;
 //  - 3.3.1: is_removable and classify of every alive tet, against remove-and-validate;
 //  - 3.3.2: is_removable_set and test_removable_set of every set of two tets, and of every set
 //    of three that hangs together through shared vertices (every set of three up to 20 alive
 //    tets), against remove-and-validate;
 //  - the solver, for every alive tet: the paper mode's and the full mode's plans keep their
 //    contract and shape and are removable by the validator; the paper mode's plan matches
-//    paper_reference.h; the minimum removable set among the target's stars is found by this
-//    file's own search, judged by the validator (and by plain enumeration where it is small);
-//    solve_exact agrees with it whenever it says its search was complete; the full mode's plan is
-//    never smaller, and larger by at most kAllowedGap; the same without the locality restriction
-//    up to 24 alive tets.
+//    paper_reference.h (the same set, or for an extended path the same size; on the meshes
+//    marked `volumes` also under the volume criterion, the same volume); the minimum removable set
+//    among the target's stars is found by this file's own search, judged by the validator (and by
+//    plain enumeration where it is small); solve_exact agrees with it whenever it says its search
+//    was complete; the full mode's plan is never smaller, and larger by at most kAllowedGap; the
+//    same without the locality restriction up to 24 alive tets.
 // The validator's verdict on a removal is the conjunction of its verdicts at the corners of the
 // removed tets, each a function of the alive tets around that corner only: those are memoized
 // (each computed once by check_manifold_after), and every state is also checked whole.
@@ -20,6 +23,7 @@
 #include <array>
 #include <bit>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -45,8 +49,11 @@ namespace cautery::props {
 namespace {
 
 //! How much larger than the minimum the full mode's plan may be, by default (props/README.md,
-//! "The gap"): the most the heuristics' paths exceed it by in this catalogue on main today.
-constexpr int kAllowedGap = 4;
+//! "The gap"): none. Since full mode also runs the exact search for a plan of more than
+//! SolverOptions::exact_above tets, its plan is the minimum at every target of the catalogue
+//! (the heuristics' plans of 2 and 3 tets are minimal there, and the exact search never runs out
+//! of nodes); was 4 before that.
+constexpr int kAllowedGap = 0;
 //! The searches for minimum sets look this far, like the solver's exact fallback.
 constexpr int kBound = 6;
 constexpr std::size_t kMaxTets = 128;
@@ -196,8 +203,10 @@ class Judge {
 
 struct Totals {
     long states = 0, single_checks = 0, set_checks = 0, plans = 0, paper_compared = 0;
+    long volume_compared = 0;
     long minima = 0, minima_enumerated = 0, exact_compared = 0, exact_incomplete = 0;
     long minimum_unknown = 0, validator_runs = 0;
+    long unrestricted_smaller = 0;  // targets whose minimum needs a tet outside their stars
     long set_repeats = 0, target_repeats = 0;  // (state, set) pairs whose neighbourhood was seen
     std::map<std::string, long> gaps;          // full mode against the minimum
     std::map<std::string, double> phases;      // seconds per part of the check
@@ -210,6 +219,8 @@ constexpr long Totals::*kCounters[] = {&Totals::states,
                                        &Totals::set_checks,
                                        &Totals::plans,
                                        &Totals::paper_compared,
+                                       &Totals::volume_compared,
+                                       &Totals::unrestricted_smaller,
                                        &Totals::minima,
                                        &Totals::minima_enumerated,
                                        &Totals::exact_compared,
@@ -227,6 +238,7 @@ void Totals::add(const Totals& o) {
 
 struct RunOptions {
     bool long_run = false;
+    bool smoke = false;
     int depth = -1;  // overrides every mesh's depth
     int max_gap = kAllowedGap;
     bool symmetry = true;
@@ -289,6 +301,7 @@ class Explorer {
 #else
         const int normal = sm_.depth;
 #endif
+        if (opts_.smoke) return sm_.smoke_depth;
         return opts_.long_run ? sm_.long_depth : normal;
     }
 
@@ -488,6 +501,43 @@ class Explorer {
             problem(what, dead, t, shown);
     }
 
+    // The paper mode under the volume criterion against the reference: the same outcome, a set
+    // of the same volume (sets of equal volume may come in another order), removable.
+    void check_volume_criterion(const TetMesh& mesh, const ReferenceMesh& model, const Mask& dead,
+                                std::uint32_t t) {
+        SolverOptions o;
+        o.mode = SolverMode::paper;
+        o.criterion = Criterion::volume;
+        const Plan plan = solve(mesh, TetId(t), o);
+        ++totals_.plans;
+        ++totals_.volume_compared;
+        if (const std::string why = judge_plan(mesh, model, t, plan, o); !why.empty())
+            problem(why, dead, t, o);
+        const ReferenceResult ref =
+            paper_solve(model, t, o.max_path_depth, true, true, Criterion::volume);
+        const Ids got = ids_of(plan.tets);
+        bool same = plan.resolved() == ref.found;
+        if (same && ref.found) {
+            const double want = reference_volume(model, ref.tets);
+            same = std::abs(reference_volume(model, got) - want) <= 1e-9 * want;
+        }
+        if (!same)
+            problem("tet " + std::to_string(t) + " (" + ref.singularity +
+                        "), volume criterion: the paper mode gives " + to_string(plan.strategy) +
+                        " " + ids_text(got) + " (volume " +
+                        std::to_string(reference_volume(model, got)) + "), the paper reference " +
+                        to_string(ref.strategy) + " " + ids_text(ref.tets) + " (volume " +
+                        std::to_string(reference_volume(model, ref.tets)) + ")",
+                    dead, t, o);
+        if (plan.resolved()) {
+            const Mask s = Mask::of(got);
+            if (!judge_.ok(dead | s, s))
+                problem("the volume-criterion plan " + ids_text(got) + " for tet " +
+                            std::to_string(t) + " is not removable",
+                        dead, t, o);
+        }
+    }
+
     // Adds the seconds since the last call to phase `name`.
     void lap(const char* name) {
         const auto now = std::chrono::steady_clock::now();
@@ -509,6 +559,32 @@ class Explorer {
         Ids alive;
         for (std::uint32_t t = 0; t < d.tets.size(); ++t)
             if (!dead.has(t)) alive.push_back(t);
+        // TetMesh::build of a state with removed tets: its counts and surface against the recount.
+        if (mesh.num_alive_tets() != alive.size())
+            problem("TetMesh::build counts " + std::to_string(mesh.num_alive_tets()) +
+                        " alive tets, the state has " + std::to_string(alive.size()),
+                    dead, kNone, {});
+        for (std::uint32_t v = 0; v < d.points.size(); ++v)
+            if (mesh.vertex_surface_face_count(VertexId(v)) != model.vertex_surface_faces(v))
+                problem("TetMesh::build gives vertex " + std::to_string(v) + " " +
+                            std::to_string(mesh.vertex_surface_face_count(VertexId(v))) +
+                            " surface faces, the recount " +
+                            std::to_string(model.vertex_surface_faces(v)),
+                        dead, kNone, {});
+        // alive_data(): the alive tets in order, each corner at its own point.
+        {
+            const MeshData a = mesh.alive_data();
+            bool same = a.tets.size() == alive.size();
+            for (std::size_t k = 0; same && k < alive.size(); ++k)
+                for (std::size_t i = 0; i < 4; ++i) {
+                    const Point3& p = a.points.at(a.tets[k][i]);
+                    const Point3& q = d.points[d.tets[alive[k]][i]];
+                    same = same && p.x == q.x && p.y == q.y && p.z == q.z;
+                }
+            if (!same)
+                problem("alive_data() does not give the alive tets at their points", dead, kNone,
+                        {});
+        }
         lap("the state");
 
         // 3.3.1 and 3.4.1.
@@ -603,14 +679,22 @@ class Explorer {
             lap("plans");
             const ReferenceResult ref = paper_solve(model, t, paper.max_path_depth, true, true);
             ++totals_.paper_compared;
+            // The same size and strategy; and the same set, but for an extended path (whose
+            // order among equal-sized candidates the paper leaves open): the reference fixes the
+            // search's order as core documents it (paper_reference.h).
             if (pp.resolved() != ref.found ||
-                (ref.found && (pp.tets.size() != ref.tets.size() || pp.strategy != ref.strategy)))
+                (ref.found &&
+                 (pp.tets.size() != ref.tets.size() || pp.strategy != ref.strategy ||
+                  (ref.strategy != Strategy::extended_path && ids_of(pp.tets) != ref.tets))))
                 problem("tet " + std::to_string(t) + " (" + ref.singularity +
                             "): the paper mode gives " + to_string(pp.strategy) + " " +
                             ids_text(ids_of(pp.tets)) + ", the paper reference " +
                             to_string(ref.strategy) + " " + ids_text(ref.tets),
                         dead, t, paper);
             lap("paper reference");
+            if (sm_.volumes && ref.strategy != Strategy::single)
+                check_volume_criterion(mesh, model, dead, t);
+            lap("volume criterion");
 
             const Minimum min = minimum(dead, t, true);
             lap("minimum");
@@ -625,6 +709,9 @@ class Explorer {
                         "the unrestricted minimum is larger than the restricted one (a bug "
                         "of this check)",
                         dead, t, {});
+                if (anywhere.known && min.known && anywhere.found &&
+                    (!min.found || anywhere.size < min.size))
+                    ++totals_.unrestricted_smaller;
             }
             lap("unrestricted");
             if (!min.known) continue;
@@ -695,11 +782,12 @@ bool selected(const SmallMesh& sm, std::size_t index, const RunOptions& o) {
 
 int usage(int code) {
     std::printf(
-        "Usage: props_exhaustive [--long] [--depth N] [--max-gap N] [--no-symmetry] "
+        "Usage: props_exhaustive [--long | --smoke] [--depth N] [--max-gap N] [--no-symmetry] "
         "[--keep-going]\n"
         "                        [--shard I/N] [--list] [NAME-PREFIX...]\n\n"
         "Checks every state of the small meshes reachable by validated removals up to a depth\n"
         "(props/README.md). --long: the deeper depths (and more meshes) of scripts/exhaustive;\n"
+        "--smoke: the quick pass (the stars, fans and figures that fail fast; seconds);\n"
         "--depth N: N removed tets beyond the start on every mesh; --max-gap N: how many tets\n"
         "more than the minimum the full mode's plan may hold (default %d); --shard I/N: the\n"
         "meshes whose index is I mod N; names or families select meshes by prefix.\n",
@@ -718,6 +806,8 @@ int run_main(int argc, char** argv) {
         };
         if (a == "--long")
             o.long_run = true;
+        else if (a == "--smoke")
+            o.smoke = true;
         else if (a == "--depth")
             o.depth = std::stoi(value());
         else if (a == "--no-symmetry")
@@ -751,7 +841,14 @@ int run_main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     std::printf("%-28s %5s %5s %5s %8s %9s %10s %8s %8s %7s\n", "mesh", "tets", "syms", "depth",
                 "states", "3.3.1", "3.3.2", "plans", "minima", "seconds");
-    for (std::size_t i = 0; i < catalogue.size(); ++i) {
+    // The quick pass takes the single states first (each made for a case the rest rarely
+    // reaches), then the catalogue in its order.
+    std::vector<std::size_t> order(catalogue.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    if (o.smoke)
+        std::stable_partition(order.begin(), order.end(),
+                              [&](std::size_t i) { return catalogue[i].smoke_depth == 0; });
+    for (const std::size_t i : order) {
         const SmallMesh& sm = catalogue[i];
         if (!selected(sm, i, o)) continue;
         Explorer ex(sm, o);
@@ -783,11 +880,13 @@ int run_main(int argc, char** argv) {
     std::printf(
         "\nexhaustive: %zu meshes, %ld distinct states%s; %ld single-tet checks (3.3.1, 3.4.1), "
         "%ld set checks (3.3.2), %ld plans judged, %ld paper-mode plans compared with the "
-        "reference, %ld minima (%ld also by enumeration, %ld beyond the search's node limit), "
-        "%ld solve_exact results compared (%ld incomplete); %ld validator runs; %.1f s\n",
+        "reference (%ld also under the volume criterion), %ld minima (%ld also by enumeration, "
+        "%ld beyond the search's node limit; %ld smaller without the restriction), %ld "
+        "solve_exact results compared (%ld incomplete); %ld validator runs; %.1f s\n",
         meshes, all.states, o.symmetry ? " (up to symmetry)" : "", all.single_checks,
-        all.set_checks, all.plans, all.paper_compared, all.minima, all.minima_enumerated,
-        all.minimum_unknown, all.exact_compared, all.exact_incomplete, all.validator_runs, secs);
+        all.set_checks, all.plans, all.paper_compared, all.volume_compared, all.minima,
+        all.minima_enumerated, all.minimum_unknown, all.unrestricted_smaller, all.exact_compared,
+        all.exact_incomplete, all.validator_runs, secs);
     std::printf(
         "(skipped as already checked in the same neighbourhood: %ld (state, set) pairs, %ld "
         "(state, target) pairs)\n",

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "core/manifold_validator.h"
+#include "core/split_mix64.h"
 #include "gen/generators.h"
 #include "testkit/grid_mesh.h"
 
@@ -231,6 +232,86 @@ MeshData edge_fan(int k, bool closed) {
     return m;
 }
 
+// Like edge_fan, but the tets differ in volume (uneven angles and radii) and every third is
+// negatively oriented: under the volume criterion a fan's sides are ordered otherwise than by
+// their sizes, and a sum of signed volumes otherwise than by the volumes.
+MeshData uneven_fan(int k, bool closed) {
+    constexpr std::array<double, 8> kWeight{1, 3, 1.5, 2, 1, 4, 2.5, 1.2};
+    constexpr std::array<double, 8> kRadius{1, 0.5, 1.6, 0.8, 1.3, 0.6, 1.1, 0.7};
+    MeshData m;
+    m.points = {{0, 0, -1}, {0, 0, 1}};
+    const int ring = closed ? k : k + 1;
+    double total = 0;
+    for (int i = 0; i < k; ++i) total += kWeight[static_cast<std::size_t>(i % 8)];
+    const double span = closed ? 2 * std::numbers::pi : 0.9 * std::numbers::pi;
+    double angle = 0;
+    for (int i = 0; i < ring; ++i) {
+        m.points.push_back(on_circle(angle, kRadius[static_cast<std::size_t>(i % 8)], 0));
+        angle += span * kWeight[static_cast<std::size_t>(i % 8)] / total;
+    }
+    for (int i = 0; i < k; ++i)
+        m.tets.push_back({0, 1, static_cast<std::uint32_t>(2 + i),
+                          static_cast<std::uint32_t>(2 + (i + 1) % ring)});
+    orient(m);
+    for (std::size_t i = 1; i < m.tets.size(); i += 3) std::swap(m.tets[i][2], m.tets[i][3]);
+    return m;
+}
+
+// A grid whose inner and surface points are moved by up to 0.15 of a cell in each coordinate
+// (seeded; no tet turns over): its tets differ in volume, so the volume criterion weighs every
+// path of a vertex search, also those a search that strays from the vertex's star would add.
+MeshData jittered_grid(int nx, int ny, int nz, std::uint64_t seed) {
+    MeshData m = testkit::grid_mesh(nx, ny, nz);
+    const MeshData flat = m;
+    SplitMix64 rng(seed);
+    for (Point3& p : m.points) {
+        p.x += rng.uniform(-0.15, 0.15);
+        p.y += rng.uniform(-0.15, 0.15);
+        p.z += rng.uniform(-0.15, 0.15);
+    }
+    for (std::size_t t = 0; t < m.tets.size(); ++t) {
+        const auto vol = [&](const MeshData& d) {
+            const auto& c = d.tets[t];
+            return signed_volume(d.points[c[0]], d.points[c[1]], d.points[c[2]], d.points[c[3]]);
+        };
+        if (vol(m) * vol(flat) <= 0) throw std::logic_error("small_meshes: a jittered tet turned");
+    }
+    return m;
+}
+
+// The 2x2x2 grid with a tet (c, x, y, z) of the centre c's star subdivided at its centroid p,
+// and then the tet (c, x, y, p) at its centroid q: c, p and q are inner vertices with a common
+// triangle, so the tets (c, p, q, x) and (c, p, q, y) have no face on the surface and one corner
+// on it, listed last (3.3.1's case of no face, at the fourth corner).
+MeshData subdivided_grid() {
+    MeshData m = testkit::grid_mesh(2, 2, 2);
+    const std::uint32_t c = testkit::grid_vertex(2, 2, 1, 1, 1);
+    const auto add_centroid = [&](const std::array<std::uint32_t, 4>& t) {
+        Point3 g{0, 0, 0};
+        for (std::uint32_t v : t) {
+            g.x += m.points[v].x / 4;
+            g.y += m.points[v].y / 4;
+            g.z += m.points[v].z / 4;
+        }
+        m.points.push_back(g);
+        return static_cast<std::uint32_t>(m.points.size() - 1);
+    };
+    std::size_t t0 = 0;
+    while (std::find(m.tets[t0].begin(), m.tets[t0].end(), c) == m.tets[t0].end()) ++t0;
+    std::array<std::uint32_t, 3> o{};
+    std::size_t k = 0;
+    for (std::uint32_t v : m.tets[t0])
+        if (v != c) o[k++] = v;
+    const std::uint32_t x = o[0], y = o[1], z = o[2];
+    const std::uint32_t p = add_centroid({c, x, y, z});
+    const std::uint32_t q = add_centroid({c, x, y, p});
+    m.tets[t0] = {p, x, y, z};
+    for (const std::array<std::uint32_t, 4>& t : std::vector<std::array<std::uint32_t, 4>>{
+             {c, p, y, z}, {c, x, p, z}, {q, x, y, p}, {c, p, q, y}, {c, p, q, x}, {c, x, y, q}})
+        m.tets.push_back(t);
+    return m;
+}
+
 // The star of the centre of a bipyramid over a regular `ring`-gon (an octahedron for 4).
 MeshData bipyramid_star(int ring) {
     MeshData m;
@@ -313,8 +394,9 @@ std::vector<SmallMesh> build_catalogue() {
     constexpr Depths kAll{kEveryState, kEveryState, kEveryState};
     auto add = [&](std::string name, std::string family, MeshData m, Depths d, bool geometric,
                    std::vector<std::uint32_t> start = {}) {
+        // The volume criterion decides only where volumes are real: the embedded meshes.
         out.push_back({std::move(name), std::move(family), std::move(m), std::move(start), d.normal,
-                       d.sanitized, d.deep, geometric});
+                       d.sanitized, d.deep, geometric, geometric});
     };
     const std::string vstar = "stars of an inner vertex";
     const std::string estar = "stars of an inner edge";
@@ -337,6 +419,11 @@ std::vector<SmallMesh> build_catalogue() {
     for (int k = 2; k <= 8; ++k)
         if (k != 3)
             add("surface-edge-fan-" + std::to_string(k), fans, edge_fan(k, false), kAll, true);
+    // Tets of unequal volume and mixed orientation, for the volume criterion.
+    add("edge-star-7-uneven", estar, uneven_fan(7, true), kAll, false);
+    out.back().volumes = true;
+    add("surface-edge-fan-6-uneven", fans, uneven_fan(6, false), kAll, false);
+    out.back().volumes = true;
 
     // Cones over every sphere with at most 8 vertices (at most 12 tets around the inner
     // vertex), and over the disks they give: minus one vertex's star, or minus one triangle
@@ -381,9 +468,18 @@ std::vector<SmallMesh> build_catalogue() {
             (e.mesh.tets.size() >= 12 || (e.family == sstar && e.mesh.tets.size() >= 8)))
             e.sanitized_depth = kSkip;
 
+    // The quick pass: the inner stars, the fans and figure 2, as deep as the default run.
+    for (auto& e : out)
+        if (e.family == vstar || e.family == estar || e.family == fans ||
+            e.name.rfind("fig2", 0) == 0)
+            e.smoke_depth = e.depth;
+
     add("grid-2x1x1", blocks, testkit::grid_mesh(2, 1, 1), kAll, true);
     add("grid-2x2x1", blocks, testkit::grid_mesh(2, 2, 1), {3, 2, 6}, true);
+    add("grid-2x2x1-jittered", blocks, jittered_grid(2, 2, 1, 1), {2, 1, 6}, true);
     add("grid-2x2x2", blocks, testkit::grid_mesh(2, 2, 2), {2, 0, 3}, true);
+    add("grid-2x2x2-subdivided", blocks, subdivided_grid(), {0, 0, 1}, true);
+    out.back().smoke_depth = 0;
     {
         MeshData sheet = gen::generate("sheet", 50, 1);
         sheet.removed_at.clear();
@@ -399,6 +495,16 @@ std::vector<SmallMesh> build_catalogue() {
         MeshData bar = testkit::grid_mesh(3, 1, 1);
         auto half = manifold_part(bar, cell_tets(3, 1, 1, 0, 0), 3);
         add("two-components", paper, std::move(bar), {5, 3, 8}, true, std::move(half));
+    }
+    // Figure 3: a target (testkit::kFigure3Target) no set within the stars of its corners mends.
+    {
+        MeshData fig3 = testkit::figure3_grid();
+        std::vector<std::uint32_t> dead;
+        for (std::uint32_t t = 0; t < fig3.tets.size(); ++t)
+            if (fig3.removed_at[t] >= 0) dead.push_back(t);
+        fig3.removed_at.clear();
+        add("fig3-no-local-solution", paper, std::move(fig3), {0, 0, 2}, true, std::move(dead));
+        out.back().smoke_depth = 0;
     }
     return out;
 }

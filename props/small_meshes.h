@@ -34,6 +34,12 @@ struct SmallMesh {
     //! combinatorial: their points are a layout, not a realization; the exhaustive checks read
     //! only the connectivity, and only geometric meshes serve as property base meshes.
     bool geometric = false;
+    //! The exhaustive check also runs the paper mode under the volume criterion here, against the
+    //! reference (meshes whose tets differ in volume, so that the criterion decides something).
+    bool volumes = false;
+    //! The depth in the quick pass (`props_exhaustive --smoke`, scripts/mutation-check's first
+    //! seconds), or kSkip: the stars, fans and figures that fail fast.
+    int smoke_depth = kSkip;
 };
 
 //! \brief Every mesh of the catalogue, in a fixed order (cheap to build: no TetGen but the

@@ -28,11 +28,14 @@ CAUTERY_PROP(Solver, PaperModeMatchesReference, 500, ()) {
         const ReferenceResult ref =
             paper_solve(c.model(), t, o.max_path_depth, o.extended_paths, true, o.criterion);
         count("reference strategies", to_string(ref.strategy));
-        // By size: the same size and strategy. By volume: the same volume (sets of equal volume
-        // may be found in another order, and then with another strategy).
+        // By size: the same size and strategy, and the same set but for an extended path (the
+        // reference orders the search as core documents it; the order among equal-sized extended
+        // candidates is left open). By volume: the same volume (sets of equal volume may be found
+        // in another order, and then with another strategy).
         bool same = plan.resolved() == ref.found;
         if (same && ref.found && o.criterion == Criterion::cardinality)
-            same = plan.tets.size() == ref.tets.size() && plan.strategy == ref.strategy;
+            same = plan.tets.size() == ref.tets.size() && plan.strategy == ref.strategy &&
+                   (ref.strategy == Strategy::extended_path || ids_of(plan.tets) == ref.tets);
         if (same && ref.found && o.criterion == Criterion::volume) {
             const double want = reference_volume(c.model(), ref.tets);
             same = std::abs(reference_volume(c.model(), ids_of(plan.tets)) - want) <= 1e-9 * want;
