@@ -21,6 +21,13 @@ const char* to_string(Strategy s) {
 
 namespace {
 
+// A plan given out of order: distinct once sorted (out of line: plans from solve() are sorted).
+[[gnu::noinline]] bool distinct_once_sorted(const TetList& tets) {
+    TetList sorted = tets;
+    std::sort(sorted.begin(), sorted.end());
+    return std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
+}
+
 // A resolved plan whose tets are distinct, in range and alive. Plans from solve() are sorted,
 // so strictly increasing ids (no duplicates) are checked in the same pass as the rest; others
 // are sorted first.
@@ -34,10 +41,7 @@ bool distinct_and_alive(const TetMesh& mesh, const Plan& plan) {
         increasing = increasing && (!previous.valid() || previous < t);
         previous = t;
     }
-    if (increasing) return true;
-    TetList sorted = plan.tets;
-    std::sort(sorted.begin(), sorted.end());
-    return std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
+    return increasing || distinct_once_sorted(plan.tets);
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/fan_walk.h"
+
 namespace cautery {
 
 namespace {
@@ -82,41 +84,6 @@ Scratch& scratch() {
 bool in_set(const Scratch& s, TetId t) {
     if (s.set.size() > 32) return std::binary_search(s.set.begin(), s.set.end(), t);
     return std::find(s.set.begin(), s.set.end(), t) != s.set.end();
-}
-
-// Where a walk around the fan of (a, b) ended.
-struct WalkEnd {
-    TetId tet;       //!< the last tet; its face opposite `exit` (on the surface) contains a, b
-    VertexId third;  //!< that face's vertex other than a and b
-    bool closed;     //!< came back to the start instead
-    bool lost;       //!< ran past `guard` steps, or into a tet without the edge
-};
-
-// Walks the fan of (a, b) from `start`, leaving each tet through its face that contains a and b
-// and is opposite `exit`; calls met(tet) for every tet met but the start.
-template <class Met>
-WalkEnd walk_fan(const TetMesh& mesh, TetId start, VertexId a, VertexId b, VertexId exit,
-                 std::size_t guard, Met&& met) {
-    TetId cur = start;
-    for (std::size_t steps = 0; steps <= guard; ++steps) {
-        int exit_face = -1;
-        VertexId w = kNoVertex;
-        for (int i = 0; i < 4; ++i) {
-            const VertexId x = mesh.vertex(cur, i);
-            if (x == exit)
-                exit_face = i;
-            else if (x != a && x != b)
-                w = x;
-        }
-        if (exit_face < 0) break;
-        const TetId n = mesh.neighbor(cur, exit_face);
-        if (!n.valid()) return {cur, w, false, false};
-        if (n == start) return {cur, w, true, false};
-        met(n);
-        exit = w;
-        cur = n;
-    }
-    return {cur, kNoVertex, false, true};
 }
 
 // Stage 2 of 3.3.2 for one edge, from the faces of the set's tets that contain it when they

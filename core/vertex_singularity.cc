@@ -4,6 +4,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/locality.h"
@@ -62,43 +63,57 @@ bool touches_surface_at(const TetMesh& mesh, TetId t, VertexId v) {
     return false;
 }
 
-// The connected components of star(u) minus `removed`, connected through faces containing u.
-std::vector<std::vector<TetId>> star_components(const TetMesh& mesh, VertexId u,
-                                                const TetSet& removed) {
-    std::vector<TetId> star;
+// The connected components of star(u) minus a set, connected through faces containing u, as
+// runs of one list, one component after the other. The caller keeps it from one vertex to the
+// next, so a round of extended paths allocates its buffers once.
+struct StarComponents {
+    std::vector<TetId> star;  // star(u) minus the set, in id order (as incident_tets() lists it)
+    std::vector<char> seen;
+    std::vector<std::size_t> stack;
+    std::vector<TetId> tets;        // the components' tets
+    std::vector<std::size_t> ends;  // where each component ends in `tets`
+
+    [[nodiscard]] std::size_t size() const { return ends.size(); }
+    [[nodiscard]] std::span<const TetId> component(std::size_t i) const {
+        return {tets.data() + (i == 0 ? 0 : ends[i - 1]), tets.data() + ends[i]};
+    }
+    [[nodiscard]] std::span<const TetId> front() const { return component(0); }
+};
+
+void star_components(const TetMesh& mesh, VertexId u, const TetSet& removed, StarComponents& out) {
+    std::vector<TetId>& star = out.star;
+    star.clear();
     for (TetId t : mesh.incident_tets(u))
         if (mesh.alive(t) && !removed.contains(t)) star.push_back(t);
-    std::vector<std::vector<TetId>> components;
-    std::vector<char> seen(star.size(), 0);
-    // The star is in id order, as incident_tets() lists it.
+    out.seen.assign(star.size(), 0);
+    out.tets.clear();
+    out.ends.clear();
     auto index_of = [&](TetId t) -> std::ptrdiff_t {
         const auto it = std::lower_bound(star.begin(), star.end(), t);
         return it == star.end() || *it != t ? -1 : it - star.begin();
     };
     for (std::size_t s = 0; s < star.size(); ++s) {
-        if (seen[s]) continue;
-        std::vector<TetId> comp;
-        std::vector<std::size_t> stack{s};
-        seen[s] = 1;
-        while (!stack.empty()) {
-            const TetId t = star[stack.back()];
-            stack.pop_back();
-            comp.push_back(t);
+        if (out.seen[s]) continue;
+        out.stack.assign(1, s);
+        out.seen[s] = 1;
+        while (!out.stack.empty()) {
+            const TetId t = star[out.stack.back()];
+            out.stack.pop_back();
+            out.tets.push_back(t);
             const int iu = mesh.local_index(t, u);
             for (int f = 0; f < 4; ++f) {
                 if (f == iu) continue;
                 const TetId n = mesh.neighbor(t, f);
                 if (!n.valid()) continue;
                 const auto idx = index_of(n);
-                if (idx >= 0 && !seen[static_cast<std::size_t>(idx)]) {
-                    seen[static_cast<std::size_t>(idx)] = 1;
-                    stack.push_back(static_cast<std::size_t>(idx));
+                if (idx >= 0 && !out.seen[static_cast<std::size_t>(idx)]) {
+                    out.seen[static_cast<std::size_t>(idx)] = 1;
+                    out.stack.push_back(static_cast<std::size_t>(idx));
                 }
             }
         }
-        components.push_back(std::move(comp));
+        out.ends.push_back(out.tets.size());
     }
-    return components;
 }
 
 // 3.4.2's additional heuristic: the path may split the star of one of the vertices it touches
@@ -110,10 +125,15 @@ void offer_extended_paths(const TetMesh& mesh, TetId target, const TetSet& path,
     for (TetId t : path)
         for (VertexId v : mesh.vertices(t))
             if (std::find(verts.begin(), verts.end(), v) == verts.end()) verts.push_back(v);
+    StarComponents comps;
     for (VertexId u : verts) {
-        const auto comps = star_components(mesh, u, path);
+        // An extension adds a tet at least: once nothing that large can beat what the sink
+        // holds, the sink would refuse every extension untested, so none is built.
+        if (sink.settled_below(path.size() + 1)) return;
+        star_components(mesh, u, path, comps);
         if (comps.size() < 2) continue;
-        for (const auto& comp : comps) {
+        for (std::size_t c = 0; c < comps.size(); ++c) {
+            const std::span<const TetId> comp = comps.component(c);
             if (sink.stopped()) return;
             TetSet extended = path;
             extended.insert_all(comp);
