@@ -2,7 +2,6 @@
 // bounding box, format, skipped and higher-order elements). Works on any readable mesh, valid or
 // not.
 #include <iostream>
-#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,11 +18,6 @@
 namespace cautery::app {
 
 namespace {
-
-struct InfoOptions {
-    std::string mesh;
-    bool json = false;
-};
 
 nlohmann::json info_json(const std::string& path, const ReadResult& read, const MeshStats& s) {
     nlohmann::json j = read_json(path, read);
@@ -85,6 +79,8 @@ std::vector<std::pair<std::string, std::string>> info_rows(const std::string& pa
     return rows;
 }
 
+}  // namespace
+
 void run_info(const InfoOptions& o) {
     const ReadResult read = load_mesh(o.mesh, "info");
     const MeshStats s = compute_stats(read.mesh);
@@ -97,18 +93,6 @@ void run_info(const InfoOptions& o) {
     for (const auto& [name, value] : rows) width = std::max(width, name.size());
     for (const auto& [name, value] : rows)
         std::cout << name << ":" << std::string(width + 2 - name.size(), ' ') << value << '\n';
-}
-
-}  // namespace
-
-void register_info_command(CLI::App& app) {
-    auto o = std::make_shared<InfoOptions>();
-    CLI::App* sub = app.add_subcommand(
-        "info", "Counts, surface size, connected components, regions and bounding box of a mesh.");
-    sub->add_option("MESH", o->mesh, "mesh file (.msh, .vtk, .vtu, .node/.ele, .mesh)")->required();
-    sub->add_flag("--json", o->json, "print the numbers as JSON on stdout");
-    sub->footer("Exit status: 0 done, 2 unreadable.");
-    sub->callback([o] { run_info(*o); });
 }
 
 }  // namespace cautery::app

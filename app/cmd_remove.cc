@@ -5,13 +5,11 @@
 #include <cstdint>
 #include <iostream>
 #include <limits>
-#include <memory>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "app/cli_numbers.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/mesh_files.h"
@@ -25,23 +23,6 @@
 namespace cautery::app {
 
 namespace {
-
-struct RemoveOptions {
-    std::string mesh;
-    std::vector<std::string> target_texts;  //!< --tet as given: ids or comma lists of them
-    std::vector<std::int64_t> targets;      //!< parsed from target_texts
-    std::string output;
-    bool in_place = false;
-    bool json = false;
-    std::string solver = "full";
-    std::string criterion = "cardinality";
-    int max_path_depth = SolverOptions{}.max_path_depth;
-    int exact_bound = SolverOptions{}.exact_bound;
-    bool any_vertex = false;
-    bool no_verify = false;
-    bool allow_inverted = false;
-    std::size_t max_lines = 20;
-};
 
 enum class Outcome { removed, already_removed, unresolved };
 
@@ -119,6 +100,8 @@ std::int32_t first_step(const MeshData& data, std::size_t targets, const std::st
              {{"file", file}, {"tet", at}, {"removed_at", base - 1}});
     return static_cast<std::int32_t>(base);
 }
+
+}  // namespace
 
 void run_remove(RemoveOptions o) {
     if (o.in_place && o.output.empty()) o.output = o.mesh;
@@ -259,65 +242,6 @@ void run_remove(RemoveOptions o) {
                       << '\n';
     }
     if (unresolved) exit_with(kExitUnresolved);
-}
-
-}  // namespace
-
-void register_remove_command(CLI::App& app) {
-    auto o = std::make_shared<RemoveOptions>();
-    CLI::App* sub = app.add_subcommand(
-        "remove", "Remove tets and keep the mesh manifold: solve and apply each target in turn.");
-    sub->add_option("MESH", o->mesh, "mesh file (.msh, .vtk, .vtu, .node/.ele, .mesh)")->required();
-    sub->add_option("--tet", o->target_texts,
-                    "target tet id (0-based); repeat, or give a comma list")
-        ->required()
-        ->allow_extra_args(false);
-    sub->add_option("-o,--output", o->output,
-                    "write the carved mesh (.vtk, .vtu, .msh, .mesh, .node); never the input, "
-                    "unless --in-place");
-    sub->add_flag("--in-place", o->in_place,
-                  "allow -o to name the input (without -o: write the result over the input)");
-    sub->add_flag("--json", o->json, "print the plans as JSON on stdout");
-    sub->add_option("--solver", o->solver, "the published algorithm, or more (see below)")
-        ->check(CLI::IsMember({"paper", "full"}))
-        ->capture_default_str();
-    sub->add_option("--criterion", o->criterion, "minimum number of tets, or minimum volume")
-        ->check(CLI::IsMember({"cardinality", "volume"}))
-        ->capture_default_str();
-    sub->add_option("--max-depth", o->max_path_depth, "3.4.2: search depth limit, in tets")
-        ->capture_default_str()
-        ->check(CLI::Range(1, 1000));
-    sub->add_option("--exact-bound", o->exact_bound, "full: largest set the exact fallback tries")
-        ->capture_default_str()
-        ->check(CLI::Range(0, 64));
-    sub->add_flag("--any-vertex", o->any_vertex,
-                  "candidates need not share a vertex with the target");
-    sub->add_flag("--allow-inverted", o->allow_inverted,
-                  "accept a mesh with negatively oriented tets");
-    sub->add_flag("--no-verify", o->no_verify,
-                  "trust the input: skip the admission check of the mesh and the final manifold "
-                  "check of the carved part");
-    sub->add_option("--max-lines", o->max_lines, "problems printed when refusing a mesh")
-        ->check(whole_number())
-        ->capture_default_str();
-    sub->footer(
-        "Targets are solved and applied in turn: target i at step i (after any removal steps the\n"
-        "file has already). A target removed by an earlier plan is reported as such.\n"
-        "--solver paper: the published algorithm (3.4.2 one singular vertex, 3.4.3 one singular\n"
-        "edge); full (default): also 0-surface-face tets with several singularities, and the "
-        "exact\n"
-        "solver when the heuristics find nothing. -o: .vtk/.vtu keep every tet, with removed_at\n"
-        "cell data (-1 alive, else the step); .msh/.mesh/.node get the alive tets only (every\n"
-        "vertex kept, so vertex ids stay). Region labels are kept in every format.\n"
-        "Exit status: 0 every target removed, 1 the mesh is not conformal or not manifold "
-        "(refused),\n"
-        "2 unreadable file, bad arguments (e.g. a tet id out of range: nothing is written) or "
-        "cannot\n"
-        "write, 3 some target unresolved (the others are applied and written), 4 internal error.");
-    sub->callback([o] {
-        o->targets = whole_number_list(o->target_texts, "--tet");
-        run_remove(*o);
-    });
 }
 
 }  // namespace cautery::app

@@ -8,13 +8,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <memory>
 #include <new>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "app/cli_numbers.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/mesh_files.h"
@@ -34,31 +32,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace cautery::sim;
-
-//! \brief The flags of `cautery sim`, parsed.
-struct SimArgs {
-    std::string mesh;               //!< --mesh FILE
-    std::string shape;              //!< --shape NAME
-    std::size_t tets = 0;           //!< --tets N (with --shape)
-    std::string gesture;            //!< --gesture NAME|FILE (default strokes)
-    std::size_t steps = 0;          //!< --steps N (0: the default)
-    std::uint64_t seed = 1;         //!< --seed S
-    std::optional<double> radius;   //!< --radius R
-    std::string report;             //!< --report FILE.json
-    std::string save;               //!< --save FILE (.vtk/.vtu)
-    std::string frames;             //!< --frames DIR
-    std::size_t frame_every = 100;  //!< --frame-every N
-    std::string png;                //!< --png FILE
-    std::string record;             //!< --record FILE.csv
-    bool validate = false;          //!< --validate
-    std::string solver;             //!< --solver full|paper (default full; --paper: both)
-    bool paper = false;             //!< --paper
-    double noise = 0;               //!< --noise COUNTS
-    std::size_t operations = 0;     //!< --operations N (stop after N operations)
-    bool in_place = false;          //!< --in-place: an output may name an input
-    double step_budget_us = kDefaultStepBudgetUs;  //!< --step-budget-us US (0: no budget)
-    bool allow_inverted = false;                   //!< --allow-inverted
-};
 
 constexpr std::size_t kMaxSteps = 100'000'000;
 
@@ -318,66 +291,6 @@ void run_paper(const SimArgs& a, std::ostream& out) {
     if (!failed.empty()) throw InputError("internal error:\n" + failed, ErrorKind::internal);
 }
 
-void add_sim_flags(CLI::App& cmd, SimArgs& a) {
-    auto* mesh =
-        cmd.add_option("--mesh", a.mesh, "Mesh file to carve (.msh .vtk .vtu .mesh .node)");
-    auto* shape = cmd.add_option("--shape", a.shape,
-                                 "Generated shape instead: cube, sphere, cylinder, sheet, torus, "
-                                 "liver, liver3970, liver8454, liver9933, points");
-    mesh->excludes(shape);
-    cmd.add_option("--tets", a.tets, "Tets of the generated shape (default: the shape's)")
-        ->check(whole_number())
-        ->needs(shape);
-    cmd.add_option(
-        "--gesture", a.gesture,
-        "sweep, plunge, scrape, strokes (default), random, or a CSV file of timed device "
-        "states (time,pitch,yaw,insertion,roll,pedal)");
-    cmd.add_option("--steps", a.steps,
-                   "Simulation steps at 1 kHz (default 8000; all of a CSV; 30000 for the default "
-                   "scenario)")
-        ->check(positive_whole_number());
-    cmd.add_option("--seed", a.seed,
-                   "Seed of the generated mesh, the gesture and the noise (default 1)")
-        ->check(whole_number());
-    cmd.add_option("--radius", a.radius,
-                   "Cautery radius in mesh units (default: a ball holding ~10 median tets)");
-    // The outputs: a file (or directory) name each.
-    const struct {
-        const char* flag;
-        std::string SimArgs::*path;
-        const char* help;
-    } outputs[] = {
-        {"--report", &SimArgs::report, "Write the tables as JSON to this file"},
-        {"--save", &SimArgs::save, "Write the carved mesh (.vtk/.vtu, removal step per tet)"},
-        {"--frames", &SimArgs::frames,
-         "Write a .vtu frame of the alive tets every N steps into DIR"},
-        {"--png", &SimArgs::png, "Draw the carved surface with gnuplot into this PNG"},
-        {"--record", &SimArgs::record,
-         "Write the device readings as a gesture CSV (replays the run exactly)"},
-    };
-    for (const auto& o : outputs) cmd.add_option(o.flag, a.*o.path, o.help);
-    cmd.add_option("--frame-every", a.frame_every, "Steps between frames (default 100)")
-        ->check(positive_whole_number());
-    cmd.add_flag("--validate", a.validate,
-                 "Run the independent manifold validator after every step (and the conformality "
-                 "check at the start and the end)");
-    cmd.add_option("--solver", a.solver,
-                   "full (default: every singularity, exact fallback) or paper (as published)");
-    cmd.add_flag("--paper", a.paper,
-                 "Run the paper's experiment on its five meshes and print our tables beside its");
-    cmd.add_option("--noise", a.noise, "Encoder noise, standard deviation in counts (default 0)");
-    cmd.add_option("--operations", a.operations, "Stop after this many operations")
-        ->check(whole_number());
-    cmd.add_flag("--allow-inverted", a.allow_inverted,
-                 "Accept a mesh with negatively oriented tets");
-    cmd.add_flag("--in-place", a.in_place,
-                 "Allow an output (--save, --record, ...) to name an input file");
-    cmd.add_option("--step-budget-us", a.step_budget_us,
-                   "The solver's work budget per step in microseconds, converted to counted work "
-                   "units (default 250, of a 1 ms haptic tick; 0: none). Work past it is deferred "
-                   "to later steps");
-}
-
 int exit_code(ErrorKind kind) {
     switch (kind) {
         case ErrorKind::bad_input: return kExitBadInput;
@@ -388,7 +301,7 @@ int exit_code(ErrorKind kind) {
 }
 
 void run_sim_command(const SimArgs& args, std::ostream& out, std::ostream& err) {
-    // fail() is called outside the try: the exception it throws must reach main().
+    // fail() is called outside the try (the ExitRequest it throws goes to main()).
     ErrorKind kind = ErrorKind::internal;
     std::string message;
     try {
@@ -407,8 +320,6 @@ void run_sim_command(const SimArgs& args, std::ostream& out, std::ostream& err) 
     } catch (const std::bad_alloc&) {
         kind = ErrorKind::bad_input;
         message = "out of memory";
-    } catch (const CLI::RuntimeError&) {
-        throw;  // a fail() below already said why
     } catch (const std::exception& e) {
         message = std::string("internal error: ") + e.what();
     }
@@ -417,17 +328,6 @@ void run_sim_command(const SimArgs& args, std::ostream& out, std::ostream& err) 
 
 }  // namespace
 
-void register_sim_command(CLI::App& app) {
-    CLI::App* cmd = app.add_subcommand(
-        "sim",
-        "Surgery simulator: a simulated Laparoscopic Impulse Engine carves a mesh with an "
-        "ultrasound cautery; prints the paper's tables. No arguments: strokes on a liver.");
-    auto args = std::make_shared<SimArgs>();
-    add_sim_flags(*cmd, *args);
-    cmd->footer(
-        "Exit status: 0 done, 1 the mesh is not manifold or not conformal (refused), 2 bad\n"
-        "arguments, unreadable file or cannot write, 4 internal error (a validation failed).");
-    cmd->callback([args] { run_sim_command(*args, std::cout, std::cerr); });
-}
+void run_sim(const SimArgs& args) { run_sim_command(args, std::cout, std::cerr); }
 
 }  // namespace cautery::app

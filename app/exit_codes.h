@@ -4,7 +4,6 @@
 
 #include <string>
 
-#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 namespace cautery::app {
@@ -15,8 +14,14 @@ inline constexpr int kExitBadInput = 2;    //!< unreadable file, bad arguments, 
 inline constexpr int kExitUnresolved = 3;  //!< remove: some target had no removable set
 inline constexpr int kExitInternal = 4;    //!< a bug: a carved mesh failed validation, etc.
 
+//! \brief What exit_with() throws: main() returns `code` as the process's exit status. Not a
+//! std::exception, so that no `catch (const std::exception&)` on the way takes it for an error.
+struct ExitRequest {
+    int code;
+};
+
 //! \brief Ends the running subcommand with `code`; the message, if any, is printed already.
-[[noreturn]] inline void exit_with(int code) { throw CLI::RuntimeError(code); }
+[[noreturn]] inline void exit_with(int code) { throw ExitRequest{code}; }
 
 //! \brief Whether failures answer in JSON on stdout too (the command line holds --json); set
 //! by main() before parsing, so that a usage error answers in JSON as well.
