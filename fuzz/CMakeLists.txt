@@ -103,6 +103,21 @@ if(CAUTERY_FUZZ_WITH_TETGEN AND CAUTERY_TESTS AND NOT CAUTERY_FUZZ)
     LABELS fuzz-replay TIMEOUT 900 ENVIRONMENT "CAUTERY_FUZZ_MESHES=files")
 endif()
 
+# The replays are the longest tests (about their seconds under ASan below, on the CI machine):
+# on a fresh build ctest has no timings yet and starts the costliest first by COST, so that no
+# long replay is left running alone at the end of a -j2 run.
+if(CAUTERY_TESTS AND NOT CAUTERY_FUZZ)
+  foreach(cost_pair tetgen_input:110 removal_sequence:58 differential_solver:45
+                    removal_sequence.pregenerated:18 removal_fast:11 removal_fast.pregenerated:7)
+    string(REPLACE ":" ";" cost_pair ${cost_pair})
+    list(GET cost_pair 0 test_name)
+    list(GET cost_pair 1 test_cost)
+    if(TEST fuzz_replay.${test_name})
+      set_tests_properties(fuzz_replay.${test_name} PROPERTIES COST ${test_cost})
+    endif()
+  endforeach()
+endif()
+
 if(CAUTERY_TESTS AND NOT CAUTERY_FUZZ)
   # The removal input format and the structure-aware mutator, on the corpora.
   add_executable(fuzz_tests removal_input_test.cc)
