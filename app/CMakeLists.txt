@@ -28,7 +28,7 @@ if(CAUTERY_TESTS)
       CAUTERY_BINARY="$<TARGET_FILE:cautery>"
       CAUTERY_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/test-tmp")
     add_dependencies(${name} cautery)
-    gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+    cautery_gtests(${name} LABEL ${label} TIMEOUT 600)
   endfunction()
   cautery_cli_test(app_tests cli_test.cc unit)
   cautery_cli_test(app_sim_tests sim_cli_test.cc e2e)

@@ -33,9 +33,36 @@ function(cautery_unit_tests folder)
   add_executable(${folder}_tests ${tests})
   target_link_libraries(${folder}_tests PRIVATE ${arg_LIBS} GTest::gtest_main)
   target_compile_definitions(${folder}_tests PRIVATE CAUTERY_DATA_DIR="${CAUTERY_DATA_DIR}")
-  set(prefix)
-  if(arg_PREFIX)
-    set(prefix TEST_PREFIX ${arg_PREFIX})
+  cautery_gtests(${folder}_tests PREFIX "${arg_PREFIX}" LABEL unit)
+endfunction()
+
+# cautery_gtests(TARGET [PREFIX p] LABEL label [TIMEOUT s]): the ctests of a GoogleTest binary.
+# By default one per gtest case (gtest_discover_tests, named PREFIX + its gtest name). With
+# CAUTERY_TEST_SHARDS=N (the asan preset), N ctests TARGET.shardI/N instead, each running a
+# GoogleTest shard of the cases in one process: a sanitized process costs ~0.1 s to start, and
+# hundreds of short cases each in their own process made a third of the sanitized unit run.
+set(CAUTERY_TEST_SHARDS 0 CACHE STRING
+    "0: one ctest per GoogleTest case; N: N ctests per test binary, each a GoogleTest shard")
+function(cautery_gtests target)
+  cmake_parse_arguments(arg "" "PREFIX;LABEL;TIMEOUT" "" ${ARGN})
+  set(timeout)
+  if(arg_TIMEOUT)
+    set(timeout TIMEOUT ${arg_TIMEOUT})
   endif()
-  gtest_discover_tests(${folder}_tests ${prefix} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+  if(CAUTERY_TEST_SHARDS GREATER 0)
+    math(EXPR last "${CAUTERY_TEST_SHARDS} - 1")
+    foreach(i RANGE ${last})
+      set(name ${target}.shard${i}/${CAUTERY_TEST_SHARDS})
+      add_test(NAME ${name} COMMAND ${target})
+      set_tests_properties(${name} PROPERTIES LABELS ${arg_LABEL} ${timeout} ENVIRONMENT
+        "GTEST_TOTAL_SHARDS=${CAUTERY_TEST_SHARDS};GTEST_SHARD_INDEX=${i}")
+    endforeach()
+  else()
+    set(prefix)
+    if(arg_PREFIX)
+      set(prefix TEST_PREFIX ${arg_PREFIX})
+    endif()
+    gtest_discover_tests(${target} ${prefix} PROPERTIES LABELS ${arg_LABEL} ${timeout}
+                         DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()

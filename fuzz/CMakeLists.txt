@@ -123,7 +123,7 @@ if(CAUTERY_TESTS AND NOT CAUTERY_FUZZ)
   add_executable(fuzz_tests removal_input_test.cc)
   target_link_libraries(fuzz_tests PRIVATE cautery_fuzz_support GTest::gtest_main)
   target_compile_definitions(fuzz_tests PRIVATE CAUTERY_FUZZ_CORPUS="${CAUTERY_FUZZ_CORPUS}")
-  gtest_discover_tests(fuzz_tests TEST_PREFIX "fuzz." PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+  cautery_gtests(fuzz_tests PREFIX "fuzz." LABEL unit)
 
   # The checks can fail: with the solver bypassed (raw removal of each target) the harness
   # must report a broken manifold.
