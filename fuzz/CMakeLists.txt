@@ -57,6 +57,11 @@ if(CAUTERY_FUZZ)
   target_compile_options(cautery_fuzz_support PRIVATE ${fuzz_instrument} -fno-sanitize-coverage=trace-cmp)
 endif()
 
+if(CAUTERY_TESTS AND NOT CAUTERY_FUZZ)
+  # The replays' main(), compiled once for all of them.
+  add_library(cautery_fuzz_replay_main OBJECT replay_main.cc)
+  target_compile_features(cautery_fuzz_replay_main PRIVATE cxx_std_20)
+endif()
 set(CAUTERY_FUZZ_TARGETS "")
 # MUTATOR: the target links the structure-aware mutator's libFuzzer hooks (its libFuzzer build).
 function(cautery_fuzz_target name)
@@ -70,8 +75,9 @@ function(cautery_fuzz_target name)
     target_compile_options(fuzz_${name} PRIVATE ${fuzz_instrument})
     target_link_options(fuzz_${name} PRIVATE ${fuzz_link})
   elseif(CAUTERY_TESTS)
-    add_executable(replay_${name} ${name}.cc replay_main.cc)
-    target_link_libraries(replay_${name} PRIVATE cautery_fuzz_support ${F_LIBS})
+    add_executable(replay_${name} ${name}.cc)
+    target_link_libraries(replay_${name} PRIVATE cautery_fuzz_replay_main cautery_fuzz_support
+                                                 ${F_LIBS})
     target_compile_definitions(replay_${name} PRIVATE CAUTERY_FUZZ_REPLAY)
     add_test(NAME fuzz_replay.${name} COMMAND replay_${name} ${CAUTERY_FUZZ_CORPUS}/${name})
     set_tests_properties(fuzz_replay.${name} PROPERTIES LABELS fuzz-replay TIMEOUT 900)

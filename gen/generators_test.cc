@@ -332,7 +332,8 @@ bool finishes_within(double seconds, F&& f) {
 TEST(Generators, SheetBelowItsFloorGivesTheCoarsestSheet) {
     for (const auto& [target, seed] :
          {std::pair<std::size_t, std::uint64_t>{5, 0}, {12, 1}, {5, 2}}) {
-        const bool ok = finishes_within(60, [&] {
+        // Copies: clang 14 cannot capture a structured binding in a lambda.
+        const bool ok = finishes_within(60, [&, target = target, seed = seed] {
             const MeshData m = generate("sheet", target, seed);
             if (m.tets.empty() || m.tets.size() > 100) return false;
             return check_conformal_combinatorial(m).ok() && check_manifold(m).ok();

@@ -160,7 +160,7 @@ std::vector<std::vector<Triangle>> flips(const std::vector<Triangle>& tris) {
     std::vector<std::vector<Triangle>> out;
     for (const auto& [e, ts] : edges) {
         if (ts.size() != 2 || degree[e.first] < 4 || degree[e.second] < 4) continue;
-        auto third = [&](std::size_t t) {
+        auto third = [&, e = e](std::size_t t) {  // a copy: clang 14 cannot capture a binding
             for (std::uint32_t v : tris[t])
                 if (v != e.first && v != e.second) return v;
             return kNo;
