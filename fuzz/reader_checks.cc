@@ -8,7 +8,9 @@
 #include <exception>
 #include <typeinfo>
 
+#include "core/conformal_validator.h"
 #include "core/invariants.h"
+#include "core/manifold_validator.h"
 #include "core/tet_mesh.h"
 #include "fuzz/failure.h"
 
@@ -66,12 +68,25 @@ void check_read_result(const std::string& reader, const ReadResult& r,
     if (r.higher_order_tets > m.tets.size())
         reader_fail(reader, std::to_string(r.higher_order_tets) + " higher-order tets of " +
                                 std::to_string(m.tets.size()));
+    // The independent validators judge whatever a reader accepts (they are what `cautery check`
+    // runs on a user's file, so no hostile mesh may crash them), and they agree with the fast
+    // path: a mesh with no removed tet that they call combinatorially conformal is one
+    // TetMesh::build accepts. (They judge the alive tets only; build takes every tet.)
+    const ConformalReport conformal = check_conformal_combinatorial(m);
+    const bool all_alive =
+        std::all_of(m.removed_at.begin(), m.removed_at.end(), [](std::int32_t s) { return s < 0; });
+    static_cast<void>(check_manifold(m));  // its verdict has no counterpart here: only no crash
     try {
         const TetMesh mesh = TetMesh::build(m);
         if (auto e = check_all_invariants(mesh); !e.empty())
             reader_fail(reader, "TetMesh built from the result breaks its invariants: " + e);
-    } catch (const MeshBuildError&) {
-        // A repeated vertex or a face in three tets: refused cleanly, as documented.
+    } catch (const MeshBuildError& e) {
+        // A repeated vertex or a face in three tets: refused cleanly, as documented, and a
+        // conformality problem the validator must have found.
+        if (all_alive && conformal.ok())
+            reader_fail(reader, std::string("TetMesh::build refused a mesh the conformal validator "
+                                            "accepts: ") +
+                                    e.what());
     }
 }
 
