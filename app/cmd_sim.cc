@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "app/commands.h"
+#include "app/cmd_sim.h"
 #include "app/exit_codes.h"
 #include "app/mesh_files.h"
 #include "gen/generators.h"

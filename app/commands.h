@@ -1,16 +1,15 @@
 // The subcommands of `cautery`: each one's options, as parsed, and the function that runs it (in
-// cmd_<name>.cc). app/cli.cc, the only file of the command that sees CLI11, declares the options
-// and calls these. A subcommand ends with exit_with() (app/exit_codes.h) unless it succeeds.
+// cmd_<name>.cc; sim's in app/cmd_sim.h, which needs sim/'s headers). app/cli.cc, the only file of
+// the command that sees CLI11, declares the options and calls these. A subcommand ends with
+// exit_with() (app/exit_codes.h) unless it succeeds.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/solver_options.h"
-#include "sim/budgeted_solver.h"
 
 namespace cautery::app {
 
@@ -57,31 +56,5 @@ struct RemoveOptions {
     std::size_t max_lines = 20;
 };
 void run_remove(RemoveOptions o);
-
-//! \brief `cautery sim [...]`: the surgery simulator (sim/) and the paper's tables.
-struct SimArgs {
-    std::string mesh;               //!< --mesh FILE
-    std::string shape;              //!< --shape NAME
-    std::size_t tets = 0;           //!< --tets N (with --shape)
-    std::string gesture;            //!< --gesture NAME|FILE (default strokes)
-    std::size_t steps = 0;          //!< --steps N (0: the default)
-    std::uint64_t seed = 1;         //!< --seed S
-    std::optional<double> radius;   //!< --radius R
-    std::string report;             //!< --report FILE.json
-    std::string save;               //!< --save FILE (.vtk/.vtu)
-    std::string frames;             //!< --frames DIR
-    std::size_t frame_every = 100;  //!< --frame-every N
-    std::string png;                //!< --png FILE
-    std::string record;             //!< --record FILE.csv
-    bool validate = false;          //!< --validate
-    std::string solver;             //!< --solver full|paper (default full; --paper: both)
-    bool paper = false;             //!< --paper
-    double noise = 0;               //!< --noise COUNTS
-    std::size_t operations = 0;     //!< --operations N (stop after N operations)
-    bool in_place = false;          //!< --in-place: an output may name an input
-    double step_budget_us = sim::kDefaultStepBudgetUs;  //!< --step-budget-us US (0: no budget)
-    bool allow_inverted = false;                        //!< --allow-inverted
-};
-void run_sim(const SimArgs& a);
 
 }  // namespace cautery::app

@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/cli_numbers.h"
+#include "app/cmd_sim.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "gen/generators.h"
