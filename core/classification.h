@@ -4,8 +4,7 @@
 // at one vertex only it is a vertex singularity; at several it has several singularities.
 #pragma once
 
-#include <vector>
-
+#include "core/fixed_list.h"
 #include "core/tet_mesh.h"
 
 namespace cautery {
@@ -24,9 +23,10 @@ struct Classification {
     int surface_faces = 0;        //!< faces of the tet on the surface, 0..4
     VertexId vertex = kNoVertex;  //!< the singular vertex when kind == vertex
     Edge edge;                    //!< the singular edge when kind == edge
-    //! For kind == multiple: the tet's vertices on the surface and its edges on the surface.
-    std::vector<VertexId> surface_vertices;
-    std::vector<Edge> surface_edges;
+    //! For kind == multiple: the tet's vertices on the surface and its edges on the surface
+    //! (held inline: a Classification, and the Plan that carries it, never allocates).
+    FixedList<VertexId, 4> surface_vertices;
+    FixedList<Edge, 6> surface_edges;
 };
 
 //! \pre mesh.alive(t).
