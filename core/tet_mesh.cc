@@ -1,6 +1,7 @@
 #include "core/tet_mesh.h"
 
 #include <algorithm>
+#include <memory>
 #include <numeric>
 
 namespace cautery {
@@ -9,8 +10,7 @@ namespace {
 
 struct FaceRecord {
     std::uint32_t b, c;  // the two larger vertices of the face (the smallest is the bucket)
-    std::uint32_t tet;
-    std::uint32_t local;  // 0..3
+    std::uint32_t half;  // 4 * tet + local face (build() checks that 4 * num_tets fits)
 };
 
 }  // namespace
@@ -72,22 +72,23 @@ TetMesh TetMesh::build(const MeshData& data) {
     for (std::size_t t = 0; t < nt; ++t)
         for (int f = 0; f < 4; ++f) ++bucket_offsets[sorted_face(t, f)[0] + 1];
     std::partial_sum(bucket_offsets.begin(), bucket_offsets.end(), bucket_offsets.begin());
-    std::vector<FaceRecord> faces(4 * nt);
+    // Default-initialised, not zeroed: every record is written below, and zeroing 12 bytes a
+    // face first was a quarter of a 1M-tet build (a pass over fresh pages).
+    const std::unique_ptr<FaceRecord[]> faces(new FaceRecord[4 * nt]);
     {
         std::vector<std::uint32_t> fill(bucket_offsets.begin(), bucket_offsets.end() - 1);
         for (std::size_t t = 0; t < nt; ++t)
             for (int f = 0; f < 4; ++f) {
                 const auto fv = sorted_face(t, f);
-                faces[fill[fv[0]]++] = {fv[1], fv[2], static_cast<std::uint32_t>(t),
-                                        static_cast<std::uint32_t>(f)};
+                faces[fill[fv[0]]++] = {fv[1], fv[2], static_cast<std::uint32_t>(4 * t + f)};
             }
     }
     m.neighbors_.assign(4 * nt, kNoTet);
     for (std::size_t v = 0; v < nv; ++v) {
-        auto first = faces.begin() + bucket_offsets[v];
-        auto last = faces.begin() + bucket_offsets[v + 1];
+        FaceRecord* first = faces.get() + bucket_offsets[v];
+        FaceRecord* last = faces.get() + bucket_offsets[v + 1];
         std::sort(first, last, [](const FaceRecord& x, const FaceRecord& y) {
-            return x.b != y.b ? x.b < y.b : x.c != y.c ? x.c < y.c : x.tet < y.tet;
+            return x.b != y.b ? x.b < y.b : x.c != y.c ? x.c < y.c : x.half < y.half;
         });
         for (auto it = first; it != last;) {
             auto run = it + 1;
@@ -97,10 +98,10 @@ TetMesh TetMesh::build(const MeshData& data) {
                 throw MeshBuildError("face (" + std::to_string(v) + ", " + std::to_string(it->b) +
                                      ", " + std::to_string(it->c) + ") is shared by " +
                                      std::to_string(count) + " tets (first: tet " +
-                                     std::to_string(it->tet) + ")");
+                                     std::to_string(it->half / 4) + ")");
             if (count == 2) {
-                m.neighbors_[4 * it->tet + it->local] = TetId(it[1].tet);
-                m.neighbors_[4 * it[1].tet + it[1].local] = TetId(it->tet);
+                m.neighbors_[it->half] = TetId(it[1].half / 4);
+                m.neighbors_[it[1].half] = TetId(it->half / 4);
             }
             it = run;
         }
