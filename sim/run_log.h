@@ -60,7 +60,9 @@ struct RunLog {
     std::size_t retries = 0;           //!< attempts at targets already counted as unresolved
     std::size_t retries_resolved = 0;  //!< of which a plan was found and applied
     std::vector<double> step_time_us;  //!< wall time of each step (validation excluded)
-    //! Per step: whether the machine preempted the thread during it (another process ran).
+    //! Per step: whether the machine took the CPU away from the thread during it: another
+    //! process ran (an involuntary context switch), or the thread's CPU time fell short of the
+    //! step's wall time by more than 50 us (a VM's vCPU descheduled, which no switch shows).
     std::vector<char> step_preempted;
     std::vector<std::uint32_t> step_work;  //!< counted work units of each step
     std::size_t step_budget_units = 0;     //!< the work budget of a step (SimOptions), 0: none

@@ -1,6 +1,7 @@
 #include "sim/simulator.h"
 
 #include <sys/resource.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -20,6 +21,26 @@ long preemptions() {
     rusage r{};
     getrusage(RUSAGE_THREAD, &r);
     return r.ru_nivcsw;
+}
+
+//! This thread's CPU time, in microseconds. On Linux it leaves out the time a VM's hypervisor
+//! gave the vCPU to another guest (steal time), which no context switch of the guest shows.
+double thread_cpu_us() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
+}
+
+//! Wall time a step may spend off the CPU (clock reads, a short interrupt) and still count as
+//! a step the machine left alone.
+constexpr double kOffCpuSlackUs = 50;
+
+//! Room for `n` more entries in a log vector, made before a step's clock starts: a vector that
+//! grows inside a step would be timed as the step's work (the step-work log doubling to 512 KB
+//! at step 65536 was a 900 us step).
+template <class V>
+void make_room(V& v, std::size_t n) {
+    if (v.capacity() - v.size() < n) v.reserve(2 * v.capacity() + n);
 }
 
 }  // namespace
@@ -62,7 +83,11 @@ bool Simulator::step() {
         session_over_ = true;
     // Whether the machine ran something else during the step (read outside the clock reads):
     // such a step's wall time says more about the machine than about the step.
+    make_room(log_.step_work, 1);
+    make_room(log_.operations, 256);  // targets a step may count; more only grow it in-step
+    if (options_.record_readings) make_room(log_.readings, 1);
     const long switches = preemptions();
+    const double cpu0 = thread_cpu_us();
     const auto t0 = std::chrono::steady_clock::now();
     if (!session_over_ && !device_.read(reading_)) session_over_ = true;
     if (session_over_ && solver_.idle()) {
@@ -97,8 +122,11 @@ bool Simulator::step() {
                                   ": invariants broken: " + broken);
     }
     const auto t1 = std::chrono::steady_clock::now();
-    log_.step_time_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
-    log_.step_preempted.push_back(preemptions() != switches ? 1 : 0);
+    const double wall_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
+    const double cpu_us = thread_cpu_us() - cpu0;
+    log_.step_time_us.push_back(wall_us);
+    log_.step_preempted.push_back(
+        preemptions() != switches || wall_us > cpu_us + kOffCpuSlackUs ? 1 : 0);
 
     if (options_.validate && !removed.empty()) validate_step(removed);
     ++log_.steps;
