@@ -22,7 +22,10 @@
 //    (Given the first four, "closed with chi 2" can only be a sphere and "bounded with chi 1"
 //    only a disk, and the boundary-cycle condition follows; it is reported explicitly anyway.)
 //  * An edge (a, b) is manifold when its alive tets form one fan: connected through shared
-//    triangular faces that contain the edge.
+//    triangular faces that contain the edge. That is the "no pinched link vertex" test of b in
+//    a's link (the tets at (a, b) are the link triangles of a at b, and two of them share a
+//    face (a, b, c) exactly when the triangles share the link edge (b, c)), so the fans come
+//    out of the links: each is computed once per end, not once more per edge.
 //  * Tets that repeat a vertex cannot take part in a link; they are reported against each of
 //    their vertices and otherwise ignored. Vertex indices are treated as plain labels (range
 //    checking is the conformal validator's job).
@@ -59,7 +62,8 @@ bool repeats_a_vertex(const Tet& tet) {
 Pair make_pair_sorted(std::uint32_t a, std::uint32_t b) { return a < b ? Pair{a, b} : Pair{b, a}; }
 
 //! Plain union-find over 0..n-1 (held on the stack up to kInline elements: links and fans are
-//! small, and the check makes one per link vertex and per edge).
+//! small, and the check makes one per link and per link vertex; the inline array is left
+//! uninitialised but for its first n).
 class UnionFind {
    public:
     explicit UnionFind(std::size_t n) : n_(n) {
@@ -86,7 +90,7 @@ class UnionFind {
     static constexpr std::size_t kInline = 64;
     std::size_t* parent() { return n_ > kInline ? heap_.data() : inline_.data(); }
     std::size_t n_;
-    std::array<std::size_t, kInline> inline_{};
+    std::array<std::size_t, kInline> inline_;  // NOLINT(cppcoreguidelines-pro-type-member-init)
     std::vector<std::size_t> heap_;
 };
 
@@ -133,20 +137,29 @@ struct Incidence {
     }
 };
 
+//! What the link of v says about the fan of one edge (v, w), w a link vertex: the fan of the
+//! edge's tets (their link triangles, the ones containing w) and its pieces. It is the
+//! pinched-link-vertex test of w in v's link, and also the edge-fan test of (v, w): two tets at
+//! (v, w) share a face (v, w, x) exactly when their link triangles share the edge (w, x).
+struct EdgeFan {
+    std::uint32_t w;     //!< the link vertex (the edge's other end)
+    std::size_t tets;    //!< alive well-formed tets holding the edge (duplicates counted)
+    std::size_t pieces;  //!< edge-connected pieces of their distinct link triangles
+};
+
 //! Buffers the check reuses from one call to the next (one set per thread), so that the
 //! post-removal check allocates nothing once they have grown. Only storage: every list is
 //! cleared and rebuilt from the raw arrays on every use.
 struct Scratch {
     // analyse_link()
     std::vector<Tri> all, tris;
-    std::vector<std::pair<Pair, std::size_t>> edge_list;
-    std::vector<std::pair<std::uint32_t, std::size_t>> vertex_list;
-    std::vector<std::size_t> in;
+    std::vector<std::pair<std::uint64_t, std::size_t>> edge_list;
+    std::vector<std::size_t> in, holding, first, around_tris, next;
     std::vector<Pair> boundary;
-    std::vector<std::uint32_t> ends, verts;
+    std::vector<std::uint32_t> corners, verts;
     // check_vertices()
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> around;
-    std::vector<std::uint32_t> star, edge_tets;
+    std::vector<std::uint32_t> star;
+    std::vector<EdgeFan> fans;
     // check_manifold_after(), and sort_by_vertex() for its incidence
     Incidence incidence;
     std::vector<std::uint32_t> vertices;
@@ -243,21 +256,41 @@ struct LinkAnalysis {
     std::vector<std::string> problems;
 };
 
-//! Builds the link of v from its (well-formed, alive) tets and checks it.
+//! Builds the link of v from its (well-formed, alive) tets and checks it; appends the fan of
+//! each edge (v, w) to `fans`, in ascending w. The link vertices get local numbers 0..m-1 in
+//! ascending label order, so every sorted list below is in the order of the labels.
 LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v,
-                          const std::vector<std::uint32_t>& tets) {
+                          const std::vector<std::uint32_t>& tets, std::vector<EdgeFan>& fans) {
     LinkAnalysis out;
     if (tets.empty()) return out;
 
     Scratch& s = scratch();
+    // The link vertices: the other corners of the tets, each once, ascending.
+    std::vector<std::uint32_t>& corners = s.corners;  // three per tet, in tet order
+    corners.clear();
+    for (auto t : tets)
+        for (auto u : data.tets[t])
+            if (u != v) corners.push_back(u);
+    std::vector<std::uint32_t>& labels = s.verts;
+    labels.assign(corners.begin(), corners.end());
+    std::sort(labels.begin(), labels.end());
+    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+    const std::size_t m = labels.size();
+    auto local = [&](std::uint32_t u) {
+        return static_cast<std::uint32_t>(std::lower_bound(labels.begin(), labels.end(), u) -
+                                          labels.begin());
+    };
+    auto label_tri = [&](const Tri& t) { return Tri{labels[t[0]], labels[t[1]], labels[t[2]]}; };
+    // How many of the tets hold each link vertex (an edge's tets, duplicates counted).
+    std::vector<std::size_t>& holding = s.holding;
+    holding.assign(m, 0);
+
     // Link triangles, with multiplicity: sorted, then each run of equal triangles is one.
     std::vector<Tri>& all = s.all;
     all.clear();
-    for (auto t : tets) {
-        Tri tri{};
-        int k = 0;
-        for (auto u : data.tets[t])
-            if (u != v) tri[static_cast<std::size_t>(k++)] = u;
+    for (std::size_t i = 0; i < corners.size(); i += 3) {
+        Tri tri = {local(corners[i]), local(corners[i + 1]), local(corners[i + 2])};
+        for (auto u : tri) ++holding[u];
         std::sort(tri.begin(), tri.end());
         all.push_back(tri);
     }
@@ -268,64 +301,83 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v,
         j = run_end(all, i, itself);
         tris.push_back(all[i]);
         if (j - i > 1)
-            out.problems.push_back(cat("link triangle ", tri_text(all[i]), " appears ", j - i,
-                                       " times (duplicate tets)"));
+            out.problems.push_back(cat("link triangle ", tri_text(label_tri(all[i])), " appears ",
+                                       j - i, " times (duplicate tets)"));
     }
 
-    // Link edges and link vertices, each with the (distinct) triangles containing them, as
-    // sorted (simplex, triangle) lists.
-    std::vector<std::pair<Pair, std::size_t>>& edge_list = s.edge_list;
-    std::vector<std::pair<std::uint32_t, std::size_t>>& vertex_list = s.vertex_list;
+    // Link edges, each with the (distinct) triangles containing it: a sorted (edge, triangle)
+    // list, the edge as one key (its local ends, smaller first).
+    std::vector<std::pair<std::uint64_t, std::size_t>>& edge_list = s.edge_list;
     edge_list.clear();
-    vertex_list.clear();
+    auto edge_key = [](std::uint32_t a, std::uint32_t b) {
+        return std::uint64_t{a} << 32 | std::uint64_t{b};
+    };
     for (std::size_t i = 0; i < tris.size(); ++i) {
         const Tri& t = tris[i];
-        edge_list.emplace_back(make_pair_sorted(t[0], t[1]), i);
-        edge_list.emplace_back(make_pair_sorted(t[0], t[2]), i);
-        edge_list.emplace_back(make_pair_sorted(t[1], t[2]), i);
-        for (auto u : t) vertex_list.emplace_back(u, i);
+        edge_list.emplace_back(edge_key(t[0], t[1]), i);
+        edge_list.emplace_back(edge_key(t[0], t[2]), i);
+        edge_list.emplace_back(edge_key(t[1], t[2]), i);
     }
     std::sort(edge_list.begin(), edge_list.end());
-    std::sort(vertex_list.begin(), vertex_list.end());
     std::vector<std::size_t>& in = s.in;  // the triangles of the current run
 
     int boundary_edges = 0;
     int ne = 0;
     UnionFind by_edge(tris.size());            // connectivity through shared edges
-    std::vector<Pair>& boundary = s.boundary;  // edges in exactly one triangle
+    std::vector<Pair>& boundary = s.boundary;  // edges in exactly one triangle (local ends)
     boundary.clear();
-    for_each_run(edge_list, in, [&](const Pair& e, const std::vector<std::size_t>& run) {
+    for_each_run(edge_list, in, [&](std::uint64_t key, const std::vector<std::size_t>& run) {
         ++ne;
+        const Pair e{static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key)};
         if (run.size() == 1) {
             ++boundary_edges;
             boundary.push_back(e);
         }
         if (run.size() > 2)
-            out.problems.push_back(
-                cat("link edge ", pair_text(e), " in ", run.size(), " triangles"));
+            out.problems.push_back(cat("link edge ", pair_text({labels[e.first], labels[e.second]}),
+                                       " in ", run.size(), " triangles"));
         for (std::size_t k = 1; k < run.size(); ++k) by_edge.unite(run[0], run[k]);
     });
 
-    // Connectivity through shared vertices (for the message only), and pinched link vertices:
-    // the triangles around w must form one fan, i.e. be connected through link edges that
-    // contain w. Two distinct triangles containing w share such an edge exactly when they
-    // share a second vertex.
+    // The triangles around each link vertex w (a counting sort by local vertex): they must form
+    // one fan, i.e. be connected through link edges that contain w; two distinct triangles
+    // containing w share such an edge exactly when they share a second vertex.
+    std::vector<std::size_t>& first = s.first;  // the run of w: around[first[w] .. first[w+1])
+    first.assign(m + 1, 0);
+    for (const Tri& t : tris)
+        for (auto u : t) ++first[u + 1];
+    for (std::size_t w = 0; w < m; ++w) first[w + 1] += first[w];
+    std::vector<std::size_t>& around = s.around_tris;
+    around.resize(3 * tris.size());
+    {
+        std::vector<std::size_t>& next = s.next;
+        next.assign(first.begin(), first.end() - 1);
+        for (std::size_t i = 0; i < tris.size(); ++i)
+            for (auto u : tris[i]) around[next[u]++] = i;
+    }
     int nv = 0;
-    UnionFind by_vertex(tris.size());
     std::vector<std::string> pinched;
-    for_each_run(vertex_list, in, [&](std::uint32_t w, const std::vector<std::size_t>& run) {
+    for (std::size_t w = 0; w < m; ++w) {
+        const std::size_t lo = first[w], hi = first[w + 1];
+        if (lo == hi) continue;
         ++nv;
-        for (std::size_t k = 1; k < run.size(); ++k) by_vertex.unite(run[0], run[k]);
-        UnionFind fan(run.size());
-        for (std::size_t i = 0; i < run.size(); ++i)
-            for (std::size_t j = i + 1; j < run.size(); ++j)
-                if (common_count(tris[run[i]], tris[run[j]]) >= 2) fan.unite(i, j);
-        const std::size_t fans = fan.count();
-        if (fans > 1) pinched.push_back(cat("link vertex ", w, " is pinched (", fans, " fans)"));
-    });
+        UnionFind fan(hi - lo);
+        for (std::size_t i = lo; i < hi; ++i)
+            for (std::size_t j = i + 1; j < hi; ++j)
+                if (common_count(tris[around[i]], tris[around[j]]) >= 2) fan.unite(i - lo, j - lo);
+        const std::size_t pieces = fan.count();
+        fans.push_back({labels[w], holding[w], pieces});
+        if (pieces > 1)
+            pinched.push_back(cat("link vertex ", labels[w], " is pinched (", pieces, " fans)"));
+    }
     const std::size_t components = by_edge.count();
-    const std::size_t vertex_components = by_vertex.count();
     if (components > 1) {
+        // Connectivity through shared vertices, for the message only.
+        UnionFind by_vertex(tris.size());
+        for (std::size_t w = 0; w < m; ++w)
+            for (std::size_t i = first[w] + 1; i < first[w + 1]; ++i)
+                by_vertex.unite(around[first[w]], around[i]);
+        const std::size_t vertex_components = by_vertex.count();
         std::string why = cat("link has ", components, " components");
         if (vertex_components == 1)
             why += " (touching only at vertices)";
@@ -347,28 +399,21 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v,
     // The boundary of a disk is one simple cycle: every boundary vertex on exactly two
     // boundary edges, and the boundary edges connected.
     if (has_boundary) {
-        std::vector<std::uint32_t>& ends = s.ends;  // each boundary vertex once per boundary edge
-        ends.clear();
+        std::vector<std::size_t>& degree = s.next;  // boundary edges at each local vertex
+        degree.assign(m, 0);
+        UnionFind loops(m);
         for (const Pair& e : boundary) {
-            ends.push_back(e.first);
-            ends.push_back(e.second);
+            ++degree[e.first];
+            ++degree[e.second];
+            loops.unite(e.first, e.second);
         }
-        std::sort(ends.begin(), ends.end());
-        std::vector<std::uint32_t>& verts = s.verts;
-        verts.assign(ends.begin(), ends.end());
-        verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
-        auto index = [&](std::uint32_t u) {
-            return static_cast<std::size_t>(std::lower_bound(verts.begin(), verts.end(), u) -
-                                            verts.begin());
-        };
-        UnionFind loops(verts.size());
-        for (const Pair& e : boundary) loops.unite(index(e.first), index(e.second));
-        const std::size_t pieces = loops.count();
+        std::size_t pieces = 0;
         std::string bad_vertex;
-        for (std::size_t i = 0, j = 0; i < ends.size() && bad_vertex.empty(); i = j) {
-            j = run_end(ends, i, itself);
-            if (j - i != 2)
-                bad_vertex = cat(", link vertex ", ends[i], " on ", j - i, " boundary edges");
+        for (std::size_t w = 0; w < m; ++w) {
+            if (degree[w] == 0) continue;
+            if (loops.find(w) == w) ++pieces;
+            if (degree[w] != 2 && bad_vertex.empty())
+                bad_vertex = cat(", link vertex ", labels[w], " on ", degree[w], " boundary edges");
         }
         if (pieces != 1 || !bad_vertex.empty())
             out.problems.push_back(cat("link boundary is not a single cycle (", pieces,
@@ -386,52 +431,31 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v,
     return out;
 }
 
-//! Checks the fan of edge (a, b) given the alive well-formed tets containing both.
-void check_edge_fan(const MeshData& data, const Pair& edge, const std::vector<std::uint32_t>& tets,
-                    ManifoldReport& report) {
-    UnionFind fan(tets.size());
-    for (std::size_t i = 0; i < tets.size(); ++i)
-        for (std::size_t j = i + 1; j < tets.size(); ++j)
-            // Both contain a and b; a third common vertex c means the face (a, b, c) is shared.
-            if (common_count(data.tets[tets[i]], data.tets[tets[j]]) >= 3) fan.unite(i, j);
-    const std::size_t pieces = fan.count();
-    if (pieces > 1)
-        report.edges.push_back(
-            {edge.first, edge.second,
-             cat("fan of ", tets.size(), " tets falls into ", pieces, " pieces")});
-}
-
 ManifoldReport check_vertices(const MeshData& data, const Incidence& inc,
                               const std::vector<std::uint32_t>& vertices) {
     ManifoldReport report;
-    // The edges at a checked vertex v are (v, u) for the other corners u of v's tets, and the
-    // tets of (v, u) are those of v's tets that hold u: grouped per vertex, each edge once (from
-    // its smaller end when both ends are checked), then reported in ascending edge order.
+    // The edges at a checked vertex v are (v, w) for the link vertices w of v, and their fans
+    // come with v's link: each edge is reported once (from its smaller end when both ends are
+    // checked), then all in ascending edge order.
     Scratch& s = scratch();
-    auto& around = s.around;  // (u, tet) over v's tets
     std::vector<std::uint32_t>& star = s.star;
-    std::vector<std::uint32_t>& tets = s.edge_tets;
+    std::vector<EdgeFan>& fans = s.fans;
     for (auto v : vertices) {
         for (const auto& entry : Incidence::run(inc.degenerate_of, v))
             report.vertices.push_back(
                 {v, cat("in tet ", entry.second, ", which repeats a vertex")});
         Incidence::tets(inc.tets_of, v, star);
         if (star.empty()) continue;
-        for (auto& why : analyse_link(data, v, star).problems)
+        fans.clear();
+        for (auto& why : analyse_link(data, v, star, fans).problems)
             report.vertices.push_back({v, std::move(why)});
-        around.clear();
-        for (auto t : star)
-            for (auto u : data.tets[t])
-                if (u != v) around.emplace_back(u, t);
-        std::sort(around.begin(), around.end());
-        for (std::size_t i = 0, j = 0; i < around.size(); i = j) {
-            const std::uint32_t u = around[i].first;
-            j = i + 1;
-            while (j < around.size() && around[j].first == u) ++j;
-            if (u < v && std::binary_search(vertices.begin(), vertices.end(), u)) continue;
-            tets.clear();
-            for (std::size_t k = i; k < j; ++k) tets.push_back(around[k].second);
-            check_edge_fan(data, make_pair_sorted(v, u), tets, report);
+        for (const EdgeFan& f : fans) {
+            if (f.pieces < 2) continue;
+            if (f.w < v && std::binary_search(vertices.begin(), vertices.end(), f.w)) continue;
+            const Pair edge = make_pair_sorted(v, f.w);
+            report.edges.push_back(
+                {edge.first, edge.second,
+                 cat("fan of ", f.tets, " tets falls into ", f.pieces, " pieces")});
         }
     }
     std::stable_sort(report.edges.begin(), report.edges.end(),
@@ -524,7 +548,8 @@ LinkSummary describe_link(const MeshData& data, std::uint32_t vertex) {
         if (degenerate) s.kind = LinkKind::other;
         return s;
     }
-    LinkSummary s = analyse_link(data, vertex, star).summary;
+    std::vector<EdgeFan> fans;
+    LinkSummary s = analyse_link(data, vertex, star, fans).summary;
     if (degenerate) s.kind = LinkKind::other;
     return s;
 }
