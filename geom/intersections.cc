@@ -34,21 +34,38 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using P3 = Kernel::Point_3;
 
-//! The box of one tet, for CGAL's box intersection (its Box_traits_d concept), with what judging
-//! a pair needs of the tet: its corners and its orientation (the pairs come in box order, and
-//! looking them up in the mesh's tet array would miss the cache on nearly every pair).
+//! The box of one tet, for CGAL's box intersection (its Box_traits_d concept): floats rounded
+//! outwards, with what judging a pair needs of the tet: its corners and its orientation (the
+//! pairs come in box order, and looking them up elsewhere would miss the cache on nearly every
+//! pair). The judged tets are stored in the order of a Morton curve through their box centres,
+//! their corners renumbered into a copy of the points in first-use order along that curve, so
+//! that the points of a pair are near each other in memory too. 44 bytes, no sign: the corners are
+//! stored in a positive order.
 struct TetBox {
     using NT = float;
     using ID = std::size_t;
     std::array<float, 3> lo, hi;
-    std::array<std::uint32_t, 4> v;  //!< the corners, in file order
-    std::uint32_t tet;
-    int sign;  //!< orientation of v[0..3]: +1 or -1 (flat tets have no box)
+    //! The corners as indices of the copy, in file order, but for the first two swapped when
+    //! that order is negatively oriented: (v[0], .., v[3]) is always positively oriented.
+    std::array<std::uint32_t, 4> v;
+    std::uint32_t place;  //!< the box's place on the curve
+
     static int dimension() { return 3; }
     [[nodiscard]] float min_coord(int d) const { return lo[static_cast<std::size_t>(d)]; }
     [[nodiscard]] float max_coord(int d) const { return hi[static_cast<std::size_t>(d)]; }
-    [[nodiscard]] std::size_t id() const { return tet; }
+    [[nodiscard]] std::size_t id() const { return place; }
 };
+
+//! The bits of x (below 2^21) spread to every third bit.
+std::uint64_t spread3(std::uint64_t x) {
+    x &= 0x1fffff;
+    x = (x | x << 32) & 0x1f00000000ffffULL;
+    x = (x | x << 16) & 0x1f0000ff0000ffULL;
+    x = (x | x << 8) & 0x100f00f00f00f00fULL;
+    x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+    x = (x | x << 2) & 0x1249249249249249ULL;
+    return x;
+}
 
 //! The largest float <= x and the smallest float >= x.
 float down(double x) {
@@ -70,7 +87,7 @@ constexpr bool odd(const std::array<std::size_t, 4>& i) {
 
 class Judge {
    public:
-    explicit Judge(const MeshData& data) : pts_(data.points) {}
+    explicit Judge(const std::vector<Point3>& points) : pts_(points) {}
 
     int orient(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) const {
         return FacePlane(pts_[a], pts_[b], pts_[c]).side(pts_[d]);
@@ -82,6 +99,32 @@ class Judge {
         const Kernel::Tetrahedron_3 tx(p(x.v[0]), p(x.v[1]), p(x.v[2]), p(x.v[3]));
         const Kernel::Tetrahedron_3 ty(p(y.v[0]), p(y.v[1]), p(y.v[2]), p(y.v[3]));
         return CGAL::do_intersect(tx, ty);
+    }
+
+    //! Sharing only v, the shortcut taken first: a face plane through v of one tet with the
+    //! other's three other corners strictly beyond it, every sign proven by the floating-point
+    //! filter alone. true: apart beyond v; false: not proven (meet_beyond_vertex decides).
+    //! Cheap (edge vectors at v, up to six cross products and eighteen dot products, no exact
+    //! arithmetic, no memo) and enough for nearly every pair of a sound mesh sharing a vertex.
+    bool apart_at_vertex_filtered(std::uint32_t v, const std::array<std::uint32_t, 3>& a,
+                                  const std::array<std::uint32_t, 3>& b, int sign_a,
+                                  int sign_b) const {
+        const Point3& o = pts_[v];
+        const std::array<Point3, 3> ea = {pts_[a[0]] - o, pts_[a[1]] - o, pts_[a[2]] - o};
+        const std::array<Point3, 3> eb = {pts_[b[0]] - o, pts_[b[1]] - o, pts_[b[2]] - o};
+        // det[own[k+1], own[k+2], own[k]] is the cone's orientation (a cyclic order): the other
+        // cone is beyond that plane when each of its edge vectors has the opposite sign.
+        auto beyond_a_face = [](const std::array<Point3, 3>& own, int sign,
+                                const std::array<Point3, 3>& other) {
+            for (std::size_t k = 0; k < 3; ++k) {
+                const FilteredPlane plane(own[(k + 1) % 3], own[(k + 2) % 3]);
+                if (plane.certain_side(other[0]) == -sign &&
+                    plane.certain_side(other[1]) == -sign && plane.certain_side(other[2]) == -sign)
+                    return true;
+            }
+            return false;
+        };
+        return beyond_a_face(ea, sign_a, eb) || beyond_a_face(eb, sign_b, ea);
     }
 
     //! Sharing only v: x's other vertices a, y's other vertices b. Do they meet beyond v?
@@ -159,14 +202,24 @@ class Judge {
     //! boundary ray of the other. Six orientations of p, q and two more points decide it.
     bool meet_beyond_edge(std::uint32_t pp, std::uint32_t q, const std::array<std::uint32_t, 2>& a,
                           const std::array<std::uint32_t, 2>& b) const {
-        const FacePlane pqa0(pts_[pp], pts_[q], pts_[a[0]]);
-        const FacePlane pqa1(pts_[pp], pts_[q], pts_[a[1]]);
-        const int turn_a = pqa0.side(pts_[a[1]]);
-        const int turn_b = orient(pp, q, b[0], b[1]);
+        // Every sign is orient(p, q, s, t) = det[q - p, s - p, t - p]: the floating-point filter's
+        // when it proves it, else the exact predicate's.
+        const Point3& o = pts_[pp];
+        const Point3 u = pts_[q] - o;
+        const std::array<Point3, 2> ea = {pts_[a[0]] - o, pts_[a[1]] - o};
+        const std::array<Point3, 2> eb = {pts_[b[0]] - o, pts_[b[1]] - o};
+        const FilteredPlane pqa0(u, ea[0]), pqa1(u, ea[1]), pqb0(u, eb[0]);
+        auto sign = [&](const FilteredPlane& plane, std::uint32_t s, std::uint32_t t,
+                        const Point3& et) {
+            const int got = plane.certain_side(et);
+            return got != 0 ? got : orient(pp, q, s, t);
+        };
+        const int turn_a = sign(pqa0, a[0], a[1], ea[1]);
+        const int turn_b = sign(pqb0, b[0], b[1], eb[1]);
         // ab[i][j] = orient(p, q, a_i, b_j)
         const std::array<std::array<int, 2>, 2> ab = {
-            {{pqa0.side(pts_[b[0]]), pqa0.side(pts_[b[1]])},
-             {pqa1.side(pts_[b[0]]), pqa1.side(pts_[b[1]])}}};
+            {{sign(pqa0, a[0], b[0], eb[0]), sign(pqa0, a[0], b[1], eb[1])},
+             {sign(pqa1, a[1], b[0], eb[0]), sign(pqa1, a[1], b[1], eb[1])}}};
         // The ray to a_i in b's closed sector: orient(p, q, b0, a_i) and orient(p, q, a_i, b1)
         // both of turn_b's sign (or zero); b_j in a's: orient(p, q, a0, b_j), orient(p, q, b_j,
         // a1) of turn_a's.
@@ -185,15 +238,19 @@ class Judge {
 
     //! Some face plane of x has all of y strictly on the side away from x.
     bool apart_by_a_face(const TetBox& x, const TetBox& y) const {
-        // Each face and the corner opposite; inside: the sign of that order, from x's own.
+        // Each face and the corner opposite; inside: the sign of that order (x's own is positive).
         static constexpr std::array<std::array<std::size_t, 4>, 4> kFaces = {
             {{1, 2, 3, 0}, {0, 2, 3, 1}, {0, 1, 3, 2}, {0, 1, 2, 3}}};
         for (const auto& f : kFaces) {
-            const int inside = odd(f) ? -x.sign : x.sign;
-            const FacePlane plane(pts_[x.v[f[0]]], pts_[x.v[f[1]]], pts_[x.v[f[2]]]);
+            const int inside = odd(f) ? -1 : 1;  // x is positive
+            const Point3& o = pts_[x.v[f[0]]];
+            const FilteredPlane plane(pts_[x.v[f[1]]] - o, pts_[x.v[f[2]]] - o);
             bool apart = true;
-            for (std::size_t i = 0; i < 4 && apart; ++i)
-                apart = plane.side(pts_[y.v[i]]) == -inside;
+            for (std::size_t i = 0; i < 4 && apart; ++i) {
+                int side = plane.certain_side(pts_[y.v[i]] - o);
+                if (side == 0) side = orient(x.v[f[0]], x.v[f[1]], x.v[f[2]], y.v[i]);
+                apart = side == -inside;
+            }
             if (apart) return true;
         }
         return false;
@@ -213,35 +270,96 @@ void IntersectionReport::append_to(ConformalReport& report) const {
 
 IntersectionReport find_intersections(const MeshData& data, std::size_t max_pairs) {
     IntersectionReport report;
-    const Judge judge(data);
-    std::vector<TetBox> boxes;
-    for (std::size_t t = 0; t < data.tets.size(); ++t) {
-        if (!is_well_formed(data, t)) continue;
-        const auto& tet = data.tets[t];
-        if (!std::all_of(tet.begin(), tet.end(),
-                         [&](std::uint32_t v) { return is_finite(data.points[v]); }))
-            continue;
-        const int sign = judge.orient(tet[0], tet[1], tet[2], tet[3]);
-        if (sign == 0) continue;  // flat
-        TetBox b{};
-        b.tet = static_cast<std::uint32_t>(t);
-        b.v = tet;
-        b.sign = sign;
-        for (std::size_t d = 0; d < 3; ++d) {
-            auto coord = [&](std::uint32_t v) {
-                const Point3& x = data.points[v];
-                return d == 0 ? x.x : d == 1 ? x.y : x.z;
-            };
-            double lo = coord(tet[0]), hi = lo;
-            for (std::size_t i = 1; i < 4; ++i) {
-                lo = std::min(lo, coord(tet[i]));
-                hi = std::max(hi, coord(tet[i]));
+    // The judged tets (well-formed, finite, not flat) with their orientations and boxes.
+    struct Judged {
+        std::uint32_t tet;
+        int sign;
+        std::array<float, 3> lo, hi;
+    };
+    std::vector<Judged> judged;
+    {
+        const Judge on_mesh(data.points);
+        for (std::size_t t = 0; t < data.tets.size(); ++t) {
+            if (!is_well_formed(data, t)) continue;
+            const auto& tet = data.tets[t];
+            if (!std::all_of(tet.begin(), tet.end(),
+                             [&](std::uint32_t v) { return is_finite(data.points[v]); }))
+                continue;
+            const int sign = on_mesh.orient(tet[0], tet[1], tet[2], tet[3]);
+            if (sign == 0) continue;  // flat
+            Judged j{static_cast<std::uint32_t>(t), sign, {}, {}};
+            for (std::size_t d = 0; d < 3; ++d) {
+                auto coord = [&](std::uint32_t v) {
+                    const Point3& x = data.points[v];
+                    return d == 0 ? x.x : d == 1 ? x.y : x.z;
+                };
+                double lo = coord(tet[0]), hi = lo;
+                for (std::size_t i = 1; i < 4; ++i) {
+                    lo = std::min(lo, coord(tet[i]));
+                    hi = std::max(hi, coord(tet[i]));
+                }
+                j.lo[d] = down(lo);
+                j.hi[d] = up(hi);
             }
-            b.lo[d] = down(lo);
-            b.hi[d] = up(hi);
+            judged.push_back(j);
         }
-        boxes.push_back(b);
     }
+    // Their order along a Morton curve through the box centres (ties by tet id), on a grid of
+    // 2^21 cells a side over the boxes' span: only the memory order, never the answer.
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> order(judged.size());
+    {
+        std::array<double, 3> lo{}, scale{};
+        for (std::size_t d = 0; d < 3; ++d) {
+            double a = INFINITY, b = -INFINITY;
+            for (const Judged& j : judged) {
+                a = std::min(a, static_cast<double>(j.lo[d]));
+                b = std::max(b, static_cast<double>(j.hi[d]));
+            }
+            lo[d] = a;
+            const double span = b - a;
+            // A span that is not finite and positive (one tet, or huge coordinates) gives scale 0.
+            scale[d] = span > 0 && std::isfinite(span) ? 2097151.0 / span : 0.0;
+        }
+        for (std::size_t i = 0; i < judged.size(); ++i) {
+            std::uint64_t key = 0;
+            for (std::size_t d = 0; d < 3; ++d) {
+                const double centre = 0.5 * (static_cast<double>(judged[i].lo[d]) +
+                                             static_cast<double>(judged[i].hi[d]));
+                const double cell = std::clamp((centre - lo[d]) * scale[d], 0.0, 2097151.0);
+                key |= spread3(static_cast<std::uint64_t>(cell)) << d;
+            }
+            order[i] = {key, static_cast<std::uint32_t>(i)};
+        }
+        std::sort(order.begin(), order.end());
+    }
+    // The boxes in that order, the corners renumbered in first-use order; their tets' ids.
+    std::vector<TetBox> boxes(judged.size());
+    std::vector<std::uint32_t> tet_of(judged.size());
+    std::vector<Point3> points;
+    {
+        constexpr std::uint32_t kUnused = 0xffffffffu;
+        std::vector<std::uint32_t> local(data.points.size(), kUnused);
+        for (std::size_t k = 0; k < order.size(); ++k) {
+            const Judged& j = judged[order[k].second];
+            TetBox& box = boxes[k];
+            box.lo = j.lo;
+            box.hi = j.hi;
+            for (std::size_t c = 0; c < 4; ++c) {
+                const std::uint32_t v = data.tets[j.tet][c];
+                if (local[v] == kUnused) {
+                    local[v] = static_cast<std::uint32_t>(points.size());
+                    points.push_back(data.points[v]);
+                }
+                box.v[c] = local[v];
+            }
+            if (j.sign < 0) std::swap(box.v[0], box.v[1]);
+            box.place = static_cast<std::uint32_t>(k);
+            tet_of[k] = j.tet;
+        }
+    }
+    judged = {};
+    order = {};
+    const Judge judge(points);
 
     using Pair = std::pair<std::uint32_t, std::uint32_t>;
     std::priority_queue<Pair> kept;  // the smallest pairs, largest on top
@@ -277,17 +395,20 @@ IntersectionReport find_intersections(const MeshData& data, std::size_t max_pair
             }
             if (n == 1) {
                 // Moving the shared corner from position k to the front takes k swaps.
-                const int sign_a = at_x % 2 ? -bx.sign : bx.sign;
-                const int sign_b = at_y % 2 ? -by.sign : by.sign;
-                meet = judge.meet_beyond_vertex(common[0], {a[0], a[1], a[2]}, {b[0], b[1], b[2]},
-                                                sign_a, sign_b);
+                const int sign_a = at_x % 2 ? -1 : 1;
+                const int sign_b = at_y % 2 ? -1 : 1;
+                const std::array<std::uint32_t, 3> oa = {a[0], a[1], a[2]};
+                const std::array<std::uint32_t, 3> ob = {b[0], b[1], b[2]};
+                meet = !judge.apart_at_vertex_filtered(common[0], oa, ob, sign_a, sign_b) &&
+                       judge.meet_beyond_vertex(common[0], oa, ob, sign_a, sign_b);
             } else {
                 meet = judge.meet_beyond_edge(common[0], common[1], {a[0], a[1]}, {b[0], b[1]});
             }
         }
         if (!meet) return;
         ++report.found;
-        const Pair key{std::min(bx.tet, by.tet), std::max(bx.tet, by.tet)};
+        const std::uint32_t tx = tet_of[bx.id()], ty = tet_of[by.id()];
+        const Pair key{std::min(tx, ty), std::max(tx, ty)};
         if (kept.size() < max_pairs) {
             kept.push(key);
         } else if (max_pairs > 0 && key < kept.top()) {

@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "geom/conformal_geometry.h"
@@ -113,6 +115,71 @@ TEST(Intersections, TetsSharingAnEdge) {
     d.points[4] = {0.5, 1, 0.1};
     d.points[5] = {0.5, 2, 0.4};
     EXPECT_EQ(find_intersections(d).found, 1u);
+}
+
+//! `d` with the first two corners of every tet swapped: the same tets, each negatively oriented
+//! when it was positive (the search stores each tet in a positive order of its own).
+MeshData flipped(MeshData d) {
+    for (auto& t : d.tets) std::swap(t[0], t[1]);
+    return d;
+}
+
+//! `d` with every coordinate multiplied by `s` (a power of two: exactly).
+MeshData scaled(MeshData d, double s) {
+    for (Point3& p : d.points) p = {p.x * s, p.y * s, p.z * s};
+    return d;
+}
+
+// Sharing a vertex, a face plane through it is tried first with floating-point signs alone: it
+// may dismiss a pair only when the signs are proven. Here they cannot be: a ray of one tet lies
+// exactly on the other's edge ray (2 * a is exact), with coordinates whose products round, so
+// the floating-point determinant is a rounding error, not a sign; and the same pairs at 2^-500,
+// where the products underflow and the filter proves nothing.
+TEST(Intersections, TheFilteredVertexTestDismissesNoExactTouch) {
+    const Point3 a1{1.0 / 3, 1.0 / 7, 1.0 / 11}, a2{-1.0 / 9, 1.0 / 3, 1.0 / 13},
+        a3{1.0 / 17, -1.0 / 19, 1.0 / 3};
+    // y shares the ray to a1 (its corner 2 * a1 lies on it) and points away elsewhere.
+    const MeshData touch =
+        mesh({{0, 0, 0}, a1, a2, a3, 2.0 * a1, -1.0 * a2, -1.0 * a3}, {{0, 1, 2, 3}, {0, 4, 5, 6}});
+    // y's corners mirrored through the vertex but for one pushed into x's cone.
+    const MeshData overlap =
+        mesh({{0, 0, 0}, a1, a2, a3, 0.5 * (a1 + a2) + 0.25 * a3, -1.0 * a2, -1.0 * a3},
+             {{0, 1, 2, 3}, {0, 4, 5, 6}});
+    const MeshData apart = mesh({{0, 0, 0}, a1, a2, a3, -1.0 * a1, -1.0 * a2, -1.0 * a3},
+                                {{0, 1, 2, 3}, {0, 4, 5, 6}});
+    for (double s : {1.0, std::ldexp(1.0, -500)}) {
+        for (const MeshData& d : {scaled(touch, s), flipped(scaled(touch, s))}) {
+            const IntersectionReport r = find_intersections(d);
+            ASSERT_EQ(r.found, 1u) << s;
+            EXPECT_EQ(r.pairs[0].shared, 1);
+        }
+        EXPECT_EQ(find_intersections(scaled(overlap, s)).found, 1u) << s;
+        EXPECT_EQ(find_intersections(flipped(scaled(overlap, s))).found, 1u) << s;
+        EXPECT_TRUE(find_intersections(scaled(apart, s)).ok()) << s;
+        EXPECT_TRUE(find_intersections(flipped(scaled(apart, s))).ok()) << s;
+    }
+}
+
+// Sharing an edge, the six signs come from the floating-point filter when it proves them and
+// from the exact predicate otherwise: a face of y exactly in the plane of a face of x, on the
+// same side of the edge (2 * a0 is exact), with rounding coordinates, is a meeting.
+TEST(Intersections, TheFilteredEdgeTestDismissesNoExactTouch) {
+    const Point3 q{1.0 / 3, 1.0 / 5, 1.0 / 7}, a0{1.0 / 11, 1.0 / 3, -1.0 / 13},
+        a1{1.0 / 17, 1.0 / 19, 1.0 / 3};
+    // y's face (p, q, 2 a0) holds x's face (p, q, a0); y's fourth corner away from a1.
+    const MeshData touch =
+        mesh({{0, 0, 0}, q, a0, a1, 2.0 * a0, -1.0 * a1}, {{0, 1, 2, 3}, {0, 1, 4, 5}});
+    const MeshData apart = mesh({{0, 0, 0}, q, a0, a1, -1.0 * a0, -1.0 * a1 + (-1.0) * a0},
+                                {{0, 1, 2, 3}, {0, 1, 4, 5}});
+    for (double s : {1.0, std::ldexp(1.0, -500)}) {
+        for (const MeshData& d : {scaled(touch, s), flipped(scaled(touch, s))}) {
+            const IntersectionReport r = find_intersections(d);
+            ASSERT_EQ(r.found, 1u) << s;
+            EXPECT_EQ(r.pairs[0].shared, 2);
+        }
+        EXPECT_TRUE(find_intersections(scaled(apart, s)).ok()) << s;
+        EXPECT_TRUE(find_intersections(flipped(scaled(apart, s))).ok()) << s;
+    }
 }
 
 TEST(Intersections, ConformingGridsHaveNone) {

@@ -24,41 +24,56 @@ namespace cautery {
 [[nodiscard]] int orientation_sign(const Point3& a, const Point3& b, const Point3& c,
                                    const Point3& d);
 
-//! \brief The oriented plane through a, b, c, for exact orientation_sign(a, b, c, d) of many d.
-//! Precondition: all coordinates finite.
-class FacePlane {
+//! \brief The plane spanned by two vectors u and w (through the origin), judging vectors d by a
+//! floating-point det[u, w, d] and Shewchuk's error bound A on it (which also covers u, w and d
+//! being rounded differences of points: pass b - a, c - a and d - a for orient(a, b, c, d)).
+//! certain_side() answers only what that bound proves; 0 means "not proven", never "coplanar".
+//! Cheap enough to build by the dozen per pair of tets. Precondition: all coordinates finite.
+class FilteredPlane {
    public:
-    FacePlane(const Point3& a, const Point3& b, const Point3& c) : a_(a), b_(b), c_(c) {
-        const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
-        const double wx = c.x - a.x, wy = c.y - a.y, wz = c.z - a.z;
-        const double yz = uy * wz, zy = uz * wy, zx = uz * wx, xz = ux * wz, xy = ux * wy,
-                     yx = uy * wx;
+    FilteredPlane(const Point3& u, const Point3& w) {
+        const double yz = u.y * w.z, zy = u.z * w.y, zx = u.z * w.x, xz = u.x * w.z, xy = u.x * w.y,
+                     yx = u.y * w.x;
         n_ = {yz - zy, zx - xz, xy - yx};
         m_ = {std::fabs(yz) + std::fabs(zy), std::fabs(zx) + std::fabs(xz),
               std::fabs(xy) + std::fabs(yx)};
     }
+    //! \brief +1 or -1 when the floating-point det[u, w, d] proves that sign; 0 otherwise.
+    [[nodiscard]] int certain_side(const Point3& d) const {
+        const double det = n_.x * d.x + n_.y * d.y + n_.z * d.z;
+        const double bound =
+            kBound * (m_.x * std::fabs(d.x) + m_.y * std::fabs(d.y) + m_.z * std::fabs(d.z));
+        // Below kTiny the bound no longer covers underflow: nothing is proven.
+        if (!(bound > kTiny)) return 0;
+        if (det > bound) return 1;
+        if (det < -bound) return -1;
+        return 0;
+    }
+
+   private:
+    //! Shewchuk's o3derrboundA, (7 + 56 eps) eps with eps = 2^-53, rounded up.
+    static constexpr double kBound = 7.7715611723761e-16;
+    static constexpr double kTiny = 1e-280;
+    Point3 n_;  //!< u x w, in floating point
+    Point3 m_;  //!< the permanent's factors: |u_y w_z| + |u_z w_y|, ...
+};
+
+//! \brief The oriented plane through a, b, c, for exact orientation_sign(a, b, c, d) of many d.
+//! Precondition: all coordinates finite.
+class FacePlane {
+   public:
+    FacePlane(const Point3& a, const Point3& b, const Point3& c)
+        : a_(a), b_(b), c_(c), filter_(b - a, c - a) {}
     //! \brief orientation_sign(a, b, c, d), exactly.
     [[nodiscard]] int side(const Point3& d) const {
-        const double dx = d.x - a_.x, dy = d.y - a_.y, dz = d.z - a_.z;
-        const double det = n_.x * dx + n_.y * dy + n_.z * dz;
-        const double bound =
-            kBound * (m_.x * std::fabs(dx) + m_.y * std::fabs(dy) + m_.z * std::fabs(dz));
-        // Below kTiny the bound no longer covers underflow: the exact predicate decides.
-        if (bound > kTiny) {
-            if (det > bound) return 1;
-            if (det < -bound) return -1;
-        }
-        return exact(d);
+        const int s = filter_.certain_side(d - a_);
+        return s != 0 ? s : exact(d);
     }
 
    private:
     [[nodiscard]] int exact(const Point3& d) const;
-    //! Shewchuk's o3derrboundA, (7 + 56 eps) eps with eps = 2^-53, rounded up.
-    static constexpr double kBound = 7.7715611723761e-16;
-    static constexpr double kTiny = 1e-280;
     Point3 a_, b_, c_;
-    Point3 n_;  //!< (b - a) x (c - a), in floating point
-    Point3 m_;  //!< the permanent's factors: |u_y w_z| + |u_z w_y|, ...
+    FilteredPlane filter_;
 };
 
 }  // namespace cautery
