@@ -66,10 +66,15 @@ Pair make_pair_sorted(std::uint32_t a, std::uint32_t b) { return a < b ? Pair{a,
 //! uninitialised but for its first n).
 class UnionFind {
    public:
-    explicit UnionFind(std::size_t n) : n_(n) {
-        if (n > kInline) heap_.resize(n);
+    //! `spill`: where to keep more than kInline elements (a buffer of the caller's, so that
+    //! repeated use allocates nothing; its contents do not matter), or a vector of its own.
+    explicit UnionFind(std::size_t n, std::vector<std::size_t>* spill = nullptr)
+        : n_(n), spill_(spill != nullptr ? spill : &heap_) {
+        if (n > kInline) spill_->resize(n);
         std::iota(parent(), parent() + n, std::size_t{0});
     }
+    UnionFind(const UnionFind&) = delete;
+    UnionFind& operator=(const UnionFind&) = delete;
     std::size_t find(std::size_t i) {
         std::size_t* p = parent();
         while (p[i] != i) {
@@ -88,8 +93,9 @@ class UnionFind {
 
    private:
     static constexpr std::size_t kInline = 64;
-    std::size_t* parent() { return n_ > kInline ? heap_.data() : inline_.data(); }
+    std::size_t* parent() { return n_ > kInline ? spill_->data() : inline_.data(); }
     std::size_t n_;
+    std::vector<std::size_t>* spill_;
     std::array<std::size_t, kInline> inline_;  // NOLINT(cppcoreguidelines-pro-type-member-init)
     std::vector<std::size_t> heap_;
 };
@@ -147,6 +153,8 @@ struct EdgeFan {
     std::size_t pieces;  //!< edge-connected pieces of their distinct link triangles
 };
 
+constexpr std::uint32_t kNone = 0xffffffffu;
+
 //! Buffers the check reuses from one call to the next (one set per thread), so that the
 //! post-removal check allocates nothing once they have grown. Only storage: every list is
 //! cleared and rebuilt from the raw arrays on every use.
@@ -154,9 +162,9 @@ struct Scratch {
     // analyse_link()
     std::vector<Tri> all, tris;
     std::vector<std::pair<std::uint64_t, std::size_t>> edge_list;
-    std::vector<std::size_t> in, holding, first, around_tris, next;
+    std::vector<std::size_t> holding, first, next, uf_edge, uf_slots, uf_vertex;
     std::vector<Pair> boundary;
-    std::vector<std::uint32_t> corners, verts;
+    std::vector<std::uint32_t> corners, verts, local_of;
     // check_vertices()
     std::vector<std::uint32_t> star;
     std::vector<EdgeFan> fans;
@@ -237,20 +245,6 @@ std::size_t run_end(const std::vector<T>& sorted, std::size_t i, KeyOf key) {
 
 const auto itself = [](const auto& x) -> const auto& { return x; };
 
-//! Groups a sorted list of (key, index) pairs into runs of equal keys: calls
-//! f(key, indices) once per key, in key order.
-template <class Key, class F>
-void for_each_run(const std::vector<std::pair<Key, std::size_t>>& sorted,
-                  std::vector<std::size_t>& buffer, F f) {
-    const auto key = [](const std::pair<Key, std::size_t>& e) -> const Key& { return e.first; };
-    for (std::size_t i = 0, j = 0; i < sorted.size(); i = j) {
-        j = run_end(sorted, i, key);
-        buffer.clear();
-        for (std::size_t k = i; k < j; ++k) buffer.push_back(sorted[k].second);
-        f(sorted[i].first, buffer);
-    }
-}
-
 struct LinkAnalysis {
     LinkSummary summary;
     std::vector<std::string> problems;
@@ -272,11 +266,25 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v,
         for (auto u : data.tets[t])
             if (u != v) corners.push_back(u);
     std::vector<std::uint32_t>& labels = s.verts;
-    labels.assign(corners.begin(), corners.end());
+    // Labels that index points get their local number from `local_of` (kNone for every label
+    // between calls, so reset below); any other label by a binary search in `labels`.
+    std::vector<std::uint32_t>& local_of = s.local_of;
+    if (local_of.size() < data.points.size()) local_of.resize(data.points.size(), kNone);
+    labels.clear();
+    for (auto u : corners) {
+        if (u < local_of.size()) {
+            if (local_of[u] != kNone) continue;
+            local_of[u] = 0;  // seen
+        }
+        labels.push_back(u);
+    }
     std::sort(labels.begin(), labels.end());
     labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
     const std::size_t m = labels.size();
+    for (std::size_t i = 0; i < m; ++i)
+        if (labels[i] < local_of.size()) local_of[labels[i]] = static_cast<std::uint32_t>(i);
     auto local = [&](std::uint32_t u) {
+        if (u < local_of.size()) return local_of[u];
         return static_cast<std::uint32_t>(std::lower_bound(labels.begin(), labels.end(), u) -
                                           labels.begin());
     };
@@ -294,6 +302,8 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v,
         std::sort(tri.begin(), tri.end());
         all.push_back(tri);
     }
+    for (auto u : labels)
+        if (u < local_of.size()) local_of[u] = kNone;
     std::sort(all.begin(), all.end());
     std::vector<Tri>& tris = s.tris;  // distinct, ascending
     tris.clear();
@@ -305,78 +315,104 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v,
                                        j - i, " times (duplicate tets)"));
     }
 
-    // Link edges, each with the (distinct) triangles containing it: a sorted (edge, triangle)
-    // list, the edge as one key (its local ends, smaller first).
+    // Link edges, each with the (distinct) triangles containing it: a list of (edge, 4 *
+    // triangle + which of the triangle's edges) in ascending edge order (a counting sort by the
+    // smaller end, then a small sort inside each bucket), the edge as one key (its local ends,
+    // smaller first). Triangle i's edges: 0 is (t[0], t[1]), 1 is (t[0], t[2]), 2 is (t[1], t[2]).
     std::vector<std::pair<std::uint64_t, std::size_t>>& edge_list = s.edge_list;
-    edge_list.clear();
-    auto edge_key = [](std::uint32_t a, std::uint32_t b) {
-        return std::uint64_t{a} << 32 | std::uint64_t{b};
-    };
-    for (std::size_t i = 0; i < tris.size(); ++i) {
-        const Tri& t = tris[i];
-        edge_list.emplace_back(edge_key(t[0], t[1]), i);
-        edge_list.emplace_back(edge_key(t[0], t[2]), i);
-        edge_list.emplace_back(edge_key(t[1], t[2]), i);
+    {
+        auto edge_key = [](std::uint32_t a, std::uint32_t b) {
+            return std::uint64_t{a} << 32 | std::uint64_t{b};
+        };
+        std::vector<std::size_t>& bucket = s.first;  // bucket a: [bucket[a], bucket[a + 1])
+        bucket.assign(m + 1, 0);
+        for (const Tri& t : tris) {
+            bucket[t[0] + 1] += 2;
+            bucket[t[1] + 1] += 1;
+        }
+        for (std::size_t a = 0; a < m; ++a) bucket[a + 1] += bucket[a];
+        edge_list.resize(3 * tris.size());
+        std::vector<std::size_t>& next = s.next;
+        next.assign(bucket.begin(), bucket.end() - 1);
+        for (std::size_t i = 0; i < tris.size(); ++i) {
+            const Tri& t = tris[i];
+            edge_list[next[t[0]]++] = {edge_key(t[0], t[1]), 4 * i};
+            edge_list[next[t[0]]++] = {edge_key(t[0], t[2]), 4 * i + 1};
+            edge_list[next[t[1]]++] = {edge_key(t[1], t[2]), 4 * i + 2};
+        }
+        for (std::size_t a = 0; a < m; ++a)
+            std::sort(edge_list.begin() + static_cast<std::ptrdiff_t>(bucket[a]),
+                      edge_list.begin() + static_cast<std::ptrdiff_t>(bucket[a + 1]));
     }
-    std::sort(edge_list.begin(), edge_list.end());
-    std::vector<std::size_t>& in = s.in;  // the triangles of the current run
 
+    // Pinched link vertices: the triangles around w must form one fan, i.e. be connected through
+    // link edges that contain w (two distinct triangles containing w share such an edge exactly
+    // when they share a second vertex). Each triangle has a slot at each of its corners (slot
+    // 3 i + p: triangle i at tris[i][p]); a link edge (a, b) joins the slots at a of its
+    // triangles, and their slots at b. The fans at w are the pieces among w's slots.
     int boundary_edges = 0;
     int ne = 0;
-    UnionFind by_edge(tris.size());            // connectivity through shared edges
-    std::vector<Pair>& boundary = s.boundary;  // edges in exactly one triangle (local ends)
+    UnionFind by_edge(tris.size(), &s.uf_edge);     // connectivity through shared edges
+    UnionFind slots(3 * tris.size(), &s.uf_slots);  // the fans around each link vertex
+    std::vector<Pair>& boundary = s.boundary;       // edges in exactly one triangle (local ends)
     boundary.clear();
-    for_each_run(edge_list, in, [&](std::uint64_t key, const std::vector<std::size_t>& run) {
+    // Where edge `which` of a triangle has its smaller and its larger end.
+    static constexpr std::array<std::size_t, 3> kLowEnd = {0, 0, 1}, kHighEnd = {1, 2, 2};
+    for (std::size_t i = 0, j = 0; i < edge_list.size(); i = j) {
+        j = i + 1;
+        while (j < edge_list.size() && edge_list[j].first == edge_list[i].first) ++j;
+        const std::uint64_t key = edge_list[i].first;
+        const std::size_t run = j - i;
         ++ne;
         const Pair e{static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key)};
-        if (run.size() == 1) {
+        if (run == 1) {
             ++boundary_edges;
             boundary.push_back(e);
         }
-        if (run.size() > 2)
+        if (run > 2)
             out.problems.push_back(cat("link edge ", pair_text({labels[e.first], labels[e.second]}),
-                                       " in ", run.size(), " triangles"));
-        for (std::size_t k = 1; k < run.size(); ++k) by_edge.unite(run[0], run[k]);
-    });
-
-    // The triangles around each link vertex w (a counting sort by local vertex): they must form
-    // one fan, i.e. be connected through link edges that contain w; two distinct triangles
-    // containing w share such an edge exactly when they share a second vertex.
-    std::vector<std::size_t>& first = s.first;  // the run of w: around[first[w] .. first[w+1])
-    first.assign(m + 1, 0);
-    for (const Tri& t : tris)
-        for (auto u : t) ++first[u + 1];
-    for (std::size_t w = 0; w < m; ++w) first[w + 1] += first[w];
-    std::vector<std::size_t>& around = s.around_tris;
-    around.resize(3 * tris.size());
-    {
-        std::vector<std::size_t>& next = s.next;
-        next.assign(first.begin(), first.end() - 1);
-        for (std::size_t i = 0; i < tris.size(); ++i)
-            for (auto u : tris[i]) around[next[u]++] = i;
+                                       " in ", run, " triangles"));
+        const std::size_t t0 = edge_list[i].second / 4, w0 = edge_list[i].second % 4;
+        for (std::size_t k = i + 1; k < j; ++k) {
+            const std::size_t t = edge_list[k].second / 4, w = edge_list[k].second % 4;
+            by_edge.unite(t0, t);
+            slots.unite(3 * t0 + kLowEnd[w0], 3 * t + kLowEnd[w]);
+            slots.unite(3 * t0 + kHighEnd[w0], 3 * t + kHighEnd[w]);
+        }
     }
+    std::vector<std::size_t>& fans_at = s.first;  // pieces among the slots at each link vertex
+    fans_at.assign(m, 0);
+    std::vector<std::size_t>& slots_at = s.next;  // slots at each link vertex
+    slots_at.assign(m, 0);
+    for (std::size_t i = 0; i < tris.size(); ++i)
+        for (std::size_t p = 0; p < 3; ++p) {
+            ++slots_at[tris[i][p]];
+            if (slots.find(3 * i + p) == 3 * i + p) ++fans_at[tris[i][p]];
+        }
     int nv = 0;
     std::vector<std::string> pinched;
     for (std::size_t w = 0; w < m; ++w) {
-        const std::size_t lo = first[w], hi = first[w + 1];
-        if (lo == hi) continue;
+        if (slots_at[w] == 0) continue;
         ++nv;
-        UnionFind fan(hi - lo);
-        for (std::size_t i = lo; i < hi; ++i)
-            for (std::size_t j = i + 1; j < hi; ++j)
-                if (common_count(tris[around[i]], tris[around[j]]) >= 2) fan.unite(i - lo, j - lo);
-        const std::size_t pieces = fan.count();
-        fans.push_back({labels[w], holding[w], pieces});
-        if (pieces > 1)
-            pinched.push_back(cat("link vertex ", labels[w], " is pinched (", pieces, " fans)"));
+        fans.push_back({labels[w], holding[w], fans_at[w]});
+        if (fans_at[w] > 1)
+            pinched.push_back(
+                cat("link vertex ", labels[w], " is pinched (", fans_at[w], " fans)"));
     }
     const std::size_t components = by_edge.count();
     if (components > 1) {
-        // Connectivity through shared vertices, for the message only.
-        UnionFind by_vertex(tris.size());
-        for (std::size_t w = 0; w < m; ++w)
-            for (std::size_t i = first[w] + 1; i < first[w + 1]; ++i)
-                by_vertex.unite(around[first[w]], around[i]);
+        // Connectivity through shared vertices, for the message only: each triangle joined to
+        // the first one seen at each of its corners.
+        UnionFind by_vertex(tris.size(), &s.uf_vertex);
+        std::vector<std::size_t>& seen = s.next;  // 1 + the first triangle at w, 0: none yet
+        seen.assign(m, 0);
+        for (std::size_t i = 0; i < tris.size(); ++i)
+            for (auto u : tris[i]) {
+                if (seen[u] == 0)
+                    seen[u] = i + 1;
+                else
+                    by_vertex.unite(seen[u] - 1, i);
+            }
         const std::size_t vertex_components = by_vertex.count();
         std::string why = cat("link has ", components, " components");
         if (vertex_components == 1)
@@ -401,7 +437,7 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v,
     if (has_boundary) {
         std::vector<std::size_t>& degree = s.next;  // boundary edges at each local vertex
         degree.assign(m, 0);
-        UnionFind loops(m);
+        UnionFind loops(m, &s.uf_vertex);
         for (const Pair& e : boundary) {
             ++degree[e.first];
             ++degree[e.second];
@@ -440,11 +476,21 @@ ManifoldReport check_vertices(const MeshData& data, const Incidence& inc,
     Scratch& s = scratch();
     std::vector<std::uint32_t>& star = s.star;
     std::vector<EdgeFan>& fans = s.fans;
+    // `vertices` ascends, and so do both lists: each is walked once, front to back.
+    std::size_t at = 0, at_degenerate = 0;
     for (auto v : vertices) {
-        for (const auto& entry : Incidence::run(inc.degenerate_of, v))
-            report.vertices.push_back(
-                {v, cat("in tet ", entry.second, ", which repeats a vertex")});
-        Incidence::tets(inc.tets_of, v, star);
+        while (at_degenerate < inc.degenerate_of.size() &&
+               inc.degenerate_of[at_degenerate].first < v)
+            ++at_degenerate;
+        for (; at_degenerate < inc.degenerate_of.size() &&
+               inc.degenerate_of[at_degenerate].first == v;
+             ++at_degenerate)
+            report.vertices.push_back({v, cat("in tet ", inc.degenerate_of[at_degenerate].second,
+                                              ", which repeats a vertex")});
+        while (at < inc.tets_of.size() && inc.tets_of[at].first < v) ++at;
+        star.clear();
+        for (; at < inc.tets_of.size() && inc.tets_of[at].first == v; ++at)
+            star.push_back(inc.tets_of[at].second);
         if (star.empty()) continue;
         fans.clear();
         for (auto& why : analyse_link(data, v, star, fans).problems)
