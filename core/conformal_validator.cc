@@ -110,6 +110,11 @@ std::string ConformalReport::summary() const {
 }
 
 ConformalReport check_conformal_combinatorial(const MeshData& data) {
+    return check_conformal_combinatorial(data, grouped_faces(data));
+}
+
+ConformalReport check_conformal_combinatorial(const MeshData& data,
+                                              const std::vector<TetFace>& faces) {
     ConformalReport report;
     if (!data.removed_at.empty() && data.removed_at.size() != data.tets.size())
         report.problems.push_back({{},
@@ -135,7 +140,7 @@ ConformalReport check_conformal_combinatorial(const MeshData& data) {
     // face that leaves out its largest vertex (opposite > v[2]), so once.
     std::vector<ConformalProblem> duplicates, crowded;
     std::vector<const TetFace*> last_faces;
-    for_each_face_group(grouped_faces(data), [&](const TetFace* first, const TetFace* last) {
+    for_each_face_group(faces, [&](const TetFace* first, const TetFace* last) {
         const auto count = static_cast<std::size_t>(last - first);
         if (count < 2) return;
         if (count > 2) {

@@ -27,9 +27,6 @@ struct ConformalReport {
     [[nodiscard]] std::string summary() const;
 };
 
-//! \brief Checks the alive tets of `data` (removed_at < 0, or all when removed_at is empty).
-[[nodiscard]] ConformalReport check_conformal_combinatorial(const MeshData& data);
-
 //! \brief Whether tet `t` is alive and well formed: every vertex index < points.size(), no
 //! vertex repeated. Only such tets have faces below.
 [[nodiscard]] bool is_well_formed(const MeshData& data, std::size_t t);
@@ -58,5 +55,12 @@ void for_each_face_group(const std::vector<TetFace>& faces, F f) {
         f(faces.data() + i, faces.data() + j);
     }
 }
+
+//! \brief Checks the alive tets of `data` (removed_at < 0, or all when removed_at is empty).
+[[nodiscard]] ConformalReport check_conformal_combinatorial(const MeshData& data);
+
+//! \brief The same, given grouped_faces(data) (for a caller that needs the faces again).
+[[nodiscard]] ConformalReport check_conformal_combinatorial(const MeshData& data,
+                                                            const std::vector<TetFace>& faces);
 
 }  // namespace cautery

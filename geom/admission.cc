@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <map>
+#include <vector>
 
 #include "core/text.h"
 #include "geom/conformal_geometry.h"
@@ -106,9 +107,11 @@ AdmissionReport admit(const MeshData& data, const AdmissionOptions& options) {
     report.alive_tets = count_alive(data);
     report.inverted_allowed = options.allow_inverted;
     starting("conformal");
-    report.conformal = check_conformal_combinatorial(data);
+    std::vector<TetFace> faces = grouped_faces(data);  // matched once, for both checks
+    report.conformal = check_conformal_combinatorial(data, faces);
     starting("geometry");
-    GeometryReport geometry = check_geometry(data);
+    GeometryReport geometry = check_geometry(data, faces);
+    faces = {};
     for (auto& p : geometry.problems) report.conformal.problems.push_back(std::move(p));
     report.inverted = std::move(geometry.inverted);
     starting("intersections");

@@ -27,6 +27,10 @@ std::string face_text(const std::array<std::uint32_t, 3>& f) {
 std::string GeometryReport::summary() const { return ConformalReport{problems}.summary(); }
 
 GeometryReport check_geometry(const MeshData& data) {
+    return check_geometry(data, grouped_faces(data));
+}
+
+GeometryReport check_geometry(const MeshData& data, const std::vector<TetFace>& faces) {
     GeometryReport report;
     // The orientation of each judged tet (0: not judged, or flat); a face's side follows from it
     // and the parity of the face's vertex order (TetFace::odd), with no predicate of its own.
@@ -59,7 +63,7 @@ GeometryReport check_geometry(const MeshData& data) {
     }
 
     std::vector<std::pair<std::uint32_t, std::uint32_t>> reported;  // each tet pair once
-    for_each_face_group(grouped_faces(data), [&](const TetFace* first, const TetFace* last) {
+    for_each_face_group(faces, [&](const TetFace* first, const TetFace* last) {
         if (last - first != 2) return;
         const TetFace& f0 = first[0];
         const TetFace& f1 = first[1];
@@ -79,8 +83,9 @@ GeometryReport check_geometry(const MeshData& data) {
 }
 
 ConformalReport check_conformal(const MeshData& data) {
-    ConformalReport report = check_conformal_combinatorial(data);
-    GeometryReport geometry = check_geometry(data);
+    const std::vector<TetFace> faces = grouped_faces(data);
+    ConformalReport report = check_conformal_combinatorial(data, faces);
+    GeometryReport geometry = check_geometry(data, faces);
     for (auto& p : geometry.problems) report.problems.push_back(std::move(p));
     find_intersections(data).append_to(report);
     return report;

@@ -40,6 +40,10 @@ struct GeometryReport {
 //! half, overlaps between tets that share no face, is find_intersections (geom/intersections.h).
 [[nodiscard]] GeometryReport check_geometry(const MeshData& data);
 
+//! \brief The same, given grouped_faces(data) (computed once for this and core's check).
+[[nodiscard]] GeometryReport check_geometry(const MeshData& data,
+                                            const std::vector<TetFace>& faces);
+
 //! \brief check_conformal_combinatorial, check_geometry and find_intersections, in one report
 //! (inverted tets are not a conformality problem).
 [[nodiscard]] ConformalReport check_conformal(const MeshData& data);
