@@ -55,6 +55,29 @@ struct Collect {
     }
 };
 
+//! The nearest alive tet among those within the sphere so far: (squared distance, id).
+struct Best {
+    TetId tet = kNoTet;
+    double d2 = 0;
+};
+
+//! The tree's output for a bounded nearest query: keeps the best alive tet within the radius.
+struct KeepNearest {
+    const std::vector<CPoint>* centroids;
+    const NearTipIndex::Alive* alive;
+    Best* best;
+    Point3 p;
+    double r2;
+    void operator()(std::uint32_t k) const {
+        const double d2 = squared((*centroids)[k], p);
+        if (d2 > r2) return;
+        const TetId t(k);
+        if (best->tet.valid() && (d2 > best->d2 || (d2 == best->d2 && t > best->tet))) return;
+        if (!(*alive)(t)) return;
+        *best = {t, d2};
+    }
+};
+
 }  // namespace
 
 Point3 tet_centroid(const TetMesh& mesh, TetId t) {
@@ -73,6 +96,9 @@ struct NearTipIndex::Impl {
     std::vector<std::uint32_t> keys;
     std::unique_ptr<Tree> tree;
     std::size_t rebuilds = 0;
+    //! The typical distance between indexed centroids: the cube root of their bounding box's
+    //! volume per tet (0 when they span no volume). nearest() looks within a few of them first.
+    double spacing = 0;
 
     void set_centroid(std::uint32_t t, const Point3& c) { centroids[t] = CPoint(c.x, c.y, c.z); }
 
@@ -85,6 +111,16 @@ struct NearTipIndex::Impl {
         tree = std::make_unique<Tree>(keys.begin(), keys.end(), Tree::Splitter(),
                                       Traits(CentroidMap{&centroids}));
         tree->build();
+        CPoint lo = centroids[keys.front()], hi = lo;
+        for (std::uint32_t k : keys) {
+            const CPoint& c = centroids[k];
+            lo = CPoint(std::min(lo.x(), c.x()), std::min(lo.y(), c.y()), std::min(lo.z(), c.z()));
+            hi = CPoint(std::max(hi.x(), c.x()), std::max(hi.y(), c.y()), std::max(hi.z(), c.z()));
+        }
+        const double volume = (hi.x() - lo.x()) * (hi.y() - lo.y()) * (hi.z() - lo.z());
+        spacing = volume > 0 && std::isfinite(volume)
+                      ? std::cbrt(volume / static_cast<double>(keys.size()))
+                      : 0;
     }
 };
 
@@ -135,8 +171,37 @@ std::vector<TetHit> NearTipIndex::within(const Point3& p, double radius,
     return within(p, radius, alive_in(mesh));
 }
 
-TetHit NearTipIndex::nearest(const Point3& p, const Alive& alive) const {
+TetHit NearTipIndex::bounded_nearest(const Point3& p, const Alive& alive, double radius) const {
+    // When an alive centroid lies within the sphere, the nearest of those (by our squared
+    // distance, then id) is the nearest of all: every other alive centroid is farther than the
+    // radius. The sphere is a little larger for the tree, the filter is ours (as in within()).
+    Best best;
+    const Sphere query(CPoint(p.x, p.y, p.z), radius * (1 + 1e-9), 0.0, impl_->tree->traits());
+    impl_->tree->search(boost::make_function_output_iterator(
+                            KeepNearest{&impl_->centroids, &alive, &best, p, radius * radius}),
+                        query);
+    return best.tet.valid() ? TetHit{best.tet, std::sqrt(best.d2)} : TetHit{kNoTet, 0};
+}
+
+TetHit NearTipIndex::nearest(const Point3& p, const Alive& alive, TetId hint) const {
     if (!impl_->tree) return {kNoTet, 0};
+    const double spacing = impl_->spacing;
+    // The hint's own distance bounds the answer's: one sphere through its centroid holds it
+    // (unless the hint is not indexed, or so far that the sphere would hold too many).
+    if (hint.valid() && hint.value() < impl_->centroids.size() && alive(hint)) {
+        const double r = std::sqrt(squared(impl_->centroids[hint.value()], p));
+        if (r <= 4 * spacing) {
+            const TetHit h = bounded_nearest(p, alive, r);
+            if (h.tet.valid()) return h;
+        }
+    }
+    // Spheres of a few centroid spacings, then the incremental search, which allocates and
+    // costs a few microseconds: only a point far from every alive centroid needs it.
+    for (const double scale : {0.5, 1.0, 2.0, 4.0}) {
+        if (!(spacing > 0)) break;
+        const TetHit h = bounded_nearest(p, alive, scale * spacing);
+        if (h.tet.valid()) return h;
+    }
     Incremental search(*impl_->tree, CPoint(p.x, p.y, p.z), 0.0, true,
                        Distance(CentroidMap{&impl_->centroids}));
     // The search's own distances may round differently from ours: keep going past the first
@@ -158,8 +223,12 @@ TetHit NearTipIndex::nearest(const Point3& p, const Alive& alive) const {
     return best;
 }
 
-TetHit NearTipIndex::nearest(const Point3& p, const TetMesh& mesh) const {
-    return nearest(p, alive_in(mesh));
+TetHit NearTipIndex::nearest(const Point3& p, const Alive& alive) const {
+    return nearest(p, alive, kNoTet);
+}
+
+TetHit NearTipIndex::nearest(const Point3& p, const TetMesh& mesh, TetId hint) const {
+    return nearest(p, alive_in(mesh), hint);
 }
 
 void NearTipIndex::rebuild(const Alive& alive) {

@@ -59,7 +59,11 @@ class NearTipIndex {
     //! \brief The indexed tet alive now whose centroid is nearest to p (equal: lower id);
     //! tet == kNoTet when none is.
     [[nodiscard]] TetHit nearest(const Point3& p, const Alive& alive) const;
-    [[nodiscard]] TetHit nearest(const Point3& p, const TetMesh& mesh) const;
+    //! \brief The same answer, found faster when `hint` (any tet id, or kNoTet) is an alive tet
+    //! near p, such as the answer for a point that has since moved a little: one bounded search
+    //! through the hint's centroid instead of a few. The answer never depends on the hint.
+    [[nodiscard]] TetHit nearest(const Point3& p, const Alive& alive, TetId hint) const;
+    [[nodiscard]] TetHit nearest(const Point3& p, const TetMesh& mesh, TetId hint = kNoTet) const;
 
     //! \brief Rebuilds the tree from the tets for which alive(t) holds now.
     void rebuild(const Alive& alive);
@@ -73,6 +77,9 @@ class NearTipIndex {
     [[nodiscard]] Point3 centroid(TetId t) const;  //!< of any tet, indexed or not
 
    private:
+    //! The nearest alive indexed tet within `radius` of p, or kNoTet.
+    [[nodiscard]] TetHit bounded_nearest(const Point3& p, const Alive& alive, double radius) const;
+
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -67,8 +67,8 @@ WalkEnd walk(const TetMesh& mesh, TetId t, Point3 q, const Point3& dir, double l
 }  // namespace
 
 Contact tissue_contact(const TetMesh& mesh, const NearTipIndex& index, const Point3& tip,
-                       const Point3& shaft) {
-    const TetHit start = index.nearest(tip, mesh);
+                       const Point3& shaft, TetId hint) {
+    const TetHit start = index.nearest(tip, mesh, hint);
     if (!start.tet.valid()) return {};
     const Point3 c = tet_centroid(mesh, start.tet);
     const Point3 to_tip = tip - c;
@@ -76,11 +76,11 @@ Contact tissue_contact(const TetMesh& mesh, const NearTipIndex& index, const Poi
     TetId at = start.tet;
     if (len > 0) {
         const WalkEnd w = walk(mesh, start.tet, c, (1.0 / len) * to_tip, len);
-        if (w.left) return {};
+        if (w.left) return {kNoTet, 0, start.tet};
         at = w.tet;
     }
     const WalkEnd up = walk(mesh, at, tip, -1.0 * shaft, std::numeric_limits<double>::infinity());
-    return {at, up.travelled};
+    return {at, up.travelled, start.tet};
 }
 
 Point3 penalty_force(const Contact& contact, const Point3& shaft, double stiffness) {

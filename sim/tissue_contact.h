@@ -13,14 +13,18 @@ namespace cautery::sim {
 struct Contact {
     TetId tet = kNoTet;  //!< the alive tet holding the tip, or kNoTet when it is outside
     double depth = 0;    //!< length of the shaft inside the tissue, ending at the tip
+    TetId nearest =
+        kNoTet;  //!< the alive tet whose centroid is nearest to the tip (the walk's start)
 };
 
 //! \brief Locates the tip by a straight walk from the tet whose centroid is nearest; when the
 //! walk leaves the tissue first, the tip counts as outside (exact for convex regions, an
 //! approximation in a carved cavity, which is enough for a penalty force). `shaft` is the unit
-//! direction from the trocar to the tip.
+//! direction from the trocar to the tip. `hint`: the previous contact's `nearest` (a tip moves
+//! a little from step to step), which makes the nearest-centroid query cheaper and never changes
+//! its answer.
 [[nodiscard]] Contact tissue_contact(const TetMesh& mesh, const NearTipIndex& index,
-                                     const Point3& tip, const Point3& shaft);
+                                     const Point3& tip, const Point3& shaft, TetId hint = kNoTet);
 
 //! \brief -stiffness * depth * shaft.
 [[nodiscard]] Point3 penalty_force(const Contact& contact, const Point3& shaft, double stiffness);
