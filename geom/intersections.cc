@@ -95,6 +95,7 @@ class Judge {
 
     //! Sharing no vertex: do the closed tets meet at all?
     bool meet(const TetBox& x, const TetBox& y) const {
+        if (apart_along_the_centroids(x, y)) return false;
         if (apart_by_a_face(x, y) || apart_by_a_face(y, x)) return false;
         const Kernel::Tetrahedron_3 tx(p(x.v[0]), p(x.v[1]), p(x.v[2]), p(x.v[3]));
         const Kernel::Tetrahedron_3 ty(p(y.v[0]), p(y.v[1]), p(y.v[2]), p(y.v[3]));
@@ -112,6 +113,7 @@ class Judge {
         const Point3& o = pts_[v];
         const std::array<Point3, 3> ea = {pts_[a[0]] - o, pts_[a[1]] - o, pts_[a[2]] - o};
         const std::array<Point3, 3> eb = {pts_[b[0]] - o, pts_[b[1]] - o, pts_[b[2]] - o};
+        if (apart_by_the_mean_directions(ea, eb)) return true;
         // det[own[k+1], own[k+2], own[k]] is the cone's orientation (a cyclic order): the other
         // cone is beyond that plane when each of its edge vectors has the opposite sign.
         auto beyond_a_face = [](const std::array<Point3, 3>& own, int sign,
@@ -125,6 +127,60 @@ class Judge {
             return false;
         };
         return beyond_a_face(ea, sign_a, eb) || beyond_a_face(eb, sign_b, ea);
+    }
+
+    //! Sharing no vertex, the shortcut taken first: whether along n = (y's centroid) - (x's),
+    //! times 4, every corner of x is strictly below every corner of y, proven in floating
+    //! point. As below, n is any vector; each dot product with a corner (taken from x's first
+    //! corner o) is within 4 eps sum |n_k| |e_k| of the exact one, plus an absolute 1e-300 for
+    //! products that underflow. Cheaper than the face planes that would follow.
+    bool apart_along_the_centroids(const TetBox& x, const TetBox& y) const {
+        const Point3& o = pts_[x.v[0]];
+        std::array<Point3, 4> ex, ey;
+        for (std::size_t i = 0; i < 4; ++i) {
+            ex[i] = pts_[x.v[i]] - o;
+            ey[i] = pts_[y.v[i]] - o;
+        }
+        const Point3 n = (ey[0] + ey[1] + ey[2] + ey[3]) - (ex[0] + ex[1] + ex[2] + ex[3]);
+        auto along = [&](const Point3& e, double& error) {
+            error = 1e-15 * (std::fabs(n.x * e.x) + std::fabs(n.y * e.y) + std::fabs(n.z * e.z)) +
+                    1e-300;
+            return n.x * e.x + n.y * e.y + n.z * e.z;
+        };
+        double top = -INFINITY, bottom = INFINITY;
+        for (std::size_t i = 0; i < 4; ++i) {
+            double error = 0;
+            const double dx = along(ex[i], error);
+            top = std::max(top, dx + error);
+            const double dy = along(ey[i], error);
+            bottom = std::min(bottom, dy - error);
+        }
+        return top < bottom;  // false for NaN too
+    }
+
+    //! Sharing only v, with the edge vectors ea of one tet and eb of the other at v: whether
+    //! the plane through v normal to n = (the mean direction of ea) - (that of eb) has every ea
+    //! strictly on its positive side and every eb strictly on its negative side, each sign
+    //! proven in floating point. n is any vector (a plane through v separates the cones however
+    //! it was chosen); only the six dot products with it must be right: each computed value
+    //! is within 4 eps sum |n_k| |e_k| of the exact one for the exact differences (the rounding
+    //! of e = p - v and of the dot product; 1e-15 covers it, and sums below 1e-250, where
+    //! products could underflow, prove nothing). Cheaper than any face plane (no cross product).
+    static bool apart_by_the_mean_directions(const std::array<Point3, 3>& ea,
+                                             const std::array<Point3, 3>& eb) {
+        auto mean = [](const std::array<Point3, 3>& e) {
+            const Point3 sum = e[0] + e[1] + e[2];
+            const double norm = std::fabs(sum.x) + std::fabs(sum.y) + std::fabs(sum.z);
+            return (1.0 / norm) * sum;
+        };
+        const Point3 n = mean(ea) - mean(eb);
+        auto proven = [&](const Point3& e, double side) {
+            const double d = side * (n.x * e.x + n.y * e.y + n.z * e.z);
+            const double sum = std::fabs(n.x * e.x) + std::fabs(n.y * e.y) + std::fabs(n.z * e.z);
+            return sum > 1e-250 && d > 1e-15 * sum;  // false for NaN too
+        };
+        return proven(ea[0], 1) && proven(ea[1], 1) && proven(ea[2], 1) && proven(eb[0], -1) &&
+               proven(eb[1], -1) && proven(eb[2], -1);
     }
 
     //! Sharing only v: x's other vertices a, y's other vertices b. Do they meet beyond v?

@@ -148,15 +148,45 @@ TEST(Intersections, TheFilteredVertexTestDismissesNoExactTouch) {
     const MeshData apart = mesh({{0, 0, 0}, a1, a2, a3, -1.0 * a1, -1.0 * a2, -1.0 * a3},
                                 {{0, 1, 2, 3}, {0, 4, 5, 6}});
     for (double s : {1.0, std::ldexp(1.0, -500)}) {
-        for (const MeshData& d : {scaled(touch, s), flipped(scaled(touch, s))}) {
-            const IntersectionReport r = find_intersections(d);
-            ASSERT_EQ(r.found, 1u) << s;
-            EXPECT_EQ(r.pairs[0].shared, 1);
+        // Each corner of either tet in each place (rotations of the three corners beyond the
+        // vertex keep the orientation).
+        for (std::size_t r = 0; r < 9; ++r) {
+            MeshData d = scaled(touch, s);
+            std::rotate(d.tets[0].begin() + 1, d.tets[0].begin() + 1 + r % 3, d.tets[0].end());
+            std::rotate(d.tets[1].begin() + 1, d.tets[1].begin() + 1 + r / 3, d.tets[1].end());
+            for (const MeshData& e : {d, flipped(d)}) {
+                const IntersectionReport got = find_intersections(e);
+                ASSERT_EQ(got.found, 1u) << s << " " << r;
+                EXPECT_EQ(got.pairs[0].shared, 1);
+            }
         }
         EXPECT_EQ(find_intersections(scaled(overlap, s)).found, 1u) << s;
         EXPECT_EQ(find_intersections(flipped(scaled(overlap, s))).found, 1u) << s;
         EXPECT_TRUE(find_intersections(scaled(apart, s)).ok()) << s;
         EXPECT_TRUE(find_intersections(flipped(scaled(apart, s))).ok()) << s;
+    }
+}
+
+// Sharing no vertex, a plane across the line between the centroids is tried first with
+// floating-point dot products and their error bounds: a corner of one tet exactly on the
+// other's slanted face (x + y + z = 1) is a touch it must leave to the exact test, at scale 1,
+// 2^-530 (products underflow) and shifted far from the origin; just beyond the face, apart.
+TEST(Intersections, TheCentroidPlaneDismissesNoExactTouch) {
+    for (double s : {1.0, std::ldexp(1.0, -530)}) {
+        for (double shift : {0.0, 1024.0}) {
+            const double o = shift * s;
+            const MeshData touch =
+                two(corner(o, o, o, s), corner(o + 0.25 * s, o + 0.5 * s, o + 0.25 * s, s));
+            const MeshData apart =
+                two(corner(o, o, o, s), corner(o + 0.26 * s, o + 0.5 * s, o + 0.25 * s, s));
+            for (const MeshData& d : {touch, flipped(touch)}) {
+                const IntersectionReport r = find_intersections(d);
+                ASSERT_EQ(r.found, 1u) << s << " " << shift;
+                EXPECT_EQ(r.pairs[0].shared, 0);
+            }
+            EXPECT_TRUE(find_intersections(apart).ok()) << s << " " << shift;
+            EXPECT_TRUE(find_intersections(flipped(apart)).ok()) << s << " " << shift;
+        }
     }
 }
 
