@@ -65,19 +65,49 @@ bool touches_surface_at(const TetMesh& mesh, TetId t, VertexId v) {
 
 // The connected components of star(u) minus a set, connected through faces containing u, as
 // runs of one list, one component after the other. The caller keeps it from one vertex to the
-// next, so a round of extended paths allocates its buffers once.
+// next (and the thread from one solve to the next), so the extended paths allocate nothing once
+// the buffers have grown.
 struct StarComponents {
     std::vector<TetId> star;  // star(u) minus the set, in id order (as incident_tets() lists it)
     std::vector<char> seen;
-    std::vector<std::size_t> stack;
-    std::vector<TetId> tets;        // the components' tets
-    std::vector<std::size_t> ends;  // where each component ends in `tets`
+    std::vector<std::uint32_t> stack;
+    std::vector<TetId> tets;          // the components' tets
+    std::vector<std::size_t> ends;    // where each component ends in `tets`
+    std::vector<std::uint64_t> slot;  // open addressing: tet id << 32 | index in star; ~0 free
 
     [[nodiscard]] std::size_t size() const { return ends.size(); }
     [[nodiscard]] std::span<const TetId> component(std::size_t i) const {
         return {tets.data() + (i == 0 ? 0 : ends[i - 1]), tets.data() + ends[i]};
     }
     [[nodiscard]] std::span<const TetId> front() const { return component(0); }
+
+    // The index of t in `star`, or -1: a hash probe where a binary search of the star took a
+    // handful of unpredictable branches per face.
+    void index_star() {
+        std::size_t capacity = 16;
+        while (capacity < 2 * star.size()) capacity *= 2;
+        slot.assign(capacity, kFree);
+        const std::size_t mask = capacity - 1;
+        for (std::uint32_t i = 0; i < star.size(); ++i) {
+            std::size_t h = hash(star[i]) & mask;
+            while (slot[h] != kFree) h = (h + 1) & mask;
+            slot[h] = std::uint64_t{star[i].value()} << 32 | i;
+        }
+    }
+    [[nodiscard]] std::ptrdiff_t index_of(TetId t) const {
+        const std::size_t mask = slot.size() - 1;
+        for (std::size_t h = hash(t) & mask;; h = (h + 1) & mask) {
+            if (slot[h] == kFree) return -1;
+            if (slot[h] >> 32 == t.value())
+                return static_cast<std::ptrdiff_t>(slot[h] & 0xFFFFFFFFu);
+        }
+    }
+
+   private:
+    static constexpr std::uint64_t kFree = ~std::uint64_t{0};
+    static std::size_t hash(TetId t) {
+        return static_cast<std::size_t>((std::uint64_t{t.value()} * 0x9E3779B97F4A7C15ULL) >> 32);
+    }
 };
 
 void star_components(const TetMesh& mesh, VertexId u, const TetSet& removed, StarComponents& out) {
@@ -88,11 +118,8 @@ void star_components(const TetMesh& mesh, VertexId u, const TetSet& removed, Sta
     out.seen.assign(star.size(), 0);
     out.tets.clear();
     out.ends.clear();
-    auto index_of = [&](TetId t) -> std::ptrdiff_t {
-        const auto it = std::lower_bound(star.begin(), star.end(), t);
-        return it == star.end() || *it != t ? -1 : it - star.begin();
-    };
-    for (std::size_t s = 0; s < star.size(); ++s) {
+    out.index_star();
+    for (std::uint32_t s = 0; s < star.size(); ++s) {
         if (out.seen[s]) continue;
         out.stack.assign(1, s);
         out.seen[s] = 1;
@@ -105,10 +132,10 @@ void star_components(const TetMesh& mesh, VertexId u, const TetSet& removed, Sta
                 if (f == iu) continue;
                 const TetId n = mesh.neighbor(t, f);
                 if (!n.valid()) continue;
-                const auto idx = index_of(n);
+                const auto idx = out.index_of(n);
                 if (idx >= 0 && !out.seen[static_cast<std::size_t>(idx)]) {
                     out.seen[static_cast<std::size_t>(idx)] = 1;
-                    out.stack.push_back(static_cast<std::size_t>(idx));
+                    out.stack.push_back(static_cast<std::uint32_t>(idx));
                 }
             }
         }
@@ -116,16 +143,49 @@ void star_components(const TetMesh& mesh, VertexId u, const TetSet& removed, Sta
     }
 }
 
+// The search's buffers, kept by the thread from one solve to the next: a solve allocates
+// nothing once they have grown (the extended paths took a dozen allocations per path offered).
+struct Node {
+    TetId tet;
+    std::size_t parent;  // index into nodes, or npos for the root
+    int depth;           // tets on the path from the target, this one included
+};
+struct SearchBuffers {
+    std::vector<Node> nodes;
+    std::vector<VertexId> verts;
+    StarComponents comps;
+    bool busy = false;
+};
+
+// The thread's buffers, or `own` while they are in use (a sink that solves again from offer()).
+class BorrowedBuffers {
+   public:
+    BorrowedBuffers() {
+        thread_local SearchBuffers shared;
+        b_ = shared.busy ? &own_ : &shared;
+        b_->busy = true;
+    }
+    ~BorrowedBuffers() { b_->busy = false; }
+    BorrowedBuffers(const BorrowedBuffers&) = delete;
+    BorrowedBuffers& operator=(const BorrowedBuffers&) = delete;
+    SearchBuffers& operator*() const { return *b_; }
+
+   private:
+    SearchBuffers own_;
+    SearchBuffers* b_;
+};
+
 // 3.4.2's additional heuristic: the path may split the star of one of the vertices it touches
 // into components; try the path extended with each component.
 void offer_extended_paths(const TetMesh& mesh, TetId target, const TetSet& path,
-                          const SolverOptions& options, CandidateSink& sink) {
-    std::vector<VertexId> verts;
+                          const SolverOptions& options, CandidateSink& sink, SearchBuffers& buf) {
+    std::vector<VertexId>& verts = buf.verts;
+    verts.clear();
     for (VertexId v : mesh.vertices(target)) verts.push_back(v);  // the target's first
     for (TetId t : path)
         for (VertexId v : mesh.vertices(t))
             if (std::find(verts.begin(), verts.end(), v) == verts.end()) verts.push_back(v);
-    StarComponents comps;
+    StarComponents& comps = buf.comps;
     for (VertexId u : verts) {
         // An extension adds a tet at least: once nothing that large can beat what the sink
         // holds, the sink would refuse every extension untested, so none is built.
@@ -135,6 +195,9 @@ void offer_extended_paths(const TetMesh& mesh, TetId target, const TetSet& path,
         for (std::size_t c = 0; c < comps.size(); ++c) {
             const std::span<const TetId> comp = comps.component(c);
             if (sink.stopped()) return;
+            // A component lies outside the path: the extension has exactly this many tets, and
+            // one the sink would refuse untested is not built.
+            if (sink.settled_below(path.size() + comp.size())) continue;
             TetSet extended = path;
             extended.insert_all(comp);
             if (options.restrict_to_target_vertices && !is_local(mesh, target, extended)) continue;
@@ -149,15 +212,11 @@ void solve_vertex_singularity(const TetMesh& mesh, TetId target, VertexId v,
                               const SolverOptions& options, CandidateSink& sink) {
     // Breadth-first search in the star of v, through faces that contain v. Each tet that has a
     // surface face at v ends a candidate path (the tree path back to the target).
-    struct Node {
-        TetId tet;
-        std::size_t parent;  // index into nodes, or npos for the root
-        int depth;           // tets on the path from the target, this one included
-    };
     constexpr std::size_t npos = static_cast<std::size_t>(-1);
-    // Room for a star of this size without regrowing: one allocation.
-    std::vector<Node> nodes;
-    nodes.reserve(mesh.incident_tets(v).size());
+    const BorrowedBuffers borrowed;
+    SearchBuffers& buf = *borrowed;
+    std::vector<Node>& nodes = buf.nodes;
+    nodes.clear();
     nodes.push_back({target, npos, 1});
     MetTets met;
     met.add(target);
@@ -171,7 +230,7 @@ void solve_vertex_singularity(const TetMesh& mesh, TetId target, VertexId v,
             // Paths come in non-decreasing size; extended ones are larger than their path.
             if (sink.settled_below(path.size())) return;
             if (!sink.offer(path, Strategy::simple_path) && options.extended_paths)
-                offer_extended_paths(mesh, target, path, options, sink);
+                offer_extended_paths(mesh, target, path, options, sink, buf);
             continue;  // a path leaves the star here; do not search beyond the surface
         }
         if (node.depth >= options.max_path_depth) continue;
