@@ -257,7 +257,8 @@ bool vertex_keeps_one_cycle(const TetMesh& mesh, std::uint32_t vi, Scratch& s) {
 }
 
 // Stage 1 of 3.3.2: the vertices and edges of the set, and what lies across each face of its
-// tets (which the edges' counts of faces towards the rest and towards the surface come from).
+// tets (which the edges' counts of faces towards the rest and towards the surface come from);
+// what the vertex test needs beyond that is collect_links()'s.
 void collect(const TetMesh& mesh, Scratch& s) {
     s.vertices.clear();
     s.tets.resize(s.set.size());
@@ -295,6 +296,13 @@ void collect(const TetMesh& mesh, Scratch& s) {
                     e.surface_faces += t.across[f] == Across::surface ? 1 : 0;
                 }
             }
+}
+
+// Stage 1 for the vertex test, built only once every edge has passed (most candidates the
+// solver offers fail at an edge): each vertex's edges, and the faces at it between the set and
+// the rest.
+void collect_links(Scratch& s) {
+    const auto nv = static_cast<std::uint32_t>(s.vertices.size());
     s.edge_begin.assign(nv + 1, 0);
     for (const SetEdge& e : s.edges) {
         ++s.edge_begin[e.a + 1];
@@ -351,6 +359,7 @@ bool run_set_test(const TetMesh& mesh, std::span<const TetId> tets, SetTestResul
         }
     }
     // Stage 3: every vertex's new surface.
+    collect_links(s);
     for (std::uint32_t vi = 0; vi < s.vertices.size(); ++vi) {
         if (!vertex_keeps_one_cycle(mesh, vi, s)) {
             removable = false;
