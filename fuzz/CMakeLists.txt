@@ -33,10 +33,15 @@ if(CAUTERY_FUZZ)
     endif()
   endforeach()
   # Comparison tracing pays off in parsers (io/) but costs a third of the removal targets' time
-  # in core's tight loops over ids; core keeps edge coverage only.
-  if(TARGET cautery_core)
-    target_compile_options(cautery_core PRIVATE -fno-sanitize-coverage=trace-cmp)
-  endif()
+  # in core's tight loops over ids; core keeps edge coverage only. geom/ too: the sanitizers
+  # keep core's small inline functions (TetMesh::vertex, alive, neighbor, std::find) out of
+  # line, every object that uses one has a copy, and the linker takes the first it meets,
+  # geom's (near_tip.cc, linked before core): traced, those copies were 5% of removal_fast.
+  foreach(lib cautery_core cautery_geom)
+    if(TARGET ${lib})
+      target_compile_options(${lib} PRIVATE -fno-sanitize-coverage=trace-cmp)
+    endif()
+  endforeach()
 endif()
 
 # What the targets share: the mesh table and the removal harness (core, io, geom for the near-tip

@@ -5,6 +5,8 @@
 // fuzz/README.md, "removal_fast".
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -43,6 +45,14 @@ const std::vector<MeshKey>& fast_meshes() {
     return keys;
 }
 
+// CAUTERY_FUZZ_STATS=1: at exit, the inputs run and the operations they carried out (the
+// throughput figures report operations per CPU second beside executions).
+std::size_t g_inputs = 0, g_operations = 0;
+void print_stats() {
+    std::fprintf(stderr, "cautery fuzz stats: %zu inputs run, %zu operations\n", g_inputs,
+                 g_operations);
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
@@ -52,6 +62,7 @@ extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
             report_and_abort("removal_fast: " + key.name() + " has " +
                              std::to_string(fuzz_mesh(key).data.tets.size()) + " tets (at most " +
                              std::to_string(kMaxTets) + ")");
+    if (std::getenv("CAUTERY_FUZZ_STATS") != nullptr) std::atexit(print_stats);
     return 0;
 }
 
@@ -63,6 +74,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     h.reset(fuzz_mesh(keys[input.header[0] % keys.size()]), full_check_from_env(FullCheck::local));
     for (const RemovalOp& op : input.operations()) h.run(op, kLimits);
     finish_input(h);
+    ++g_inputs;
+    g_operations += input.operations().size();
     return 0;
 }
 
