@@ -57,7 +57,8 @@ bool shares_vertex(const MeshData& d, TetId a, TetId b) {
     return false;
 }
 
-void query(RemovalHarness& h, TetId target, SolverOptions o, int bound, std::size_t limit) {
+void query(RemovalHarness& h, TetId target, SolverOptions o, int bound, std::size_t limit,
+           std::size_t quota) {
     const MeshData& data = h.base().data;
     if (o.mode == SolverMode::full) {  // the solver's own fallback then is the same search
         o.exact_bound = bound;
@@ -96,6 +97,26 @@ void query(RemovalHarness& h, TetId target, SolverOptions o, int bound, std::siz
         if (!is_removable_set(h.mesh(), ex.tets)) h.fail("exact: the set passes 3.3.2", where);
         if (!h.validator_accepts_removal(ex.tets))
             h.fail("exact: the set is removable per the independent validator", where);
+    }
+
+    // The resumable search (what a real-time caller spreads over several steps): on the unchanged
+    // mesh, any quotas give exactly the one-call result and node count. Checked on the cheapest
+    // queries (the smallest node limit), in quotas of 1 to 8 nodes taken from the input.
+    if (limit == kNodeLimits[0]) {
+        ExactSearch search(h.mesh(), target, eo);
+        std::size_t calls = 0;
+        while (!search.advance(quota)) ++calls;
+        const ExactResult& r = search.result();
+        if (search.target() != target || search.options().bound != bound ||
+            search.nodes() != r.nodes)
+            h.fail("resumable exact search: target, options and node count as given", where);
+        if (r.tets != ex.tets || r.found != ex.found || r.complete != ex.complete ||
+            r.nodes != ex.nodes)
+            h.fail("resumable exact search in quotas of " + std::to_string(quota) +
+                       " gives the one-call result",
+                   where + "; resumed " + std::to_string(calls) + " times -> found " +
+                       std::to_string(r.found) + " complete " + std::to_string(r.complete) + " " +
+                       list(r.tets) + " after " + std::to_string(r.nodes) + " nodes");
     }
 
     // The heuristic's plan on its own.
@@ -161,7 +182,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         op.k[0] = k;
         op.options = options_byte;
         h.begin_op("query", op, {&t, 1});
-        query(h, t, o, bound, limit);
+        query(h, t, o, bound, limit, 1 + (k >> 8) % 8);
         if (apply) (void)h.remove_with_solver(t, o);
     }
     finish_input(h);

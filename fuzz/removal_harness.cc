@@ -308,7 +308,10 @@ void RemovalHarness::check_plan(const Plan& plan, TetId target, const SolverOpti
         fail("no exact plan without an exact bound", where());
     if (plan.strategy == Strategy::single && (plan.tets.size() != 1 || !single_ok))
         fail("a 'single' plan is the removable target alone", where());
-    if (!is_removable_set(mesh_, plan.tets)) fail("plan passes the 3.3.2 set test", where());
+    // A fresh plan revalidates (what a caller holding a plan across steps relies on): its tets
+    // distinct, alive, with the target, and passing the 3.3.2 set test.
+    if (!revalidate_plan(mesh_, plan))
+        fail("a fresh plan revalidates (revalidate_plan: 3.3.2 set test)", where());
 }
 
 bool RemovalHarness::remove_with_solver(TetId target, const SolverOptions& options) {
@@ -406,6 +409,31 @@ void RemovalHarness::undo() {
     check_after_change(undo_plan_.tets, "undo");
 }
 
+void RemovalHarness::check_compacted() {
+    // The alive tets alone, renumbered (what the tools write out): a mesh TetMesh::build takes,
+    // with every tet alive, the alive count, and the vertices the alive tets use (counted here
+    // from the record).
+    std::vector<char> used(record_.points.size(), 0);
+    std::size_t used_count = 0;
+    for (std::size_t t = 0; t < record_.tets.size(); ++t)
+        if (record_.removed_at[t] < 0)
+            for (std::uint32_t v : record_.tets[t]) used_count += used[v]++ == 0 ? 1 : 0;
+    TetMesh compact;
+    try {
+        compact = mesh_.compacted();
+    } catch (const MeshBuildError& e) {
+        fail("the compacted mesh builds", e.what());
+    }
+    if (compact.num_tets() != alive_count_ || compact.num_alive_tets() != alive_count_ ||
+        compact.num_vertices() != used_count)
+        fail("compacted keeps the alive tets and their vertices",
+             cat(compact.num_tets(), " tets (", compact.num_alive_tets(), " alive), ",
+                 compact.num_vertices(), " vertices; the record has ", alive_count_,
+                 " alive tets using ", used_count, " vertices"));
+    if (auto e = check_all_invariants(compact); !e.empty())
+        fail("all invariants of the compacted mesh", e);
+}
+
 bool RemovalHarness::validator_accepts_removal(std::span<const TetId> tets) {
     remove_raw(tets);
     const bool ok = validate(tets).ok();
@@ -481,6 +509,7 @@ void RemovalHarness::full_check(bool final_check) {
                      "tet " + std::to_string(t) + " differs from the harness's record");
         const ManifoldReport report = check_manifold(data);
         if (!report.ok()) fail("manifold (independent validator, whole mesh)", report.summary());
+        if (final_check) check_compacted();
     } else if (final_check && !touched_.empty()) {
         // Every tet changed during the input, as one region. (In between, the checks after
         // each operation have validated every vertex after its last change already.)

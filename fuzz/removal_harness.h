@@ -155,6 +155,8 @@ class RemovalHarness {
     void remove_raw(std::span<const TetId> tets);
     void restore_raw(std::span<const TetId> tets);
     void push_applied(std::span<const TetId> tets);
+    //! The final whole check's last part: TetMesh::compacted() against the record.
+    void check_compacted();
 
     const FuzzMesh* base_ = nullptr;
     FullCheck full_check_ = FullCheck::region;
