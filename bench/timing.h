@@ -1,6 +1,8 @@
 // Timing that holds on a shared machine: the wall time of a region and whether the thread was
-// descheduled inside it (an involuntary context switch), so that a preempted sample can be
-// undone and run again instead of reporting the time another process had the CPU.
+// descheduled inside it (an involuntary context switch, or wall time exceeding the thread's CPU
+// time by more than 50 us: a VM's vCPU descheduled by the hypervisor shows no switch in the
+// guest), so that a preempted sample can be undone and run again instead of reporting the time
+// another process or guest had the CPU.
 #pragma once
 
 #include <sys/resource.h>
@@ -34,6 +36,10 @@ struct TimedRegion {
     bool preempted = false;  //!< the thread was switched out inside the region
 };
 
+//! Wall time a region may spend off the CPU (a clock read, a short interrupt) and still count as
+//! one the machine left alone (sim/simulator.cc uses the same 50 us).
+inline constexpr double kOffCpuSlackSeconds = 50e-6;
+
 //! \brief Runs f() once, timed. The slow probes (getrusage, the CPU clock: microseconds on a
 //! VM) sit outside the wall-clock reads.
 template <class F>
@@ -45,7 +51,8 @@ TimedRegion time_region(F&& f) {
     const auto w1 = Clock::now();
     const double cpu1 = thread_cpu_seconds();
     const long c1 = involuntary_switches();
-    return {seconds_between(w0, w1), cpu1 - cpu0, c1 != c0};
+    const double wall = seconds_between(w0, w1), cpu = cpu1 - cpu0;
+    return {wall, cpu, c1 != c0 || wall > cpu + kOffCpuSlackSeconds};
 }
 
 //! What measure() saw: the seconds to report, and whether all its tries were preempted (then
