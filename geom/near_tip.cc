@@ -70,7 +70,7 @@ struct KeepNearest {
     double r2;
     void operator()(std::uint32_t k) const {
         const double d2 = squared((*centroids)[k], p);
-        if (d2 > r2) return;
+        if (!(d2 <= r2)) return;  // as within()'s filter: a NaN distance is never inside
         const TetId t(k);
         if (best->tet.valid() && (d2 > best->d2 || (d2 == best->d2 && t > best->tet))) return;
         if (!(*alive)(t)) return;
