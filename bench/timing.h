@@ -5,10 +5,9 @@
 // another process or guest had the CPU.
 #pragma once
 
-#include <sys/resource.h>
-#include <time.h>
-
 #include <chrono>
+
+#include "sim/preemption.h"
 
 namespace cautery::bench {
 
@@ -18,41 +17,25 @@ inline double seconds_between(Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double>(b - a).count();
 }
 
-inline long involuntary_switches() {
-    rusage r{};
-    getrusage(RUSAGE_THREAD, &r);
-    return r.ru_nivcsw;
-}
-
-inline double thread_cpu_seconds() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
 struct TimedRegion {
     double seconds = 0;      //!< wall time
     double cpu_seconds = 0;  //!< thread CPU time (includes ~two clock reads of overhead)
     bool preempted = false;  //!< the thread was switched out inside the region
 };
 
-//! Wall time a region may spend off the CPU (a clock read, a short interrupt) and still count as
-//! one the machine left alone (sim/simulator.cc uses the same 50 us).
-inline constexpr double kOffCpuSlackSeconds = 50e-6;
-
 //! \brief Runs f() once, timed. The slow probes (getrusage, the CPU clock: microseconds on a
 //! VM) sit outside the wall-clock reads.
 template <class F>
 TimedRegion time_region(F&& f) {
-    const long c0 = involuntary_switches();
-    const double cpu0 = thread_cpu_seconds();
+    const long c0 = sim::involuntary_switches();
+    const double cpu0 = sim::thread_cpu_seconds();
     const auto w0 = Clock::now();
     f();
     const auto w1 = Clock::now();
-    const double cpu1 = thread_cpu_seconds();
-    const long c1 = involuntary_switches();
+    const double cpu1 = sim::thread_cpu_seconds();
+    const long c1 = sim::involuntary_switches();
     const double wall = seconds_between(w0, w1), cpu = cpu1 - cpu0;
-    return {wall, cpu, c1 != c0 || wall > cpu + kOffCpuSlackSeconds};
+    return {wall, cpu, sim::preempted(c1 - c0, wall, cpu)};
 }
 
 //! What measure() saw: the seconds to report, and whether all its tries were preempted (then

@@ -1,8 +1,5 @@
 #include "sim/simulator.h"
 
-#include <sys/resource.h>
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,30 +7,12 @@
 #include "core/invariants.h"
 #include "core/manifold_validator.h"
 #include "geom/conformal_geometry.h"
+#include "sim/preemption.h"
 #include "sim/tissue_contact.h"
 
 namespace cautery::sim {
 
 namespace {
-
-//! Times the machine took the CPU away from this thread (involuntary context switches).
-long preemptions() {
-    rusage r{};
-    getrusage(RUSAGE_THREAD, &r);
-    return r.ru_nivcsw;
-}
-
-//! This thread's CPU time, in microseconds. On Linux it leaves out the time a VM's hypervisor
-//! gave the vCPU to another guest (steal time), which no context switch of the guest shows.
-double thread_cpu_us() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
-}
-
-//! Wall time a step may spend off the CPU (clock reads, a short interrupt) and still count as
-//! a step the machine left alone.
-constexpr double kOffCpuSlackUs = 50;
 
 //! Room for `n` more entries in a log vector, made before a step's clock starts: a vector that
 //! grows inside a step would be timed as the step's work (the step-work log doubling to 512 KB
@@ -86,8 +65,8 @@ bool Simulator::step() {
     make_room(log_.step_work, 1);
     make_room(log_.operations, 256);  // targets a step may count; more only grow it in-step
     if (options_.record_readings) make_room(log_.readings, 1);
-    const long switches = preemptions();
-    const double cpu0 = thread_cpu_us();
+    const long switches = involuntary_switches();
+    const double cpu0 = thread_cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
     if (!session_over_ && !device_.read(reading_)) session_over_ = true;
     if (session_over_ && solver_.idle()) {
@@ -124,10 +103,10 @@ bool Simulator::step() {
     }
     const auto t1 = std::chrono::steady_clock::now();
     const double wall_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
-    const double cpu_us = thread_cpu_us() - cpu0;
+    const double cpu_seconds = thread_cpu_seconds() - cpu0;
+    const long switched = involuntary_switches() - switches;
     log_.step_time_us.push_back(wall_us);
-    log_.step_preempted.push_back(
-        preemptions() != switches || wall_us > cpu_us + kOffCpuSlackUs ? 1 : 0);
+    log_.step_preempted.push_back(preempted(switched, 1e-6 * wall_us, cpu_seconds) ? 1 : 0);
 
     if (options_.validate && !removed.empty()) validate_step(removed);
     ++log_.steps;
