@@ -16,7 +16,7 @@ void run_check(const CheckOptions& o) {
     MeshCheck check("check", o.mesh);
     const ReadResult read = check.read();
     const MeshData& data = read.mesh;
-    const AdmissionReport report = check.admit(data, o.allow_inverted);
+    const AdmissionReport report = check.admit(data, o.allow_inverted, o.pair_search);
 
     if (o.json) {
         nlohmann::json j = to_json(report);
@@ -27,9 +27,16 @@ void run_check(const CheckOptions& o) {
         std::cout << o.mesh << ": " << read.format << ", " << data.points.size() << " vertices, "
                   << plural(data.tets.size(), "tet") << read_notes(read) << '\n';
         std::cout << "conformal: " << (report.conformal_ok() ? "yes" : "NO") << " ("
-                  << plural(report.conformal.problems.size(), "problem") << "; "
-                  << report.intersecting_pairs << " intersecting of "
-                  << plural(report.intersection_candidates, "pair") << " with touching boxes)\n";
+                  << plural(report.conformal.problems.size(), "problem") << "; ";
+        if (report.pairs_searched)
+            std::cout << report.intersecting_pairs << " intersecting of "
+                      << plural(report.intersection_candidates, "pair") << " with touching boxes";
+        if (report.pairs_searched && report.embedding.proved) std::cout << "; ";
+        if (report.embedding.proved)
+            std::cout << "no two tets overlap, proved from the boundary surface ("
+                      << plural(report.embedding.boundary_triangles, "triangle") << ", "
+                      << plural(report.embedding.components, "piece") << ")";
+        std::cout << ")\n";
         std::cout << "orientation: ";
         if (report.inverted.empty())
             std::cout << "every tet positive\n";

@@ -18,6 +18,7 @@ struct CheckOptions {
     std::string mesh;
     bool json = false;
     bool allow_inverted = false;
+    bool pair_search = false;
     std::size_t max_lines = 20;
 };
 void run_check(const CheckOptions& o);

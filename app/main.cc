@@ -32,6 +32,9 @@ void register_check_command(CLI::App& app) {
     sub->add_flag("--json", o->json, "print the full report as JSON on stdout");
     sub->add_flag("--allow-inverted", o->allow_inverted,
                   "accept tets with a negative orientation (still listed)");
+    sub->add_flag("--pair-search", o->pair_search,
+                  "test every pair of tets with touching boxes for an intersection, even when the "
+                  "boundary surface proves there is none");
     sub->add_option("--max-lines", o->max_lines, "problems printed before the count of the rest")
         ->check(whole_number())
         ->capture_default_str();
@@ -41,7 +44,11 @@ void register_check_command(CLI::App& app) {
         "tets,\n"
         "no two tets meeting outside their shared face, edge or vertex: exact predicates); every\n"
         "tet positively oriented (det[b-a, c-a, d-a] > 0, as VTK, Gmsh and MEDIT order corners);\n"
-        "manifold (vertex links spheres or disks, edge fans connected). Higher-order tets are "
+        "manifold (vertex links spheres or disks, edge fans connected). When all else passes,\n"
+        "the absence of intersections is first proved from the boundary surface (its triangles\n"
+        "meet only where they share vertices, no piece of it inside another part of the mesh);\n"
+        "the pair search runs when that proof fails, or always with --pair-search. Higher-order "
+        "tets are "
         "read\n"
         "by their 4 corners, and said so.\n"
         "Exit status: 0 valid, 1 not valid (no tets, not manifold, not conformal, inverted tets),\n"

@@ -34,9 +34,10 @@ ReadResult MeshCheck::read() {
     return r;
 }
 
-AdmissionReport MeshCheck::admit(const MeshData& data, bool allow_inverted) {
+AdmissionReport MeshCheck::admit(const MeshData& data, bool allow_inverted, bool pair_search) {
     AdmissionOptions options;
     options.allow_inverted = allow_inverted;
+    options.pair_search = pair_search;
     options.on_check = [this](std::string_view check) { begin(std::string(check)); };
     AdmissionReport report = cautery::admit(data, options);
     end();
@@ -80,7 +81,13 @@ nlohmann::json to_json(const AdmissionReport& report) {
          {{"ok", report.conformal_ok()},
           {"problems", conformal_problems},
           {"intersecting_pairs", report.intersecting_pairs},
-          {"candidate_pairs", report.intersection_candidates}}},
+          {"candidate_pairs", report.intersection_candidates},
+          {"intersections",
+           {{"proved_absent", report.embedding.proved},
+            {"pairs_searched", report.pairs_searched},
+            {"boundary_triangles", report.embedding.boundary_triangles},
+            {"boundary_pieces", report.embedding.components},
+            {"not_proved_because", report.embedding.why_not}}}}},
         {"inverted",
          {{"ok", report.orientation_ok()},
           {"allowed", report.inverted_allowed},

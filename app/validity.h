@@ -23,7 +23,8 @@ class MeshCheck {
     //! \brief load_mesh (fails the command when the file is unreadable).
     [[nodiscard]] ReadResult read();
     //! \brief admit(data), with the progress line following its checks.
-    [[nodiscard]] AdmissionReport admit(const MeshData& data, bool allow_inverted);
+    [[nodiscard]] AdmissionReport admit(const MeshData& data, bool allow_inverted,
+                                        bool pair_search = false);
     //! \brief Erases the progress line.
     void finish() { progress_.finish(); }
     //! \brief {"read": s, "conformal": s, ...}: the seconds of each step so far.

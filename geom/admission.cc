@@ -107,21 +107,28 @@ AdmissionReport admit(const MeshData& data, const AdmissionOptions& options) {
     report.alive_tets = count_alive(data);
     report.inverted_allowed = options.allow_inverted;
     starting("conformal");
-    std::vector<TetFace> faces = grouped_faces(data);  // matched once, for both checks
+    std::vector<TetFace> faces = grouped_faces(data);  // matched once, for three checks
     report.conformal = check_conformal_combinatorial(data, faces);
     starting("geometry");
     GeometryReport geometry = check_geometry(data, faces);
-    faces = {};
     for (auto& p : geometry.problems) report.conformal.problems.push_back(std::move(p));
     report.inverted = std::move(geometry.inverted);
-    starting("intersections");
-    const IntersectionReport overlaps = find_intersections(data);
-    report.intersecting_pairs = overlaps.found;
-    report.intersection_candidates = overlaps.candidates;
-    overlaps.append_to(report.conformal);
     report.manifold_checked = indices_in_range(data);
     starting("manifold");
     if (report.manifold_checked) report.manifold = check_manifold(data);
+    starting("intersections");
+    // The proof's precondition is everything else checked and passed (geom/embedding.h).
+    const bool provable =
+        !report.empty() && report.conformal.ok() && report.inverted.empty() && report.manifold_ok();
+    if (provable) report.embedding = prove_embedding(data, faces);
+    faces = {};
+    if (!report.embedding.proved || options.pair_search) {
+        const IntersectionReport overlaps = find_intersections(data);
+        report.pairs_searched = true;
+        report.intersecting_pairs = overlaps.found;
+        report.intersection_candidates = overlaps.candidates;
+        overlaps.append_to(report.conformal);
+    }
     return report;
 }
 

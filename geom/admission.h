@@ -16,13 +16,17 @@
 #include "core/conformal_validator.h"
 #include "core/manifold_validator.h"
 #include "core/mesh_data.h"
+#include "geom/embedding.h"
 
 namespace cautery {
 
 struct AdmissionOptions {
     //! Accept tets with a negative orientation (still listed in the report).
     bool allow_inverted = false;
-    //! Called as each check starts ("conformal", "geometry", "intersections", "manifold"), for a
+    //! Run the pair search (find_intersections) even when the embedding proof holds: every pair
+    //! of touching boxes judged, as `cautery check --pair-search` does.
+    bool pair_search = false;
+    //! Called as each check starts ("conformal", "geometry", "manifold", "intersections"), for a
     //! progress display.
     std::function<void(std::string_view check)> on_check;
 };
@@ -32,7 +36,11 @@ struct AdmissionReport {
     //! Combinatorial problems first, then the local geometric ones, then intersecting pairs.
     ConformalReport conformal;
     std::size_t intersecting_pairs = 0;       //!< all of them (conformal lists the first ones)
-    std::size_t intersection_candidates = 0;  //!< pairs whose bounding boxes touch
+    std::size_t intersection_candidates = 0;  //!< pairs whose bounding boxes touch (searched)
+    //! Whether the pair search ran. It does not when the embedding proof (geom/embedding.h) holds:
+    //! then no two tets meet outside what they share, and no pair was tested.
+    bool pairs_searched = false;
+    EmbeddingProof embedding;  //!< tried when every other check passed
     //! Alive tets with a negative orientation (geom's check_geometry), ascending.
     std::vector<std::uint32_t> inverted;
     bool inverted_allowed = false;
@@ -68,8 +76,11 @@ struct AdmissionReport {
 };
 
 //! \brief Judges the alive tets of `data`: at least one; conformal (core's combinatorial check,
-//! check_geometry, find_intersections); manifold (check_manifold), when every vertex index is in
-//! range; and positively oriented unless `options.allow_inverted`.
+//! check_geometry, and no intersecting pair); manifold (check_manifold), when every vertex index is
+//! in range; and positively oriented unless `options.allow_inverted`. When every other check has
+//! passed and no tet is inverted, the intersections are first settled by the embedding proof from
+//! the boundary surface; the pair search (find_intersections) runs when that does not prove them
+//! absent, or always with `options.pair_search`. The verdict is the same either way.
 [[nodiscard]] AdmissionReport admit(const MeshData& data, const AdmissionOptions& options = {});
 
 }  // namespace cautery

@@ -120,7 +120,7 @@ TEST(Admission, ChecksAreAnnouncedInOrder) {
     options.on_check = [&](std::string_view c) { seen.emplace_back(c); };
     (void)admit(two_tets(), options);
     EXPECT_EQ(seen,
-              (std::vector<std::string>{"conformal", "geometry", "intersections", "manifold"}));
+              (std::vector<std::string>{"conformal", "geometry", "manifold", "intersections"}));
 }
 
 TEST(Admission, TheTextIsCappedAndCountsTheRest) {

@@ -26,6 +26,7 @@
 
 #include "core/conformal_validator.h"
 #include "core/text.h"
+#include "geom/float_box.h"
 #include "geom/orientation.h"
 
 namespace cautery {
@@ -65,16 +66,6 @@ std::uint64_t spread3(std::uint64_t x) {
     x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
     x = (x | x << 2) & 0x1249249249249249ULL;
     return x;
-}
-
-//! The largest float <= x and the smallest float >= x.
-float down(double x) {
-    const auto f = static_cast<float>(x);
-    return static_cast<double>(f) > x ? std::nextafter(f, -INFINITY) : f;
-}
-float up(double x) {
-    const auto f = static_cast<float>(x);
-    return static_cast<double>(f) < x ? std::nextafter(f, INFINITY) : f;
 }
 
 //! Whether (v[i[0]], .., v[i[3]]) is an odd permutation of (v[0], .., v[3]).
@@ -354,8 +345,8 @@ IntersectionReport find_intersections(const MeshData& data, std::size_t max_pair
                     lo = std::min(lo, coord(tet[i]));
                     hi = std::max(hi, coord(tet[i]));
                 }
-                j.lo[d] = down(lo);
-                j.hi[d] = up(hi);
+                j.lo[d] = float_below(lo);
+                j.hi[d] = float_above(hi);
             }
             judged.push_back(j);
         }

@@ -167,6 +167,19 @@ TEST_P(CliReferenceMesh, CheckJsonHasTheFields) {
     EXPECT_TRUE(j.at("format").is_string());
     EXPECT_EQ(j.at("manifold").at("bad_vertices").empty(), ref.manifold);
     EXPECT_EQ(j.at("manifold").at("vertices").empty(), ref.manifold);
+    // The embedding proof is tried only when everything else passed; the pair search, forced,
+    // must agree with it.
+    const json& ix = j.at("conformal").at("intersections");
+    EXPECT_EQ(ix.at("proved_absent").get<bool>() || ix.at("pairs_searched").get<bool>(), true);
+    if (valid) {
+        EXPECT_TRUE(ix.at("proved_absent").get<bool>()) << ix.dump();
+    }
+    const Outcome forced = cautery({"check", "--json", "--pair-search", kMeshes + ref.file});
+    const json f = parse_json(forced.out);
+    EXPECT_EQ(forced.code, r.code);
+    EXPECT_EQ(f.at("valid").get<bool>(), valid);
+    EXPECT_TRUE(f.at("conformal").at("intersections").at("pairs_searched").get<bool>());
+    EXPECT_EQ(f.at("conformal").at("intersecting_pairs").get<std::size_t>(), 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(DataMeshes, CliReferenceMesh, ::testing::ValuesIn(kReferences),
@@ -379,6 +392,12 @@ TEST_P(CliGenShape, RoundTripIsValid) {
     expect_valid_mesh_file(file.string());
     const Outcome c = cautery({"check", file.string()});
     EXPECT_EQ(c.code, 0) << c.out;
+    // One piece of boundary, sound: the proof holds and no pair is searched.
+    EXPECT_TRUE(contains(c.out, "proved from the boundary surface")) << c.out;
+    EXPECT_FALSE(contains(c.out, "touching boxes")) << c.out;
+    const Outcome forced = cautery({"check", "--pair-search", file.string()});
+    EXPECT_EQ(forced.code, 0) << forced.out;
+    EXPECT_TRUE(contains(forced.out, "0 intersecting of")) << forced.out;
     // The printed tet count is the file's.
     const ReadResult read = read_mesh(file.string());
     EXPECT_TRUE(contains(g.out, std::to_string(read.mesh.tets.size()) + " tets")) << g.out;
