@@ -1,80 +1,39 @@
+// The near-tip index: a uniform grid of cells about two centroids wide, the centroids stored
+// cell by cell (a counting sort), so that a query reads a few contiguous runs of memory and
+// allocates nothing. within() scans the cells the sphere's box covers and skips those whose box
+// the sphere misses; nearest() scans rings of cells around the point until no unseen cell could
+// hold anything nearer. The filters are ours in double (d2 <= r2, ties by id), so the answers are
+// those of a brute-force scan; the cell bounds only ever add margin.
 #include "geom/near_tip.h"
 
-#include <CGAL/Fuzzy_sphere.h>
-#include <CGAL/Kd_tree.h>
-#include <CGAL/Orthogonal_incremental_neighbor_search.h>
-#include <CGAL/Search_traits_3.h>
-#include <CGAL/Search_traits_adapter.h>
-#include <CGAL/Simple_cartesian.h>
-
 #include <algorithm>
-#include <boost/iterator/function_output_iterator.hpp>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 namespace cautery {
 
 namespace {
 
-using Kernel = CGAL::Simple_cartesian<double>;
-using CPoint = Kernel::Point_3;
-
-//! Tree keys are tet ids; this maps them to their centroid.
-struct CentroidMap {
-    using key_type = std::uint32_t;
-    using value_type = CPoint;
-    using reference = const CPoint&;
-    using category = boost::readable_property_map_tag;
-    const std::vector<CPoint>* points = nullptr;
-    friend reference get(const CentroidMap& m, key_type k) { return (*m.points)[k]; }
-};
-
-using BaseTraits = CGAL::Search_traits_3<Kernel>;
-using Traits = CGAL::Search_traits_adapter<std::uint32_t, CentroidMap, BaseTraits>;
-using Tree = CGAL::Kd_tree<Traits>;
-using Sphere = CGAL::Fuzzy_sphere<Traits>;
-using Distance =
-    CGAL::Distance_adapter<std::uint32_t, CentroidMap, CGAL::Euclidean_distance<BaseTraits>>;
-using Incremental = CGAL::Orthogonal_incremental_neighbor_search<Traits, Distance>;
-
-double squared(const CPoint& c, const Point3& p) {
-    const double dx = c.x() - p.x, dy = c.y() - p.y, dz = c.z() - p.z;
+double squared(const Point3& c, const Point3& p) {
+    const double dx = c.x - p.x, dy = c.y - p.y, dz = c.z - p.z;
     return dx * dx + dy * dy + dz * dz;
 }
 
-//! The tree's output: keeps the alive tets within the radius (an assignable functor, as CGAL
-//! copies the iterator around).
-struct Collect {
-    const std::vector<CPoint>* centroids;
-    const NearTipIndex::Alive* alive;
-    std::vector<TetHit>* out;
-    Point3 p;
-    double r2;
-    void operator()(std::uint32_t k) const {
-        const double d2 = squared((*centroids)[k], p);
-        if (d2 <= r2 && (*alive)(TetId(k))) out->push_back({TetId(k), d2});
-    }
-};
+double coord(const Point3& p, std::size_t d) { return d == 0 ? p.x : d == 1 ? p.y : p.z; }
 
-//! The nearest alive tet among those within the sphere so far: (squared distance, id).
+//! The nearest alive tet seen so far: (squared distance, id).
 struct Best {
     TetId tet = kNoTet;
     double d2 = 0;
-};
-
-//! The tree's output for a bounded nearest query: keeps the best alive tet within the radius.
-struct KeepNearest {
-    const std::vector<CPoint>* centroids;
-    const NearTipIndex::Alive* alive;
-    Best* best;
-    Point3 p;
-    double r2;
-    void operator()(std::uint32_t k) const {
-        const double d2 = squared((*centroids)[k], p);
-        if (!(d2 <= r2)) return;  // as within()'s filter: a NaN distance is never inside
-        const TetId t(k);
-        if (best->tet.valid() && (d2 > best->d2 || (d2 == best->d2 && t > best->tet))) return;
-        if (!(*alive)(t)) return;
-        *best = {t, d2};
+    void offer(TetId t, double d2_t) {
+        if (tet.valid() && (d2_t > d2 || (d2_t == d2 && t > tet))) return;
+        tet = t;
+        d2 = d2_t;
+    }
+    [[nodiscard]] bool beats(TetId t, double d2_t) const {
+        return tet.valid() && (d2_t > d2 || (d2_t == d2 && t > tet));
     }
 };
 
@@ -92,35 +51,116 @@ Point3 tet_centroid(const MeshData& data, std::uint32_t t) {
 }
 
 struct NearTipIndex::Impl {
-    std::vector<CPoint> centroids;  // by tet id, every tet
-    std::vector<std::uint32_t> keys;
-    std::unique_ptr<Tree> tree;
+    std::vector<Point3> centroids;  // by tet id, every tet
+    std::size_t indexed = 0;        // tets alive at the build
     std::size_t rebuilds = 0;
-    //! The typical distance between indexed centroids: the cube root of their bounding box's
-    //! volume per tet (0 when they span no volume). nearest() looks within a few of them first.
-    double spacing = 0;
 
-    void set_centroid(std::uint32_t t, const Point3& c) { centroids[t] = CPoint(c.x, c.y, c.z); }
+    // The grid over the indexed tets with finite centroids (a centroid with a NaN or infinite
+    // coordinate is never within any distance, nor nearest).
+    Point3 lo{0, 0, 0};
+    double h = 1, inv_h = 1;
+    std::array<std::int64_t, 3> dim{0, 0, 0};
+    double slack = 0;                  // an absolute margin for the cell bounds' rounding
+    std::vector<std::uint32_t> start;  // cell c holds entries [start[c], start[c + 1])
+    std::vector<Point3> cell_points;   // the centroids, cell by cell
+    std::vector<std::uint32_t> cell_ids;
+
+    void set_centroid(std::uint32_t t, const Point3& c) { centroids[t] = c; }
+
+    [[nodiscard]] bool empty() const { return cell_ids.empty(); }
+
+    //! The cell along axis d holding coordinate x, clamped to the grid (NaN: 0).
+    [[nodiscard]] std::int64_t cell(double x, std::size_t d) const {
+        const double f = std::floor((x - coord(lo, d)) * inv_h);
+        if (!(f > 0)) return 0;
+        const auto top = static_cast<double>(dim[d] - 1);
+        return f >= top ? dim[d] - 1 : static_cast<std::int64_t>(f);
+    }
+    [[nodiscard]] std::size_t index(std::int64_t x, std::int64_t y, std::int64_t z) const {
+        return static_cast<std::size_t>(x + dim[0] * (y + dim[1] * z));
+    }
+    //! The plane between cells i - 1 and i along axis d.
+    [[nodiscard]] double face(std::int64_t i, std::size_t d) const {
+        return coord(lo, d) + static_cast<double>(i) * h;
+    }
+    //! Cell i's bounds along axis d, widened by the slack: its centroids lie within them.
+    [[nodiscard]] double cell_lo(std::int64_t i, std::size_t d) const { return face(i, d) - slack; }
+    [[nodiscard]] double cell_hi(std::int64_t i, std::size_t d) const {
+        return face(i + 1, d) + slack;
+    }
 
     void build(const Alive& alive) {
-        keys.clear();
-        for (std::uint32_t i = 0; i < centroids.size(); ++i)
-            if (alive(TetId(i))) keys.push_back(i);
-        tree.reset();
-        if (keys.empty()) return;  // CGAL's tree must not be built empty: no tree, no hits
-        tree = std::make_unique<Tree>(keys.begin(), keys.end(), Tree::Splitter(),
-                                      Traits(CentroidMap{&centroids}));
-        tree->build();
-        CPoint lo = centroids[keys.front()], hi = lo;
-        for (std::uint32_t k : keys) {
-            const CPoint& c = centroids[k];
-            lo = CPoint(std::min(lo.x(), c.x()), std::min(lo.y(), c.y()), std::min(lo.z(), c.z()));
-            hi = CPoint(std::max(hi.x(), c.x()), std::max(hi.y(), c.y()), std::max(hi.z(), c.z()));
+        std::vector<std::uint32_t> keys;
+        indexed = 0;
+        for (std::uint32_t i = 0; i < centroids.size(); ++i) {
+            if (!alive(TetId(i))) continue;
+            ++indexed;
+            const Point3& c = centroids[i];
+            if (std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z)) keys.push_back(i);
         }
-        const double volume = (hi.x() - lo.x()) * (hi.y() - lo.y()) * (hi.z() - lo.z());
-        spacing = volume > 0 && std::isfinite(volume)
-                      ? std::cbrt(volume / static_cast<double>(keys.size()))
-                      : 0;
+        start.clear();
+        cell_points.clear();
+        cell_ids.clear();
+        dim = {0, 0, 0};
+        if (keys.empty()) return;
+        Point3 hi = centroids[keys.front()];
+        lo = hi;
+        for (const std::uint32_t k : keys) {
+            const Point3& c = centroids[k];
+            lo = {std::min(lo.x, c.x), std::min(lo.y, c.y), std::min(lo.z, c.z)};
+            hi = {std::max(hi.x, c.x), std::max(hi.y, c.y), std::max(hi.z, c.z)};
+        }
+        const Point3 extent = hi - lo;
+        const double n = static_cast<double>(keys.size());
+        const double widest = std::max({extent.x, extent.y, extent.z});
+        const double volume = extent.x * extent.y * extent.z;
+        // About two centroids a cell; a flat or thin cloud by its widest extent.
+        h = volume > 0 && std::isfinite(volume) ? std::cbrt(2 * volume / n)
+                                                : (widest > 0 ? widest / std::cbrt(n) : 1.0);
+        if (!(h > 0) || !std::isfinite(h)) h = std::isfinite(widest) && widest > 0 ? widest : 1.0;
+        // No more cells than 4 per centroid (the bounds of thin clouds), and none too many.
+        for (;;) {
+            double cells = 1;
+            for (std::size_t d = 0; d < 3; ++d) {
+                dim[d] = static_cast<std::int64_t>(std::floor(coord(extent, d) / h)) + 1;
+                cells *= static_cast<double>(dim[d]);
+            }
+            if (cells <= 4 * n + 64) break;
+            h *= 1.25;
+        }
+        inv_h = 1 / h;
+        const double magnitude = std::max({std::fabs(lo.x), std::fabs(lo.y), std::fabs(lo.z),
+                                           std::fabs(hi.x), std::fabs(hi.y), std::fabs(hi.z)});
+        slack = 1e-12 * (magnitude + h) + 1e-300;
+        const std::size_t cells = static_cast<std::size_t>(dim[0] * dim[1] * dim[2]);
+        std::vector<std::uint32_t> cell_of(keys.size());
+        start.assign(cells + 1, 0);
+        for (std::size_t i = 0; i < keys.size(); ++i) {
+            const Point3& c = centroids[keys[i]];
+            cell_of[i] =
+                static_cast<std::uint32_t>(index(cell(c.x, 0), cell(c.y, 1), cell(c.z, 2)));
+            ++start[cell_of[i] + 1];
+        }
+        for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
+        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+        cell_points.resize(keys.size());
+        cell_ids.resize(keys.size());
+        for (std::size_t i = 0; i < keys.size(); ++i) {  // ascending ids within a cell
+            const std::uint32_t at = fill[cell_of[i]]++;
+            cell_points[at] = centroids[keys[i]];
+            cell_ids[at] = keys[i];
+        }
+    }
+
+    //! Calls f(entry) for every entry of the cells [a, b] (inclusive, per axis).
+    template <class F>
+    void scan(const std::array<std::int64_t, 3>& a, const std::array<std::int64_t, 3>& b,
+              F&& f) const {
+        for (std::int64_t z = a[2]; z <= b[2]; ++z)
+            for (std::int64_t y = a[1]; y <= b[1]; ++y) {
+                const std::size_t first = index(a[0], y, z), last = index(b[0], y, z);
+                for (std::uint32_t e = start[first]; e < start[last + 1]; ++e) f(e);
+            }
     }
 };
 
@@ -146,18 +186,45 @@ NearTipIndex& NearTipIndex::operator=(NearTipIndex&&) noexcept = default;
 void NearTipIndex::within(const Point3& p, double radius, const Alive& alive,
                           std::vector<TetHit>& out) const {
     out.clear();
-    if (!(radius > 0) || !impl_->tree) return;
+    const Impl& g = *impl_;
+    if (!(radius > 0) || g.empty()) return;
+    if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))) return;
     const double r2 = radius * radius;
-    const auto& centroids = impl_->centroids;
-    // A slightly larger sphere, then the exact filter in double: the boundary is ours to define.
-    const Sphere query(CPoint(p.x, p.y, p.z), radius * (1 + 1e-9), 0.0, impl_->tree->traits());
-    impl_->tree->search(
-        boost::make_function_output_iterator(Collect{&centroids, &alive, &out, p, r2}), query);
+    // The cells the sphere's box covers, a little wider than the sphere: the filter is ours.
+    const double reach = radius * (1 + 1e-9) + g.slack;
+    std::array<std::int64_t, 3> a{}, b{};
+    for (std::size_t d = 0; d < 3; ++d) {
+        const double x = coord(p, d);
+        if (x + reach < coord(g.lo, d) - g.slack || x - reach > g.cell_hi(g.dim[d] - 1, d))
+            return;  // the sphere misses the grid
+        a[d] = g.cell(x - reach, d);
+        b[d] = g.cell(x + reach, d);
+    }
+    for (std::int64_t z = a[2]; z <= b[2]; ++z)
+        for (std::int64_t y = a[1]; y <= b[1]; ++y)
+            for (std::int64_t x = a[0]; x <= b[0]; ++x) {
+                // Skip a cell whose box the (widened) sphere misses.
+                double gap2 = 0;
+                const std::array<std::int64_t, 3> c = {x, y, z};
+                for (std::size_t d = 0; d < 3; ++d) {
+                    const double q = coord(p, d);
+                    const double below = g.cell_lo(c[d], d) - q, above = q - g.cell_hi(c[d], d);
+                    const double gap = std::max({below, above, 0.0});
+                    gap2 += gap * gap;
+                }
+                if (gap2 > reach * reach) continue;
+                const std::size_t cell = g.index(x, y, z);
+                for (std::uint32_t e = g.start[cell]; e < g.start[cell + 1]; ++e) {
+                    const double d2 = squared(g.cell_points[e], p);
+                    const TetId t(g.cell_ids[e]);
+                    if (d2 <= r2 && alive(t)) out.push_back({t, d2});
+                }
+            }
     // Sorted by squared distance (held in `distance` until the end), then id.
-    std::sort(out.begin(), out.end(), [](const TetHit& a, const TetHit& b) {
-        return a.distance < b.distance || (a.distance == b.distance && a.tet < b.tet);
+    std::sort(out.begin(), out.end(), [](const TetHit& u, const TetHit& v) {
+        return u.distance < v.distance || (u.distance == v.distance && u.tet < v.tet);
     });
-    for (TetHit& h : out) h.distance = std::sqrt(h.distance);
+    for (TetHit& hit : out) hit.distance = std::sqrt(hit.distance);
 }
 
 std::vector<TetHit> NearTipIndex::within(const Point3& p, double radius, const Alive& alive) const {
@@ -171,56 +238,62 @@ std::vector<TetHit> NearTipIndex::within(const Point3& p, double radius,
     return within(p, radius, alive_in(mesh));
 }
 
-TetHit NearTipIndex::bounded_nearest(const Point3& p, const Alive& alive, double radius) const {
-    // When an alive centroid lies within the sphere, the nearest of those (by our squared
-    // distance, then id) is the nearest of all: every other alive centroid is farther than the
-    // radius. The sphere is a little larger for the tree, the filter is ours (as in within()).
+TetHit NearTipIndex::nearest(const Point3& p, const Alive& alive, TetId /*hint*/) const {
+    // The grid's first ring is as cheap as a hinted search was: the hint is not needed.
+    const Impl& g = *impl_;
+    if (g.empty()) return {kNoTet, 0};
+    if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))) return {kNoTet, 0};
+    const std::array<std::int64_t, 3> centre = {g.cell(p.x, 0), g.cell(p.y, 1), g.cell(p.z, 2)};
     Best best;
-    const Sphere query(CPoint(p.x, p.y, p.z), radius * (1 + 1e-9), 0.0, impl_->tree->traits());
-    impl_->tree->search(boost::make_function_output_iterator(
-                            KeepNearest{&impl_->centroids, &alive, &best, p, radius * radius}),
-                        query);
+    auto visit = [&](std::uint32_t e) {
+        const double d2 = squared(g.cell_points[e], p);
+        const TetId t(g.cell_ids[e]);
+        if (!(d2 == d2) || best.beats(t, d2) || !alive(t)) return;  // NaN: never
+        best.offer(t, d2);
+    };
+    // Ring k: the cells at Chebyshev distance k from the centre cell, clamped to the grid.
+    const std::int64_t last_ring =
+        std::max({centre[0], g.dim[0] - 1 - centre[0], centre[1], g.dim[1] - 1 - centre[1],
+                  centre[2], g.dim[2] - 1 - centre[2]});
+    for (std::int64_t k = 0; k <= last_ring; ++k) {
+        std::array<std::int64_t, 3> a{}, b{};
+        for (std::size_t d = 0; d < 3; ++d) {
+            a[d] = std::max<std::int64_t>(centre[d] - k, 0);
+            b[d] = std::min<std::int64_t>(centre[d] + k, g.dim[d] - 1);
+        }
+        // The shell: the slabs z = c - k and z = c + k whole, then for the z between, the rows
+        // y = c - k and y = c + k whole, then the two end cells of each other row.
+        for (std::int64_t z = a[2]; z <= b[2]; ++z) {
+            const bool z_face = z == centre[2] - k || z == centre[2] + k;
+            for (std::int64_t y = a[1]; y <= b[1]; ++y) {
+                const bool y_face = y == centre[1] - k || y == centre[1] + k;
+                if (z_face || y_face) {
+                    g.scan({a[0], y, z}, {b[0], y, z}, visit);
+                } else {
+                    if (centre[0] - k >= 0)
+                        g.scan({centre[0] - k, y, z}, {centre[0] - k, y, z}, visit);
+                    if (k > 0 && centre[0] + k < g.dim[0])
+                        g.scan({centre[0] + k, y, z}, {centre[0] + k, y, z}, visit);
+                }
+            }
+        }
+        if (!best.tet.valid()) continue;
+        // Every cell not yet seen lies beyond one face of the box of rings 0..k that has more
+        // grid behind it: no nearer centroid can be there once that face is farther than the
+        // best (the bounds carry the slack).
+        double bound = std::numeric_limits<double>::infinity();
+        for (std::size_t d = 0; d < 3; ++d) {
+            const double q = coord(p, d);
+            // An unseen centroid below the box is below its face plus the slack; above, above
+            // its face less the slack.
+            if (centre[d] - k > 0)
+                bound = std::min(bound, std::max(0.0, q - (g.face(centre[d] - k, d) + g.slack)));
+            if (centre[d] + k < g.dim[d] - 1)
+                bound = std::min(bound, std::max(0.0, g.face(centre[d] + k + 1, d) - g.slack - q));
+        }
+        if (bound * bound > best.d2 * (1 + 1e-9)) break;
+    }
     return best.tet.valid() ? TetHit{best.tet, std::sqrt(best.d2)} : TetHit{kNoTet, 0};
-}
-
-TetHit NearTipIndex::nearest(const Point3& p, const Alive& alive, TetId hint) const {
-    if (!impl_->tree) return {kNoTet, 0};
-    const double spacing = impl_->spacing;
-    // The hint's own distance bounds the answer's: one sphere through its centroid holds it
-    // (unless the hint is not indexed, or so far that the sphere would hold too many).
-    if (hint.valid() && hint.value() < impl_->centroids.size() && alive(hint)) {
-        const double r = std::sqrt(squared(impl_->centroids[hint.value()], p));
-        if (r <= 4 * spacing) {
-            const TetHit h = bounded_nearest(p, alive, r);
-            if (h.tet.valid()) return h;
-        }
-    }
-    // Spheres of a few centroid spacings, then the incremental search, which allocates and
-    // costs a few microseconds: only a point far from every alive centroid needs it.
-    for (const double scale : {0.5, 1.0, 2.0, 4.0}) {
-        if (!(spacing > 0)) break;
-        const TetHit h = bounded_nearest(p, alive, scale * spacing);
-        if (h.tet.valid()) return h;
-    }
-    Incremental search(*impl_->tree, CPoint(p.x, p.y, p.z), 0.0, true,
-                       Distance(CentroidMap{&impl_->centroids}));
-    // The search's own distances may round differently from ours: keep going past the first
-    // alive hit while the tree's distance could still tie with it, and compare in our terms.
-    TetHit best{kNoTet, 0};
-    double best_d2 = 0, best_tree = 0;
-    for (auto it = search.begin(); it != search.end(); ++it) {
-        if (best.tet.valid() && it->second > best_tree * (1 + 1e-12)) break;
-        const TetId t(it->first);
-        if (!alive(t)) continue;
-        const double d2 = squared(impl_->centroids[it->first], p);
-        if (!best.tet.valid() || d2 < best_d2 || (d2 == best_d2 && t < best.tet)) {
-            if (!best.tet.valid()) best_tree = it->second;
-            best = {t, 0};
-            best_d2 = d2;
-        }
-    }
-    if (best.tet.valid()) best.distance = std::sqrt(best_d2);
-    return best;
 }
 
 TetHit NearTipIndex::nearest(const Point3& p, const Alive& alive) const {
@@ -238,19 +311,16 @@ void NearTipIndex::rebuild(const Alive& alive) {
 
 bool NearTipIndex::rebuild_if_mostly_dead(const TetMesh& mesh) {
     // Removal only: the indexed tets that died are indexed - alive now.
-    const std::size_t alive = mesh.num_alive_tets(), indexed = impl_->keys.size();
+    const std::size_t alive = mesh.num_alive_tets(), indexed = impl_->indexed;
     if (alive >= indexed || 2 * (indexed - alive) <= indexed) return false;
     rebuild(alive_in(mesh));
     return true;
 }
 
-std::size_t NearTipIndex::indexed() const { return impl_->keys.size(); }
+std::size_t NearTipIndex::indexed() const { return impl_->indexed; }
 std::size_t NearTipIndex::rebuilds() const { return impl_->rebuilds; }
 
-Point3 NearTipIndex::centroid(TetId t) const {
-    const CPoint& c = impl_->centroids.at(t.value());
-    return {c.x(), c.y(), c.z()};
-}
+Point3 NearTipIndex::centroid(TetId t) const { return impl_->centroids.at(t.value()); }
 
 NearTipIndex::Alive alive_in(const TetMesh& mesh) {
     return [&mesh](TetId t) { return mesh.alive(t); };

@@ -1,9 +1,9 @@
 // The near-tip query, one for the whole tree: which alive tets an ultrasound cautery at a point
 // reaches. A tet is reached when its centroid (the mean of its four corners, 0.25 * (a + b + c +
 // d) in double) is at squared distance <= radius * radius from the point; hits come nearest
-// first, equal squared distances by lower tet id. A CGAL kd-tree over the centroids answers it;
+// first, equal squared distances by lower tet id. A uniform grid over the centroids answers it;
 // liveness is the caller's (a TetMesh, or its own record), so dead tets are filtered at query
-// time and the tree never has to follow removals. Used by sim/ (the simulator step and the
+// time and the grid never has to follow removals. Used by sim/ (the simulator step and the
 // tissue contact), bench/ (through the simulator), props/ and fuzz/.
 #pragma once
 
@@ -28,7 +28,7 @@ struct TetHit {
 [[nodiscard]] Point3 tet_centroid(const TetMesh& mesh, TetId t);
 [[nodiscard]] Point3 tet_centroid(const MeshData& data, std::uint32_t t);
 
-//! \brief The kd-tree over tet centroids. The tree holds the tets that were alive when it was
+//! \brief The grid over tet centroids. It holds the tets that were alive when it was
 //! (re)built; a query returns those of them that are alive now. A tet that comes back to life
 //! after the build (an undo) is found only after rebuild(). Queries are const and allocate only
 //! into their output. Not thread-safe against rebuild().
@@ -57,29 +57,27 @@ class NearTipIndex {
     [[nodiscard]] std::vector<TetHit> within(const Point3& p, double radius,
                                              const TetMesh& mesh) const;
     //! \brief The indexed tet alive now whose centroid is nearest to p (equal: lower id);
-    //! tet == kNoTet when none is.
+    //! tet == kNoTet when none is (or p has a non-finite coordinate). Tets whose centroid has a
+    //! non-finite coordinate are never found, by this or by within().
     [[nodiscard]] TetHit nearest(const Point3& p, const Alive& alive) const;
-    //! \brief The same answer, found faster when `hint` (any tet id, or kNoTet) is an alive tet
-    //! near p, such as the answer for a point that has since moved a little: one bounded search
-    //! through the hint's centroid instead of a few. The answer never depends on the hint.
+    //! \brief The same answer. `hint` (any tet id, or kNoTet: the answer for a point that has
+    //! since moved a little) sped up the kd-tree this grid replaced; the grid's first rings are
+    //! as cheap, so it is accepted and ignored. The answer never depends on it.
     [[nodiscard]] TetHit nearest(const Point3& p, const Alive& alive, TetId hint) const;
     [[nodiscard]] TetHit nearest(const Point3& p, const TetMesh& mesh, TetId hint = kNoTet) const;
 
-    //! \brief Rebuilds the tree from the tets for which alive(t) holds now.
+    //! \brief Rebuilds the grid from the tets for which alive(t) holds now.
     void rebuild(const Alive& alive);
     //! \brief Rebuilds from the mesh's alive tets when more than half of the indexed ones have
     //! died (removal only: a mesh that has restored tets since the build must call rebuild()).
     //! Returns whether it rebuilt.
     bool rebuild_if_mostly_dead(const TetMesh& mesh);
 
-    [[nodiscard]] std::size_t indexed() const;     //!< tets in the tree, dead ones included
+    [[nodiscard]] std::size_t indexed() const;     //!< tets in the grid, dead ones included
     [[nodiscard]] std::size_t rebuilds() const;    //!< rebuilds so far (the first build excluded)
     [[nodiscard]] Point3 centroid(TetId t) const;  //!< of any tet, indexed or not
 
    private:
-    //! The nearest alive indexed tet within `radius` of p, or kNoTet.
-    [[nodiscard]] TetHit bounded_nearest(const Point3& p, const Alive& alive, double radius) const;
-
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "testkit/grid_mesh.h"
 
@@ -115,6 +116,74 @@ TEST(NearTip, TheCallersOwnLivenessAndMeshData) {
         EXPECT_EQ(ids(out), brute_within(data, p, 1.1, is_alive));
     }
     EXPECT_EQ(tet_centroid(data, 7).x, index.centroid(TetId(7)).x);
+}
+
+//! Tets whose corners are random points of a cloud of the given shape (the query needs no valid
+//! mesh): a box, a flat sheet, a line, a dense cluster with far outliers, a tiny cloud far from
+//! the origin, and one point repeated.
+MeshData cloud(int shape, std::mt19937_64& rng, std::size_t tets) {
+    std::uniform_real_distribution<double> u(0, 1);
+    MeshData d;
+    for (std::size_t i = 0; i < 4 * tets; ++i) {
+        const double x = u(rng), y = u(rng), z = u(rng);
+        switch (shape) {
+            case 0: d.points.push_back({4 * x, 3 * y, 2 * z}); break;
+            case 1: d.points.push_back({4 * x, 3 * y, 0.5}); break;
+            case 2: d.points.push_back({4 * x, 1, 1}); break;
+            case 3:
+                d.points.push_back(i % 50 == 0 ? Point3{100 * x, -100 * y, 50 * z}
+                                               : Point3{1e-3 * x, 1e-3 * y, 1e-3 * z});
+                break;
+            case 4: d.points.push_back({1e8 + 1e-4 * x, -3e7 + 1e-4 * y, 1e-4 * z}); break;
+            default: d.points.push_back({0.25, 0.5, 0.75}); break;
+        }
+    }
+    for (std::uint32_t t = 0; t < tets; ++t)
+        d.tets.push_back({4 * t, 4 * t + 1, 4 * t + 2, 4 * t + 3});
+    return d;
+}
+
+TEST(NearTip, MatchesBruteForceOnUnevenClouds) {
+    const std::uint64_t seed = 7001;
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-0.2, 1.2);
+    std::size_t checked = 0;
+    for (int shape = 0; shape < 6; ++shape) {
+        const MeshData data = cloud(shape, rng, 300);
+        NearTipIndex index(data);
+        std::vector<char> alive(data.tets.size(), 1);
+        const auto is_alive = [&](std::uint32_t t) { return alive[t] != 0; };
+        const NearTipIndex::Alive alive_fn = [&](TetId t) { return alive[t.value()] != 0; };
+        Point3 lo = data.points[0], hi = lo;
+        for (const Point3& p : data.points) {
+            lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+            hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+        }
+        const Point3 size = hi - lo;
+        for (int round = 0; round < 4; ++round) {
+            for (int q = 0; q < 60; ++q) {
+                SCOPED_TRACE(testing::Message() << "seed " << seed << " shape " << shape
+                                                << " round " << round << " query " << q);
+                // Inside and around the cloud's box, or on one of its centroids.
+                Point3 p{lo.x + u(rng) * size.x, lo.y + u(rng) * size.y, lo.z + u(rng) * size.z};
+                if (q % 7 == 0) p = tet_centroid(data, static_cast<std::uint32_t>(rng() % 300));
+                const double widest = std::max({size.x, size.y, size.z, 1e-300});
+                const double r = widest * std::ldexp(1.0, -static_cast<int>(rng() % 8));
+                EXPECT_EQ(ids(index.within(p, r, alive_fn)), brute_within(data, p, r, is_alive));
+                const auto all = brute_within(data, p, 1e300, is_alive);
+                const TetHit n = index.nearest(p, alive_fn);
+                if (all.empty()) {
+                    EXPECT_FALSE(n.tet.valid());
+                } else {
+                    EXPECT_EQ(n.tet, all.front());
+                }
+                ++checked;
+            }
+            for (std::size_t t = 0; t < alive.size(); ++t)  // most die: long ring searches
+                if (rng() % 3 != 0) alive[t] = 0;
+        }
+    }
+    EXPECT_EQ(checked, 6u * 4 * 60);
 }
 
 TEST(NearTip, NothingForNoRadiusOrNoTet) {
