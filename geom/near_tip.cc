@@ -244,6 +244,12 @@ TetHit NearTipIndex::nearest(const Point3& p, const Alive& alive, TetId /*hint*/
     if (g.empty()) return {kNoTet, 0};
     if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))) return {kNoTet, 0};
     const std::array<std::int64_t, 3> centre = {g.cell(p.x, 0), g.cell(p.y, 1), g.cell(p.z, 2)};
+    // How far p is outside the grid's box along each axis (0 inside), less the slack.
+    std::array<double, 3> outside{};
+    for (std::size_t d = 0; d < 3; ++d) {
+        const double q = coord(p, d);
+        outside[d] = std::max({0.0, g.face(0, d) - g.slack - q, q - g.face(g.dim[d], d) - g.slack});
+    }
     Best best;
     auto visit = [&](std::uint32_t e) {
         const double d2 = squared(g.cell_points[e], p);
@@ -279,18 +285,27 @@ TetHit NearTipIndex::nearest(const Point3& p, const Alive& alive, TetId /*hint*/
         }
         if (!best.tet.valid()) continue;
         // Every cell not yet seen lies beyond one face of the box of rings 0..k that has more
-        // grid behind it: no nearer centroid can be there once that face is farther than the
-        // best (the bounds carry the slack).
-        double bound = std::numeric_limits<double>::infinity();
+        // grid behind it: no nearer centroid can be there once that face, with the point's gaps
+        // to the grid along the other axes, is farther than the best (the bounds carry the
+        // slack). The gaps matter for a point outside the grid, as a tip away from the tissue.
+        double bound2 = std::numeric_limits<double>::infinity();
         for (std::size_t d = 0; d < 3; ++d) {
             const double q = coord(p, d);
+            double others = 0;
+            for (std::size_t e = 0; e < 3; ++e)
+                if (e != d) others += outside[e] * outside[e];
             // An unseen centroid below the box is below its face plus the slack; above, above
             // its face less the slack.
-            if (centre[d] - k > 0)
-                bound = std::min(bound, std::max(0.0, q - (g.face(centre[d] - k, d) + g.slack)));
-            if (centre[d] + k < g.dim[d] - 1)
-                bound = std::min(bound, std::max(0.0, g.face(centre[d] + k + 1, d) - g.slack - q));
+            if (centre[d] - k > 0) {
+                const double gap = std::max(0.0, q - (g.face(centre[d] - k, d) + g.slack));
+                bound2 = std::min(bound2, gap * gap + others);
+            }
+            if (centre[d] + k < g.dim[d] - 1) {
+                const double gap = std::max(0.0, g.face(centre[d] + k + 1, d) - g.slack - q);
+                bound2 = std::min(bound2, gap * gap + others);
+            }
         }
+        const double bound = std::sqrt(bound2);
         if (bound * bound > best.d2 * (1 + 1e-9)) break;
     }
     return best.tet.valid() ? TetHit{best.tet, std::sqrt(best.d2)} : TetHit{kNoTet, 0};
