@@ -27,16 +27,9 @@ using P3 = Kernel::Point_3;
 
 //! A boundary triangle, oriented away from its tet: orientation_sign(v[0], v[1], v[2], x) > 0
 //! for x on the outer side. Its box is in floats rounded outwards, for CGAL's box intersection.
-struct Triangle {
-    using NT = float;
-    using ID = std::size_t;
-    std::array<float, 3> lo, hi;
+struct Triangle : FloatBox3 {
     std::array<std::uint32_t, 3> v;
     std::uint32_t index;
-
-    static int dimension() { return 3; }
-    [[nodiscard]] float min_coord(int d) const { return lo[static_cast<std::size_t>(d)]; }
-    [[nodiscard]] float max_coord(int d) const { return hi[static_cast<std::size_t>(d)]; }
     [[nodiscard]] std::size_t id() const { return index; }
 };
 

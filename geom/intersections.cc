@@ -42,18 +42,12 @@ using P3 = Kernel::Point_3;
 //! their corners renumbered into a copy of the points in first-use order along that curve, so
 //! that the points of a pair are near each other in memory too. 44 bytes, no sign: the corners are
 //! stored in a positive order.
-struct TetBox {
-    using NT = float;
-    using ID = std::size_t;
-    std::array<float, 3> lo, hi;
+struct TetBox : FloatBox3 {
     //! The corners as indices of the copy, in file order, but for the first two swapped when
     //! that order is negatively oriented: (v[0], .., v[3]) is always positively oriented.
     std::array<std::uint32_t, 4> v;
     std::uint32_t place;  //!< the box's place on the curve
 
-    static int dimension() { return 3; }
-    [[nodiscard]] float min_coord(int d) const { return lo[static_cast<std::size_t>(d)]; }
-    [[nodiscard]] float max_coord(int d) const { return hi[static_cast<std::size_t>(d)]; }
     [[nodiscard]] std::size_t id() const { return place; }
 };
 
