@@ -49,11 +49,11 @@ void solve_edge_singularity(const TetMesh& mesh, TetId target, Edge e, const Sol
                                 : set_volume(mesh, left) <= set_volume(mesh, right);
     const TetSet& first = left_first ? left : right;
     const TetSet& second = left_first ? right : left;
-    if (sink.offer(first, Strategy::half_adjacency)) return;
-    if (sink.offer(second, Strategy::half_adjacency)) return;
+    if (sink.consider(first, Strategy::half_adjacency)) return;
+    if (sink.consider(second, Strategy::half_adjacency)) return;
     TetSet whole = left;
     whole.insert_all(right.tets());
-    sink.offer(std::move(whole), Strategy::whole_adjacency);
+    sink.consider(whole, Strategy::whole_adjacency);
 }
 
 }  // namespace cautery

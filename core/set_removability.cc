@@ -6,12 +6,18 @@
 #include <cstdint>
 
 #include "core/fan_walk.h"
+#include "core/id_marks.h"
 
 namespace cautery {
 
 namespace {
 
 constexpr std::uint32_t npos = static_cast<std::uint32_t>(-1);
+
+// The six edges of a tet, in the order (0 1) (0 2) (0 3) (1 2) (1 3) (2 3), each as its two
+// corners and its other two corners (the faces opposite those contain the edge).
+constexpr std::array<std::array<int, 4>, 6> kEdgeCorners = {
+    {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2}, {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}}};
 
 // What lies across a face of a tet of the set.
 enum class Across : std::uint8_t {
@@ -54,13 +60,103 @@ struct Stub {
     bool paired;
 };
 
+// An open-addressing map from a 64-bit key to a 32-bit index, for the few hundred keys of one
+// set test. reset() empties it in constant time (a new stamp; a slot of another stamp is free),
+// so a test pays for what it inserts and looks up, not for the table.
+class StampedMap {
+   public:
+    //! Empties the map, with room for n keys at a load of at most one half.
+    void reset(std::size_t n) {
+        std::size_t capacity = 16;
+        while (capacity < 2 * n) capacity *= 2;
+        if (capacity > slots_.size()) {
+            slots_.assign(capacity, Slot{});
+            stamp_ = 0;
+        }
+        mask_ = capacity - 1;
+        if (++stamp_ == 0) {  // the stamp came round: forget every slot once
+            for (Slot& slot : slots_) slot.stamp = 0;
+            stamp_ = 1;
+        }
+    }
+    //! The value of key, after inserting it with `value` when it was absent.
+    std::uint32_t find_or_insert(std::uint64_t key, std::uint32_t value) {
+        for (std::size_t i = home(key);; i = (i + 1) & mask_) {
+            Slot& slot = slots_[i];
+            if (slot.stamp != stamp_) {
+                slot = {key, value, stamp_};
+                return value;
+            }
+            if (slot.key == key) return slot.value;
+        }
+    }
+    [[nodiscard]] bool contains(std::uint64_t key) const {
+        for (std::size_t i = home(key);; i = (i + 1) & mask_) {
+            const Slot& slot = slots_[i];
+            if (slot.stamp != stamp_) return false;
+            if (slot.key == key) return true;
+        }
+    }
+
+   private:
+    struct Slot {
+        std::uint64_t key = 0;
+        std::uint32_t value = 0;
+        std::uint32_t stamp = 0;
+    };
+    [[nodiscard]] std::size_t home(std::uint64_t key) const {
+        return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> 32) & mask_;
+    }
+    std::vector<Slot> slots_;
+    std::size_t mask_ = 0;
+    std::uint32_t stamp_ = 0;
+};
+
+// The set's edges by their ends (indices into Scratch::vertices, lo < hi) to their index in
+// Scratch::edges: a lo x hi table of stamped entries while the set has at most kDirect vertices
+// (the sets the solver offers; one load per lookup), a StampedMap beyond.
+class EdgeIndex {
+   public:
+    void reset(std::size_t vertices, std::size_t edges) {
+        direct_ = vertices <= kDirect;
+        if (!direct_) {
+            map_.reset(edges);
+            return;
+        }
+        if (table_.empty()) table_.resize(kDirect * kDirect);
+        if (++stamp_ == 0) {  // the stamp came round: forget every entry once
+            for (Entry& e : table_) e.stamp = 0;
+            stamp_ = 1;
+        }
+    }
+    std::uint32_t find_or_insert(std::uint32_t lo, std::uint32_t hi, std::uint32_t value) {
+        if (!direct_) return map_.find_or_insert(std::uint64_t{lo} << 32 | hi, value);
+        Entry& e = table_[static_cast<std::size_t>(lo) * kDirect + hi];
+        if (e.stamp != stamp_) e = {stamp_, value};
+        return e.value;
+    }
+
+   private:
+    static constexpr std::size_t kDirect = 64;
+    struct Entry {
+        std::uint32_t stamp = 0;
+        std::uint32_t value = 0;
+    };
+    std::vector<Entry> table_;
+    std::uint32_t stamp_ = 0;
+    bool direct_ = false;
+    StampedMap map_;
+};
+
 // Buffers reused from one call to the next (one set per thread): a test allocates nothing once
 // they have grown.
 struct Scratch {
     std::vector<TetId> set;  // sorted, distinct
+    IdMarks<TetId> members;  // the set's tets
     std::vector<SetTet> tets;
-    std::vector<VertexId> vertices;      // the set's vertices, in the order first met
-    std::vector<std::uint32_t> edge_of;  // vertices^2 table: the edge joining two vertices
+    std::vector<VertexId> vertices;  // the set's vertices, in the order first met
+    IdMarks<VertexId> vertex_index;  // marked with the index into vertices
+    EdgeIndex edge_index;
     std::vector<SetEdge> edges;
     // Per vertex (CSR): its edges, and the faces at it between the set and the rest (as their
     // other two vertices: the edges of its link that become surface).
@@ -80,11 +176,7 @@ Scratch& scratch() {
     return s;
 }
 
-// Sets are small: a linear scan beats a binary search up to a few dozen tets.
-bool in_set(const Scratch& s, TetId t) {
-    if (s.set.size() > 32) return std::binary_search(s.set.begin(), s.set.end(), t);
-    return std::find(s.set.begin(), s.set.end(), t) != s.set.end();
-}
+bool in_set(const Scratch& s, TetId t) { return s.members.marked(t); }
 
 // Stage 2 of 3.3.2 for one edge, from the faces of the set's tets that contain it when they
 // tell enough, else by walking its fan. On a manifold mesh the fan is a cycle (the edge is
@@ -260,7 +352,10 @@ bool vertex_keeps_one_cycle(const TetMesh& mesh, std::uint32_t vi, Scratch& s) {
 // tets (which the edges' counts of faces towards the rest and towards the surface come from);
 // what the vertex test needs beyond that is collect_links()'s.
 void collect(const TetMesh& mesh, Scratch& s) {
+    s.members.clear(mesh.num_tets());
+    for (const TetId t : s.set) s.members.mark(t);
     s.vertices.clear();
+    s.vertex_index.clear(mesh.num_vertices());
     s.tets.resize(s.set.size());
     for (std::size_t k = 0; k < s.set.size(); ++k) {
         SetTet& t = s.tets[k];
@@ -268,34 +363,31 @@ void collect(const TetMesh& mesh, Scratch& s) {
         CAUTERY_ASSERT(mesh.alive(t.id), "set test of a dead tet");
         for (int i = 0; i < 4; ++i) {
             const VertexId v = mesh.vertex(t.id, i);
-            const auto it = std::find(s.vertices.begin(), s.vertices.end(), v);
-            t.vertex[i] = static_cast<std::uint32_t>(it - s.vertices.begin());
-            if (it == s.vertices.end()) s.vertices.push_back(v);
+            if (!s.vertex_index.marked(v)) {
+                s.vertex_index.mark(v, static_cast<std::uint32_t>(s.vertices.size()));
+                s.vertices.push_back(v);
+            }
+            t.vertex[i] = s.vertex_index.value(v);
             const TetId n = mesh.neighbor(t.id, i);
             t.across[i] = !n.valid() ? Across::surface : in_set(s, n) ? Across::set : Across::rest;
         }
     }
-    const auto nv = static_cast<std::uint32_t>(s.vertices.size());
-    s.edge_of.assign(static_cast<std::size_t>(nv) * nv, npos);
     s.edges.clear();
+    s.edge_index.reset(s.vertices.size(), 6 * s.set.size());
     for (const SetTet& t : s.tets)
-        for (int i = 0; i < 4; ++i)
-            for (int j = i + 1; j < 4; ++j) {
-                const std::uint32_t lo = std::min(t.vertex[i], t.vertex[j]);
-                const std::uint32_t hi = std::max(t.vertex[i], t.vertex[j]);
-                std::uint32_t& id = s.edge_of[static_cast<std::size_t>(lo) * nv + hi];
-                if (id == npos) {
-                    id = static_cast<std::uint32_t>(s.edges.size());
-                    s.edges.push_back({lo, hi, t.id});
-                }
-                // The faces of t containing the edge are those opposite its other two corners.
-                SetEdge& e = s.edges[id];
-                for (int f = 0; f < 4; ++f) {
-                    if (f == i || f == j) continue;
-                    e.rest_faces += t.across[f] == Across::rest ? 1 : 0;
-                    e.surface_faces += t.across[f] == Across::surface ? 1 : 0;
-                }
-            }
+        for (const auto& [i, j, f, g] : kEdgeCorners) {
+            const std::uint32_t lo = std::min(t.vertex[i], t.vertex[j]);
+            const std::uint32_t hi = std::max(t.vertex[i], t.vertex[j]);
+            const auto next = static_cast<std::uint32_t>(s.edges.size());
+            const std::uint32_t id = s.edge_index.find_or_insert(lo, hi, next);
+            if (id == next) s.edges.push_back({lo, hi, t.id});
+            // The faces of t containing the edge are those opposite its other two corners.
+            SetEdge& e = s.edges[id];
+            e.rest_faces +=
+                (t.across[f] == Across::rest ? 1 : 0) + (t.across[g] == Across::rest ? 1 : 0);
+            e.surface_faces +=
+                (t.across[f] == Across::surface ? 1 : 0) + (t.across[g] == Across::surface ? 1 : 0);
+        }
 }
 
 // Stage 1 for the vertex test, built only once every edge has passed (most candidates the
@@ -345,7 +437,7 @@ bool run_set_test(const TetMesh& mesh, std::span<const TetId> tets, SetTestResul
     bool removable = true;
     Scratch& s = scratch();
     s.set.assign(tets.begin(), tets.end());
-    std::sort(s.set.begin(), s.set.end());
+    if (!std::is_sorted(s.set.begin(), s.set.end())) std::sort(s.set.begin(), s.set.end());
     s.set.erase(std::unique(s.set.begin(), s.set.end()), s.set.end());
     collect(mesh, s);
 

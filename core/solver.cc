@@ -22,8 +22,9 @@ class BestCandidate final : public CandidateSink {
     BestCandidate(const TetMesh& mesh, const SolverOptions& options)
         : mesh_(mesh), options_(options) {}
 
-    //! Past options.max_set_tests, nothing more is tested and stopped() turns true.
-    bool offer(TetSet s, Strategy strategy) override {
+    //! Past options.max_set_tests, nothing more is tested and stopped() turns true. A set is
+    //! copied only when kept.
+    bool consider(const TetSet& s, Strategy strategy) override {
         if (!could_improve(s)) return false;
         if (options_.max_set_tests > 0 && tested_ >= options_.max_set_tests) {
             cut_short_ = true;
@@ -32,10 +33,11 @@ class BestCandidate final : public CandidateSink {
         ++tested_;
         if (!is_removable_set(mesh_, s.tets())) return false;
         best_volume_ = set_volume(mesh_, s);
-        best_tets_ = std::move(s);
+        best_tets_ = s;
         best_strategy_ = strategy;
         return true;
     }
+    bool offer(TetSet s, Strategy strategy) override { return consider(s, strategy); }
     //! The cardinality criterion: no set of `size` tets or more beats the best.
     [[nodiscard]] bool settled_below(std::size_t size) const override {
         return found() && options_.criterion == Criterion::cardinality && size >= best_tets_.size();

@@ -29,9 +29,15 @@ class TetSet {
         tets_.insert(it, t);
         return true;
     }
+    //! Inserts every tet of ts (a range outside this set): appended, then the whole sorted once,
+    //! where an insertion each shifted the tail.
     void insert_all(std::span<const TetId> ts) {
-        for (TetId t : ts) insert(t);
+        for (TetId t : ts) tets_.push_back(t);
+        normalize();
     }
+    void clear() { tets_.clear(); }
+    //! Replaces the contents by `other`'s, in the room this set already has.
+    void assign(const TetSet& other) { tets_.assign(other.tets_.begin(), other.tets_.end()); }
     [[nodiscard]] std::size_t size() const { return tets_.size(); }
     [[nodiscard]] bool empty() const { return tets_.empty(); }
     [[nodiscard]] const TetList& tets() const { return tets_; }

@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "core/id_marks.h"
 #include "core/locality.h"
 
 namespace cautery {
@@ -64,79 +65,45 @@ bool touches_surface_at(const TetMesh& mesh, TetId t, VertexId v) {
 }
 
 // The connected components of star(u) minus a set, connected through faces containing u, as
-// runs of one list, one component after the other. The caller keeps it from one vertex to the
-// next (and the thread from one solve to the next), so the extended paths allocate nothing once
-// the buffers have grown.
+// runs of one list, one component after the other, in the order of their first tet in star(u)
+// (by id). The caller keeps it from one vertex to the next (and the thread from one solve to the
+// next), so the extended paths allocate nothing once the buffers have grown.
 struct StarComponents {
-    std::vector<TetId> star;  // star(u) minus the set, in id order (as incident_tets() lists it)
-    std::vector<char> seen;
-    std::vector<std::uint32_t> stack;
-    std::vector<TetId> tets;          // the components' tets
-    std::vector<std::size_t> ends;    // where each component ends in `tets`
-    std::vector<std::uint64_t> slot;  // open addressing: tet id << 32 | index in star; ~0 free
+    IdMarks<TetId> marks;  // the set's tets and the tets already put in a component
+    std::vector<TetId> stack;
+    std::vector<TetId> tets;        // the components' tets
+    std::vector<std::size_t> ends;  // where each component ends in `tets`
 
     [[nodiscard]] std::size_t size() const { return ends.size(); }
     [[nodiscard]] std::span<const TetId> component(std::size_t i) const {
         return {tets.data() + (i == 0 ? 0 : ends[i - 1]), tets.data() + ends[i]};
     }
     [[nodiscard]] std::span<const TetId> front() const { return component(0); }
-
-    // The index of t in `star`, or -1: a hash probe where a binary search of the star took a
-    // handful of unpredictable branches per face.
-    void index_star() {
-        std::size_t capacity = 16;
-        while (capacity < 2 * star.size()) capacity *= 2;
-        slot.assign(capacity, kFree);
-        const std::size_t mask = capacity - 1;
-        for (std::uint32_t i = 0; i < star.size(); ++i) {
-            std::size_t h = hash(star[i]) & mask;
-            while (slot[h] != kFree) h = (h + 1) & mask;
-            slot[h] = std::uint64_t{star[i].value()} << 32 | i;
-        }
-    }
-    [[nodiscard]] std::ptrdiff_t index_of(TetId t) const {
-        const std::size_t mask = slot.size() - 1;
-        for (std::size_t h = hash(t) & mask;; h = (h + 1) & mask) {
-            if (slot[h] == kFree) return -1;
-            if (slot[h] >> 32 == t.value())
-                return static_cast<std::ptrdiff_t>(slot[h] & 0xFFFFFFFFu);
-        }
-    }
-
-   private:
-    static constexpr std::uint64_t kFree = ~std::uint64_t{0};
-    static std::size_t hash(TetId t) {
-        return static_cast<std::size_t>((std::uint64_t{t.value()} * 0x9E3779B97F4A7C15ULL) >> 32);
-    }
 };
 
+// A tet across a face of t that contains u contains u: the search through such faces stays in
+// star(u) without looking it up, and a tet is taken when it is alive (neighbor() gives only
+// those), outside the set and not yet taken (one mark each).
 void star_components(const TetMesh& mesh, VertexId u, const TetSet& removed, StarComponents& out) {
-    std::vector<TetId>& star = out.star;
-    star.clear();
-    for (TetId t : mesh.incident_tets(u))
-        if (mesh.alive(t) && !removed.contains(t)) star.push_back(t);
-    out.seen.assign(star.size(), 0);
+    out.marks.clear(mesh.num_tets());
+    for (TetId t : removed) out.marks.mark(t);
     out.tets.clear();
     out.ends.clear();
-    out.index_star();
-    for (std::uint32_t s = 0; s < star.size(); ++s) {
-        if (out.seen[s]) continue;
-        out.stack.assign(1, s);
-        out.seen[s] = 1;
+    for (const TetId seed : mesh.incident_tets(u)) {
+        if (!mesh.alive(seed) || out.marks.marked(seed)) continue;
+        out.stack.assign(1, seed);
+        out.marks.mark(seed);
         while (!out.stack.empty()) {
-            const TetId t = star[out.stack.back()];
+            const TetId t = out.stack.back();
             out.stack.pop_back();
             out.tets.push_back(t);
             const int iu = mesh.local_index(t, u);
             for (int f = 0; f < 4; ++f) {
                 if (f == iu) continue;
                 const TetId n = mesh.neighbor(t, f);
-                if (!n.valid()) continue;
-                const auto idx = out.index_of(n);
-                if (idx >= 0 && !out.seen[static_cast<std::size_t>(idx)]) {
-                    out.seen[static_cast<std::size_t>(idx)] = 1;
-                    out.stack.push_back(static_cast<std::uint32_t>(idx));
-                }
+                if (!n.valid() || out.marks.marked(n)) continue;
+                out.marks.mark(n);
+                out.stack.push_back(n);
             }
         }
         out.ends.push_back(out.tets.size());
@@ -154,6 +121,7 @@ struct SearchBuffers {
     std::vector<Node> nodes;
     std::vector<VertexId> verts;
     StarComponents comps;
+    TetSet path, extended;  // the candidates offered, built in place
     bool busy = false;
 };
 
@@ -198,10 +166,11 @@ void offer_extended_paths(const TetMesh& mesh, TetId target, const TetSet& path,
             // A component lies outside the path: the extension has exactly this many tets, and
             // one the sink would refuse untested is not built.
             if (sink.settled_below(path.size() + comp.size())) continue;
-            TetSet extended = path;
+            TetSet& extended = buf.extended;
+            extended.assign(path);
             extended.insert_all(comp);
             if (options.restrict_to_target_vertices && !is_local(mesh, target, extended)) continue;
-            sink.offer(std::move(extended), Strategy::extended_path);
+            sink.consider(extended, Strategy::extended_path);
         }
     }
 }
@@ -225,11 +194,12 @@ void solve_vertex_singularity(const TetMesh& mesh, TetId target, VertexId v,
         const Node node = nodes[head];
         const std::size_t self = head++;
         if (node.tet != target && touches_surface_at(mesh, node.tet, v)) {
-            TetSet path;
+            TetSet& path = buf.path;
+            path.clear();
             for (std::size_t i = self; i != npos; i = nodes[i].parent) path.insert(nodes[i].tet);
             // Paths come in non-decreasing size; extended ones are larger than their path.
             if (sink.settled_below(path.size())) return;
-            if (!sink.offer(path, Strategy::simple_path) && options.extended_paths)
+            if (!sink.consider(path, Strategy::simple_path) && options.extended_paths)
                 offer_extended_paths(mesh, target, path, options, sink, buf);
             continue;  // a path leaves the star here; do not search beyond the surface
         }
