@@ -154,14 +154,6 @@ class Judge {
     const std::vector<Point3>& pts_;
 };
 
-std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t v) {
-    while (parent[v] != v) {
-        parent[v] = parent[parent[v]];
-        v = parent[v];
-    }
-    return v;
-}
-
 //! One connected piece of the boundary surface.
 struct Component {
     std::vector<std::uint32_t> triangles;  //!< indices into the triangle list
@@ -285,36 +277,89 @@ EmbeddingProof prove_embedding(const MeshData& data, const std::vector<TetFace>&
         if (touch) return fail("two boundary triangles meet outside their shared vertices");
     }
 
-    // The pieces of the surface: triangles joined through shared vertices.
-    std::vector<std::uint32_t> parent(pts.size());
-    std::iota(parent.begin(), parent.end(), 0u);
-    for (const Triangle& t : tris) {
-        const std::uint32_t r0 = find_root(parent, t.v[0]);
-        for (std::size_t k = 1; k < 3; ++k) {
-            const std::uint32_t rk = find_root(parent, t.v[k]);
-            if (rk != r0) parent[rk] = r0;
+    // The surface's own topology, checked here rather than taken from the manifold check: each
+    // edge in exactly two triangles, once in each direction (closed, coherently oriented), and
+    // the triangles at each vertex one cycle through those edges (no pinched vertex). Then its
+    // pieces, joined through edges, are closed surfaces, as the argument needs.
+    std::vector<std::array<std::uint32_t, 3>> across(tris.size());  // neighbour opposite v[k]
+    {
+        struct DirectedEdge {
+            std::uint64_t key;  // (min, max) of the ends
+            std::uint32_t tri;
+            std::uint8_t slot;  // the triangle's corner opposite the edge
+            bool forward;       // from the smaller end to the larger
+        };
+        std::vector<DirectedEdge> edges;
+        edges.reserve(3 * tris.size());
+        for (std::uint32_t i = 0; i < tris.size(); ++i)
+            for (std::uint8_t k = 0; k < 3; ++k) {
+                const std::uint32_t from = tris[i].v[(k + 1) % 3], to = tris[i].v[(k + 2) % 3];
+                const std::uint64_t lo = std::min(from, to), hi = std::max(from, to);
+                edges.push_back({lo << 32 | hi, i, k, from < to});
+            }
+        std::sort(edges.begin(), edges.end(), [](const DirectedEdge& x, const DirectedEdge& y) {
+            return x.key < y.key || (x.key == y.key && x.tri < y.tri);
+        });
+        for (std::size_t e = 0; e < edges.size(); e += 2) {
+            if (e + 1 >= edges.size() || edges[e + 1].key != edges[e].key ||
+                (e + 2 < edges.size() && edges[e + 2].key == edges[e].key))
+                return fail("a boundary edge not in exactly two boundary triangles");
+            if (edges[e].forward == edges[e + 1].forward)
+                return fail("two boundary triangles oriented alike across their edge");
+            across[edges[e].tri][edges[e].slot] = edges[e + 1].tri;
+            across[edges[e + 1].tri][edges[e + 1].slot] = edges[e].tri;
         }
     }
-    std::vector<std::uint32_t> piece_of_root(pts.size(), std::numeric_limits<std::uint32_t>::max());
-    std::vector<Component> pieces;
-    for (std::size_t i = 0; i < tris.size(); ++i) {
-        const std::uint32_t root = find_root(parent, tris[i].v[0]);
-        if (piece_of_root[root] == std::numeric_limits<std::uint32_t>::max()) {
-            piece_of_root[root] = static_cast<std::uint32_t>(pieces.size());
-            Component c;
-            const Point3& q = pts[tris[i].v[0]];
-            c.lo = c.hi = {q.x, q.y, q.z};
-            pieces.push_back(c);
-        }
-        const std::uint32_t k = piece_of_root[root];
-        Component& c = pieces[k];
-        c.triangles.push_back(static_cast<std::uint32_t>(i));
-        for (const std::uint32_t u : tris[i].v) {
-            const std::array<double, 3> q = {pts[u].x, pts[u].y, pts[u].z};
-            for (std::size_t d = 0; d < 3; ++d) {
-                c.lo[d] = std::min(c.lo[d], q[d]);
-                c.hi[d] = std::max(c.hi[d], q[d]);
+    {
+        std::vector<std::uint32_t> degree(pts.size(), 0), first(pts.size(), 0);
+        for (std::uint32_t i = 0; i < tris.size(); ++i)
+            for (const std::uint32_t u : tris[i].v) {
+                if (degree[u]++ == 0) first[u] = i;
             }
+        for (std::uint32_t u = 0; u < pts.size(); ++u) {
+            if (degree[u] == 0) continue;
+            // Around u: from a triangle, across its edge from u to the next corner.
+            std::uint32_t t = first[u], steps = 0;
+            do {
+                const auto& v = tris[t].v;
+                const std::size_t j = v[0] == u ? 0 : v[1] == u ? 1 : 2;
+                t = across[t][(j + 2) % 3];
+                ++steps;
+            } while (t != first[u] && steps <= degree[u]);
+            if (steps != degree[u])
+                return fail(cat("the boundary surface is pinched at vertex ", u));
+        }
+    }
+    std::vector<Component> pieces;
+    {
+        constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+        std::vector<std::uint32_t> piece_of(tris.size(), kNone), stack;
+        for (std::uint32_t seed = 0; seed < tris.size(); ++seed) {
+            if (piece_of[seed] != kNone) continue;
+            const auto k = static_cast<std::uint32_t>(pieces.size());
+            Component c;
+            const Point3& q = pts[tris[seed].v[0]];
+            c.lo = c.hi = {q.x, q.y, q.z};
+            piece_of[seed] = k;
+            stack.push_back(seed);
+            while (!stack.empty()) {
+                const std::uint32_t i = stack.back();
+                stack.pop_back();
+                c.triangles.push_back(i);
+                for (const std::uint32_t u : tris[i].v) {
+                    const std::array<double, 3> x = {pts[u].x, pts[u].y, pts[u].z};
+                    for (std::size_t d = 0; d < 3; ++d) {
+                        c.lo[d] = std::min(c.lo[d], x[d]);
+                        c.hi[d] = std::max(c.hi[d], x[d]);
+                    }
+                }
+                for (const std::uint32_t n : across[i])
+                    if (piece_of[n] == kNone) {
+                        piece_of[n] = k;
+                        stack.push_back(n);
+                    }
+            }
+            pieces.push_back(std::move(c));
         }
     }
     proof.components = pieces.size();

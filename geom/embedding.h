@@ -22,7 +22,9 @@
 // The count just outside S_i, at any vertex v of S_i, is sum_{j != i} w_j(v) plus w_i on S_i's
 // outer side (0 when S_i encloses its tets, -1 for a cavity's boundary); each w_j(v) is read off a
 // ray from v towards growing x, counting signed crossings of S_j's triangles with exact predicates.
-// Any degenerate case (a ray through an edge, an enclosed volume whose sign floating point cannot
+// The boundary's topology is checked again here, not taken from the manifold check: every edge in
+// two boundary triangles of opposite directions, the triangles at each vertex one cycle. Any
+// degenerate case (a ray through an edge, an enclosed volume whose sign floating point cannot
 // prove, a face of three tets) answers "not proved".
 #pragma once
 
@@ -42,7 +44,7 @@ struct EmbeddingProof {
     std::string why_not;                 //!< when not proved, the first reason found
     std::size_t boundary_triangles = 0;  //!< faces of exactly one alive tet
     std::size_t triangle_pairs = 0;      //!< pairs of boundary triangles whose boxes touch
-    std::size_t components = 0;          //!< connected pieces of the boundary surface
+    std::size_t components = 0;          //!< pieces of the boundary surface (joined by edges)
 };
 
 //! \brief Whether the closed triangles (x[0], x[1], x[2]) and (y[0], y[1], y[2]) of `points`

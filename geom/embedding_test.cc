@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/conformal_validator.h"
 #include "geom/admission.h"
 #include "geom/intersections.h"
 #include "geom/orientation.h"
@@ -337,6 +338,43 @@ TEST(Embedding, NestedShellsAreProvedAndBuriedOnesAreNot) {
     const Verdicts w = judge(positively(e));
     EXPECT_FALSE(w.proof.valid());
     EXPECT_FALSE(w.proof.embedding.proved);
+}
+
+//! Two unit cubes, the second shifted by `shift`, with the corners listed in `merge` (the second
+//! cube's vertex, the first's) made one vertex: outside the proof's precondition on purpose.
+MeshData two_cubes_merged(Point3 shift,
+                          const std::vector<std::pair<std::uint32_t, std::uint32_t>>& merge) {
+    MeshData d;
+    add(d, testkit::grid_mesh(1, 1, 1), 1, {0, 0, 0});
+    add(d, testkit::grid_mesh(1, 1, 1), 1, shift);
+    for (auto& t : d.tets)
+        for (auto& v : t)
+            for (const auto& [second, first] : merge)
+                if (v == 8 + second) v = first;
+    return positively(d);
+}
+
+TEST(Embedding, ChecksTheBoundarysTopologyItself) {
+    // Corner to corner: the pinch is the manifold check's finding, and the proof's own.
+    const MeshData corner = two_cubes_merged({1, 1, 1}, {{0, 7}});
+    const EmbeddingProof p = prove_embedding(corner, grouped_faces(corner));
+    EXPECT_FALSE(p.proved);
+    EXPECT_NE(p.why_not.find("pinched"), std::string::npos) << p.why_not;
+    EXPECT_FALSE(admit(corner).manifold_ok());
+    // Edge to edge: that edge is in four boundary triangles.
+    const MeshData edge = two_cubes_merged({1, 1, 0}, {{0, 3}, {4, 7}});
+    const EmbeddingProof q = prove_embedding(edge, grouped_faces(edge));
+    EXPECT_FALSE(q.proved);
+    EXPECT_NE(q.why_not.find("exactly two"), std::string::npos) << q.why_not;
+    // Apart, the same two cubes are proved.
+    const MeshData apart = two_cubes_merged({1.5, 1.5, 0}, {});
+    EXPECT_TRUE(prove_embedding(apart, grouped_faces(apart)).proved);
+    // A tet listed in negative order is the orientation check's finding; the triangles are
+    // oriented by where each tet lies, not by its listing, so the geometry is proved as before.
+    MeshData flipped = positively(testkit::grid_mesh(2, 2, 2));
+    std::swap(flipped.tets[0][0], flipped.tets[0][1]);
+    EXPECT_TRUE(prove_embedding(flipped, grouped_faces(flipped)).proved);
+    EXPECT_EQ(admit(flipped).inverted.size(), 1u);
 }
 
 TEST(Embedding, NotTriedWhenAnotherCheckFails) {
