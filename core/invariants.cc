@@ -39,7 +39,10 @@ std::string check_vertex_count(const TetMesh& mesh, VertexId v) {
 }  // namespace
 
 std::string check_local_invariants(const TetMesh& mesh, std::span<const TetId> tets) {
-    std::vector<VertexId> verts;
+    // A per-thread buffer, cleared on every call: a check that passes allocates nothing once it
+    // has grown (the fuzzers and the simulator run this after every step).
+    thread_local std::vector<VertexId> verts;
+    verts.clear();
     for (TetId t : tets) {
         if (t.value() >= mesh.num_tets())
             return "tet id " + std::to_string(t.value()) + " out of range";

@@ -11,6 +11,7 @@
 namespace cautery {
 
 //! \brief Empty when the invariants hold around `tets` (dead or alive); else what broke, where.
+//! No allocation when they hold (a per-thread buffer, once it has grown).
 [[nodiscard]] std::string check_local_invariants(const TetMesh& mesh, std::span<const TetId> tets);
 
 //! \brief The same over the whole mesh: O(n).

@@ -2,7 +2,9 @@
 // MeshData arrays with sorted std::vectors (runs of equal keys stand for map entries); nothing from
 // the fast path (TetMesh, removability, solver) is used, on purpose. The vectors are per-thread
 // buffers (Scratch), cleared and refilled on every use, so that the post-removal check a fuzzer
-// runs after every operation allocates nothing; the logic is the same as with fresh ones.
+// runs after every operation allocates nothing; the logic is the same as with fresh ones. A
+// verdict alone (is_manifold_after) formats nothing: a problem is put into words only for a
+// report.
 //
 // Definitions used (see manifold_validator.h):
 //  * A tet is alive when removed_at is empty, or shorter than the tet list (missing entries
@@ -245,18 +247,36 @@ std::size_t run_end(const std::vector<T>& sorted, std::size_t i, KeyOf key) {
 
 const auto itself = [](const auto& x) -> const auto& { return x; };
 
-struct LinkAnalysis {
-    LinkSummary summary;
-    std::vector<std::string> problems;
+//! Where the check's findings go: into words (a report for people), or only counted (a
+//! verdict: nothing is formatted and nothing allocated). The same checks run either way; a
+//! finding's words are built only when there is a list to put them in.
+class Findings {
+   public:
+    explicit Findings(std::vector<std::string>* words) : words_(words) {}
+    //! One finding; `words()` gives its text, called only when the findings are put into words.
+    template <class Words>
+    void add(Words&& words) {
+        ++count_;
+        if (words_ != nullptr) words_->push_back(words());
+    }
+    [[nodiscard]] std::size_t count() const { return count_; }
+
+   private:
+    std::vector<std::string>* words_;
+    std::size_t count_ = 0;
 };
 
 //! Builds the link of v from its (well-formed, alive) tets and checks it; appends the fan of
 //! each edge (v, w) to `fans`, in ascending w. The link vertices get local numbers 0..m-1 in
-//! ascending label order, so every sorted list below is in the order of the labels.
-LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v,
-                          const std::vector<std::uint32_t>& tets, std::vector<EdgeFan>& fans) {
-    LinkAnalysis out;
+//! ascending label order, so every sorted list below is in the order of the labels. Its
+//! problems go to `problems` (in the order below: duplicate triangles, link edges in more than
+//! two triangles, components, pinched vertices, Euler characteristic, boundary cycle).
+LinkSummary analyse_link(const MeshData& data, std::uint32_t v,
+                         const std::vector<std::uint32_t>& tets, std::vector<EdgeFan>& fans,
+                         Findings& problems) {
+    LinkSummary out;
     if (tets.empty()) return out;
+    const std::size_t problems_before = problems.count();
 
     Scratch& s = scratch();
     // The link vertices: the other corners of the tets, each once, ascending.
@@ -311,8 +331,10 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v,
         j = run_end(all, i, itself);
         tris.push_back(all[i]);
         if (j - i > 1)
-            out.problems.push_back(cat("link triangle ", tri_text(label_tri(all[i])), " appears ",
-                                       j - i, " times (duplicate tets)"));
+            problems.add([&] {
+                return cat("link triangle ", tri_text(label_tri(all[i])), " appears ", j - i,
+                           " times (duplicate tets)");
+            });
     }
 
     // Link edges, each with the (distinct) triangles containing it: a list of (edge, 4 *
@@ -370,8 +392,10 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v,
             boundary.push_back(e);
         }
         if (run > 2)
-            out.problems.push_back(cat("link edge ", pair_text({labels[e.first], labels[e.second]}),
-                                       " in ", run, " triangles"));
+            problems.add([&] {
+                return cat("link edge ", pair_text({labels[e.first], labels[e.second]}), " in ",
+                           run, " triangles");
+            });
         const std::size_t t0 = edge_list[i].second / 4, w0 = edge_list[i].second % 4;
         for (std::size_t k = i + 1; k < j; ++k) {
             const std::size_t t = edge_list[k].second / 4, w = edge_list[k].second % 4;
@@ -390,38 +414,42 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v,
             if (slots.find(3 * i + p) == 3 * i + p) ++fans_at[tris[i][p]];
         }
     int nv = 0;
-    std::vector<std::string> pinched;
+    std::size_t pinched = 0;  // reported after the components
     for (std::size_t w = 0; w < m; ++w) {
         if (slots_at[w] == 0) continue;
         ++nv;
         fans.push_back({labels[w], holding[w], fans_at[w]});
-        if (fans_at[w] > 1)
-            pinched.push_back(
-                cat("link vertex ", labels[w], " is pinched (", fans_at[w], " fans)"));
+        if (fans_at[w] > 1) ++pinched;
     }
     const std::size_t components = by_edge.count();
-    if (components > 1) {
-        // Connectivity through shared vertices, for the message only: each triangle joined to
-        // the first one seen at each of its corners.
-        UnionFind by_vertex(tris.size(), &s.uf_vertex);
-        std::vector<std::size_t>& seen = s.next;  // 1 + the first triangle at w, 0: none yet
-        seen.assign(m, 0);
-        for (std::size_t i = 0; i < tris.size(); ++i)
-            for (auto u : tris[i]) {
-                if (seen[u] == 0)
-                    seen[u] = i + 1;
-                else
-                    by_vertex.unite(seen[u] - 1, i);
-            }
-        const std::size_t vertex_components = by_vertex.count();
-        std::string why = cat("link has ", components, " components");
-        if (vertex_components == 1)
-            why += " (touching only at vertices)";
-        else if (vertex_components < components)
-            why += cat(" (", vertex_components, " when joined at shared vertices)");
-        out.problems.push_back(why);
-    }
-    for (auto& why : pinched) out.problems.push_back(std::move(why));
+    if (components > 1)
+        problems.add([&] {
+            // Connectivity through shared vertices, for the words only: each triangle joined to
+            // the first one seen at each of its corners.
+            UnionFind by_vertex(tris.size(), &s.uf_vertex);
+            std::vector<std::size_t>& seen = s.next;  // 1 + the first triangle at w, 0: none yet
+            seen.assign(m, 0);
+            for (std::size_t i = 0; i < tris.size(); ++i)
+                for (auto u : tris[i]) {
+                    if (seen[u] == 0)
+                        seen[u] = i + 1;
+                    else
+                        by_vertex.unite(seen[u] - 1, i);
+                }
+            const std::size_t vertex_components = by_vertex.count();
+            std::string why = cat("link has ", components, " components");
+            if (vertex_components == 1)
+                why += " (touching only at vertices)";
+            else if (vertex_components < components)
+                why += cat(" (", vertex_components, " when joined at shared vertices)");
+            return why;
+        });
+    if (pinched > 0)  // (the words of the components reuse slots_at's buffer, not fans_at's)
+        for (std::size_t w = 0; w < m; ++w)
+            if (fans_at[w] > 1)
+                problems.add([&] {
+                    return cat("link vertex ", labels[w], " is pinched (", fans_at[w], " fans)");
+                });
 
     // Euler characteristic of the link as a 2-complex of distinct simplices.
     const int nf = static_cast<int>(tris.size());
@@ -429,8 +457,10 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v,
     const bool has_boundary = boundary_edges > 0;
     const int expected = has_boundary ? 1 : 2;
     if (chi != expected)
-        out.problems.push_back(cat("link Euler characteristic ", chi, " (expected ", expected,
-                                   has_boundary ? " for a disk)" : " for a sphere)"));
+        problems.add([&] {
+            return cat("link Euler characteristic ", chi, " (expected ", expected,
+                       has_boundary ? " for a disk)" : " for a sphere)");
+        });
 
     // The boundary of a disk is one simple cycle: every boundary vertex on exactly two
     // boundary edges, and the boundary edges connected.
@@ -444,36 +474,45 @@ LinkAnalysis analyse_link(const MeshData& data, std::uint32_t v,
             loops.unite(e.first, e.second);
         }
         std::size_t pieces = 0;
-        std::string bad_vertex;
+        std::size_t bad_vertex = m;  // the first on other than two boundary edges (m: none)
         for (std::size_t w = 0; w < m; ++w) {
             if (degree[w] == 0) continue;
             if (loops.find(w) == w) ++pieces;
-            if (degree[w] != 2 && bad_vertex.empty())
-                bad_vertex = cat(", link vertex ", labels[w], " on ", degree[w], " boundary edges");
+            if (degree[w] != 2 && bad_vertex == m) bad_vertex = w;
         }
-        if (pieces != 1 || !bad_vertex.empty())
-            out.problems.push_back(cat("link boundary is not a single cycle (", pieces,
-                                       pieces == 1 ? " piece" : " pieces", bad_vertex, ")"));
+        if (pieces != 1 || bad_vertex != m)
+            problems.add([&] {
+                const std::string where = bad_vertex == m
+                                              ? std::string()
+                                              : cat(", link vertex ", labels[bad_vertex], " on ",
+                                                    degree[bad_vertex], " boundary edges");
+                return cat("link boundary is not a single cycle (", pieces,
+                           pieces == 1 ? " piece" : " pieces", where, ")");
+            });
     }
 
-    out.summary.vertices = nv;
-    out.summary.edges = ne;
-    out.summary.triangles = nf;
-    out.summary.boundary_edges = boundary_edges;
-    out.summary.components = static_cast<int>(components);
-    out.summary.kind = !out.problems.empty() ? LinkKind::other
-                       : has_boundary        ? LinkKind::disk
-                                             : LinkKind::sphere;
+    out.vertices = nv;
+    out.edges = ne;
+    out.triangles = nf;
+    out.boundary_edges = boundary_edges;
+    out.components = static_cast<int>(components);
+    out.kind = problems.count() != problems_before ? LinkKind::other
+               : has_boundary                      ? LinkKind::disk
+                                                   : LinkKind::sphere;
     return out;
 }
 
-ManifoldReport check_vertices(const MeshData& data, const Incidence& inc,
-                              const std::vector<std::uint32_t>& vertices) {
-    ManifoldReport report;
+//! Checks the links of `vertices` (ascending) and the fans of their edges. With a `report`,
+//! every problem goes into it in words; without one (a verdict), the check stops at the first
+//! problem and formats nothing. Returns whether there was none.
+bool check_vertices(const MeshData& data, const Incidence& inc,
+                    const std::vector<std::uint32_t>& vertices, ManifoldReport* report) {
     // The edges at a checked vertex v are (v, w) for the link vertices w of v, and their fans
     // come with v's link: each edge is reported once (from its smaller end when both ends are
     // checked), then all in ascending edge order.
     Scratch& s = scratch();
+    std::vector<std::string> words;  // one vertex's link problems (a report only)
+    Findings problems(report != nullptr ? &words : nullptr);
     std::vector<std::uint32_t>& star = s.star;
     std::vector<EdgeFan>& fans = s.fans;
     // `vertices` ascends, and so do both lists: each is walked once, front to back.
@@ -484,30 +523,48 @@ ManifoldReport check_vertices(const MeshData& data, const Incidence& inc,
             ++at_degenerate;
         for (; at_degenerate < inc.degenerate_of.size() &&
                inc.degenerate_of[at_degenerate].first == v;
-             ++at_degenerate)
-            report.vertices.push_back({v, cat("in tet ", inc.degenerate_of[at_degenerate].second,
-                                              ", which repeats a vertex")});
+             ++at_degenerate) {
+            if (report == nullptr) return false;
+            report->vertices.push_back({v, cat("in tet ", inc.degenerate_of[at_degenerate].second,
+                                               ", which repeats a vertex")});
+        }
         while (at < inc.tets_of.size() && inc.tets_of[at].first < v) ++at;
         star.clear();
         for (; at < inc.tets_of.size() && inc.tets_of[at].first == v; ++at)
             star.push_back(inc.tets_of[at].second);
         if (star.empty()) continue;
         fans.clear();
-        for (auto& why : analyse_link(data, v, star, fans).problems)
-            report.vertices.push_back({v, std::move(why)});
+        (void)analyse_link(data, v, star, fans, problems);
+        if (report == nullptr) {
+            if (problems.count() > 0) return false;
+            for (const EdgeFan& f : fans)
+                if (f.pieces >= 2) return false;
+            continue;
+        }
+        for (auto& why : words) report->vertices.push_back({v, std::move(why)});
+        words.clear();
         for (const EdgeFan& f : fans) {
             if (f.pieces < 2) continue;
             if (f.w < v && std::binary_search(vertices.begin(), vertices.end(), f.w)) continue;
             const Pair edge = make_pair_sorted(v, f.w);
-            report.edges.push_back(
+            report->edges.push_back(
                 {edge.first, edge.second,
                  cat("fan of ", f.tets, " tets falls into ", f.pieces, " pieces")});
         }
     }
-    std::stable_sort(report.edges.begin(), report.edges.end(),
+    if (report == nullptr) return true;
+    std::stable_sort(report->edges.begin(), report->edges.end(),
                      [](const EdgeProblem& x, const EdgeProblem& y) {
                          return std::pair(x.a, x.b) < std::pair(y.a, y.b);
                      });
+    return report->ok();
+}
+
+//! A report of every problem of `vertices` (see check_vertices).
+ManifoldReport report_vertices(const MeshData& data, const Incidence& inc,
+                               const std::vector<std::uint32_t>& vertices) {
+    ManifoldReport report;
+    (void)check_vertices(data, inc, vertices, &report);
     return report;
 }
 
@@ -539,17 +596,20 @@ ManifoldReport check_manifold(const MeshData& data) {
                            vertices.end());
     }
     vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-    return check_vertices(data, inc, vertices);
+    return report_vertices(data, inc, vertices);
 }
 
 ManifoldReport check_manifold_around(const MeshData& data,
                                      const std::vector<std::uint32_t>& vertices) {
     const Incidence inc = build_incidence(data);
-    return check_vertices(data, inc, distinct(vertices));
+    return report_vertices(data, inc, distinct(vertices));
 }
 
-ManifoldReport check_manifold_after(const MeshData& data, std::span<const std::uint32_t> changed) {
-    Scratch& s = scratch();
+namespace {
+
+//! The region of check_manifold_after(): the corners of the `changed` tets into s.vertices
+//! (ascending, distinct) and the incidence of the alive tets touching them into s.incidence.
+void cut_region(const MeshData& data, std::span<const std::uint32_t> changed, Scratch& s) {
     std::vector<std::uint32_t>& vertices = s.vertices;
     vertices.clear();
     for (const auto t : changed) {
@@ -559,7 +619,11 @@ ManifoldReport check_manifold_after(const MeshData& data, std::span<const std::u
     }
     std::sort(vertices.begin(), vertices.end());
     vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-    if (vertices.empty()) return {};
+    if (vertices.empty()) {
+        s.incidence.tets_of.clear();
+        s.incidence.degenerate_of.clear();
+        return;
+    }
     // The region: the alive tets with a corner among `vertices` (marks for labels that index
     // points, a binary search for any other label), in their original ids. The marks are all
     // clear between calls.
@@ -581,7 +645,20 @@ ManifoldReport check_manifold_after(const MeshData& data, std::span<const std::u
         s.incidence, s.counts, s.sorted);
     for (const auto v : vertices)
         if (v < points) marked[v] = 0;
-    return check_vertices(data, s.incidence, vertices);
+}
+
+}  // namespace
+
+ManifoldReport check_manifold_after(const MeshData& data, std::span<const std::uint32_t> changed) {
+    Scratch& s = scratch();
+    cut_region(data, changed, s);
+    return report_vertices(data, s.incidence, s.vertices);
+}
+
+bool is_manifold_after(const MeshData& data, std::span<const std::uint32_t> changed) {
+    Scratch& s = scratch();
+    cut_region(data, changed, s);
+    return check_vertices(data, s.incidence, s.vertices, nullptr);
 }
 
 LinkSummary describe_link(const MeshData& data, std::uint32_t vertex) {
@@ -595,7 +672,9 @@ LinkSummary describe_link(const MeshData& data, std::uint32_t vertex) {
         return s;
     }
     std::vector<EdgeFan> fans;
-    LinkSummary s = analyse_link(data, vertex, star, fans).summary;
+    std::vector<std::string> problems;
+    Findings findings(&problems);
+    LinkSummary s = analyse_link(data, vertex, star, fans, findings);
     if (degenerate) s.kind = LinkKind::other;
     return s;
 }

@@ -72,4 +72,10 @@ struct LinkSummary {
 [[nodiscard]] ManifoldReport check_manifold_after(const MeshData& data,
                                                   std::span<const std::uint32_t> changed);
 
+//! \brief check_manifold_after(data, changed).ok(), without putting anything into words: the
+//! same checks, stopping at the first problem; no allocation once the per-thread buffers have
+//! grown, whatever the verdict. For callers that judge often and explain only a failure (by
+//! calling check_manifold_after then). \throws std::out_of_range as check_manifold_after.
+[[nodiscard]] bool is_manifold_after(const MeshData& data, std::span<const std::uint32_t> changed);
+
 }  // namespace cautery

@@ -7,8 +7,10 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "testkit/grid_mesh.h"
@@ -95,6 +97,15 @@ std::vector<std::uint32_t> reported_vertices(const ManifoldReport& r) {
         if (std::find(vs.begin(), vs.end(), p.vertex) == vs.end()) vs.push_back(p.vertex);
     std::sort(vs.begin(), vs.end());
     return vs;
+}
+
+int common_vertices(const Tet& x, const Tet& y) {
+    int n = 0;
+    for (auto a : x) n += std::count(y.begin(), y.end(), a) > 0 ? 1 : 0;
+    return n;
+}
+std::string cat_ids(std::uint32_t a, std::uint32_t b) {
+    return "tets " + std::to_string(a) + " and " + std::to_string(b);
 }
 
 TEST(manifold_validator, EmptyMeshIsManifold) {
@@ -472,6 +483,80 @@ TEST(manifold_validator, SummaryHasOneLinePerProblem) {
               r.vertices.size() + r.edges.size());
     EXPECT_NE(s.find("vertex 0: link has 2 components"), std::string::npos) << s;
     EXPECT_NE(s.find("edge (0,1): fan of 2 tets falls into 2 pieces"), std::string::npos) << s;
+}
+
+TEST(manifold_validator, SummaryOfATwoTetEdgeContactWordForWord) {
+    // Two tets sharing only the edge (0, 1). The link of 0 is the triangles (1,2,3) and
+    // (1,4,5), which meet only at 1: two components that touch at a vertex, 1 pinched between
+    // two fans, and 1 on four of the six boundary edges (one piece). Likewise for 1. Every
+    // other link is one triangle (a disk). The edge's two tets share no face: two pieces.
+    const MeshData d = from_tets({{0, 1, 2, 3}, {4, 1, 5, 0}});
+    EXPECT_EQ(check_manifold(d).summary(),
+              "vertex 0: link has 2 components (touching only at vertices)\n"
+              "vertex 0: link vertex 1 is pinched (2 fans)\n"
+              "vertex 0: link boundary is not a single cycle (1 piece, link vertex 1 on 4 "
+              "boundary edges)\n"
+              "vertex 1: link has 2 components (touching only at vertices)\n"
+              "vertex 1: link vertex 0 is pinched (2 fans)\n"
+              "vertex 1: link boundary is not a single cycle (1 piece, link vertex 0 on 4 "
+              "boundary edges)\n"
+              "edge (0,1): fan of 2 tets falls into 2 pieces\n");
+}
+
+//! Whether the verdict alone (is_manifold_after) is the report's, for `changed` in `d`.
+void expect_verdict_is_the_reports(const MeshData& d, std::span<const std::uint32_t> changed,
+                                   const std::string& what) {
+    const ManifoldReport r = check_manifold_after(d, changed);
+    EXPECT_EQ(is_manifold_after(d, changed), r.ok()) << what << "\n" << r.summary();
+}
+
+TEST(manifold_validator, TheVerdictAloneIsTheReportsOnEverySingleAndPairRemovalOfAGrid) {
+    // The verdict without words must be the report's, both ways: every single removal and every
+    // removal of two tets sharing a vertex from a 2x2x2 grid (and each restored), plus the
+    // hand-made non-manifold meshes above, judged whole.
+    const Grid g = make_grid(2);
+    const auto n = static_cast<std::uint32_t>(g.data.tets.size());
+    std::size_t rejected = 0, accepted = 0;
+    for (std::uint32_t a = 0; a < n; ++a)
+        for (std::uint32_t b = a; b < n; ++b) {
+            if (a != b && common_vertices(g.data.tets[a], g.data.tets[b]) == 0) continue;
+            MeshData d = g.data;
+            d.removed_at.assign(n, -1);
+            d.removed_at[a] = d.removed_at[b] = 0;
+            const std::vector<std::uint32_t> changed =
+                a == b ? std::vector<std::uint32_t>{a} : std::vector<std::uint32_t>{a, b};
+            const bool ok = check_manifold_after(d, changed).ok();
+            (ok ? accepted : rejected) += 1;
+            expect_verdict_is_the_reports(d, changed, cat_ids(a, b));
+            d.removed_at[a] = d.removed_at[b] = -1;
+            EXPECT_TRUE(is_manifold_after(d, changed)) << cat_ids(a, b) << " restored";
+        }
+    EXPECT_GT(rejected, 0u);
+    EXPECT_GT(accepted, 0u);
+    std::vector<std::array<std::uint32_t, 3>> torus;
+    for (std::uint32_t i = 0; i < 7; ++i) {
+        torus.push_back({1 + i, 1 + (i + 1) % 7, 1 + (i + 3) % 7});
+        torus.push_back({1 + i, 1 + (i + 2) % 7, 1 + (i + 3) % 7});
+    }
+    const std::vector<std::pair<std::string, MeshData>> odd = {
+        {"edge contact", from_tets({{0, 1, 2, 3}, {4, 1, 5, 0}})},
+        {"vertex contact", from_tets({{0, 1, 2, 3}, {0, 4, 5, 6}})},
+        {"face in three tets", from_tets({{0, 1, 2, 3}, {0, 1, 2, 4}, {2, 1, 0, 5}})},
+        {"duplicate tets", from_tets({{0, 1, 2, 3}, {3, 2, 1, 0}})},
+        {"repeated vertex", from_tets({{0, 1, 2, 3}, {0, 0, 1, 2}})},
+        {"cone over a torus", cone(torus, 0)},
+        {"five-tet cube", five_tet_cube()},
+    };
+    for (const auto& [name, d] : odd) {
+        std::vector<std::uint32_t> all(d.tets.size());
+        for (std::uint32_t t = 0; t < all.size(); ++t) all[t] = t;
+        expect_verdict_is_the_reports(d, all, name);
+        EXPECT_EQ(is_manifold_after(d, all), check_manifold(d).ok()) << name;
+    }
+    const MeshData one = from_tets({{0, 1, 2, 3}});
+    const std::uint32_t bad[] = {1};
+    EXPECT_THROW((void)is_manifold_after(one, bad), std::out_of_range);
+    EXPECT_TRUE(is_manifold_after(one, {}));
 }
 
 }  // namespace
