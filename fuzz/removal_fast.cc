@@ -72,6 +72,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     static RemovalHarness h;
     const auto& keys = fast_meshes();
     h.reset(fuzz_mesh(keys[input.header[0] % keys.size()]), full_check_from_env(FullCheck::local));
+    h.set_explain(explain_rejections({data, size}));
     for (const RemovalOp& op : input.operations()) h.run(op, kLimits);
     finish_input(h);
     ++g_inputs;

@@ -63,6 +63,20 @@ FullCheck full_check_from_env(FullCheck fallback) {
     return fallback;
 }
 
+bool explain_rejections(std::span<const std::uint8_t> input, bool replay) {
+    static const int forced = [] {  // 1: all, 0: none, -1: the build's default
+        const char* env = std::getenv("CAUTERY_FUZZ_EXPLAIN");
+        if (env == nullptr) return -1;
+        const std::string v(env);
+        return v == "all" ? 1 : v == "none" ? 0 : -1;
+    }();
+    if (forced >= 0) return forced == 1;
+    if (replay) return true;
+    std::uint32_t h = 2166136261u;  // FNV-1a
+    for (const std::uint8_t b : input) h = (h ^ b) * 16777619u;
+    return h % 8 == 0;
+}
+
 SolverOptions solver_options_from_byte(std::uint8_t b, bool exact) {
     static constexpr int kDepths[4] = {10, 1, 3, 30};
     // Exact fallback off by default: it dominates the cost of an unresolvable tet, and
@@ -108,6 +122,7 @@ void RemovalHarness::reset(const FuzzMesh& base, FullCheck full_check) {
     step_ = 0;
     op_index_ = 0;
     unresolved_ = 0;
+    explain_ = false;
     const char* sabotage = std::getenv("CAUTERY_FUZZ_SABOTAGE");
     sabotage_ = sabotage != nullptr && std::string(sabotage) == "raw-remove";
 }
@@ -208,6 +223,12 @@ void RemovalHarness::set_alive(TetId t, bool alive) {
     alive_count_ = alive ? alive_count_ + 1 : alive_count_ - 1;
 }
 
+bool RemovalHarness::validates(std::span<const TetId> tets) {
+    changed_.clear();
+    for (TetId t : tets) changed_.push_back(t.value());
+    return is_manifold_after(record_, changed_);
+}
+
 ManifoldReport RemovalHarness::validate(std::span<const TetId> tets) {
     changed_.clear();
     for (TetId t : tets) changed_.push_back(t.value());
@@ -234,10 +255,9 @@ void RemovalHarness::check_after_change(std::span<const TetId> tets, const char*
     check_local(tets, what);
     if (!judged && deferring_) {
         deferred_.insert(deferred_.end(), tets.begin(), tets.end());
-    } else if (!judged) {
-        if (const ManifoldReport r = validate(tets); !r.ok())
-            fail("manifold (independent validator, touched region)",
-                 std::string(what) + " " + tet_list(tets) + " left:\n" + r.summary());
+    } else if (!judged && !validates(tets)) {
+        fail("manifold (independent validator, touched region)",
+             std::string(what) + " " + tet_list(tets) + " left:\n" + validate(tets).summary());
     }
     if (full_check_ != FullCheck::local)
         for (TetId t : tets) touched_.push_back(t.value());
@@ -350,36 +370,82 @@ void RemovalHarness::cautery(const Point3& centre, double radius, const SolverOp
     for (const TetHit& hit : hits_)
         if (alive_in_record(hit.tet)) remove_with_solver(hit.tet, options);
     deferring_ = false;
-    if (!deferred_.empty())
-        if (const ManifoldReport r = validate(deferred_); !r.ok())
-            fail("manifold (independent validator, touched region)",
-                 "the cautery step's plans " + tet_list(deferred_) + " left:\n" + r.summary());
+    if (!deferred_.empty() && !validates(deferred_))
+        fail("manifold (independent validator, touched region)",
+             "the cautery step's plans " + tet_list(deferred_) + " left:\n" +
+                 validate(deferred_).summary());
 }
 
 void RemovalHarness::judge_trial(std::span<const TetId> tets, bool removable, const char* test) {
     remove_raw(tets);
     if (auto e = check_local_invariants(mesh_, tets); !e.empty())
         fail("local invariants (core/invariants.h)", "removal of " + tet_list(tets) + ": " + e);
-    const ManifoldReport verdict = validate(tets);
-    if (removable && !verdict.ok())
+    const bool accepted = validates(tets);
+    if (removable && !accepted)
         fail(cat(test, " agrees with the validator"),
              cat(test, " ", tet_list(tets), " says yes, but the removal leaves:\n",
-                 verdict.summary()));
-    if (!removable && verdict.ok())
+                 validate(tets).summary()));
+    if (!removable && accepted)
         fail(cat(test, " agrees with the validator"),
              cat(test, " ", tet_list(tets), " says no, but the validator accepts the removal"));
     if (removable) {
         check_after_change(tets, "removal", true);
         push_applied(tets);
     } else {
+        if (explain_) explain_rejection(tets, test);
         restore_raw(tets);  // the record is as it was before this operation: judged already
         check_after_change(tets, "trial removal undone", true);
     }
 }
 
+void RemovalHarness::explain_rejection(std::span<const TetId> tets, const char* test) {
+    const ManifoldReport report = validate(tets);
+    const SetTestResult& named = set_detail_;
+    const auto words = [&] {
+        std::string s = cat(test, " ", tet_list(tets), ": the set test names edges {");
+        for (const Edge& e : named.bad_edges) s += cat("(", e.a.value(), ",", e.b.value(), ")");
+        s += "} and vertices {";
+        for (VertexId v : named.bad_vertices) s += cat(" ", v.value());
+        return s + " }; the validator reports:\n" + report.summary();
+    };
+    // The edges: the same list (the validator's is sorted by (a, b) and has each edge once).
+    bool same = report.edges.size() == named.bad_edges.size();
+    for (std::size_t i = 0; same && i < report.edges.size(); ++i)
+        same = report.edges[i].a == named.bad_edges[i].a.value() &&
+               report.edges[i].b == named.bad_edges[i].b.value();
+    if (!same) fail("the set test and the validator name the same broken edges", words());
+    // The vertices (the validator's in ascending order, several problems each).
+    for (VertexId v : named.bad_vertices)
+        if (std::none_of(report.vertices.begin(), report.vertices.end(),
+                         [&](const VertexProblem& p) { return p.vertex == v.value(); }))
+            fail("every vertex the set test names, the validator reports",
+                 cat("vertex ", v.value(), ": ", words()));
+    for (const VertexProblem& p : report.vertices) {
+        const VertexId v(p.vertex);
+        const bool named_vertex =
+            std::binary_search(named.bad_vertices.begin(), named.bad_vertices.end(), v);
+        const bool edge_end = std::any_of(named.bad_edges.begin(), named.bad_edges.end(),
+                                          [&](const Edge& e) { return e.a == v || e.b == v; });
+        if (!named_vertex && !edge_end)
+            fail(
+                "every vertex the validator reports, the set test names (or an end of a named "
+                "edge)",
+                cat("vertex ", p.vertex, ": ", words()));
+    }
+}
+
 void RemovalHarness::remove_single(TetId t) {
     const TetId one[1] = {t};
-    judge_trial(one, is_removable(mesh_, t), "3.3.1 is_removable");
+    const bool removable = is_removable(mesh_, t);
+    if (explain_) {
+        // 3.3.1 on one tet is 3.3.2 on the set of that tet alone.
+        test_removable_set(mesh_, one, set_detail_);
+        if (set_detail_.removable != removable)
+            fail("3.3.1 agrees with the set test on the tet alone",
+                 cat("tet ", t.value(), ": is_removable ", removable ? "yes" : "no",
+                     ", test_removable_set ", set_detail_.removable ? "yes" : "no"));
+    }
+    judge_trial(one, removable, "3.3.1 is_removable");
 }
 
 void RemovalHarness::remove_batch(std::span<const TetId> tets) {
@@ -388,7 +454,8 @@ void RemovalHarness::remove_batch(std::span<const TetId> tets) {
     set_.erase(std::unique(set_.begin(), set_.end()), set_.end());
     if (set_.empty()) return;
     const bool removable = is_removable_set(mesh_, set_);
-    const SetTestResult detail = test_removable_set(mesh_, set_);
+    test_removable_set(mesh_, set_, set_detail_);
+    const SetTestResult& detail = set_detail_;
     if (detail.removable != removable)
         fail("is_removable_set agrees with test_removable_set", "set " + tet_list(set_));
     if (!removable && detail.bad_vertices.empty() && detail.bad_edges.empty())
@@ -436,7 +503,7 @@ void RemovalHarness::check_compacted() {
 
 bool RemovalHarness::validator_accepts_removal(std::span<const TetId> tets) {
     remove_raw(tets);
-    const bool ok = validate(tets).ok();
+    const bool ok = validates(tets);
     restore_raw(tets);
     if (auto e = check_local_invariants(mesh_, tets); !e.empty())
         fail("local invariants (core/invariants.h)",
@@ -513,8 +580,9 @@ void RemovalHarness::full_check(bool final_check) {
     } else if (final_check && !touched_.empty()) {
         // Every tet changed during the input, as one region. (In between, the checks after
         // each operation have validated every vertex after its last change already.)
-        if (const ManifoldReport r = check_manifold_after(record_, touched_); !r.ok())
-            fail("manifold (independent validator, all touched regions)", r.summary());
+        if (!is_manifold_after(record_, touched_))
+            fail("manifold (independent validator, all touched regions)",
+                 check_manifold_after(record_, touched_).summary());
     }
     if (final_check || full_check_ == FullCheck::whole) touched_.clear();
 }

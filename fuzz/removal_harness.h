@@ -18,6 +18,7 @@
 #include "core/manifold_validator.h"
 #include "core/mesh_data.h"
 #include "core/plan.h"
+#include "core/set_removability.h"
 #include "core/solver.h"
 #include "core/tet_mesh.h"
 #include "fuzz/fuzz_meshes.h"
@@ -47,6 +48,22 @@ inline constexpr FullCheck kDefaultFullCheck = FullCheck::whole;
 inline constexpr FullCheck kDefaultFullCheck = FullCheck::region;
 #endif
 
+//! Whether this translation unit is part of a replay build (the target sources are compiled
+//! with CAUTERY_FUZZ_REPLAY there; the support library is shared).
+#ifdef CAUTERY_FUZZ_REPLAY
+inline constexpr bool kReplayBuild = true;
+#else
+inline constexpr bool kReplayBuild = false;
+#endif
+
+//! \brief Whether an input's rejected trial removals are explained both ways
+//! (RemovalHarness::set_explain): always in the replay build (`replay`: CI and the coverage
+//! report); in libFuzzer builds for one input in eight, chosen by its bytes so that an input
+//! always runs the same checks, which keeps the words out of most executions.
+//! CAUTERY_FUZZ_EXPLAIN=all or none overrides both.
+[[nodiscard]] bool explain_rejections(std::span<const std::uint8_t> input,
+                                      bool replay = kReplayBuild);
+
 //! \brief The full check mode from CAUTERY_FUZZ_FULL_CHECK=whole|region|local, else `fallback`.
 [[nodiscard]] FullCheck full_check_from_env(FullCheck fallback = kDefaultFullCheck);
 
@@ -71,6 +88,12 @@ class RemovalHarness {
     //! \brief Starts an input on `base`: every tet alive, nothing recorded. The buffers of the
     //! previous input are reused. `base` must outlive the input.
     void reset(const FuzzMesh& base, FullCheck full_check);
+
+    //! \brief For the input that reset() started: whether every rejected trial removal (3.3.1 or
+    //! 3.3.2 said no, the validator agreed) is also explained both ways and the explanations
+    //! compared: the set test's list of failing edges and vertices (test_removable_set, before
+    //! the removal) against the validator's report in words (after it). See explain_rejection().
+    void set_explain(bool on) { explain_ = on; }
 
     //! \brief Records the operation that follows (for failure messages; no formatting here):
     //! a label ("remove", "carve", "query", ...), the decoded operation, the tets it resolved to.
@@ -141,7 +164,10 @@ class RemovalHarness {
     [[nodiscard]] std::string describe_op(const LoggedOp& op) const;
     [[nodiscard]] SolverOptions options_of(const RemovalOp& op) const;
     void set_alive(TetId t, bool alive);
-    //! The validator's verdict after `tets` changed (removed or restored), on the record.
+    //! The validator's verdict after `tets` changed (removed or restored), on the record: only
+    //! whether it accepts (nothing put into words, no allocation), and the report in words (for
+    //! a failure's message: the same checks on the same record, so the same verdict).
+    [[nodiscard]] bool validates(std::span<const TetId> tets);
     [[nodiscard]] ManifoldReport validate(std::span<const TetId> tets);
     //! The checks after `tets` changed: the alive flags and local invariants of TetMesh, then
     //! the validator on the record unless `judged`: the caller ran it already, or the record is
@@ -152,6 +178,10 @@ class RemovalHarness {
     //! A removal a removability test (`test`, 3.3.1 or 3.3.2) judged `removable`: made, then the
     //! validator must agree both ways; kept when removable, else restored.
     void judge_trial(std::span<const TetId> tets, bool removable, const char* test);
+    //! A trial removal of `tets` both tests rejected, made: the validator's report must name
+    //! the edges set_detail_ names (the same fans fall apart), every vertex it names, and
+    //! otherwise only ends of those edges (a fan that falls apart pinches its ends' links).
+    void explain_rejection(std::span<const TetId> tets, const char* test);
     void remove_raw(std::span<const TetId> tets);
     void restore_raw(std::span<const TetId> tets);
     void push_applied(std::span<const TetId> tets);
@@ -177,6 +207,8 @@ class RemovalHarness {
     std::vector<TetHit> hits_;
     NearTipIndex::Alive alive_in_record_ = [this](TetId t) { return alive_in_record(t); };
     std::vector<TetId> set_;
+    SetTestResult set_detail_;  // the set test's list of what fails, for the set being judged
+    bool explain_ = false;      // set_explain()
     Plan undo_plan_;
     std::int32_t step_ = 0;
     std::size_t op_index_ = 0;
