@@ -27,7 +27,8 @@ target_compile_definitions(cautery_props_support PRIVATE CAUTERY_DATA_DIR="${CAU
 # Listed, not globbed: GoogleTest runs the files in this order, and the quick, sharp properties
 # come first so that scripts/mutation-check (which stops at the first failure) kills fast.
 set(CAUTERY_PROPS_SOURCES removability_props.cc solver_props.cc io_props.cc numbering_props.cc
-                          manifold_props.cc surface_props.cc optimality_props.cc stateful_props.cc)
+                          manifold_props.cc surface_props.cc optimality_props.cc stateful_props.cc
+                          admission_props.cc)
 list(TRANSFORM CAUTERY_PROPS_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 add_executable(props_tests ${CAUTERY_PROPS_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/prop_runner.cc)
 target_link_libraries(props_tests PRIVATE cautery_props_support rapidcheck rapidcheck_gtest
