@@ -363,6 +363,11 @@ EmbeddingProof prove_embedding(const MeshData& data, const std::vector<TetFace>&
         }
     }
     proof.components = pieces.size();
+    // Each piece's rays look at every other piece's box: quadratic in their number. Past a few
+    // thousand pieces (a cloud of loose tets), the pair search is the quicker judge.
+    constexpr std::size_t kMaxPieces = 2000;
+    if (pieces.size() > kMaxPieces)
+        return fail(cat("more than ", kMaxPieces, " boundary pieces (", pieces.size(), ")"));
     double max_x = -std::numeric_limits<double>::infinity();
     for (Component& c : pieces) {
         c.volume_sign = enclosed_volume_sign(pts, tris, c.triangles);

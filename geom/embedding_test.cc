@@ -377,6 +377,16 @@ TEST(Embedding, ChecksTheBoundarysTopologyItself) {
     EXPECT_EQ(admit(flipped).inverted.size(), 1u);
 }
 
+TEST(Embedding, ManyLoosePiecesAreLeftToThePairSearch) {
+    MeshData d;  // 2100 unit cubes in a row with gaps: sound, but too many pieces for the rays
+    for (int k = 0; k < 2100; ++k) add(d, testkit::grid_mesh(1, 1, 1), 1, {2.0 * k, 0, 0});
+    d = positively(d);
+    const EmbeddingProof p = prove_embedding(d, grouped_faces(d));
+    EXPECT_FALSE(p.proved);
+    EXPECT_EQ(p.components, 2100u);
+    EXPECT_TRUE(find_intersections(d).ok());
+}
+
 TEST(Embedding, NotTriedWhenAnotherCheckFails) {
     MeshData d = testkit::grid_mesh(2, 2, 2);  // about half the Kuhn tets are negative
     const Verdicts v = judge(d);
