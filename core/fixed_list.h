@@ -49,7 +49,10 @@ class FixedList {
     }
 
    private:
-    std::array<T, N> values_{};
+    // Default-initialized, not value-initialized (`{}`): for the ids, which default to invalid,
+    // `{}` would zero the array before setting it, and the compiler zeroed the whole Plan that
+    // holds two of these (a rep stos of 176 bytes per solve).
+    std::array<T, N> values_;
     std::uint8_t size_ = 0;
 };
 

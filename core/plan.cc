@@ -34,6 +34,7 @@ namespace {
 bool distinct_and_alive(const TetMesh& mesh, const Plan& plan) {
     if (!plan.resolved() || plan.tets.empty()) return false;
     const std::size_t n = mesh.num_tets();
+    if (plan.tets.size() == 1) return plan.tets[0].value() < n && mesh.alive(plan.tets[0]);
     bool increasing = true;
     TetId previous = kNoTet;
     for (TetId t : plan.tets) {

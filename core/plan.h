@@ -25,6 +25,10 @@ enum class Strategy {
 [[nodiscard]] const char* to_string(Strategy s);
 
 struct Plan {
+    //! Every member from its initializer below. (User-provided: with the implicit constructor
+    //! gcc zeroed the whole object with a rep stos before storing the initializers, about a
+    //! third of a removable solve's instructions above its 3.3.1 test.)
+    Plan() noexcept {}
     TetId target = kNoTet;
     //! Contains target unless unresolved; sorted by id. Held inline up to TetList::kInline
     //! tets: a solve allocates nothing for them.

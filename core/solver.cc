@@ -150,7 +150,8 @@ void adopt_exact(Plan& plan, const ExactResult& exact) {
 
 Plan solve(const TetMesh& mesh, TetId target, const SolverOptions& options) {
     Plan plan = solve_heuristics(mesh, target, options);
-    if (exact_search_wanted(plan, options))
+    // A removable target (the common case) never asks the exact search: no call to find out.
+    if (plan.strategy != Strategy::single && exact_search_wanted(plan, options))
         adopt_exact(plan, solve_exact(mesh, target, exact_options_for(plan, options)));
     return plan;
 }
