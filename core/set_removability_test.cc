@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <random>
 #include <set>
 
@@ -241,6 +242,67 @@ TEST(SetTest, AgreesWithBruteForceOnRandomSets) {
     }
     EXPECT_GT(removable, 20);
     EXPECT_GT(not_removable, 20);
+}
+
+// Large sets judged by the validator: boxes of 2 to 5 cells a side (cut at the grid) in a 7x7x7
+// grid (a cavity, a notch or a cut through; now and then one tet left out), and sets of 20 to 150
+// tets grown breadth-first (every other one ragged: some neighbours skipped) in carved 7x7x7 grids
+// and in a small 3x3x3 one in turn. The set test looks tets and vertices up in per-thread marks
+// sized to the largest mesh seen, and finds the edges of a set of more than 64 vertices another way
+// than those of a smaller one.
+TEST(SetTest, AgreesWithBruteForceOnLargeSets) {
+    std::mt19937 rng(7);
+    constexpr int n = 7;
+    const TetMesh box_mesh = TetMesh::build(grid_mesh(n, n, n));
+    const TetMesh small = testkit::carved_grid(3, 3, 3, 1, 10);
+    int removable = 0, not_removable = 0, many_vertices = 0;
+    for (unsigned seed = 1; seed <= 3; ++seed) {
+        const TetMesh big = testkit::carved_grid(n, n, n, seed, 60);
+        for (int trial = 0; trial < 60; ++trial) {
+            const TetMesh& m = trial % 3 == 1 ? box_mesh : trial % 4 == 3 ? small : big;
+            std::vector<TetId> set;
+            if (&m == &box_mesh) {
+                int lo[3], hi[3];
+                for (int a = 0; a < 3; ++a) {
+                    lo[a] = static_cast<int>(rng() % n);
+                    hi[a] = std::min(n, lo[a] + 2 + static_cast<int>(rng() % 4));
+                }
+                for (int z = lo[2]; z < hi[2]; ++z)
+                    for (int y = lo[1]; y < hi[1]; ++y)
+                        for (int x = lo[0]; x < hi[0]; ++x)
+                            for (std::uint32_t k = 0; k < 6; ++k)
+                                set.push_back(
+                                    TetId(testkit::grid_cell_first_tet(n, n, x, y, z) + k));
+                if (trial % 5 == 0 && set.size() > 1) set.erase(set.begin() + rng() % set.size());
+            } else {
+                const TetId seed_tet(static_cast<std::uint32_t>(rng() % m.num_tets()));
+                if (!m.alive(seed_tet)) continue;
+                set.push_back(seed_tet);
+                const std::size_t want = 20 + rng() % 131;
+                for (std::size_t head = 0; head < set.size() && set.size() < want; ++head)
+                    for (int f = 0; f < 4 && set.size() < want; ++f) {
+                        const TetId t = m.neighbor(set[head], f);
+                        if (t.valid() && (trial % 2 == 0 || rng() % 4 != 0) &&
+                            std::find(set.begin(), set.end(), t) == set.end())
+                            set.push_back(t);
+                    }
+            }
+            std::set<VertexId> vertices;
+            for (TetId t : set)
+                for (VertexId v : m.vertices(t)) vertices.insert(v);
+            many_vertices += vertices.size() > 64 ? 1 : 0;
+            const bool fast = is_removable_set(m, set);
+            ASSERT_EQ(fast, report_after_removing(m, set).ok())
+                << "seed " << seed << " trial " << trial << ", " << set.size() << " tets";
+            EXPECT_EQ(test_removable_set(m, set).removable, fast);
+            (fast ? removable : not_removable)++;
+        }
+    }
+    EXPECT_GT(removable, 10);
+    EXPECT_GT(not_removable, 10);
+    EXPECT_GT(many_vertices, 20);
+    std::printf("large sets: %d removable, %d not, %d of more than 64 vertices\n", removable,
+                not_removable, many_vertices);
 }
 
 TEST(SetTest, ReportsTheBrokenEdgeAndVertex) {
