@@ -24,7 +24,6 @@ struct Piece {
     int rotation = 0;            //!< 0-23: the rotations of the cube (exact); 24+: a generic one
     int scale = 0;               //!< 2^(scale - 2), exact
     std::array<int, 3> shift{};  //!< in quarters of the first piece's box
-    friend bool operator==(const Piece&, const Piece&) = default;
 };
 
 void showValue(const Piece& p, std::ostream& os) {
