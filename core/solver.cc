@@ -1,6 +1,10 @@
 #include "core/solver.h"
 
 #include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
 
 #include "core/candidate_sink.h"
 #include "core/edge_singularity.h"
@@ -13,6 +17,99 @@
 namespace cautery {
 
 namespace {
+
+// The sets one solve has tested and found not removable. The mesh does not change during a
+// solve, so a set offered again gets the same verdict without a second test (the 3.4.2
+// extended paths of different paths often coincide: about one test in four of the removal
+// fuzzer's). Found by a hash of the sorted tets, confirmed by comparing them. The thread keeps
+// the buffers from one solve to the next (no allocation once grown).
+class RefusedSets {
+   public:
+    void clear() {
+        hashes_.clear();
+        ends_.clear();
+        tets_.clear();
+        next_stamp();
+    }
+    [[nodiscard]] static std::uint64_t hash(std::span<const TetId> s) {
+        std::uint64_t h = 0x9E3779B97F4A7C15ULL ^ s.size();
+        for (TetId t : s) h = (h ^ t.value()) * 0xFF51AFD7ED558CCDULL;
+        return h ^ (h >> 29);
+    }
+    [[nodiscard]] bool contains(std::span<const TetId> s, std::uint64_t h) const {
+        if (table_.empty()) return false;
+        const std::size_t mask = table_.size() - 1;
+        for (std::size_t i = (h >> 32) & mask;; i = (i + 1) & mask) {
+            const Slot& slot = table_[i];
+            if (slot.stamp != stamp_) return false;
+            if (hashes_[slot.index] != h) continue;
+            const std::size_t begin = slot.index == 0 ? 0 : ends_[slot.index - 1];
+            if (std::equal(s.begin(), s.end(), tets_.begin() + static_cast<std::ptrdiff_t>(begin),
+                           tets_.begin() + static_cast<std::ptrdiff_t>(ends_[slot.index])))
+                return true;
+        }
+    }
+    void add(std::span<const TetId> s, std::uint64_t h) {
+        hashes_.push_back(h);
+        tets_.insert(tets_.end(), s.begin(), s.end());
+        ends_.push_back(tets_.size());
+        if (2 * hashes_.size() > table_.size()) {  // grow and place every set again
+            table_.assign(std::max<std::size_t>(64, 2 * table_.size()), Slot{});
+            stamp_ = 0;
+            next_stamp();
+            for (std::size_t k = 0; k < hashes_.size(); ++k) place(k);
+        } else {
+            place(hashes_.size() - 1);
+        }
+    }
+
+   private:
+    struct Slot {
+        std::uint32_t stamp = 0;
+        std::uint32_t index = 0;
+    };
+    void next_stamp() {
+        if (++stamp_ == 0) {  // came round: forget every slot once
+            for (Slot& slot : table_) slot.stamp = 0;
+            stamp_ = 1;
+        }
+    }
+    void place(std::size_t k) {
+        const std::size_t mask = table_.size() - 1;
+        std::size_t i = (hashes_[k] >> 32) & mask;
+        while (table_[i].stamp == stamp_) i = (i + 1) & mask;
+        table_[i] = {stamp_, static_cast<std::uint32_t>(k)};
+    }
+    std::vector<std::uint64_t> hashes_;
+    std::vector<std::size_t> ends_;
+    std::vector<TetId> tets_;
+    std::vector<Slot> table_;
+    std::uint32_t stamp_ = 0;
+};
+
+// The thread's RefusedSets, or a sink's own while the thread's are in use.
+class BorrowedRefusedSets {
+   public:
+    BorrowedRefusedSets() {
+        thread_local RefusedSets shared;
+        thread_local bool busy = false;
+        busy_ = busy ? nullptr : &busy;
+        sets_ = busy ? &own_ : &shared;
+        if (busy_) *busy_ = true;
+        sets_->clear();
+    }
+    ~BorrowedRefusedSets() {
+        if (busy_) *busy_ = false;
+    }
+    BorrowedRefusedSets(const BorrowedRefusedSets&) = delete;
+    BorrowedRefusedSets& operator=(const BorrowedRefusedSets&) = delete;
+    RefusedSets& operator*() const { return *sets_; }
+
+   private:
+    RefusedSets own_;
+    RefusedSets* sets_;
+    bool* busy_;
+};
 
 // The solver's running best, the sink its remedies offer to: candidate sets are compared by
 // the chosen criterion (3.4: minimum cardinality, or minimum volume as the paper's option);
@@ -30,8 +127,13 @@ class BestCandidate final : public CandidateSink {
             cut_short_ = true;
             return false;
         }
-        ++tested_;
-        if (!is_removable_set(mesh_, s.tets())) return false;
+        ++tested_;  // a set tested before counts again: the work counts do not depend on this
+        const std::uint64_t h = RefusedSets::hash(s.tets());
+        if ((*refused_).contains(s.tets(), h)) return false;
+        if (!is_removable_set(mesh_, s.tets())) {
+            (*refused_).add(s.tets(), h);
+            return false;
+        }
         best_volume_ = set_volume(mesh_, s);
         best_tets_ = s;
         best_strategy_ = strategy;
@@ -66,6 +168,7 @@ class BestCandidate final : public CandidateSink {
 
     const TetMesh& mesh_;
     const SolverOptions& options_;
+    BorrowedRefusedSets refused_;
     TetSet best_tets_;
     Strategy best_strategy_ = Strategy::unresolved;
     double best_volume_ = 0;
