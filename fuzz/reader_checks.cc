@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <string>
 #include <typeinfo>
+#include <vector>
 
 #include "core/conformal_validator.h"
 #include "core/invariants.h"
@@ -19,6 +21,67 @@ namespace cautery::fuzz {
 void reader_fail(const std::string& reader, const std::string& what) {
     report_and_abort("reader " + reader + ": " + what);
 }
+
+namespace {
+
+// The validator's entry points agree on whatever a reader accepts, manifold or not (hostile
+// files give the non-manifold states, repeated vertices and duplicate tets that no removal
+// builds): check_manifold (`whole`), the region check after a change of every alive tet
+// (check_manifold_after, and its verdict alone, is_manifold_after), the check around every
+// vertex the alive tets use (check_manifold_around), and the link descriptions the tools print
+// (describe_link: `other` exactly at the vertices with a reported problem; a sphere or a disk
+// is connected, with the Euler characteristic and boundary its kind means).
+void check_validator_views(const std::string& reader, const MeshData& m,
+                           const ManifoldReport& whole) {
+    std::vector<std::uint32_t> alive, used;
+    for (std::size_t t = 0; t < m.tets.size(); ++t) {
+        if (!is_alive(m, t)) continue;
+        alive.push_back(static_cast<std::uint32_t>(t));
+        used.insert(used.end(), m.tets[t].begin(), m.tets[t].end());
+    }
+    std::sort(used.begin(), used.end());
+    used.erase(std::unique(used.begin(), used.end()), used.end());
+    const std::string words = whole.summary();
+    if (const ManifoldReport after = check_manifold_after(m, alive); after.summary() != words)
+        reader_fail(reader, "check_manifold_after of every alive tet reports\n" + after.summary() +
+                                "but check_manifold\n" + words);
+    if (is_manifold_after(m, alive) != whole.ok())
+        reader_fail(reader, std::string("is_manifold_after of every alive tet says ") +
+                                (whole.ok() ? "no" : "yes") + ", check_manifold\n" + words);
+    if (const ManifoldReport around = check_manifold_around(m, used); around.summary() != words)
+        reader_fail(reader, "check_manifold_around every used vertex reports\n" + around.summary() +
+                                "but check_manifold\n" + words);
+    // describe_link reads the whole mesh each time: at most 32 vertices, spread over the list.
+    const std::size_t step = used.size() <= 32 ? 1 : used.size() / 32;
+    for (std::size_t i = 0; i < used.size(); i += step) {
+        const std::uint32_t v = used[i];
+        const LinkSummary link = describe_link(m, v);
+        const bool reported = std::any_of(whole.vertices.begin(), whole.vertices.end(),
+                                          [&](const VertexProblem& p) { return p.vertex == v; });
+        const auto where = [&] {
+            return "vertex " + std::to_string(v) + ": describe_link gives " +
+                   std::to_string(link.vertices) + " vertices, " + std::to_string(link.edges) +
+                   " edges, " + std::to_string(link.triangles) + " triangles, " +
+                   std::to_string(link.boundary_edges) + " boundary edges, " +
+                   std::to_string(link.components) + " components; check_manifold\n" + words;
+        };
+        if ((link.kind == LinkKind::other) != reported)
+            reader_fail(reader, std::string("describe_link's kind is ") +
+                                    (reported ? "not 'other'" : "'other'") +
+                                    " where check_manifold " +
+                                    (reported ? "reports" : "reports nothing") + ": " + where());
+        const bool closed = link.kind == LinkKind::sphere, open = link.kind == LinkKind::disk;
+        if ((closed || open) && (link.components != 1 || link.euler() != (closed ? 2 : 1) ||
+                                 (link.boundary_edges == 0) != closed))
+            reader_fail(reader, std::string("a ") + (closed ? "sphere" : "disk") +
+                                    " link is connected, with Euler characteristic " +
+                                    (closed ? "2 and no" : "1 and a") + " boundary: " + where());
+        if (link.kind == LinkKind::empty)
+            reader_fail(reader, "a vertex of an alive tet has an empty link: " + where());
+    }
+}
+
+}  // namespace
 
 void check_parse_error(const std::string& reader, const ParseError& e,
                        std::initializer_list<std::pair<std::string, std::string_view>> files) {
@@ -75,7 +138,8 @@ void check_read_result(const std::string& reader, const ReadResult& r,
     const ConformalReport conformal = check_conformal_combinatorial(m);
     const bool all_alive =
         std::all_of(m.removed_at.begin(), m.removed_at.end(), [](std::int32_t s) { return s < 0; });
-    static_cast<void>(check_manifold(m));  // its verdict has no counterpart here: only no crash
+    // Its verdict has no counterpart here, but its other entry points must agree with it.
+    check_validator_views(reader, m, check_manifold(m));
     try {
         const TetMesh mesh = TetMesh::build(m);
         if (auto e = check_all_invariants(mesh); !e.empty())
