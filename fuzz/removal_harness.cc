@@ -89,6 +89,10 @@ SolverOptions solver_options_from_byte(std::uint8_t b, bool exact) {
     o.restrict_to_target_vertices = (b & 8) == 0;
     o.max_path_depth = kDepths[(b >> 4) & 3];
     o.exact_bound = exact ? kBounds[(b >> 6) & 3] : 0;
+    // Without the exact search the same bits cap the set tests of a solve (the simulator's
+    // budget, SolverOptions::max_set_tests): none for half of the values, then 2 or 10.
+    static constexpr std::size_t kSetTestCaps[4] = {0, 0, 2, 10};
+    o.max_set_tests = exact ? 0 : kSetTestCaps[(b >> 6) & 3];
     o.exact_node_limit = 300;  // enough for small sets; an unresolvable tet stays cheap
     return o;
 }
@@ -102,7 +106,8 @@ std::string describe(const SolverOptions& o) {
            " restrict=" + (o.restrict_to_target_vertices ? "1" : "0") +
            " depth=" + std::to_string(o.max_path_depth) +
            " exact_bound=" + std::to_string(o.exact_bound) +
-           " exact_nodes=" + std::to_string(o.exact_node_limit);
+           " exact_nodes=" + std::to_string(o.exact_node_limit) +
+           " max_set_tests=" + std::to_string(o.max_set_tests);
 }
 
 void RemovalHarness::reset(const FuzzMesh& base, FullCheck full_check) {
@@ -290,6 +295,15 @@ void RemovalHarness::check_plan(const Plan& plan, TetId target, const SolverOpti
                to_string(plan.strategy) + " " + tet_list(plan.tets);
     };
     if (plan.target != target) fail("plan target", where());
+    // The set-test cap (a budget of counted work): never exceeded, and "cut short" only when it
+    // was reached.
+    if (options.max_set_tests > 0 && plan.candidates_tested > options.max_set_tests)
+        fail("a solve makes at most max_set_tests set tests",
+             where() + ": " + std::to_string(plan.candidates_tested) + " tested");
+    if (plan.cut_short &&
+        (options.max_set_tests == 0 || plan.candidates_tested != options.max_set_tests))
+        fail("a plan is cut short only when the set-test cap is reached",
+             where() + ": " + std::to_string(plan.candidates_tested) + " tested");
     const bool single_ok = is_removable(mesh_, target);
     if ((plan.classification.kind == SingularityKind::none) != single_ok)
         fail("classification agrees with 3.3.1",
@@ -329,9 +343,18 @@ void RemovalHarness::check_plan(const Plan& plan, TetId target, const SolverOpti
     if (plan.strategy == Strategy::single && (plan.tets.size() != 1 || !single_ok))
         fail("a 'single' plan is the removable target alone", where());
     // A fresh plan revalidates (what a caller holding a plan across steps relies on): its tets
-    // distinct, alive, with the target, and passing the 3.3.2 set test.
+    // distinct, alive, with the target, and passing the 3.3.2 set test; in any order (a caller
+    // may keep its tets in its own order).
     if (!revalidate_plan(mesh_, plan))
         fail("a fresh plan revalidates (revalidate_plan: 3.3.2 set test)", where());
+    if (plan.tets.size() > 1) {
+        reversed_.tets.assign(plan.tets.begin(), plan.tets.end());
+        std::reverse(reversed_.tets.begin(), reversed_.tets.end());
+        reversed_.target = plan.target;
+        reversed_.strategy = plan.strategy;
+        if (!revalidate_plan(mesh_, reversed_))
+            fail("a fresh plan revalidates in reverse order", where());
+    }
 }
 
 bool RemovalHarness::remove_with_solver(TetId target, const SolverOptions& options) {

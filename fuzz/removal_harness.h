@@ -210,6 +210,7 @@ class RemovalHarness {
     SetTestResult set_detail_;  // the set test's list of what fails, for the set being judged
     bool explain_ = false;      // set_explain()
     Plan undo_plan_;
+    Plan reversed_;  // check_plan(): the plan's tets in reverse order
     std::int32_t step_ = 0;
     std::size_t op_index_ = 0;
     std::size_t unresolved_ = 0;
