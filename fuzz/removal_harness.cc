@@ -574,6 +574,16 @@ void RemovalHarness::run(const RemovalOp& op, const RemovalLimits& limits) {
 void RemovalHarness::finish() {
     begin_op("final full check");
     full_check(true);
+    // Everything the input removed and did not undo, as one set on the mesh it started from:
+    // the validator accepted every state on the way, so the end is manifold, and 3.3.2 on the
+    // base mesh must agree (sets far larger than any one plan, up to every tet removed).
+    set_.clear();
+    for (std::size_t t = 0; t < record_.removed_at.size(); ++t)
+        if (record_.removed_at[t] >= 0) set_.push_back(TetId(static_cast<std::uint32_t>(t)));
+    if (!set_.empty() && !is_removable_set(base_->mesh, set_))
+        fail("3.3.2 on the base mesh accepts every removal still in effect, as one set",
+             cat(set_.size(), " tets ", tet_list(set_),
+                 ": the validator accepted each state on the way"));
 }
 
 void RemovalHarness::full_check(bool final_check) {
