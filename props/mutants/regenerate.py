@@ -50,10 +50,9 @@ MUTANTS = [
      "    if (step < 0 || !plan.resolved() || plan.tets.empty()) return false;\n    for (TetId t : plan.tets) {\n        if (t.value() >= mesh.num_tets() || !mesh.alive(t)) return false;\n        mesh.remove(t, step);\n    }",
      "apply_plan checks each tet while removing: a stale plan is half applied"),
     ("09-validator-accepts-pinched-link", "core/manifold_validator.cc",
-     [("if (common_count(tris[run[i]], tris[run[j]]) >= 2) fan.unite(i, j);",
-       "if (common_count(tris[run[i]], tris[run[j]]) >= 1) fan.unite(i, j);"),
-      ("if (pieces != 1 || !bad_vertex.empty())", "if (pieces != 1)")],
-     "validator: triangles sharing only the pinch vertex count as one fan, and the boundary "
+     [("        if (fans_at[w] > 1) ++pinched;", "        if (fans_at[w] > 2) ++pinched;"),
+      ("        if (pieces != 1 || bad_vertex != m)", "        if (pieces != 1)")],
+     "validator: a link vertex in two fans does not count as pinched, and the boundary "
      "test only counts pieces, so a pinched link passes"),
     ("10-set-test-ignores-two-tet-fans", "core/set_removability.cc",
      "    e.connected = !e.lost && (staying <= 1 || runs == 1);",
