@@ -238,8 +238,7 @@ std::vector<TetHit> NearTipIndex::within(const Point3& p, double radius,
     return within(p, radius, alive_in(mesh));
 }
 
-TetHit NearTipIndex::nearest(const Point3& p, const Alive& alive, TetId /*hint*/) const {
-    // The grid's first ring is as cheap as a hinted search was: the hint is not needed.
+TetHit NearTipIndex::nearest(const Point3& p, const Alive& alive) const {
     const Impl& g = *impl_;
     if (g.empty()) return {kNoTet, 0};
     if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))) return {kNoTet, 0};
@@ -311,12 +310,8 @@ TetHit NearTipIndex::nearest(const Point3& p, const Alive& alive, TetId /*hint*/
     return best.tet.valid() ? TetHit{best.tet, std::sqrt(best.d2)} : TetHit{kNoTet, 0};
 }
 
-TetHit NearTipIndex::nearest(const Point3& p, const Alive& alive) const {
-    return nearest(p, alive, kNoTet);
-}
-
-TetHit NearTipIndex::nearest(const Point3& p, const TetMesh& mesh, TetId hint) const {
-    return nearest(p, alive_in(mesh), hint);
+TetHit NearTipIndex::nearest(const Point3& p, const TetMesh& mesh) const {
+    return nearest(p, alive_in(mesh));
 }
 
 void NearTipIndex::rebuild(const Alive& alive) {

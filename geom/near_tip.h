@@ -60,11 +60,8 @@ class NearTipIndex {
     //! tet == kNoTet when none is (or p has a non-finite coordinate). Tets whose centroid has a
     //! non-finite coordinate are never found, by this or by within().
     [[nodiscard]] TetHit nearest(const Point3& p, const Alive& alive) const;
-    //! \brief The same answer. `hint` (any tet id, or kNoTet: the answer for a point that has
-    //! since moved a little) sped up the kd-tree this grid replaced; the grid's first rings are
-    //! as cheap, so it is accepted and ignored. The answer never depends on it.
-    [[nodiscard]] TetHit nearest(const Point3& p, const Alive& alive, TetId hint) const;
-    [[nodiscard]] TetHit nearest(const Point3& p, const TetMesh& mesh, TetId hint = kNoTet) const;
+    //! \brief The same with the mesh's own liveness.
+    [[nodiscard]] TetHit nearest(const Point3& p, const TetMesh& mesh) const;
 
     //! \brief Rebuilds the grid from the tets for which alive(t) holds now.
     void rebuild(const Alive& alive);

@@ -58,7 +58,6 @@ TEST(NearTip, MatchesBruteForceWhileTetsDie) {
     NearTipIndex index(mesh);
     const auto points = probes();
     std::size_t round = 0, checked = 0;
-    TetId previous = kNoTet;
     while (mesh.num_alive_tets() > 20) {
         index.rebuild_if_mostly_dead(mesh);
         EXPECT_LE(2 * (index.indexed() - mesh.num_alive_tets()), index.indexed());
@@ -76,17 +75,7 @@ TEST(NearTip, MatchesBruteForceWhileTetsDie) {
             const TetHit n = index.nearest(p, mesh);
             ASSERT_FALSE(all.empty());
             EXPECT_EQ(n.tet, all.front()) << "round " << round << " query " << q;
-            // Hints never change the answer: the previous query's answer (a point nearby, or
-            // not), an arbitrary tet (dead, alive, restored or not indexed alike), the answer.
-            const TetId arbitrary(
-                static_cast<std::uint32_t>((q * 37 + round * 11) % mesh.num_tets()));
-            for (TetId hint : {previous, arbitrary, n.tet, kNoTet}) {
-                const TetHit h = index.nearest(p, mesh, hint);
-                EXPECT_EQ(h.tet, n.tet)
-                    << "round " << round << " query " << q << " hint " << hint.value();
-                EXPECT_EQ(h.distance, n.distance);
-            }
-            previous = n.tet;
+            EXPECT_DOUBLE_EQ(n.distance, std::sqrt(squared_distance(tet_centroid(mesh, n.tet), p)));
             ++checked;
         }
         // Kill about a tenth of what is alive (the query does not need a manifold mesh).

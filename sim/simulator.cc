@@ -86,8 +86,7 @@ bool Simulator::step() {
     solver_.step(step_, hits_, options_.max_operations, tip_, removed);
     if (!session_over_) {
         const Point3 shaft = trocar_.direction(reading_.pitch, reading_.yaw);
-        const Contact contact = tissue_contact(mesh_, *index_, tip_, shaft, nearest_);
-        nearest_ = contact.nearest;
+        const Contact contact = tissue_contact(mesh_, *index_, tip_, shaft);
         const Point3 force = penalty_force(contact, shaft, options_.stiffness);
         device_.command_force(force);
         log_.max_force = std::max(log_.max_force, std::sqrt(dot(force, force)));

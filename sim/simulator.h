@@ -93,8 +93,6 @@ class Simulator {
     bool session_over_ = false;  //!< no more readings: only deferred work is left
     BudgetedSolver solver_;
     std::vector<TetHit> hits_;  //!< scratch: this step's targets
-    //! The last contact's nearest tet: the next step's hint (speed only, never the answer).
-    TetId nearest_ = kNoTet;
 };
 
 }  // namespace cautery::sim

@@ -67,8 +67,8 @@ WalkEnd walk(const TetMesh& mesh, TetId t, Point3 q, const Point3& dir, double l
 }  // namespace
 
 Contact tissue_contact(const TetMesh& mesh, const NearTipIndex& index, const Point3& tip,
-                       const Point3& shaft, TetId hint) {
-    const TetHit start = index.nearest(tip, mesh, hint);
+                       const Point3& shaft) {
+    const TetHit start = index.nearest(tip, mesh);
     if (!start.tet.valid()) return {};
     const Point3 c = tet_centroid(mesh, start.tet);
     const Point3 to_tip = tip - c;

@@ -20,11 +20,9 @@ struct Contact {
 //! \brief Locates the tip by a straight walk from the tet whose centroid is nearest; when the
 //! walk leaves the tissue first, the tip counts as outside (exact for convex regions, an
 //! approximation in a carved cavity, which is enough for a penalty force). `shaft` is the unit
-//! direction from the trocar to the tip. `hint`: the previous contact's `nearest` (a tip moves
-//! a little from step to step), which makes the nearest-centroid query cheaper and never changes
-//! its answer.
+//! direction from the trocar to the tip.
 [[nodiscard]] Contact tissue_contact(const TetMesh& mesh, const NearTipIndex& index,
-                                     const Point3& tip, const Point3& shaft, TetId hint = kNoTet);
+                                     const Point3& tip, const Point3& shaft);
 
 //! \brief -stiffness * depth * shaft.
 [[nodiscard]] Point3 penalty_force(const Contact& contact, const Point3& shaft, double stiffness);
