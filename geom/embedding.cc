@@ -266,7 +266,7 @@ EmbeddingProof prove_embedding(const MeshData& data, const std::vector<TetFace>&
     // Every pair of boundary triangles whose boxes touch meets only where they share vertices.
     const Judge judge(pts);
     {
-        std::vector<Triangle> boxes = tris;
+        std::vector<Triangle> boxes = tris;  // CGAL reorders its boxes; tris keeps our order
         bool touch = false;
         auto on_pair = [&](const Triangle& x, const Triangle& y) {
             ++proof.triangle_pairs;
@@ -415,15 +415,13 @@ EmbeddingProof prove_embedding(const MeshData& data, const std::vector<TetFace>&
                     continue;
                 for (const std::uint32_t t : other.triangles) {
                     const Triangle& tri = tris[t];
-                    const Point3 &a = pts[tri.v[0]], &b = pts[tri.v[1]], &c = pts[tri.v[2]];
-                    // Boxes apart (the segment's, and the triangle's exact one): no crossing.
-                    if (std::max({a.x, b.x, c.x}) < seg_lo[0] ||
-                        std::max({a.y, b.y, c.y}) < seg_lo[1] ||
-                        std::max({a.z, b.z, c.z}) < seg_lo[2] ||
-                        std::min({a.x, b.x, c.x}) > seg_hi[0] ||
-                        std::min({a.y, b.y, c.y}) > seg_hi[1] ||
-                        std::min({a.z, b.z, c.z}) > seg_hi[2])
-                        continue;
+                    // Boxes apart (the segment's, and the triangle's, rounded outwards): no
+                    // crossing.
+                    bool apart = false;
+                    for (std::size_t d = 0; d < 3; ++d)
+                        apart = apart || static_cast<double>(tri.hi[d]) < seg_lo[d] ||
+                                static_cast<double>(tri.lo[d]) > seg_hi[d];
+                    if (apart) continue;
                     winding += crossing(judge, pts, tri, v, r, degenerate);
                     if (degenerate) break;
                 }

@@ -27,11 +27,7 @@ double coord(const Point3& p, std::size_t d) { return d == 0 ? p.x : d == 1 ? p.
 struct Best {
     TetId tet = kNoTet;
     double d2 = 0;
-    void offer(TetId t, double d2_t) {
-        if (tet.valid() && (d2_t > d2 || (d2_t == d2 && t > tet))) return;
-        tet = t;
-        d2 = d2_t;
-    }
+    //! Whether the best so far is nearer than (t, d2_t) (or the same distance, lower id).
     [[nodiscard]] bool beats(TetId t, double d2_t) const {
         return tet.valid() && (d2_t > d2 || (d2_t == d2 && t > tet));
     }
@@ -254,7 +250,7 @@ TetHit NearTipIndex::nearest(const Point3& p, const Alive& alive) const {
         const double d2 = squared(g.cell_points[e], p);
         const TetId t(g.cell_ids[e]);
         if (!(d2 == d2) || best.beats(t, d2) || !alive(t)) return;  // NaN: never
-        best.offer(t, d2);
+        best = {t, d2};
     };
     // Ring k: the cells at Chebyshev distance k from the centre cell, clamped to the grid.
     const std::int64_t last_ring =

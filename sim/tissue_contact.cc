@@ -76,11 +76,11 @@ Contact tissue_contact(const TetMesh& mesh, const NearTipIndex& index, const Poi
     TetId at = start.tet;
     if (len > 0) {
         const WalkEnd w = walk(mesh, start.tet, c, (1.0 / len) * to_tip, len);
-        if (w.left) return {kNoTet, 0, start.tet};
+        if (w.left) return {kNoTet, 0};
         at = w.tet;
     }
     const WalkEnd up = walk(mesh, at, tip, -1.0 * shaft, std::numeric_limits<double>::infinity());
-    return {at, up.travelled, start.tet};
+    return {at, up.travelled};
 }
 
 Point3 penalty_force(const Contact& contact, const Point3& shaft, double stiffness) {

@@ -13,8 +13,6 @@ namespace cautery::sim {
 struct Contact {
     TetId tet = kNoTet;  //!< the alive tet holding the tip, or kNoTet when it is outside
     double depth = 0;    //!< length of the shaft inside the tissue, ending at the tip
-    TetId nearest =
-        kNoTet;  //!< the alive tet whose centroid is nearest to the tip (the walk's start)
 };
 
 //! \brief Locates the tip by a straight walk from the tet whose centroid is nearest; when the
