@@ -182,8 +182,29 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         op.k[0] = k;
         op.options = options_byte;
         h.begin_op("query", op, {&t, 1});
-        query(h, t, o, bound, limit, 1 + (k >> 8) % 8);
-        if (apply) (void)h.remove_with_solver(t, o);
+        const std::size_t quota = 1 + (k >> 8) % 8;
+        query(h, t, o, bound, limit, quota);
+        if (apply) {
+            // A resumable search for the target, advanced by a quota of 0-7 nodes, then the
+            // plan applied: if that removed the target, the search's next step ends it, not
+            // found and not complete (exact_solver.h: a target that died stops the search).
+            ExactOptions eo;
+            eo.bound = bound;
+            eo.node_limit = limit;
+            eo.restrict_to_target_vertices = o.restrict_to_target_vertices;
+            ExactSearch pending(h.mesh(), t, eo);
+            const bool ended_before = pending.advance(quota - 1);
+            if (h.remove_with_solver(t, o) && !ended_before) {
+                const bool ended = pending.advance(quota);
+                const ExactResult& r = pending.result();
+                if (!ended || !pending.finished() || r.found || r.complete || !r.tets.empty())
+                    h.fail("an exact search whose target died ends, not found and not complete",
+                           "target " + std::to_string(t.value()) + ": advance() gives " +
+                               std::to_string(ended) + ", found " + std::to_string(r.found) +
+                               ", complete " + std::to_string(r.complete) + ", " +
+                               std::to_string(r.tets.size()) + " tets");
+            }
+        }
     }
     finish_input(h);
     return 0;

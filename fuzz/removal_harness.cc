@@ -241,11 +241,18 @@ ManifoldReport RemovalHarness::validate(std::span<const TetId> tets) {
 }
 
 void RemovalHarness::check_local(std::span<const TetId> tets, const char* what) {
-    for (TetId t : tets)
+    for (TetId t : tets) {
         if (mesh_.alive(t) != alive_in_record(t))
             fail("alive flags",
                  std::string(what) + ": TetMesh says tet " + std::to_string(t.value()) + " is " +
                      (mesh_.alive(t) ? "alive" : "dead") + ", the harness says otherwise");
+        // The stamp: the step the harness removed it at (apply_plan and remove take the step;
+        // the record keeps the same one), kAlive once restored.
+        const std::int32_t stamp = record_.removed_at[t.value()];
+        if (mesh_.removed_at(t) != (stamp < 0 ? TetMesh::kAlive : stamp))
+            fail("removal stamps", cat(what, ": TetMesh stamps tet ", t.value(), " with ",
+                                       mesh_.removed_at(t), ", the harness's record with ", stamp));
+    }
     if (mesh_.num_alive_tets() != alive_count_)
         fail("alive count", std::string(what) + ": TetMesh counts " +
                                 std::to_string(mesh_.num_alive_tets()) + ", the harness " +
