@@ -13,6 +13,7 @@
 #include "core/set_removability.h"
 #include "core/tet_set.h"
 #include "core/vertex_singularity.h"
+#include "core/work_units.h"
 
 namespace cautery {
 
@@ -119,15 +120,19 @@ class BestCandidate final : public CandidateSink {
     BestCandidate(const TetMesh& mesh, const SolverOptions& options)
         : mesh_(mesh), options_(options) {}
 
-    //! Past options.max_set_tests, nothing more is tested and stopped() turns true. A set is
-    //! copied only when kept.
+    //! Past options.max_set_tests, or a test that would take the work past options.max_work,
+    //! nothing more is tested and stopped() turns true. A set is copied only when kept.
     bool consider(const TetSet& s, Strategy strategy) override {
         if (!could_improve(s)) return false;
-        if (options_.max_set_tests > 0 && tested_ >= options_.max_set_tests) {
+        const std::size_t cost = set_test_work(s.size());
+        if (cut_short_ || (options_.max_set_tests > 0 && tested_ >= options_.max_set_tests) ||
+            (options_.max_work > 0 && work_ + cost > options_.max_work)) {
             cut_short_ = true;
             return false;
         }
-        ++tested_;  // a set tested before counts again: the work counts do not depend on this
+        // A set tested before counts again: the work counts do not depend on the cache.
+        ++tested_;
+        work_ += cost;
         const std::uint64_t h = RefusedSets::hash(s.tets());
         if ((*refused_).contains(s.tets(), h)) return false;
         if (!is_removable_set(mesh_, s.tets())) {
@@ -152,6 +157,7 @@ class BestCandidate final : public CandidateSink {
     //! Moves the best found (if any) and the work done into the plan.
     void fill(Plan& plan) {
         plan.candidates_tested = tested_;
+        plan.work = work_;
         plan.cut_short = cut_short_;
         if (!found()) return;
         plan.tets = best_tets_.tets();
@@ -173,6 +179,7 @@ class BestCandidate final : public CandidateSink {
     Strategy best_strategy_ = Strategy::unresolved;
     double best_volume_ = 0;
     std::size_t tested_ = 0;
+    std::size_t work_ = 0;
     bool cut_short_ = false;
 };
 
@@ -245,6 +252,7 @@ bool exact_search_wanted(const Plan& plan, const SolverOptions& options) {
 void adopt_exact(Plan& plan, const ExactResult& exact) {
     plan.candidates_tested += exact.nodes;
     plan.exact_nodes += exact.nodes;
+    plan.work += exact.nodes * kExactNodeWork;
     if (exact.found && (!plan.resolved() || exact.tets.size() < plan.tets.size())) {
         plan.tets = exact.tets;
         plan.strategy = Strategy::exact;

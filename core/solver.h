@@ -28,8 +28,9 @@ namespace cautery {
 
 //! \brief The cheap part of a solve: classification (3.4.1), the single-tet case (3.3.1) and the
 //! paper's remedies (3.4.2, 3.4.3; in full mode also each element of a several-singularities
-//! target), at most options.max_set_tests set tests. Never runs the exact search. The plan
-//! carries the work done (`candidates_tested`) and whether the cap cut it short (`cut_short`).
+//! target), at most options.max_set_tests set tests and options.max_work units of work
+//! (core/work_units.h). Never runs the exact search. The plan carries the work done
+//! (`candidates_tested`, `work`) and whether a cap cut it short (`cut_short`).
 //! \pre mesh is manifold and mesh.alive(target).
 [[nodiscard]] Plan solve_heuristics(const TetMesh& mesh, TetId target,
                                     const SolverOptions& options = {});
@@ -40,7 +41,8 @@ namespace cautery {
 [[nodiscard]] bool exact_search_wanted(const Plan& heuristic_plan, const SolverOptions& options);
 
 //! \brief Folds an exact search's result into a heuristic plan: its nodes are added to the
-//! plan's work, and a found set replaces the plan when the plan is unresolved or larger.
+//! plan's work (`candidates_tested`, `exact_nodes`, and `work` at kExactNodeWork a node), and a
+//! found set replaces the plan when the plan is unresolved or larger.
 void adopt_exact(Plan& plan, const ExactResult& exact);
 
 //! \brief solve_heuristics(), then, when exact_search_wanted(), solve_exact() with

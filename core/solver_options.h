@@ -32,6 +32,10 @@ struct SolverOptions {
     //! The heuristics (3.4.2, 3.4.3): at most this many 3.3.2 set tests per solve, 0 for no cap.
     //! Counted work, never the clock. When the cap stops them, Plan::cut_short says so.
     std::size_t max_set_tests = 0;
+    //! The heuristics: at most this much work (core/work_units.h: a set test of n tets costs
+    //! n + 2 units), 0 for no cap. A set test that would go past it is not run: the heuristics
+    //! stop there (Plan::cut_short). With max_set_tests, whichever binds first.
+    std::size_t max_work = 0;
 };
 
 }  // namespace cautery

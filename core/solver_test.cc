@@ -10,6 +10,7 @@
 #include "core/exact_solver.h"
 #include "core/manifold_validator.h"
 #include "core/removability.h"
+#include "core/work_units.h"
 #include "testkit/carving.h"
 #include "testkit/grid_mesh.h"
 #include "testkit/remedies.h"
@@ -335,6 +336,43 @@ TEST(Solver, TheSetTestCapIsCountedAndSaysWhenItCut) {
     EXPECT_GT(uncut, 20);
 }
 
+// The work cap counts a set test by its size (core/work_units.h): a solve never goes past it,
+// stops at the first test that would, and below the cap finds what the uncapped solve finds.
+TEST(Solver, TheWorkCapCountsSetTestsBySizeAndSaysWhenItCut) {
+    int cut = 0, uncut = 0, larger = 0;
+    for_each_singular_target([&](const TetMesh& m, TetId t) {
+        SolverOptions o;
+        const Plan whole = solve_heuristics(m, t, o);
+        // Every test costs its tets + 2, and a set of one tet is never offered twice.
+        EXPECT_GE(whole.work, 3 * whole.candidates_tested);
+        larger += whole.work > 3 * whole.candidates_tested ? 1 : 0;
+        std::size_t previous = 0;
+        for (std::size_t cap : {3u, 8u, 20u, 60u}) {
+            o.max_work = cap;
+            const Plan p = solve_heuristics(m, t, o);
+            EXPECT_LE(p.work, cap);
+            EXPECT_GE(p.work, previous);  // a larger cap tests a longer prefix
+            previous = p.work;
+            EXPECT_LE(p.candidates_tested, whole.candidates_tested);
+            EXPECT_EQ(p.cut_short, whole.work > cap);
+            if (!p.cut_short) {
+                EXPECT_EQ(p.work, whole.work);
+                EXPECT_EQ(p.tets, whole.tets);
+                EXPECT_EQ(p.strategy, whole.strategy);
+            } else {
+                EXPECT_LT(p.work, whole.work);
+            }
+            if (p.resolved()) {
+                expect_valid_plan(m, p);
+            }
+            (p.cut_short ? cut : uncut)++;
+        }
+    });
+    EXPECT_GT(cut, 20);
+    EXPECT_GT(uncut, 20);
+    EXPECT_GT(larger, 20) << "the sets tested must not all be of one tet";
+}
+
 TEST(Solver, SolveIsTheHeuristicsThenTheResumedExactSearch) {
     int exact_runs = 0;
     for_each_singular_target([&](const TetMesh& m, TetId t) {
@@ -353,6 +391,8 @@ TEST(Solver, SolveIsTheHeuristicsThenTheResumedExactSearch) {
         EXPECT_EQ(p.strategy, whole.strategy);
         EXPECT_EQ(p.candidates_tested, whole.candidates_tested);
         EXPECT_EQ(p.exact_nodes, whole.exact_nodes);
+        EXPECT_EQ(p.work, whole.work);
+        EXPECT_EQ(whole.work - solve_heuristics(m, t, o).work, kExactNodeWork * whole.exact_nodes);
         if (whole.resolved()) {
             EXPECT_TRUE(revalidate_plan(m, whole));
         }
