@@ -112,6 +112,8 @@ void check_args(const SimArgs& a) {
                          " (28 hours of surgery at 1 kHz)");
     if (!(a.step_budget_us >= 0) || !std::isfinite(a.step_budget_us))
         throw InputError("--step-budget-us must be a non-negative number of microseconds");
+    if (!(a.search_quota_us >= 0) || !std::isfinite(a.search_quota_us))
+        throw InputError("--search-quota-us must be a non-negative number of microseconds");
     if (!(a.noise >= 0) || !std::isfinite(a.noise))
         throw InputError("--noise must be a non-negative number of encoder counts");
     if (a.tets > gen::kMaxTargetTets)
@@ -131,10 +133,11 @@ std::string describe(const RunSpec& s, const Scene& scene, const RunResult& r) {
     char buf[512];
     std::snprintf(buf, sizeof buf,
                   "cautery sim: %s (%zu tets, %zu vertices), gesture %s, seed %llu, radius %.4g, "
-                  "solver %s, step budget %g us (%zu work units)%s\n",
+                  "solver %s, step budget %g us (%zu work units), search quota %g us (%zu)%s\n",
                   r.report.name.c_str(), r.input.tets.size(), r.input.points.size(),
                   s.gesture.c_str(), static_cast<unsigned long long>(s.seed), scene.radius,
                   to_string(s.solver), s.step_budget_us, budget_units(s.step_budget_us),
+                  s.search_quota_us, budget_units(s.search_quota_us),
                   s.validate ? ", validating every step" : "");
     return buf;
 }
@@ -160,6 +163,7 @@ void run_single(const SimArgs& a, std::ostream& out, std::ostream& err) {
     spec.noise_counts = a.noise;
     spec.max_operations = a.operations;
     spec.step_budget_us = a.step_budget_us;
+    spec.search_quota_us = a.search_quota_us;
     spec.record_readings = !a.record.empty();
     if (!is_builtin_gesture(spec.gesture) && a.noise > 0)
         err << "cautery sim: --noise is ignored for a recorded gesture (it replays exactly)\n";
@@ -242,7 +246,7 @@ void run_paper(const SimArgs& a, std::ostream& out) {
         a.operations > 0 || a.noise > 0)
         throw InputError(
             "--paper runs the paper's own setup; it takes only --seed, --solver, "
-            "--step-budget-us, --report and --validate");
+            "--step-budget-us, --search-quota-us, --report and --validate");
     std::vector<SolverMode> solvers;
     if (a.solver.empty())
         solvers = {SolverMode::paper, SolverMode::full};
@@ -262,6 +266,7 @@ void run_paper(const SimArgs& a, std::ostream& out) {
             spec.mesh_data = mesh;
             spec.validate = a.validate;
             spec.step_budget_us = a.step_budget_us;
+            spec.search_quota_us = a.search_quota_us;
             Progress progress("sim --paper " + spec.name + " " + to_string(mode),
                               spec.max_operations, "operations");
             RunResult r = run_spec(spec, [&](const Simulator& sim) {

@@ -32,8 +32,9 @@ struct SimArgs {
     double noise = 0;               //!< --noise COUNTS
     std::size_t operations = 0;     //!< --operations N (stop after N operations)
     bool in_place = false;          //!< --in-place: an output may name an input
-    double step_budget_us = sim::kDefaultStepBudgetUs;  //!< --step-budget-us US (0: no budget)
-    bool allow_inverted = false;                        //!< --allow-inverted
+    double step_budget_us = sim::kDefaultStepBudgetUs;    //!< --step-budget-us US (0: no budget)
+    double search_quota_us = sim::kDefaultSearchQuotaUs;  //!< --search-quota-us US (0: budget)
+    bool allow_inverted = false;                          //!< --allow-inverted
 };
 void run_sim(const SimArgs& a);
 

@@ -201,8 +201,11 @@ void add_sim_flags(CLI::App& cmd, SimArgs& a) {
                  "Allow an output (--save, --record, ...) to name an input file");
     cmd.add_option("--step-budget-us", a.step_budget_us,
                    "The solver's work budget per step in microseconds, converted to counted work "
-                   "units (default 250, of a 1 ms haptic tick; 0: none). Work past it is deferred "
+                   "units (default 100, of a 1 ms haptic tick; 0: none). Work past it is deferred "
                    "to later steps");
+    cmd.add_option("--search-quota-us", a.search_quota_us,
+                   "Of that budget, the exact searches' share per step in microseconds (default "
+                   "25; 0: the whole budget). A search goes on over later steps");
 }
 
 void register_sim_command(CLI::App& app) {

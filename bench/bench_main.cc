@@ -46,10 +46,13 @@ struct Config {
     int full_latency_strokes = 16;
     //! The simulator's step budget in the step benchmark (0: none).
     double step_budget_us = sim::kDefaultStepBudgetUs;
+    //! Its search quota (0: the whole budget).
+    double search_quota_us = sim::kDefaultSearchQuotaUs;
 };
 
-// The step budget of the step benchmark (Config::step_budget_us).
+// The step budget and search quota of the step benchmark (Config).
 double g_step_budget_us = sim::kDefaultStepBudgetUs;
+double g_search_quota_us = sim::kDefaultSearchQuotaUs;
 
 [[noreturn]] void usage_error(const std::string& problem) {
     std::fprintf(stderr,
@@ -59,6 +62,7 @@ double g_step_budget_us = sim::kDefaultStepBudgetUs;
                  "       [--cautery_seed=N] [--cautery_cache=DIR] [--cautery_step_strokes=N]\n"
                  "       [--cautery_latency_strokes=N]"
                  " [--cautery_full_latency_strokes=N] [--cautery_step_budget_us=N]\n"
+                 "       [--cautery_search_quota_us=N]\n"
                  "       [--benchmark_* flags]\n",
                  problem.c_str());
     std::exit(2);
@@ -120,6 +124,8 @@ Config parse_flags(int& argc, char** argv) {
             c.cache = value;
         } else if (name == "--cautery_step_budget_us") {
             c.step_budget_us = static_cast<double>(parse_unsigned(name, value, 1000000000));
+        } else if (name == "--cautery_search_quota_us") {
+            c.search_quota_us = static_cast<double>(parse_unsigned(name, value, 1000000000));
         } else if (name == "--cautery_step_strokes") {
             c.step_strokes = static_cast<int>(parse_unsigned(name, value, 100000));
         } else if (name == "--cautery_latency_strokes") {
@@ -365,32 +371,26 @@ StrokeTimes time_stroke(Workload& w, const StrokePath& path, const sim::SimOptio
     return out;
 }
 
-std::size_t total_steps(const Workload& w) {
-    std::size_t n = 0;
-    for (const StrokePath& p : w.strokes) n += p.tips.size();
-    return n;
-}
-
-// One simulator step per iteration: sim::Simulator::step(), the code `cautery sim` runs (the
-// near-tip query, the solver's work, the plans applied, the tissue contact and force, the cheap
-// invariants), along every stroke of the workload, each from the carved mesh. One repetition is
-// one pass over all the strokes (the iteration count is set to their steps), so the counters
-// see every step of the run.
+// sim::Simulator::step(), the code `cautery sim` runs (the near-tip query, the solver's work, the
+// plans applied, the tissue contact and force, the cheap invariants), along every stroke of the
+// workload, each from the carved mesh and played until nothing is deferred (its drain steps
+// included). One repetition is one iteration that plays every stroke once, whatever the number
+// of drain steps the budget and quota give (so two settings see the same strokes), and reports
+// the mean step as its time; the counters see every step of the run.
 void sim_step(benchmark::State& state, const std::string& shape, const SolverOptions& solver) {
     Workload& w = workload(shape, state.range(0));
     sim::SimOptions options = sim_options(w, solver);
     options.step_budget_us = g_step_budget_us;
+    options.search_quota_us = g_search_quota_us;
     std::vector<double> step_us;
     // The calibration of the budget's work units: a least-squares line of step time against
     // the step's counted work (sums for the slope).
     double su = 0, st = 0, suu = 0, sut = 0, max_units = 0;
-    std::size_t next = 0, at = 0, attempts = 0, tets = 0, steps = 0, operations = 0;
+    std::size_t attempts = 0, tets = 0, steps = 0, operations = 0;
     std::size_t retries = 0, fallbacks = 0, over_budget = 0, deferred = 0;
-    StrokeTimes stroke;
     for (auto _ : state) {
-        while (at == stroke.us.size()) {
-            stroke = time_stroke(w, w.strokes[next++ % w.strokes.size()], options);
-            at = 0;
+        for (const StrokePath& path : w.strokes) {
+            const StrokeTimes stroke = time_stroke(w, path, options);
             const sim::RunLog& log = stroke.log;
             steps += log.steps;
             operations += log.operations.size();
@@ -400,18 +400,19 @@ void sim_step(benchmark::State& state, const std::string& shape, const SolverOpt
             deferred += log.deferred;
             retries += stroke.retries;
             fallbacks += stroke.cpu_fallbacks;
+            for (std::size_t k = 0; k < stroke.us.size(); ++k) {
+                const double us = stroke.us[k];
+                const double units =
+                    k < log.step_work.size() ? static_cast<double>(log.step_work[k]) : 0;
+                su += units;
+                st += us;
+                suu += units * units;
+                sut += units * us;
+                max_units = std::max(max_units, units);
+                step_us.push_back(us);
+            }
         }
-        const double us = stroke.us[at];
-        const double units =
-            at < stroke.log.step_work.size() ? static_cast<double>(stroke.log.step_work[at]) : 0;
-        ++at;
-        su += units;
-        st += us;
-        suu += units * units;
-        sut += units * us;
-        max_units = std::max(max_units, units);
-        state.SetIterationTime(us * 1e-6);
-        step_us.push_back(us);
+        state.SetIterationTime(st * 1e-6 / std::max(1.0, static_cast<double>(step_us.size())));
     }
     finish(state, w);
     state.counters["preempted_retries"] = static_cast<double>(retries);
@@ -688,18 +689,15 @@ void register_all(const Config& c) {
             [](const Workload& w) { return !w.singular_targets.empty(); }, benchmark::kMicrosecond,
             true);
         for (const auto& [label, options, strokes] : modes) {
-            // One repetition is one pass over every stroke (their steps are known: one a tip).
-            std::size_t steps = 0;
-            for (std::size_t size : c.sizes)
-                steps =
-                    std::max(steps, total_steps(workload(shape, static_cast<std::int64_t>(size))));
+            // One repetition is one pass over every stroke, in one iteration (the drain steps
+            // depend on the budget and quota).
             if (auto* b = add_family(
                     "sim_step" + label + "/" + shape, c, shape,
                     [shape, options = options](benchmark::State& s) {
                         sim_step(s, shape, options);
                     },
                     always, benchmark::kMicrosecond, true))
-                b->Iterations(static_cast<benchmark::IterationCount>(steps));
+                b->Iterations(1);
             if (strokes == 0) continue;
             if (auto* b = add_family(
                     "attempt_latency" + label + "/" + shape, c, shape,
@@ -748,6 +746,7 @@ int main(int argc, char** argv) {
     options.seed = config.seed;
     options.step_strokes = config.step_strokes;
     g_step_budget_us = config.step_budget_us;
+    g_search_quota_us = config.search_quota_us;
     try {
         for (const auto& shape : config.shapes)
             for (std::size_t size : config.sizes) {
@@ -769,6 +768,7 @@ int main(int argc, char** argv) {
     benchmark::AddCustomContext("cautery.step_budget_us", std::to_string(config.step_budget_us));
     benchmark::AddCustomContext("cautery.step_budget_units",
                                 std::to_string(cautery::sim::budget_units(config.step_budget_us)));
+    benchmark::AddCustomContext("cautery.search_quota_us", std::to_string(config.search_quota_us));
     benchmark::AddCustomContext("cautery.cache", cache);
     benchmark::AddCustomContext("cautery.solver",
                                 "SolverOptions{} (mode full, cardinality, "

@@ -7,6 +7,7 @@
 
 #include "core/classification.h"
 #include "core/removability.h"
+#include "core/work_units.h"
 
 namespace cautery::sim {
 
@@ -22,9 +23,22 @@ std::size_t budget_units(double budget_us) {
     return units < 1 ? 1 : static_cast<std::size_t>(units);
 }
 
+std::size_t min_budget_units(const SolverOptions& options) {
+    const std::size_t exact_plan =
+        set_test_work(static_cast<std::size_t>(std::max(options.exact_bound, 1)));
+    return std::max(kExactNodeWork, exact_plan);
+}
+
 BudgetedSolver::BudgetedSolver(TetMesh& mesh, const Options& options, RunLog& log)
     : mesh_(mesh), options_(options), log_(log), vertex_epoch_(mesh.num_vertices(), 0) {
+    if (limited()) {
+        options_.budget_units = std::max(options_.budget_units, min_budget_units(options.solver));
+        std::size_t& quota = options_.search_quota_units;
+        if (quota == 0 || quota > options_.budget_units) quota = options_.budget_units;
+        quota = std::max(quota, min_budget_units(options.solver));
+    }
     log_.step_budget_units = options_.budget_units;
+    log_.search_quota_units = options_.search_quota_units;
 }
 
 BudgetedSolver::~BudgetedSolver() = default;
@@ -51,12 +65,13 @@ std::size_t BudgetedSolver::step(std::int32_t step, std::span<const TetHit> hits
                                  std::vector<TetId>& removed) {
     step_ = step;
     used_ = 0;
+    search_left_ = limited() ? options_.search_quota_units : kNoLimit;
     tip_ = &tip;
     removed_ = &removed;
-    // The oldest deferred targets first: heuristics still to run, then at most half the
-    // budget for the searches under way.
-    run_queue(true, 0);
-    run_queue(false, limited() ? options_.budget_units / 2 : kNoLimit);
+    // The oldest deferred targets first: heuristics still to run, then the searches under way
+    // (within the search quota, which the new targets' searches share).
+    run_queue(true);
+    run_queue(false);
     for (const TetHit& hit : hits) {
         if (max_operations > 0 && log_.operations.size() >= max_operations) break;
         const TetId t = hit.tet;
@@ -70,7 +85,6 @@ std::size_t BudgetedSolver::step(std::int32_t step, std::span<const TetHit> hits
             start(t, false, log_.operations.size() - 1);
         }
     }
-    run_queue(false, kNoLimit);  // what is left goes to the searches
     log_.step_work.push_back(static_cast<std::uint32_t>(std::min<std::size_t>(used_, UINT32_MAX)));
     if (limited() && used_ > options_.budget_units) ++log_.steps_over_budget;
     tip_ = nullptr;
@@ -78,7 +92,7 @@ std::size_t BudgetedSolver::step(std::int32_t step, std::span<const TetHit> hits
     return used_;
 }
 
-void BudgetedSolver::run_queue(bool heuristics, std::size_t exact_quota) {
+void BudgetedSolver::run_queue(bool heuristics) {
     // One pass over the entries of the given kind, in order; the unfinished ones keep their
     // place (pushed back in the order met).
     const std::size_t n = queue_.size();
@@ -86,7 +100,7 @@ void BudgetedSolver::run_queue(bool heuristics, std::size_t exact_quota) {
         Pending p = std::move(queue_.front());
         queue_.pop_front();
         const bool mine = p.heuristics_done != heuristics;
-        if (!mine || !work_on(p, exact_quota)) {
+        if (!mine || !work_on(p)) {
             queue_.push_back(std::move(p));
             continue;
         }
@@ -102,8 +116,7 @@ void BudgetedSolver::start(TetId target, bool retry, std::size_t operation) {
     p.first_step = step_;
     p.tip = *tip_;
     p.start_epoch = epoch_;
-    std::size_t quota = kNoLimit;
-    if (work_on(p, quota)) return;
+    if (work_on(p)) return;
     // Deferred. Its operation shows its classification meanwhile (a first attempt's outcome
     // stays unresolved until it is finished).
     if (!retry) {
@@ -119,7 +132,7 @@ void BudgetedSolver::start(TetId target, bool retry, std::size_t operation) {
     queue_.push_back(std::move(p));
 }
 
-bool BudgetedSolver::work_on(Pending& p, std::size_t& exact_quota) {
+bool BudgetedSolver::work_on(Pending& p) {
     if (!mesh_.alive(p.target)) {  // another target's plan took it while it was deferred
         if (step_ != p.first_step) ++log_.deferred;
         if (p.retry) return true;  // stays counted unresolved, as any unresolved target taken
@@ -135,9 +148,10 @@ bool BudgetedSolver::work_on(Pending& p, std::size_t& exact_quota) {
         const std::size_t cap = left();
         if (cap == 0 && !is_removable(mesh_, p.target)) return false;
         SolverOptions o = options_.solver;
-        o.max_set_tests = limited() ? std::max<std::size_t>(cap, 1) : 0;
+        o.max_set_tests = 0;
+        o.max_work = limited() ? std::max<std::size_t>(cap, 1) : 0;
         Plan plan = solve_heuristics(mesh_, p.target, o);
-        charge(plan.candidates_tested);
+        charge(plan.work);
         // Cut short with less than a whole budget: run them again with one on a later step.
         // With a whole budget, what they found stands.
         if (plan.cut_short && cap < options_.budget_units) return false;
@@ -154,27 +168,33 @@ bool BudgetedSolver::work_on(Pending& p, std::size_t& exact_quota) {
                                                      exact_options_for(p.plan, options_.solver));
     }
     if (p.search) {
-        const std::size_t quota = std::min(left(), exact_quota);
-        if (quota == 0) return false;
+        // Nodes at kExactNodeWork units each, within the search quota and the budget.
+        const std::size_t room = std::min(left(), search_left_);
+        const std::size_t nodes = room == kNoLimit ? kNoLimit : room / kExactNodeWork;
+        if (nodes == 0) return false;
         const std::size_t before = p.search->nodes();
-        p.search->advance(quota);
-        const std::size_t done = p.search->nodes() - before;
+        p.search->advance(nodes);
+        const std::size_t done = (p.search->nodes() - before) * kExactNodeWork;
         charge(done);
-        if (exact_quota != kNoLimit) exact_quota -= std::min(exact_quota, done);
+        if (search_left_ != kNoLimit) search_left_ -= std::min(search_left_, done);
         if (!p.search->finished()) return false;
         adopt_exact(p.plan, p.search->result());
         p.search.reset();
     }
     if (p.plan.resolved() && p.plan_epoch != epoch_) {
-        // Other plans were applied while this one was being found: a fresh set test (one
-        // unit) on the mesh as it is now.
-        if (left() == 0) return false;
-        charge(1);
+        // Other plans were applied while this one was being found: a fresh set test on the
+        // mesh as it is now. It finishes a deferred search, so it comes out of the search quota
+        // too, unless the plan is too large ever to fit one (then out of the budget alone).
+        const std::size_t cost = set_test_work(p.plan.tets.size());
+        const bool from_quota = limited() && cost <= options_.search_quota_units;
+        if (left() < cost || (from_quota && search_left_ < cost)) return false;
+        charge(cost);
+        if (from_quota) search_left_ -= cost;
         if (!revalidate_plan(mesh_, p.plan)) {
             ++log_.stale_plans;
             p.heuristics_done = false;  // solved again, from the heuristics
             p.plan = Plan{};
-            return work_on(p, exact_quota);
+            return work_on(p);
         }
     }
     finish(p);

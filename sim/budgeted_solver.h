@@ -1,8 +1,9 @@
 // The solver's share of a simulator step, within a counted work budget, so that no step outlasts
-// the haptic tick. Work is counted in units: one 3.3.2 set test, or one node of the exact search
-// (a node is one set test). The cheap work, 3.3.1 and the paper's heuristics (3.4.2, 3.4.3),
-// runs in the step that meets a target; the exact search (full mode's fallback) is resumable and
-// goes on over later steps, a quota a step; a plan that took more than one step is applied only
+// the haptic tick. Work is counted in the units of core/work_units.h, which follow cost: a 3.3.2
+// set test by the size of its set, an exact-search node at a fixed price. The cheap work, 3.3.1
+// and the paper's heuristics (3.4.2, 3.4.3), runs in the step that meets a target; the exact
+// search (full mode's fallback) is resumable and goes on over later steps within a search quota
+// a step, smaller than the budget; a plan that took more than one step is applied only
 // after a fresh 3.3.2 test on the mesh as it is then. A target not finished is deferred, never
 // dropped. Nothing here reads the clock, so a run replays exactly on any machine; the
 // microseconds a unit costs are calibrated in bench/ (kWorkUnitsPerMicrosecond).
@@ -27,35 +28,55 @@
 namespace cautery::sim {
 
 //! Work units a microsecond of solver work does (bench/: the sim_step family's fit of step time
-//! against counted units; see bench/README "Calibration"). Conservative: a unit costs less.
-inline constexpr double kWorkUnitsPerMicrosecond = 0.1;
+//! against counted units, `us_per_work_unit`; see bench/README "Calibration"). Conservative: on
+//! the 1M meshes a unit costs less.
+inline constexpr double kWorkUnitsPerMicrosecond = 1.5;
 
 //! The default budget: the solver's share of a 1 ms haptic tick, leaving room for physics.
-inline constexpr double kDefaultStepBudgetUs = 250;
+inline constexpr double kDefaultStepBudgetUs = 100;
+
+//! The default search quota: the exact searches' share of a step (all of them together, those
+//! under way and any a new target starts), well under the budget so that the steps that only
+//! advance deferred searches stay short (bench/README, 2026-12-21 core2).
+inline constexpr double kDefaultSearchQuotaUs = 25;
 
 //! \brief The budget in units for `budget_us` microseconds of solver work (at least 1 for a
 //! positive budget); 0 for 0 (no budget: every target is finished in the step that meets it).
+//! The solver raises a budget below min_budget_units() to it.
 [[nodiscard]] std::size_t budget_units(double budget_us);
+
+//! \brief The smallest budget the solver works with: one exact-search node, and the fresh
+//! set test of a plan the exact search found (at most options.exact_bound tets), so that the
+//! oldest deferred target always progresses within a whole budget.
+[[nodiscard]] std::size_t min_budget_units(const SolverOptions& options);
 
 //! \brief Runs the removals of a simulation on `mesh`, a step at a time, recording each counted
 //! operation in a RunLog (see Operation there).
 //!
-//! A step first gives its budget to the deferred targets, oldest first: those whose heuristics
-//! are still to run (they come first, so the oldest one always gets a whole budget and progress
-//! is certain), then the exact searches, together at most half the budget. Then the step's new
-//! targets, nearest first: the heuristics get what is left as their set-test cap; when the cap
-//! cuts them short and was less than a whole budget, the target is deferred to run them again
-//! with a fresh budget (with a whole budget, what they found stands, and in full mode the exact
-//! search then looks for a smaller set). A target whose exact
-//! search does not finish in what is left is deferred. Last, the deferred searches get what
-//! remains. With a budget that never binds, every target is finished where it is met and the
-//! removals are those of solve() target by target.
+//! A step first gives its budget to the deferred targets whose heuristics are still to run,
+//! oldest first (so the oldest one always gets a whole budget and progress is certain), then to
+//! the exact searches under way, oldest first, and then to the step's new targets, nearest
+//! first: the heuristics get what is left as their work cap (SolverOptions::max_work); when the
+//! cap cuts them short and was less than a whole budget, the target is deferred to run them
+//! again with a fresh budget (with a whole budget, what they found stands, and in full mode the
+//! exact search then looks for a smaller set). All the exact-search work of a step, the
+//! searches under way and those the new targets start, and the fresh set test of the plans
+//! they found, shares the search quota (and what is left of the budget); a search that does not
+//! finish within it is deferred. With a budget
+//! that never binds, every target is finished where it is met and the removals are those of
+//! solve() target by target.
 class BudgetedSolver {
    public:
     struct Options {
         SolverOptions solver;
-        std::size_t budget_units = 0;  //!< per step; 0: no budget
-        bool record_plans = false;     //!< keep every applied plan in the log
+        //! Per step, in work units (core/work_units.h); 0: no budget (and no quota). Raised to
+        //! min_budget_units() when smaller.
+        std::size_t budget_units = 0;
+        bool record_plans = false;  //!< keep every applied plan in the log
+        //! The exact searches' work per step, all together (with the fresh set test of the
+        //! plans they found), in units; 0: the whole budget. Raised to min_budget_units() when
+        //! smaller; at most the budget.
+        std::size_t search_quota_units = 0;
     };
 
     BudgetedSolver(TetMesh& mesh, const Options& options, RunLog& log);
@@ -94,10 +115,11 @@ class BudgetedSolver {
     [[nodiscard]] bool limited() const { return options_.budget_units > 0; }
     [[nodiscard]] std::size_t left() const;
     void charge(std::size_t units);
-    void run_queue(bool heuristics, std::size_t exact_quota);
+    void run_queue(bool heuristics);
     void start(TetId target, bool retry, std::size_t operation);
-    //! Runs what `p` still needs within the budget; false when it stays deferred.
-    bool work_on(Pending& p, std::size_t& exact_quota);
+    //! Runs what `p` still needs within the budget and the search quota; false when it stays
+    //! deferred.
+    bool work_on(Pending& p);
     void finish(Pending& p);
     void apply(const Pending& p);
     [[nodiscard]] bool needs_retry(TetId target, std::uint64_t last_epoch) const;
@@ -107,7 +129,8 @@ class BudgetedSolver {
     Options options_;
     RunLog& log_;
     std::int32_t step_ = 0;
-    std::size_t used_ = 0;  //!< units this step
+    std::size_t used_ = 0;         //!< units this step
+    std::size_t search_left_ = 0;  //!< of the search quota, this step
     const Point3* tip_ = nullptr;
     std::vector<TetId>* removed_ = nullptr;
     std::deque<Pending> queue_;

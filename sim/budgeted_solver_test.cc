@@ -1,7 +1,8 @@
-// The budgeted step, by counts (never the clock): no step does more work than its budget; a
-// target whose exact search is fruitless is deferred and reported on a later step; one whose
-// search succeeds is finished later with the plan solve() gives; random carving with a tight
-// budget keeps the mesh manifold (the independent validator after every step) and the
+// The budgeted step, by counts (never the clock; work in the units of core/work_units.h): no
+// step does more work than its budget, and no step more exact-search work than its search
+// quota; a target whose exact search is fruitless is deferred and reported on a later step; one
+// whose search succeeds is finished later with the plan solve() gives; random carving with a
+// tight budget keeps the mesh manifold (the independent validator after every step) and the
 // bookkeeping whole; with a budget that never binds the removals are exactly solve()'s.
 #include "sim/budgeted_solver.h"
 
@@ -12,6 +13,7 @@
 
 #include "core/manifold_validator.h"
 #include "core/removability.h"
+#include "core/work_units.h"
 #include "testkit/carving.h"
 #include "testkit/grid_mesh.h"
 
@@ -25,13 +27,13 @@ std::vector<TetHit> hits_of(std::initializer_list<TetId> tets) {
 }
 
 // Steps with no new target until nothing is deferred (at most `max` steps); every step's work
-// must stay within the budget.
-int drain(BudgetedSolver& solver, RunLog& log, std::int32_t& step, std::size_t budget,
+// must stay within `limit` (the budget, or the search quota when only searches remain).
+int drain(BudgetedSolver& solver, RunLog& log, std::int32_t& step, std::size_t limit,
           std::vector<TetId>& removed, int max = 100000) {
     int steps = 0;
     while (!solver.idle() && steps < max) {
         const std::size_t used = solver.step(step++, {}, 0, Point3{}, removed);
-        EXPECT_LE(used, budget) << "step " << step - 1;
+        EXPECT_LE(used, limit) << "step " << step - 1;
         ++steps;
     }
     EXPECT_TRUE(solver.idle());
@@ -49,42 +51,56 @@ TEST(BudgetedSolver, AFruitlessExactSearchNeverExceedsTheQuotaAndIsReportedLater
     const Plan whole = solve(mesh, target, full);  // the unbudgeted reference
     ASSERT_FALSE(whole.resolved());
     ASSERT_GT(whole.exact_nodes, 0u);
-    for (const std::size_t budget : {std::size_t{1}, std::size_t{4}, std::size_t{25}}) {
-        SCOPED_TRACE("budget " + std::to_string(budget));
-        TetMesh m = mesh;
-        RunLog log;
-        BudgetedSolver solver(m, {full, budget, false}, log);
-        std::vector<TetId> removed;
-        std::int32_t step = 0;
-        const auto first = hits_of({target});
-        EXPECT_LE(solver.step(step++, first, 0, Point3{}, removed), budget);
-        ASSERT_EQ(log.operations.size(), 1u);
-        EXPECT_FALSE(solver.idle())
-            << "a search of " << whole.exact_nodes << " nodes cannot fit a budget of " << budget;
-        // Met again while deferred: not a new operation, not a second search.
-        EXPECT_LE(solver.step(step++, first, 0, Point3{}, removed), budget);
-        EXPECT_EQ(log.operations.size(), 1u);
-        const int later = drain(solver, log, step, budget, removed);
-        EXPECT_GT(later, 0);
-        const Operation& op = log.operations[0];
-        EXPECT_EQ(op.strategy, Strategy::unresolved);
-        EXPECT_GT(op.finished_step, op.step);
-        EXPECT_EQ(log.deferred, 1u);
-        EXPECT_EQ(log.first_unresolved, 1u);
-        EXPECT_TRUE(removed.empty());
-        EXPECT_TRUE(m == mesh) << "a fruitless search must change nothing";
-        // The work is the unbudgeted solve's with the heuristics capped at one budget, split.
-        SolverOptions capped = full;
-        capped.max_set_tests = budget;
-        const std::size_t total =
-            std::accumulate(log.step_work.begin(), log.step_work.end(), std::size_t{0});
-        EXPECT_EQ(total, solve(mesh, target, capped).candidates_tested);
-    }
+    // Budgets from the smallest the solver takes (min_budget_units) up; each with a search
+    // quota of one node, of a few, and the whole budget (0).
+    const std::size_t smallest = min_budget_units(full);
+    for (const std::size_t budget : {smallest, smallest + 5, std::size_t{150}})
+        for (const std::size_t quota : {kExactNodeWork, 3 * kExactNodeWork + 2, std::size_t{0}}) {
+            SCOPED_TRACE("budget " + std::to_string(budget) + ", quota " + std::to_string(quota));
+            TetMesh m = mesh;
+            RunLog log;
+            BudgetedSolver solver(m, {full, budget, false, quota}, log);
+            EXPECT_EQ(log.step_budget_units, budget);
+            const std::size_t search_quota =
+                std::max(quota == 0 ? budget : std::min(quota, budget), smallest);
+            EXPECT_EQ(log.search_quota_units, search_quota);
+            std::vector<TetId> removed;
+            std::int32_t step = 0;
+            const auto first = hits_of({target});
+            EXPECT_LE(solver.step(step++, first, 0, Point3{}, removed), budget);
+            ASSERT_EQ(log.operations.size(), 1u);
+            EXPECT_FALSE(solver.idle()) << "a search of " << whole.exact_nodes
+                                        << " nodes cannot fit a budget of " << budget;
+            // Met again while deferred: not a new operation, not a second search.
+            EXPECT_LE(solver.step(step++, first, 0, Point3{}, removed), budget);
+            EXPECT_EQ(log.operations.size(), 1u);
+            // Only the search is left: no step does more than the search quota.
+            const int later = drain(solver, log, step, search_quota, removed);
+            EXPECT_GT(later, 0);
+            const Operation& op = log.operations[0];
+            EXPECT_EQ(op.strategy, Strategy::unresolved);
+            EXPECT_GT(op.finished_step, op.step);
+            EXPECT_EQ(log.deferred, 1u);
+            EXPECT_EQ(log.first_unresolved, 1u);
+            EXPECT_TRUE(removed.empty());
+            EXPECT_TRUE(m == mesh) << "a fruitless search must change nothing";
+            // The work is the unbudgeted solve's with the heuristics capped at one budget, split.
+            SolverOptions capped = full;
+            capped.max_work = budget;
+            const std::size_t total =
+                std::accumulate(log.step_work.begin(), log.step_work.end(), std::size_t{0});
+            EXPECT_EQ(total, solve(mesh, target, capped).work);
+            // The second step on was the search alone, a whole number of nodes within the quota.
+            for (std::size_t k = 1; k < log.step_work.size(); ++k) {
+                EXPECT_LE(log.step_work[k], search_quota) << "step " << k;
+                EXPECT_EQ(log.step_work[k] % kExactNodeWork, 0u) << "step " << k;
+            }
+        }
 }
 
-// A carved grid's targets whose full solve needs the exact search with more nodes than `budget`
+// A carved grid's targets whose full solve needs the exact search with more work than `units`
 // and finds a set.
-std::vector<std::pair<TetMesh, TetId>> exact_cases(std::size_t budget, std::size_t want) {
+std::vector<std::pair<TetMesh, TetId>> exact_cases(std::size_t units, std::size_t want) {
     std::vector<std::pair<TetMesh, TetId>> out;
     SolverOptions cheap;
     cheap.exact_bound = 0;
@@ -94,14 +110,70 @@ std::vector<std::pair<TetMesh, TetId>> exact_cases(std::size_t budget, std::size
             const TetId t(i);
             if (!m.alive(t) || is_removable(m, t)) continue;
             const Plan p = solve(m, t);
-            if (p.strategy == Strategy::exact && p.exact_nodes > budget) out.emplace_back(m, t);
+            if (p.strategy == Strategy::exact && p.exact_nodes * kExactNodeWork > units)
+                out.emplace_back(m, t);
         }
     }
     return out;
 }
 
+// A step whose only work is deferred searches does at most the search quota, however many
+// searches wait, and the searches still end as solve()'s do; a budget below the smallest the
+// solver works with is raised to it.
+TEST(BudgetedSolver, AStepOfDeferredSearchesOnlyDoesAtMostTheSearchQuota) {
+    const std::size_t budget = 60, quota = 2 * kExactNodeWork + 1;  // two nodes a step
+    const auto cases = exact_cases(quota, 4);
+    ASSERT_GE(cases.size(), 2u) << "too few carved grid targets need a long exact search";
+    std::size_t search_steps = 0;
+    for (const auto& [mesh, target] : cases) {
+        SCOPED_TRACE("target " + std::to_string(target.value()));
+        TetMesh m = mesh;
+        const Plan expected = solve(mesh, target);
+        RunLog log;
+        BudgetedSolver solver(m, {SolverOptions{}, budget, true, quota}, log);
+        std::vector<TetId> removed;
+        std::int32_t step = 0;
+        EXPECT_LE(solver.step(step++, hits_of({target}), 0, Point3{}, removed), budget);
+        ASSERT_FALSE(solver.idle());
+        search_steps += static_cast<std::size_t>(drain(solver, log, step, quota, removed));
+        EXPECT_EQ(log.steps_over_budget, 0u);
+        ASSERT_EQ(log.plans.size(), 1u);
+        EXPECT_EQ(log.plans[0].tets, expected.tets);
+    }
+    EXPECT_GT(search_steps, cases.size());
+    // Several searches at once on one mesh: together they still do at most the quota a step
+    // (the quota is the step's, not each search's).
+    const auto more = exact_cases(quota, 40);
+    bool together = false;
+    for (std::size_t i = 0; i < more.size() && !together; ++i) {
+        std::vector<TetHit> hits;
+        for (std::size_t j = i; j < more.size() && more[j].first == more[i].first; ++j)
+            hits.push_back({more[j].second, 0});
+        if (hits.size() < 2) continue;
+        TetMesh m = more[i].first;
+        RunLog log;
+        BudgetedSolver solver(m, {SolverOptions{}, 1000, false, quota}, log);
+        std::vector<TetId> removed;
+        std::int32_t step = 0;
+        EXPECT_LE(solver.step(step++, hits, 0, Point3{}, removed), 1000u);
+        if (solver.deferred_now() < 2) continue;
+        together = true;
+        drain(solver, log, step, quota, removed);
+        std::vector<std::uint32_t> changed;
+        for (TetId t : removed) changed.push_back(t.value());
+        EXPECT_TRUE(check_manifold_after(m.to_data(), changed).ok());
+    }
+    EXPECT_TRUE(together) << "no carved grid with two long searches at once";
+    RunLog log;
+    TetMesh m = cases[0].first;
+    const BudgetedSolver raised(m, {SolverOptions{}, 1, false, 1}, log);
+    EXPECT_EQ(log.step_budget_units, min_budget_units(SolverOptions{}));
+    EXPECT_EQ(log.search_quota_units, min_budget_units(SolverOptions{}));
+    EXPECT_GE(min_budget_units(SolverOptions{}), set_test_work(6));
+}
+
 TEST(BudgetedSolver, ADeferredSearchIsFinishedLaterWithSolvesPlan) {
-    const std::size_t budget = 3;
+    const std::size_t budget = min_budget_units(SolverOptions{});
     const auto cases = exact_cases(budget, 6);
     ASSERT_FALSE(cases.empty()) << "no carved grid target needs a long exact search";
     for (const auto& [mesh, target] : cases) {
@@ -136,7 +208,7 @@ TEST(BudgetedSolver, ADeferredSearchIsFinishedLaterWithSolvesPlan) {
 TEST(BudgetedSolver, TightBudgetsKeepTheMeshManifoldAndTheBookkeepingWhole) {
     std::size_t deferred = 0, taken = 0, stale = 0, runs = 0;
     for (unsigned seed = 1; seed <= 12; ++seed)
-        for (const std::size_t budget : {std::size_t{1}, std::size_t{5}}) {
+        for (const std::size_t budget : {std::size_t{8}, std::size_t{14}}) {
             SCOPED_TRACE("seed " + std::to_string(seed) + ", budget " + std::to_string(budget));
             TetMesh m = TetMesh::build(testkit::grid_mesh(4, 3, 3));
             const NearTipIndex index(m);

@@ -209,20 +209,24 @@ TEST(Replay, TheRemovalSequenceIsTheSameAcrossRunsAndBudgetsThatDoNotBind) {
     spec.step_budget_us = 0;
     const RunResult none = run_spec(spec);
     spec.step_budget_us = 1e12;
+    spec.search_quota_us = 1e12;  // the search quota binds on its own
     const RunResult vast = run_spec(spec);
     expect_same_removals(none.log, vast.log, "no budget against a budget that never binds");
     EXPECT_EQ(none.log.deferred, 0u);
     EXPECT_EQ(vast.log.deferred, 0u);
     EXPECT_EQ(vast.log.cut_short, 0u);
-    // A budget that binds hard (one unit a step) defers targets; its run still replays exactly
-    // and stays manifold after every step.
+    // A budget that binds hard (one unit a step, raised to the smallest the solver works with)
+    // defers targets; its run still replays exactly and stays manifold after every step.
     spec.step_budget_us = 1e-6;
+    spec.search_quota_us = kDefaultSearchQuotaUs;
     spec.validate = true;
     const RunResult tight = run_spec(spec), again = run_spec(spec);
-    EXPECT_EQ(tight.log.step_budget_units, 1u);
+    const std::size_t smallest = min_budget_units(SolverOptions{});
+    EXPECT_EQ(tight.log.step_budget_units, smallest);
+    EXPECT_EQ(tight.log.search_quota_units, smallest);  // at most the budget
     EXPECT_GT(tight.log.deferred, 0u);
     EXPECT_EQ(tight.log.steps_over_budget, 0u);
-    for (std::uint32_t w : tight.log.step_work) ASSERT_LE(w, 1u);
+    for (std::uint32_t w : tight.log.step_work) ASSERT_LE(w, smallest);
     EXPECT_TRUE(tight.log.manifold_after_every_step.value_or(false))
         << tight.log.validation_failure;
     expect_same_removals(tight.log, again.log, "a binding budget, twice");

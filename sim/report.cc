@@ -114,6 +114,7 @@ Report make_report(const RunLog& log, const std::string& name, const std::string
     r.unpreempted_step_time_us = tail(std::move(clean));
     r.steps_over_budget = log.steps_over_budget;
     r.step_budget_units = log.step_budget_units;
+    r.search_quota_units = log.search_quota_units;
     r.deferred = log.deferred;
     r.taken = log.taken;
     r.cut_short = log.cut_short;
@@ -175,6 +176,7 @@ Json to_json(const Report& r, bool with_name) {
     j["steps_preempted"] = r.steps_preempted;
     j["steps_over_budget"] = r.steps_over_budget;
     j["step_budget_units"] = r.step_budget_units;
+    j["search_quota_units"] = r.search_quota_units;
     j["deferred"] = r.deferred;
     j["taken"] = r.taken;
     j["cut_short"] = r.cut_short;
@@ -340,7 +342,8 @@ void print_context(std::ostream& out, const Report& r) {
         "the " + std::to_string(r.steps - r.steps_preempted) + " steps the machine did not preempt";
     line(clean.c_str(), r.unpreempted_step_time_us);
     out << "  steps over budget: " << r.steps_over_budget << " (budget " << r.step_budget_units
-        << " work units a step); deferred: " << r.deferred << " (" << r.taken
+        << " work units a step, of which " << r.search_quota_units
+        << " for the exact searches); deferred: " << r.deferred << " (" << r.taken
         << " taken meanwhile by another target's plan); heuristics cut short by a whole budget: "
         << r.cut_short << "\n";
     out << "  manifold after every step: "

@@ -63,11 +63,12 @@ struct Report {
     Tail step_time_us;              //!< wall time, every step
     Tail unpreempted_step_time_us;  //!< wall time, the steps the machine did not preempt
     std::size_t steps_preempted = 0;
-    std::size_t steps_over_budget = 0;  //!< steps whose counted work exceeded the budget
-    std::size_t step_budget_units = 0;  //!< the budget, in work units (0: none)
-    std::size_t deferred = 0;           //!< attempts finished on a later step than their first
-    std::size_t taken = 0;              //!< deferred targets another target's plan removed
-    std::size_t cut_short = 0;          //!< heuristics a whole budget cut short
+    std::size_t steps_over_budget = 0;   //!< steps whose counted work exceeded the budget
+    std::size_t step_budget_units = 0;   //!< the budget, in work units (0: none)
+    std::size_t search_quota_units = 0;  //!< the exact searches' share of it, in work units
+    std::size_t deferred = 0;            //!< attempts finished on a later step than their first
+    std::size_t taken = 0;               //!< deferred targets another target's plan removed
+    std::size_t cut_short = 0;           //!< heuristics a whole budget cut short
     std::optional<bool> manifold_after_every_step;
     // Context, printed but not part of the paper's tables.
     std::size_t steps = 0, removed_tets = 0, first_unresolved = 0, retries = 0,

@@ -66,6 +66,7 @@ struct RunLog {
     std::vector<char> step_preempted;
     std::vector<std::uint32_t> step_work;  //!< counted work units of each step
     std::size_t step_budget_units = 0;     //!< the work budget of a step (SimOptions), 0: none
+    std::size_t search_quota_units = 0;    //!< of which the exact searches' (0: no budget)
     std::size_t steps_over_budget = 0;     //!< steps whose counted work exceeded it
     std::size_t deferred = 0;  //!< attempts finished on a later step than the one that began them
     std::size_t taken = 0;     //!< deferred targets removed meanwhile by another target's plan

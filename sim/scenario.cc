@@ -70,6 +70,8 @@ RunResult run_spec(const RunSpec& spec, const std::function<void(const Simulator
         throw InputError("--radius must be a positive number");
     if (!(spec.step_budget_us >= 0) || !std::isfinite(spec.step_budget_us))
         throw InputError("--step-budget-us must be a non-negative number of microseconds");
+    if (!(spec.search_quota_us >= 0) || !std::isfinite(spec.search_quota_us))
+        throw InputError("--search-quota-us must be a non-negative number of microseconds");
     RunResult result;
     // A recorded gesture is read first: a malformed file fails before any mesh work.
     const bool builtin = is_builtin_gesture(spec.gesture);
@@ -114,6 +116,7 @@ RunResult run_spec(const RunSpec& spec, const std::function<void(const Simulator
     options.record_readings = spec.record_readings;
     options.record_plans = spec.record_plans;
     options.step_budget_us = spec.step_budget_us;
+    options.search_quota_us = spec.search_quota_us;
     // Keep the stiffness in force per unit of depth, relative to the organ's size.
     options.stiffness = 1.0 / result.scene.diagonal;
 

@@ -61,6 +61,8 @@ struct RunSpec {
     //! The solver's work budget per step, microseconds (counted units, see budgeted_solver.h);
     //! 0: none.
     double step_budget_us = kDefaultStepBudgetUs;
+    //! The exact searches' share of it per step, microseconds; 0: the whole budget.
+    double search_quota_us = kDefaultSearchQuotaUs;
 };
 
 //! Steps of a built-in gesture when none are asked for (at 1 kHz: 8 s of surgery).

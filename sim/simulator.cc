@@ -39,12 +39,16 @@ Simulator::Simulator(TetMesh& mesh, std::unique_ptr<NearTipIndex> own, NearTipIn
       options_(options),
       own_index_(std::move(own)),
       index_(own_index_ ? own_index_.get() : index),
-      solver_(mesh, {options.solver, budget_units(options.step_budget_us), options.record_plans},
+      solver_(mesh,
+              {options.solver, budget_units(options.step_budget_us), options.record_plans,
+               budget_units(options.search_quota_us)},
               log_) {
     if (!(options_.radius > 0) || !std::isfinite(options_.radius))
         throw std::invalid_argument("the cautery radius must be a positive number");
     if (!(options_.step_budget_us >= 0) || !std::isfinite(options_.step_budget_us))
         throw std::invalid_argument("the step budget must be a non-negative number");
+    if (!(options_.search_quota_us >= 0) || !std::isfinite(options_.search_quota_us))
+        throw std::invalid_argument("the search quota must be a non-negative number");
     if (options_.validate) {
         log_.manifold_after_every_step = true;
         const ManifoldReport r = check_manifold(mesh_.to_data());

@@ -34,6 +34,9 @@ struct SimOptions {
     //! The solver's work budget per step, in microseconds, converted to counted work units
     //! (budget_units()); 0: no budget (every target finished in the step that meets it).
     double step_budget_us = kDefaultStepBudgetUs;
+    //! Of that budget, the exact searches' share per step (all of them together), in
+    //! microseconds, converted likewise; 0: the whole budget.
+    double search_quota_us = kDefaultSearchQuotaUs;
     //! Run the independent validator (core/manifold_validator.h) after every step that removed
     //! something, the full check at the start and the end, and geom's conformality check at
     //! the start and the end.
