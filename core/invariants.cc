@@ -25,9 +25,9 @@ std::string check_vertex_count(const TetMesh& mesh, VertexId v) {
     std::uint32_t count = 0;
     for (TetId t : mesh.incident_tets(v)) {
         if (!mesh.alive(t)) continue;
-        const int iv = mesh.local_index(t, v);
+        // The three faces of t at v: those opposite its other corners.
         for (int f = 0; f < 4; ++f)
-            if (f != iv && !mesh.neighbor(t, f).valid()) ++count;
+            if (mesh.vertex(t, f) != v && !mesh.neighbor(t, f).valid()) ++count;
     }
     if (count != mesh.vertex_surface_face_count(v))
         return "vertex " + std::to_string(v.value()) + ": surface counter " +

@@ -237,15 +237,16 @@ Incidence build_incidence(const MeshData& data) {
     return inc;
 }
 
-//! The end of the run of elements of `sorted` that have the key of sorted[i].
-template <class T, class KeyOf>
-std::size_t run_end(const std::vector<T>& sorted, std::size_t i, KeyOf key) {
+//! The end of the run of triangles of `sorted` equal to sorted[i]. (Compared corner by corner:
+//! std::array's == is a memcmp call, which libFuzzer builds intercept on every use.)
+std::size_t run_end(const std::vector<Tri>& sorted, std::size_t i) {
+    const Tri& t = sorted[i];
     std::size_t j = i + 1;
-    while (j < sorted.size() && key(sorted[j]) == key(sorted[i])) ++j;
+    while (j < sorted.size() && sorted[j][0] == t[0] && sorted[j][1] == t[1] &&
+           sorted[j][2] == t[2])
+        ++j;
     return j;
 }
-
-const auto itself = [](const auto& x) -> const auto& { return x; };
 
 //! Where the check's findings go: into words (a report for people), or only counted (a
 //! verdict: nothing is formatted and nothing allocated). The same checks run either way; a
@@ -328,7 +329,7 @@ LinkSummary analyse_link(const MeshData& data, std::uint32_t v,
     std::vector<Tri>& tris = s.tris;  // distinct, ascending
     tris.clear();
     for (std::size_t i = 0, j = 0; i < all.size(); i = j) {
-        j = run_end(all, i, itself);
+        j = run_end(all, i);
         tris.push_back(all[i]);
         if (j - i > 1)
             problems.add([&] {

@@ -19,10 +19,22 @@ if(CAUTERY_FUZZ)
     message(FATAL_ERROR "CAUTERY_FUZZ needs clang (libFuzzer); use the 'fuzz' preset")
   endif()
   set(fuzz_instrument -fsanitize=fuzzer-no-link -fno-omit-frame-pointer -g)
+  # The judge (the harness, the mesh table, the readers' checks, the mutator): sanitizers, no
+  # coverage instrumentation (see cautery_fuzz_support below).
+  set(fuzz_judge -fno-omit-frame-pointer -g)
   set(fuzz_link ${CAUTERY_FUZZ_ENGINE})
   set(fuzz_tool_link "")  # tools have their own main(): sanitizer runtimes only
+  set(fuzz_inline "")
   if(CAUTERY_FUZZ_SANITIZERS)
     list(APPEND fuzz_instrument -fsanitize=${CAUTERY_FUZZ_SANITIZERS} -fno-sanitize-recover=all)
+    list(APPEND fuzz_judge -fsanitize=${CAUTERY_FUZZ_SANITIZERS} -fno-sanitize-recover=all)
+    # UBSan's checks make core's one-line accessors cost more than clang's inline threshold of
+    # 225 (-Rpass-missed=inline: TetMesh::vertex, alive, raw_neighbor 235, neighbor 490), so
+    # under the sanitizers they stayed out of line, every call a call: a fifth of removal_fast's
+    # ASan + UBSan time. core/ and the harness, where the removal targets spend their time, are
+    # compiled with a threshold that inlines them again, checks and all.
+    set(fuzz_inline "SHELL:-mllvm -inline-threshold=500")
+    list(APPEND fuzz_judge ${fuzz_inline})
     list(APPEND fuzz_link -fsanitize=${CAUTERY_FUZZ_SANITIZERS})
     list(APPEND fuzz_tool_link -fsanitize=${CAUTERY_FUZZ_SANITIZERS})
   endif()
@@ -32,6 +44,7 @@ if(CAUTERY_FUZZ)
       target_compile_options(${lib} PRIVATE ${fuzz_instrument})
     endif()
   endforeach()
+  target_compile_options(cautery_core PRIVATE ${fuzz_inline})
   # Comparison tracing pays off in parsers (io/) but costs a third of the removal targets' time
   # in core's tight loops over ids; core keeps edge coverage only. geom/ too: the sanitizers
   # keep core's small inline functions (TetMesh::vertex, alive, neighbor, std::find) out of
@@ -57,9 +70,13 @@ if(CAUTERY_FUZZ_WITH_TETGEN)
   target_compile_definitions(cautery_fuzz_support PRIVATE CAUTERY_FUZZ_HAVE_TETGEN)
 endif()
 if(CAUTERY_FUZZ)
-  # The harness's loops over every tet (k-th alive, alive flags) carry no input-derived
-  # comparisons worth tracing; traced, they were a tenth of removal_sequence's time.
-  target_compile_options(cautery_fuzz_support PRIVATE ${fuzz_instrument} -fno-sanitize-coverage=trace-cmp)
+  # The harness is the judge, not the code under test: its edges are no coverage feedback (its
+  # loops over every tet, k-th alive and alive flags, gave features that only say how far into
+  # the mesh an input's k reached, and every feature costs libFuzzer's entropic bookkeeping on
+  # every execution), so it is compiled with the sanitizers and without coverage
+  # instrumentation. (Its traced comparisons were a tenth of removal_sequence's time once.)
+  # fuzz/README.md, "Throughput of removal_fast".
+  target_compile_options(cautery_fuzz_support PRIVATE ${fuzz_judge})
 endif()
 
 if(CAUTERY_TESTS AND NOT CAUTERY_FUZZ)

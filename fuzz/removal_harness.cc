@@ -408,8 +408,8 @@ void RemovalHarness::cautery(const Point3& centre, double radius, const SolverOp
 
 void RemovalHarness::judge_trial(std::span<const TetId> tets, bool removable, const char* test) {
     remove_raw(tets);
-    if (auto e = check_local_invariants(mesh_, tets); !e.empty())
-        fail("local invariants (core/invariants.h)", "removal of " + tet_list(tets) + ": " + e);
+    // TetMesh's side of the removal (alive flags, stamps, local invariants) before the verdict.
+    check_local(tets, "removal");
     const bool accepted = validates(tets);
     if (removable && !accepted)
         fail(cat(test, " agrees with the validator"),
@@ -419,7 +419,9 @@ void RemovalHarness::judge_trial(std::span<const TetId> tets, bool removable, co
         fail(cat(test, " agrees with the validator"),
              cat(test, " ", tet_list(tets), " says no, but the validator accepts the removal"));
     if (removable) {
-        check_after_change(tets, "removal", true);
+        // Judged, and TetMesh checked above: what check_after_change() would run again.
+        if (full_check_ != FullCheck::local)
+            for (TetId t : tets) touched_.push_back(t.value());
         push_applied(tets);
     } else {
         if (explain_) explain_rejection(tets, test);
