@@ -17,13 +17,8 @@ class CandidateSink {
     //! \brief A candidate set containing the target, found by `strategy`. Returns true when the
     //! sink keeps it (for the solver: it passed the set test and beats what it held). What the
     //! remedies call: the set stays theirs (they build candidates in buffers they reuse), and a
-    //! sink that keeps it copies it. By default, offer() with a copy.
-    virtual bool consider(const TetSet& candidate, Strategy strategy) {
-        return offer(candidate, strategy);
-    }
-    //! \brief consider() for a sink that takes every candidate as its own copy (a test's
-    //! recorder). The solver's sink overrides consider() and copies only what it keeps.
-    virtual bool offer(TetSet candidate, Strategy strategy) = 0;
+    //! sink that keeps it copies it.
+    virtual bool consider(const TetSet& candidate, Strategy strategy) = 0;
     //! True when no candidate of `size` tets or more can beat what the sink keeps.
     [[nodiscard]] virtual bool settled_below(std::size_t size) const = 0;
     //! True when the sink takes no more candidates (a cap was reached): the remedy stops.

@@ -144,7 +144,6 @@ class BestCandidate final : public CandidateSink {
         best_strategy_ = strategy;
         return true;
     }
-    bool offer(TetSet s, Strategy strategy) override { return consider(s, strategy); }
     //! The cardinality criterion: no set of `size` tets or more beats the best.
     [[nodiscard]] bool settled_below(std::size_t size) const override {
         return found() && options_.criterion == Criterion::cardinality && size >= best_tets_.size();

@@ -164,13 +164,13 @@ TEST(Solver, ApplyIsAllOrNothing) {
     ASSERT_GE(p.tets.size(), 2u);
     // Stale: one tet of the plan died meanwhile. Nothing else may change.
     TetMesh stale = m;
-    stale.remove(p.tets.back(), 0);
+    stale.remove(p.tets[p.tets.size() - 1], 0);
     const TetMesh stale_before = stale;
     EXPECT_FALSE(apply_plan(stale, p, 1));
     EXPECT_TRUE(stale == stale_before);
     // Duplicates and unresolved plans are refused too.
     Plan dup = p;
-    dup.tets.push_back(dup.tets.front());
+    dup.tets.push_back(dup.tets[0]);
     EXPECT_FALSE(apply_plan(m, dup, 1));
     Plan none = p;
     none.strategy = Strategy::unresolved;
@@ -466,7 +466,8 @@ TEST(Solver, RevalidatePlanChecksTheCurrentMesh) {
     EXPECT_TRUE(revalidate_plan(m, p));
     // Without the target, or with the target alone, the set is not the plan or not removable.
     Plan no_target = p;
-    no_target.tets.erase(std::find(no_target.tets.begin(), no_target.tets.end(), t));
+    const auto at = std::find(no_target.tets.begin(), no_target.tets.end(), t);
+    no_target.tets.erase(at, at + 1);
     EXPECT_FALSE(revalidate_plan(m, no_target));
     Plan alone = p;
     alone.tets = {t};

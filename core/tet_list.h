@@ -7,10 +7,8 @@
 
 #include <algorithm>
 #include <array>
-#include <compare>
 #include <cstddef>
 #include <cstdint>
-#include <initializer_list>
 #include <iterator>
 #include <memory>
 #include <span>
@@ -36,7 +34,6 @@ class TetList {
     static constexpr std::size_t kInline = 8;
 
     TetList() = default;
-    TetList(std::initializer_list<TetId> tets) { assign(tets.begin(), tets.end()); }
     explicit TetList(std::span<const TetId> tets) { assign(tets.begin(), tets.end()); }
     TetList(const TetList& other) { assign(other.begin(), other.end()); }
     TetList(TetList&& other) noexcept { take(other); }
@@ -48,10 +45,6 @@ class TetList {
     }
     TetList& operator=(TetList&& other) noexcept {
         if (this != &other) take(other);
-        return *this;
-    }
-    TetList& operator=(std::initializer_list<TetId> tets) {
-        assign(tets.begin(), tets.end());
         return *this;
     }
     TetList& operator=(const std::vector<TetId>& tets) {
@@ -91,7 +84,6 @@ class TetList {
         size_ -= static_cast<std::uint32_t>(n);
         return d + at;
     }
-    iterator erase(const_iterator pos) { return erase(pos, pos + 1); }
     void clear() { size_ = 0; }
     void reserve(std::size_t n) {
         if (n > capacity_) grow(n);
@@ -109,8 +101,6 @@ class TetList {
     [[nodiscard]] const_iterator cend() const { return end(); }
     [[nodiscard]] TetId& operator[](std::size_t i) { return data()[i]; }
     [[nodiscard]] const TetId& operator[](std::size_t i) const { return data()[i]; }
-    [[nodiscard]] const TetId& front() const { return data()[0]; }
-    [[nodiscard]] const TetId& back() const { return data()[size_ - 1]; }
 
     //! A copy as a vector, for callers that keep the tets (logs, reports). Implicit: Plan::tets
     //! was a vector, and callers hand it on as one.
@@ -121,9 +111,6 @@ class TetList {
     }
     friend bool operator==(const TetList& a, const std::vector<TetId>& b) {
         return std::equal(a.begin(), a.end(), b.begin(), b.end());
-    }
-    friend auto operator<=>(const TetList& a, const TetList& b) {
-        return std::lexicographical_compare_three_way(a.begin(), a.end(), b.begin(), b.end());
     }
 
    private:

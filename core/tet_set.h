@@ -45,7 +45,6 @@ class TetSet {
     [[nodiscard]] auto end() const { return tets_.end(); }
 
     friend bool operator==(const TetSet&, const TetSet&) = default;
-    friend auto operator<=>(const TetSet&, const TetSet&) = default;
 
    private:
     void normalize() {

@@ -125,7 +125,7 @@ struct SearchBuffers {
     bool busy = false;
 };
 
-// The thread's buffers, or `own` while they are in use (a sink that solves again from offer()).
+// The thread's buffers, or `own` while they are in use (a sink that solves again from consider()).
 class BorrowedBuffers {
    public:
     BorrowedBuffers() {

@@ -36,9 +36,9 @@ class RecordingSink final : public CandidateSink {
     std::size_t stop_after = 0;  //!< stopped() once this many offers were made (0: never)
     std::vector<Offer> offers;
 
-    bool offer(TetSet s, Strategy strategy) override {
+    bool consider(const TetSet& s, Strategy strategy) override {
         const bool kept = accept && accept(s);
-        offers.push_back({std::move(s), strategy});
+        offers.push_back({s, strategy});
         return kept;
     }
     [[nodiscard]] bool settled_below(std::size_t size) const override {
@@ -54,10 +54,10 @@ class RecordingSink final : public CandidateSink {
 class ValidatorJudgedSink final : public CandidateSink {
    public:
     explicit ValidatorJudgedSink(const TetMesh& mesh) : mesh_(mesh) {}
-    bool offer(TetSet s, Strategy strategy) override {
+    bool consider(const TetSet& s, Strategy strategy) override {
         if (best && s.size() >= best->size()) return false;
         if (!report_after_removing(mesh_, s.tets()).ok()) return false;
-        best = std::move(s);
+        best = s;
         best_strategy = strategy;
         return true;
     }
