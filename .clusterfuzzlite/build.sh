@@ -49,6 +49,30 @@ for f in $CXXFLAGS; do
     esac
 done
 
+# The fuzz support (the harness, the mesh table, the readers' checks, the mutator) is the judge,
+# not the code under test: as in the CMake build (fuzz/CMakeLists.txt, `fuzz_judge`) it keeps the
+# sanitizers and gets no coverage instrumentation (its loops over every tet gave features that
+# only cost libFuzzer's bookkeeping). $CXXFLAGS less the engine's coverage flags:
+judge_flags=()
+sanitized=0
+for f in $CXXFLAGS; do
+    case "$f" in
+        -fsanitize=fuzzer-no-link | -fsanitize=fuzzer | -fsanitize-coverage=*) ;;
+        *) judge_flags+=("$f") ;;
+    esac
+    case "$f" in
+        -fsanitize=fuzzer-no-link | -fsanitize=fuzzer) ;;
+        -fsanitize=*) sanitized=1 ;;
+    esac
+done
+# Under the sanitizers UBSan's checks push core's one-line accessors (TetMesh::vertex, alive,
+# neighbor) past clang's inline threshold: core/ and the judge get a higher one, as in CMake.
+inline_flags=()
+((sanitized)) && inline_flags=(-mllvm -inline-threshold=500)
+# The fuzz preset is RelWithDebInfo: core's CAUTERY_ASSERTs are compiled out (NDEBUG) there, and
+# here the same (the asserts are the debug and asan trees' business).
+release_flags=(-DNDEBUG)
+
 # Sources: the libraries (tests excluded), the fuzz support, then TetGen.
 sources=()
 for f in "$repo"/core/*.cc "$repo"/io/*.cc "$repo"/geom/*.cc "$repo"/gen/*.cc; do
@@ -71,19 +95,30 @@ compile() {  # source -> object in $work, named after its folder and file
             return ;;
     esac
     # As in the CMake build: comparison tracing pays off in the parsers (io/), but in core's
-    # loops over ids and the harness's loops over every tet it only costs time.
-    if [[ "$CXXFLAGS" == *fuzzer-no-link* && ("$src" == */core/* || "$src" == */fuzz/*) ]]; then
-        extra+=(-fno-sanitize-coverage=trace-cmp)
-    fi
+    # loops over ids it only costs time; geom/ neither (its copies of core's out-of-line inline
+    # functions were the ones the linker took). The judge (fuzz/) has no coverage at all.
+    # (By the path inside the repository: the checkout's own path may contain /fuzz/.)
+    local flags=$CXXFLAGS rel=${src#"$repo"/}
+    case "$rel" in
+        fuzz/*) flags=$JUDGE_FLAGS ;;
+        core/* | geom/*)
+            [[ "$CXXFLAGS" == *fuzzer-no-link* ]] && extra+=(-fno-sanitize-coverage=trace-cmp) ;;
+    esac
+    # shellcheck disable=SC2206  # a list of flags
+    case "$rel" in core/* | fuzz/*) extra+=($INLINE_FLAGS) ;; esac
     # CGAL (geom/) over GMP and MPFR's C interface only: gmpxx is a libstdc++ library.
-    [[ "$src" == */geom/* ]] && extra+=(-DBOOST_ALL_NO_LIB)
-    # shellcheck disable=SC2086  # CXXFLAGS is a list of flags
-    $CXX $CXXFLAGS "${extra[@]}" -std=c++20 -I"$repo" -isystem "$TETGEN_DIR" -c "$src" -o "$obj"
+    [[ "$rel" == geom/* ]] && extra+=(-DBOOST_ALL_NO_LIB)
+    # shellcheck disable=SC2086  # the flags are lists
+    $CXX $flags $RELEASE_FLAGS "${extra[@]}" -std=c++20 -I"$repo" -isystem "$TETGEN_DIR" -c "$src" \
+        -o "$obj"
 }
 export -f compile
 PLAIN_FLAGS="${plain_flags[*]}"
+JUDGE_FLAGS="${judge_flags[*]}"
+INLINE_FLAGS="${inline_flags[*]}"
+RELEASE_FLAGS="${release_flags[*]}"
 TETGEN_DIR=$tetgen_src
-export CXX CXXFLAGS PLAIN_FLAGS TETGEN_DIR repo work
+export CXX CXXFLAGS PLAIN_FLAGS JUDGE_FLAGS INLINE_FLAGS RELEASE_FLAGS TETGEN_DIR repo work
 printf '%s\n' "${sources[@]}" "$tetgen_src/tetgen.cxx" "$tetgen_src/predicates.cxx" |
     xargs -P "$jobs" -I{} bash -c 'compile "$@"' _ {}
 rm -f "$work/libcautery_fuzz.a"
@@ -104,7 +139,7 @@ for t in "${targets[@]}"; do
     own=("$repo/fuzz/$t.cc")
     [[ "$t" == removal_fast || "$t" == removal_sequence ]] && own+=("$repo/fuzz/removal_mutator_hooks.cc")
     # shellcheck disable=SC2086
-    $CXX $CXXFLAGS -std=c++20 -I"$repo" "${own[@]}" "$work/libcautery_fuzz.a" "${gmp_libs[@]}" \
+    $CXX $CXXFLAGS $RELEASE_FLAGS -std=c++20 -I"$repo" "${own[@]}" "$work/libcautery_fuzz.a" "${gmp_libs[@]}" \
         $LIB_FUZZING_ENGINE -lz -o "$OUT/$t"
     if [[ -d "$repo/corpus/$t" ]]; then
         rm -f "$OUT/${t}_seed_corpus.zip"
