@@ -69,8 +69,7 @@ bool touches_surface_at(const TetMesh& mesh, TetId t, VertexId v) {
 // (by id). The caller keeps it from one vertex to the next (and the thread from one solve to the
 // next), so the extended paths allocate nothing once the buffers have grown.
 struct StarComponents {
-    IdMarks<TetId> marks;  // the set's tets and the tets already put in a component
-    std::vector<TetId> stack;
+    IdMarks<TetId> marks;           // the set's tets and the tets already put in a component
     std::vector<TetId> tets;        // the components' tets
     std::vector<std::size_t> ends;  // where each component ends in `tets`
 
@@ -82,28 +81,30 @@ struct StarComponents {
 };
 
 // A tet across a face of t that contains u contains u: the search through such faces stays in
-// star(u) without looking it up, and a tet is taken when it is alive (neighbor() gives only
-// those), outside the set and not yet taken (one mark each).
+// star(u) without looking it up, and a tet is taken when it is alive, outside the set and not
+// yet taken (one mark each).
 void star_components(const TetMesh& mesh, VertexId u, const TetSet& removed, StarComponents& out) {
     out.marks.clear(mesh.num_tets());
     for (TetId t : removed) out.marks.mark(t);
     out.tets.clear();
     out.ends.clear();
+    // Breadth first, with the component's run of `tets` as the queue (a component's tets are
+    // taken in any order: an extension is a sorted set); a neighbour already taken or in the set
+    // is passed over before its liveness is read.
     for (const TetId seed : mesh.incident_tets(u)) {
-        if (!mesh.alive(seed) || out.marks.marked(seed)) continue;
-        out.stack.assign(1, seed);
+        if (out.marks.marked(seed) || !mesh.alive(seed)) continue;
+        std::size_t head = out.tets.size();
         out.marks.mark(seed);
-        while (!out.stack.empty()) {
-            const TetId t = out.stack.back();
-            out.stack.pop_back();
-            out.tets.push_back(t);
+        out.tets.push_back(seed);
+        while (head < out.tets.size()) {
+            const TetId t = out.tets[head++];
             const int iu = mesh.local_index(t, u);
             for (int f = 0; f < 4; ++f) {
                 if (f == iu) continue;
-                const TetId n = mesh.neighbor(t, f);
-                if (!n.valid() || out.marks.marked(n)) continue;
+                const TetId n = mesh.raw_neighbor(t, f);
+                if (!n.valid() || out.marks.marked(n) || !mesh.alive(n)) continue;
                 out.marks.mark(n);
-                out.stack.push_back(n);
+                out.tets.push_back(n);
             }
         }
         out.ends.push_back(out.tets.size());
@@ -143,6 +144,18 @@ class BorrowedBuffers {
     SearchBuffers* b_;
 };
 
+// is_local() (core/locality.h) for tets not (yet) in a TetSet: every one contains a vertex of
+// the target.
+bool local_tets(const TetMesh& mesh, TetId target, std::span<const TetId> tets) {
+    const auto tv = mesh.vertices(target);
+    for (TetId t : tets) {
+        bool touches = false;
+        for (VertexId v : tv) touches = touches || mesh.contains(t, v);
+        if (!touches) return false;
+    }
+    return true;
+}
+
 // 3.4.2's additional heuristic: the path may split the star of one of the vertices it touches
 // into components; try the path extended with each component.
 void offer_extended_paths(const TetMesh& mesh, TetId target, const TetSet& path,
@@ -154,6 +167,10 @@ void offer_extended_paths(const TetMesh& mesh, TetId target, const TetSet& path,
         for (VertexId v : mesh.vertices(t))
             if (std::find(verts.begin(), verts.end(), v) == verts.end()) verts.push_back(v);
     StarComponents& comps = buf.comps;
+    // 3.4's locality holds tet by tet, so the path and a component are judged apart: an
+    // extension is local exactly when both are, and a component that is not is skipped before
+    // its extension is built (the same candidates are offered, in the same order).
+    const bool path_local = !options.restrict_to_target_vertices || is_local(mesh, target, path);
     for (VertexId u : verts) {
         // An extension adds a tet at least: once nothing that large can beat what the sink
         // holds, the sink would refuse every extension untested, so none is built.
@@ -166,10 +183,12 @@ void offer_extended_paths(const TetMesh& mesh, TetId target, const TetSet& path,
             // A component lies outside the path: the extension has exactly this many tets, and
             // one the sink would refuse untested is not built.
             if (sink.settled_below(path.size() + comp.size())) continue;
+            if (options.restrict_to_target_vertices &&
+                (!path_local || !local_tets(mesh, target, comp)))
+                continue;
             TetSet& extended = buf.extended;
             extended.assign(path);
             extended.insert_all(comp);
-            if (options.restrict_to_target_vertices && !is_local(mesh, target, extended)) continue;
             sink.consider(extended, Strategy::extended_path);
         }
     }
