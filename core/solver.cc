@@ -124,6 +124,7 @@ class BestCandidate final : public CandidateSink {
     //! nothing more is tested and stopped() turns true. A set is copied only when kept.
     bool consider(const TetSet& s, Strategy strategy) override {
         if (!could_improve(s)) return false;
+        if (options_.max_plan_tets > 0 && s.size() > options_.max_plan_tets) return false;
         const std::size_t cost = set_test_work(s.size());
         if (cut_short_ || (options_.max_set_tests > 0 && tested_ >= options_.max_set_tests) ||
             (options_.max_work > 0 && work_ + cost > options_.max_work)) {

@@ -36,6 +36,10 @@ struct SolverOptions {
     //! n + 2 units), 0 for no cap. A set test that would go past it is not run: the heuristics
     //! stop there (Plan::cut_short). With max_set_tests, whichever binds first.
     std::size_t max_work = 0;
+    //! The heuristics: candidate sets of more tets than this are not tested (not a cut: the
+    //! search goes on), 0 for no limit. A budgeted caller uses it to find only plans it can
+    //! apply within its budget.
+    std::size_t max_plan_tets = 0;
 };
 
 }  // namespace cautery

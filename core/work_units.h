@@ -8,6 +8,12 @@
 // 5.7-6.6k, 5: 9.2-9.3k, 10: 14.6-15.2k, 20 and more: 22-30k); an exact node 5.8k-12.2k for
 // sets of 1 to 6 tets, with no trend in the size (mean about 7.5k). So a unit is about one tet
 // of a set test, a set test costs its tets + 2 and an exact node 6.
+//
+// What grows with the hits of a step is counted too (2026-12-24, issue 11): on the 1M liver a
+// step's time fits 0.25 us a unit plus 0.62 us a hit plus 0.42 us a tet removed, so a removable
+// target (hit, 3.3.1 test, removal, the simulator's cheap invariants around it) costs about 4
+// units of time, though only about 0.2 unit of instructions: it touches tets and vertices no
+// other work of the step has brought into the cache (bench/README, 2026-12-24 core3).
 #pragma once
 
 #include <cstddef>
@@ -20,5 +26,24 @@ namespace cautery {
 //! The work units of one exact-search node (ExactSearch counts nodes; a node is one set test
 //! with every failing element listed, plus the choices around them).
 inline constexpr std::size_t kExactNodeWork = 6;
+
+//! The work units of meeting `hits` targets in a step: per hit its share of the near-tip
+//! query, the checks whether it is alive, deferred or known unresolved, its operation and, when
+//! it must wait, its queue entry; a unit for every 4 hits (rounded up).
+[[nodiscard]] constexpr std::size_t meet_work(std::size_t hits) { return (hits + 3) / 4; }
+
+//! The 3.3.1 test of a target (and the plan of one removable alone).
+inline constexpr std::size_t kSingleTestWork = 2;
+
+//! classify() (3.4.1) of a target the 3.3.1 test does not remove.
+inline constexpr std::size_t kClassifyWork = 2;
+
+//! The check whether a target counted unresolved is worth a retry: a walk over the stars of
+//! its vertices and of their vertices.
+inline constexpr std::size_t kRetryCheckWork = 2;
+
+//! The work units of applying a plan of `tets` tets: per tet its removal (the surface counters),
+//! its record, and the simulator's cheap invariants around it after the step.
+[[nodiscard]] constexpr std::size_t apply_work(std::size_t tets) { return 2 * tets; }
 
 }  // namespace cautery

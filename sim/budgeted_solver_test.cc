@@ -54,6 +54,7 @@ TEST(BudgetedSolver, AFruitlessExactSearchNeverExceedsTheQuotaAndIsReportedLater
     // Budgets from the smallest the solver takes (min_budget_units) up; each with a search
     // quota of one node, of a few, and the whole budget (0).
     const std::size_t smallest = min_budget_units(full);
+    const std::size_t smallest_quota = min_search_quota_units(full);
     for (const std::size_t budget : {smallest, smallest + 5, std::size_t{150}})
         for (const std::size_t quota : {kExactNodeWork, 3 * kExactNodeWork + 2, std::size_t{0}}) {
             SCOPED_TRACE("budget " + std::to_string(budget) + ", quota " + std::to_string(quota));
@@ -62,7 +63,7 @@ TEST(BudgetedSolver, AFruitlessExactSearchNeverExceedsTheQuotaAndIsReportedLater
             BudgetedSolver solver(m, {full, budget, false, quota}, log);
             EXPECT_EQ(log.step_budget_units, budget);
             const std::size_t search_quota =
-                std::max(quota == 0 ? budget : std::min(quota, budget), smallest);
+                std::max(quota == 0 ? budget : std::min(quota, budget), smallest_quota);
             EXPECT_EQ(log.search_quota_units, search_quota);
             std::vector<TetId> removed;
             std::int32_t step = 0;
@@ -84,16 +85,21 @@ TEST(BudgetedSolver, AFruitlessExactSearchNeverExceedsTheQuotaAndIsReportedLater
             EXPECT_EQ(log.first_unresolved, 1u);
             EXPECT_TRUE(removed.empty());
             EXPECT_TRUE(m == mesh) << "a fruitless search must change nothing";
-            // The work is the unbudgeted solve's with the heuristics capped at one budget, split.
+            // The work is the unbudgeted solve's with the heuristics capped at what a budget
+            // leaves after meeting the target and its 3.3.1 test and classification, split, plus
+            // meeting it again on the second step.
+            const std::size_t entry = meet_work(1) + kSingleTestWork + kClassifyWork;
             SolverOptions capped = full;
-            capped.max_work = budget;
+            capped.max_work = budget - entry;
             const std::size_t total =
                 std::accumulate(log.step_work.begin(), log.step_work.end(), std::size_t{0});
-            EXPECT_EQ(total, solve(mesh, target, capped).work);
-            // The second step on was the search alone, a whole number of nodes within the quota.
+            EXPECT_EQ(total, entry + meet_work(1) + solve(mesh, target, capped).work);
+            // The second step on was the search alone (and meeting the target again on the
+            // second), a whole number of nodes within the quota.
             for (std::size_t k = 1; k < log.step_work.size(); ++k) {
-                EXPECT_LE(log.step_work[k], search_quota) << "step " << k;
-                EXPECT_EQ(log.step_work[k] % kExactNodeWork, 0u) << "step " << k;
+                const std::size_t nodes = log.step_work[k] - (k == 1 ? meet_work(1) : 0);
+                EXPECT_LE(nodes, search_quota) << "step " << k;
+                EXPECT_EQ(nodes % kExactNodeWork, 0u) << "step " << k;
             }
         }
 }
@@ -117,11 +123,13 @@ std::vector<std::pair<TetMesh, TetId>> exact_cases(std::size_t units, std::size_
     return out;
 }
 
-// A step whose only work is deferred searches does at most the search quota, however many
-// searches wait, and the searches still end as solve()'s do; a budget below the smallest the
-// solver works with is raised to it.
+// A step whose only work is deferred searches does at most the search quota (and the
+// application of the plans they found, out of the budget), however many searches wait, and the
+// searches still end as solve()'s do; a budget below the smallest the solver works with is
+// raised to it.
 TEST(BudgetedSolver, AStepOfDeferredSearchesOnlyDoesAtMostTheSearchQuota) {
     const std::size_t budget = 60, quota = 2 * kExactNodeWork + 1;  // two nodes a step
+    const std::size_t limit = quota + apply_work(6);  // an exact plan has at most 6 tets
     const auto cases = exact_cases(quota, 4);
     ASSERT_GE(cases.size(), 2u) << "too few carved grid targets need a long exact search";
     std::size_t search_steps = 0;
@@ -135,7 +143,7 @@ TEST(BudgetedSolver, AStepOfDeferredSearchesOnlyDoesAtMostTheSearchQuota) {
         std::int32_t step = 0;
         EXPECT_LE(solver.step(step++, hits_of({target}), 0, Point3{}, removed), budget);
         ASSERT_FALSE(solver.idle());
-        search_steps += static_cast<std::size_t>(drain(solver, log, step, quota, removed));
+        search_steps += static_cast<std::size_t>(drain(solver, log, step, limit, removed));
         EXPECT_EQ(log.steps_over_budget, 0u);
         ASSERT_EQ(log.plans.size(), 1u);
         EXPECT_EQ(log.plans[0].tets, expected.tets);
@@ -158,7 +166,7 @@ TEST(BudgetedSolver, AStepOfDeferredSearchesOnlyDoesAtMostTheSearchQuota) {
         EXPECT_LE(solver.step(step++, hits, 0, Point3{}, removed), 1000u);
         if (solver.deferred_now() < 2) continue;
         together = true;
-        drain(solver, log, step, quota, removed);
+        drain(solver, log, step, limit, removed);
         std::vector<std::uint32_t> changed;
         for (TetId t : removed) changed.push_back(t.value());
         EXPECT_TRUE(check_manifold_after(m.to_data(), changed).ok());
@@ -168,8 +176,10 @@ TEST(BudgetedSolver, AStepOfDeferredSearchesOnlyDoesAtMostTheSearchQuota) {
     TetMesh m = cases[0].first;
     const BudgetedSolver raised(m, {SolverOptions{}, 1, false, 1}, log);
     EXPECT_EQ(log.step_budget_units, min_budget_units(SolverOptions{}));
-    EXPECT_EQ(log.search_quota_units, min_budget_units(SolverOptions{}));
-    EXPECT_GE(min_budget_units(SolverOptions{}), set_test_work(6));
+    EXPECT_EQ(log.search_quota_units, min_search_quota_units(SolverOptions{}));
+    EXPECT_GE(min_search_quota_units(SolverOptions{}), set_test_work(6));
+    EXPECT_GE(min_budget_units(SolverOptions{}),
+              set_test_work(6) + apply_work(6) + 6 * kClassifyWork);
 }
 
 TEST(BudgetedSolver, ADeferredSearchIsFinishedLaterWithSolvesPlan) {
@@ -208,7 +218,7 @@ TEST(BudgetedSolver, ADeferredSearchIsFinishedLaterWithSolvesPlan) {
 TEST(BudgetedSolver, TightBudgetsKeepTheMeshManifoldAndTheBookkeepingWhole) {
     std::size_t deferred = 0, taken = 0, stale = 0, runs = 0;
     for (unsigned seed = 1; seed <= 12; ++seed)
-        for (const std::size_t budget : {std::size_t{8}, std::size_t{14}}) {
+        for (const std::size_t budget : {min_budget_units(SolverOptions{}), std::size_t{48}}) {
             SCOPED_TRACE("seed " + std::to_string(seed) + ", budget " + std::to_string(budget));
             TetMesh m = TetMesh::build(testkit::grid_mesh(4, 3, 3));
             const NearTipIndex index(m);
@@ -256,6 +266,89 @@ TEST(BudgetedSolver, TightBudgetsKeepTheMeshManifoldAndTheBookkeepingWhole) {
     RecordProperty("deferred", static_cast<int>(deferred));
     RecordProperty("taken", static_cast<int>(taken));
     RecordProperty("stale", static_cast<int>(stale));
+}
+
+// Many targets removable alone hit at once (a tip entering fresh tissue): the step's 3.3.1
+// tests and removals are counted work too, so one step removes no more than its budget pays
+// for; the rest wait, and are removed on later steps with no hits at all (the tip gone).
+TEST(BudgetedSolver, ManyRemovableTargetsAtOnceStayWithinTheBudget) {
+    const TetMesh fresh = TetMesh::build(testkit::grid_mesh(6, 6, 6));
+    std::vector<TetHit> hits;
+    for (std::uint32_t i = 0; i < fresh.num_tets() && hits.size() < 80; ++i)
+        if (is_removable(fresh, TetId(i))) hits.push_back({TetId(i), 0});
+    ASSERT_EQ(hits.size(), 80u);
+    for (const std::size_t budget :
+         {min_budget_units(SolverOptions{}), std::size_t{60}, std::size_t{150}}) {
+        SCOPED_TRACE("budget " + std::to_string(budget));
+        TetMesh m = fresh;
+        RunLog log;
+        BudgetedSolver solver(m, {SolverOptions{}, budget, false}, log);
+        std::vector<TetId> removed;
+        std::int32_t step = 0;
+        EXPECT_LE(solver.step(step++, hits, 0, Point3{}, removed), budget);
+        // Counted from outside the solver: meeting the hits and removing what it removed.
+        EXPECT_LE(meet_work(hits.size()) + apply_work(removed.size()), budget);
+        EXPECT_LT(removed.size(), hits.size());
+        EXPECT_FALSE(solver.idle());
+        // No more hits: the deferred targets are finished all the same.
+        for (int k = 0; k < 1000 && !solver.idle(); ++k) {
+            const std::size_t before = removed.size();
+            EXPECT_LE(solver.step(step++, {}, 0, Point3{}, removed), budget);
+            EXPECT_LE(apply_work(removed.size() - before), budget);
+        }
+        ASSERT_TRUE(solver.idle());
+        EXPECT_EQ(log.steps_over_budget, 0u);
+        EXPECT_GT(log.deferred, 0u);
+        // Every target is settled: removed (by its own plan or another's), or reported
+        // unresolved; none was dropped.
+        ASSERT_EQ(log.operations.size(), hits.size());
+        for (std::size_t i = 0; i < hits.size(); ++i) {
+            const Operation& op = log.operations[i];
+            EXPECT_EQ(op.target, hits[i].tet);
+            EXPECT_GE(op.finished_step, op.step);
+            EXPECT_EQ(op.strategy == Strategy::unresolved, m.alive(op.target)) << i;
+        }
+        std::vector<std::uint32_t> changed;
+        for (TetId t : removed) changed.push_back(t.value());
+        EXPECT_TRUE(check_manifold_after(m.to_data(), changed).ok());
+        EXPECT_EQ(m.num_tets() - m.num_alive_tets(), log.removed_tets);
+    }
+}
+
+// The same seed gives the same removals, in the same order, on the same steps, whatever the
+// budget as long as it never binds (none, or one far above any step's work).
+TEST(BudgetedSolver, SameSeedSameRemovalsAcrossBudgetsThatNeverBind) {
+    for (unsigned seed = 1; seed <= 4; ++seed) {
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        std::vector<std::vector<AppliedPlan>> runs;
+        for (const std::size_t budget :
+             {std::size_t{0}, std::size_t{1} << 30, std::size_t{1} << 40, std::size_t{0}}) {
+            TetMesh m = TetMesh::build(testkit::grid_mesh(4, 3, 3));
+            const NearTipIndex index(m);
+            RunLog log;
+            BudgetedSolver solver(m, {SolverOptions{}, budget, true}, log);
+            std::mt19937 rng(seed);
+            std::uniform_real_distribution<double> x(0, 4), y(0, 3), z(0, 3);
+            std::vector<TetHit> hits;
+            std::vector<TetId> removed;
+            for (std::int32_t step = 0; step < 40; ++step) {
+                index.within({x(rng), y(rng), z(rng)}, 1.2, alive_in(m), hits);
+                solver.step(step, hits, 0, Point3{}, removed);
+                EXPECT_TRUE(solver.idle()) << "step " << step;
+            }
+            EXPECT_EQ(log.deferred, 0u);
+            runs.push_back(log.plans);
+        }
+        ASSERT_FALSE(runs[0].empty());
+        for (std::size_t r = 1; r < runs.size(); ++r) {
+            ASSERT_EQ(runs[r].size(), runs[0].size()) << "run " << r;
+            for (std::size_t i = 0; i < runs[0].size(); ++i) {
+                EXPECT_EQ(runs[r][i].step, runs[0][i].step);
+                EXPECT_EQ(runs[r][i].target, runs[0][i].target);
+                EXPECT_EQ(runs[r][i].tets, runs[0][i].tets);
+            }
+        }
+    }
 }
 
 TEST(BudgetedSolver, ABudgetThatNeverBindsGivesSolvesRemovals) {

@@ -77,7 +77,8 @@ bool Simulator::step() {
         done_ = true;
         return false;
     }
-    std::vector<TetId> removed;
+    std::vector<TetId>& removed = removed_;  // scratch: no allocation once grown
+    removed.clear();
     hits_.clear();
     if (!session_over_) {
         if (options_.record_readings) log_.readings.push_back(reading_);

@@ -95,7 +95,8 @@ class Simulator {
     std::int32_t step_ = 0;
     bool session_over_ = false;  //!< no more readings: only deferred work is left
     BudgetedSolver solver_;
-    std::vector<TetHit> hits_;  //!< scratch: this step's targets
+    std::vector<TetHit> hits_;    //!< scratch: this step's targets
+    std::vector<TetId> removed_;  //!< scratch: the tets this step removed
 };
 
 }  // namespace cautery::sim
