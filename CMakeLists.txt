@@ -13,6 +13,7 @@ option(CAUTERY_FUZZ "Build libFuzzer targets (clang only)" OFF)
 option(CAUTERY_BENCH "Build Google Benchmark targets" ON)
 option(CAUTERY_TESTS "Build tests" ON)
 option(CAUTERY_TOOLS "Build the measuring and corpus-writing tools (gen_measure, props_gap_report, fuzz tools)" ON)
+option(CAUTERY_UNITY "Compile the test harness and the command line as unity (jumbo) sources" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CAUTERY_WERROR)
@@ -43,6 +44,20 @@ endforeach()
 
 # The installable package (find_package(cautery): cautery::core, cautery::io) and its test.
 include(cmake/package.cmake)
+
+# Unity builds where the same templates (RapidCheck's, GoogleTest's, nlohmann_json's, CLI11's)
+# were instantiated and optimised once per file: props_tests' ten files take a quarter of their
+# CPU time compiled together (ASan, clang -O1: 127 -> 34 s). Only harness and command-line
+# targets: the libraries the benchmarks time keep one object per file. The targets below have no
+# clashing file-local names; a new clash fails the build (then rename, or list the file in
+# SKIP_UNITY_BUILD_INCLUSION). Batches of 8 files in listed order (GoogleTest's order kept).
+if(CAUTERY_UNITY)
+  foreach(target props_tests cautery_props_support core_tests sim_tests cautery)
+    if(TARGET ${target})
+      set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+    endif()
+  endforeach()
+endif()
 
 # Tools no test runs: left out of `all` when CAUTERY_TOOLS is off (the asan preset), so the
 # sanitizer build compiles only what the tests need.
