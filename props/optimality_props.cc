@@ -3,6 +3,7 @@
 // minimum is the target alone the heuristic finds exactly that. The gap is counted and printed.
 #include <algorithm>
 #include <string>
+#include <vector>
 
 #include "core/exact_solver.h"
 #include "core/solver.h"
@@ -83,6 +84,79 @@ CAUTERY_PROP(Optimality, NeverBelowExactMinimum, 80, ()) {
             count(name, "gap " + std::to_string(plan.tets.size() - k));
         }
         if (*choice(0, 2)) c.remove(t, s.options);
+    }
+}
+
+// ExactSearch resumed: split into any quotas (0 included) on an unchanged mesh, each advance()
+// evaluates at most its quota and the whole gives exactly solve_exact()'s result; resumed after
+// another plan changed the mesh around the target, a set it finds is alive, holds the target
+// and is removable by the validator, and a dead target ends it with nothing found.
+CAUTERY_PROP(Exact, ResumedSearchKeepsItsContract, 60, ()) {
+    const Scenario s = *gen_scenario().as("scenario");
+    Carver c = play(s);
+    const ReferenceMesh& m = c.model();
+    ExactOptions eo;
+    eo.bound = 4;
+    eo.node_limit = 3000;
+    // Quotas of 0 to 5 nodes, the last at least 1 so that the search moves on (inRange would
+    // give only 0 at size 0).
+    auto quotas = *rc::gen::container<std::vector<int>>(8, choice(0, 6)).as("quotas");
+    quotas.back() = std::max(quotas.back(), 1);
+    for (const Pick& pick : solver_targets(4)) {
+        const auto chosen = c.choose(pick);
+        if (!chosen) return;
+        const std::uint32_t t = *chosen;
+        auto bad = [&](const std::string& why) {
+            c.fail("tet " + std::to_string(t) + ", exact search resumed: " + why, c.state(), t,
+                   s.options);
+        };
+        const ExactResult one = solve_exact(c.mesh(), TetId(t), eo);
+        ExactSearch split(c.mesh(), TetId(t), eo);
+        for (std::size_t k = 0; !split.finished(); ++k) {
+            const auto q = static_cast<std::size_t>(quotas[k % quotas.size()]);
+            const std::size_t before = split.nodes();
+            (void)split.advance(q);
+            if (split.nodes() - before > q)
+                bad("advance(" + std::to_string(q) + ") evaluated " +
+                    std::to_string(split.nodes() - before) + " nodes");
+        }
+        const ExactResult& r = split.result();
+        if (r.found != one.found || r.complete != one.complete || r.nodes != one.nodes ||
+            ids_of(r.tets) != ids_of(one.tets))
+            bad("split into quotas: " + (r.found ? ids_text(ids_of(r.tets)) : "none") + " in " +
+                std::to_string(r.nodes) + " nodes, in one run " +
+                (one.found ? ids_text(ids_of(one.tets)) : "none") + " in " +
+                std::to_string(one.nodes));
+        // Resumed after a plan of a tet beside the target went first.
+        std::vector<std::uint32_t> near;
+        for (std::uint32_t x : m.alive_tets())
+            if (x != t && m.touches(x, t)) near.push_back(x);
+        if (near.empty()) continue;
+        ExactSearch resumed(c.mesh(), TetId(t), eo);
+        (void)resumed.advance(static_cast<std::size_t>(*choice(1, 30)));
+        if (resumed.finished()) continue;
+        c.remove(near[static_cast<std::size_t>(*choice(0, static_cast<int>(near.size())))],
+                 s.options);
+        resumed.run();
+        const ExactResult& after = resumed.result();
+        count("resumed searches", !m.alive(t)      ? "target gone"
+                                  : after.found    ? "found"
+                                  : after.complete ? "none (complete)"
+                                                   : "none");
+        if (!m.alive(t)) {
+            if (after.found || after.complete)
+                bad("a dead target's search found or proved something");
+            continue;
+        }
+        if (!after.found) continue;
+        const Ids got = ids_of(after.tets);
+        if (std::find(got.begin(), got.end(), t) == got.end()) bad("the set misses its target");
+        for (std::uint32_t x : got)
+            if (!m.alive(x))
+                bad("the set " + ids_text(got) + " holds dead tet " + std::to_string(x));
+        if (!m.manifold_after_removing(got))
+            bad("the set " + ids_text(got) + " is not removable:\n" +
+                m.report_after_removing(got).summary());
     }
 }
 

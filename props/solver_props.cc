@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
+#include "core/plan.h"
 #include "core/solver.h"
 #include "props/generators.h"
 #include "props/judges.h"
@@ -80,6 +82,97 @@ CAUTERY_PROP(Solver, LocalAndShapedPlans, 100, ()) {
             if (!why.empty()) c.fail(why, c.state(), t, o);
         }
         if (*choice(0, 2)) c.remove(t, s.options);
+    }
+}
+
+// SolverOptions::max_work caps the heuristics' counted work: a plan never reports more, a cap at
+// or above what the uncapped search spends changes nothing, and what a capped search keeps is
+// removable by the validator (the cap cuts the search short, never the set test).
+CAUTERY_PROP(Solver, MaxWorkCapsTheHeuristics, 100, ()) {
+    const Scenario s = *gen_scenario().as("scenario");
+    Carver c = play(s);
+    const ReferenceMesh& m = c.model();
+    for (const Pick& pick : solver_targets(6)) {
+        const auto chosen = c.choose(pick);
+        if (!chosen) return;
+        const std::uint32_t t = *chosen;
+        SolverOptions o = s.options;
+        o.max_work = 0;
+        o.max_set_tests = 0;
+        const Plan whole = solve_heuristics(c.mesh(), TetId(t), o);
+        if (whole.work > 0) {
+            o.max_work =
+                static_cast<std::size_t>(*choice(1, static_cast<int>(whole.work) + 3).as("cap"));
+            const Plan capped = solve_heuristics(c.mesh(), TetId(t), o);
+            count("max_work against the uncapped work", o.max_work < whole.work    ? "below"
+                                                        : o.max_work == whole.work ? "at"
+                                                                                   : "above");
+            std::string why;
+            if (capped.work > o.max_work)
+                why = "work " + std::to_string(capped.work) + " past max_work " +
+                      std::to_string(o.max_work);
+            else if (o.max_work >= whole.work && (capped.cut_short || capped.work != whole.work ||
+                                                  ids_of(capped.tets) != ids_of(whole.tets)))
+                why = "max_work " + std::to_string(o.max_work) + " at or above the uncapped work " +
+                      std::to_string(whole.work) + " changes the plan";
+            else if (capped.resolved() && !m.manifold_after_removing(ids_of(capped.tets)))
+                why = "capped plan " + ids_text(ids_of(capped.tets)) + " not removable:\n" +
+                      m.report_after_removing(ids_of(capped.tets)).summary();
+            if (!why.empty()) c.fail("tet " + std::to_string(t) + ": " + why, c.state(), t, o);
+        }
+        if (*choice(0, 2)) c.remove(t, s.options);
+    }
+}
+
+// revalidate_plan() after the mesh changed (another plan applied first) says what the validator
+// says: true exactly when the plan's tets are all alive, hold its target, and their removal
+// keeps the mesh manifold; the same tets named for a target they do not hold never pass.
+CAUTERY_PROP(Plans, RevalidateMatchesTheValidator, 100, ()) {
+    const Scenario s = *gen_scenario().as("scenario");
+    Carver c = play(s);
+    const ReferenceMesh& m = c.model();
+    for (const Pick& pick : solver_targets(6)) {
+        const auto chosen = c.choose(pick);
+        if (!chosen) return;
+        const std::uint32_t t = *chosen;
+        const Plan plan = solve(c.mesh(), TetId(t), s.options);
+        if (!plan.resolved()) continue;
+        const Ids set = ids_of(plan.tets);
+        // Another plan first, of a tet beside the target (its plan may take some of this one's).
+        if (*choice(0, 3) > 0) {
+            std::vector<std::uint32_t> near;
+            for (std::uint32_t x : m.alive_tets())
+                if (x != t && m.touches(x, t)) near.push_back(x);
+            if (!near.empty())
+                c.remove(near[static_cast<std::size_t>(*choice(0, static_cast<int>(near.size())))],
+                         s.options);
+        }
+        const bool alive =
+            std::all_of(set.begin(), set.end(), [&](std::uint32_t x) { return m.alive(x); });
+        const bool want = alive && m.manifold_after_removing(set);
+        const bool got = revalidate_plan(c.mesh(), plan);
+        count("revalidated plans", want    ? "still removable"
+                                   : alive ? "no longer removable"
+                                           : "dead");
+        if (got != want)
+            c.fail("plan " + ids_text(set) + " for tet " + std::to_string(t) +
+                       ": revalidate_plan says " + (got ? "true" : "false") + ", the validator " +
+                       (want    ? "removable"
+                        : alive ? "not removable"
+                                : "a tet is dead"),
+                   c.state(), t, s.options);
+        // The same tets for a target outside them.
+        for (std::uint32_t x : m.alive_tets()) {
+            if (std::find(set.begin(), set.end(), x) != set.end()) continue;
+            Plan other = plan;
+            other.target = TetId(x);
+            if (revalidate_plan(c.mesh(), other))
+                c.fail("plan " + ids_text(set) + " passes revalidate_plan for tet " +
+                           std::to_string(x) + ", which it does not hold",
+                       c.state(), t, s.options);
+            break;
+        }
+        if (m.alive(t) && *choice(0, 2)) c.remove(t, s.options);
     }
 }
 

@@ -156,6 +156,68 @@ MUTANTS = [
      "        e.connected = true;  // a cycle: wholly in the set, or inside the mesh",
      "3.3.2 edge test: the fan of an inner edge is taken as connected whatever the set takes of "
      "it (two tets sharing only that edge split it)"),
+    # Mutants 32 on (2026-12-24): the code changed since 2026-12-15 (the fan walk, the marks,
+    # the set test's walks and stubs, max_work, revalidate_plan, ExactSearch's resume, the 3.4.2
+    # locality pre-check and star components); each kill is named in props/README.md.
+    ("32-fan-walk-forgets-the-closed-cycle", "core/fan_walk.h",
+     "        if (n == start) return {cur, w, true, false};\n", "",
+     "fan walk: a walk that comes back to its start is not stopped there (the forgotten case): "
+     "it goes round again until the guard and reports the fan lost"),
+    ("33-fan-walk-surface-end-names-the-exit", "core/fan_walk.h",
+     "if (!n.valid()) return {cur, w, false, false};",
+     "if (!n.valid()) return {cur, exit, false, false};",
+     "fan walk: at the surface the end's third vertex is the face it came in by, not the "
+     "surface face's (the wrong corner of the last tet)"),
+    ("34-set-test-chain-in-set-off-by-one", "core/set_removability.cc",
+     "        e.end_in_set = {true, true};\n        e.connected = e.rest_faces <= 2;",
+     "        e.end_in_set = {true, true};\n        e.connected = e.rest_faces < 2;",
+     "3.3.2 edge test: a surface edge whose two surface faces go with the set, leaving one run "
+     "of the fan behind, is taken as split (off by one)"),
+    ("35-set-test-second-walk-keeps-the-last-run", "core/set_removability.cc",
+     "        previous_stays = false;\n        const WalkEnd two",
+     "        const WalkEnd two",
+     "3.3.2 edge test: the run state of the first walk is not reset for the second (a stale "
+     "flag): a staying tet beside the start on the second side continues the first side's run"),
+    ("36-set-test-second-end-read-from-the-first", "core/set_removability.cc",
+     "e.end_in_set = {in_set(s, one.tet), in_set(s, two.tet)};",
+     "e.end_in_set = {in_set(s, one.tet), in_set(s, one.tet)};",
+     "3.3.2 edge test: whether the second surface face goes with the set is read at the first "
+     "walk's end (copy and paste)"),
+    ("37-set-test-members-marked-as-met", "core/set_removability.cc",
+     [("    for (const TetId t : s.set) s.members.mark(t);\n", ""),
+      ("        t.id = s.set[k];\n", "        t.id = s.set[k];\n        s.members.mark(t.id);\n")],
+     "3.3.2 stage 1: a tet is marked a member when it is reached, so a face towards a later tet "
+     "of the set is read as a face towards the rest (a mark read before it is set)"),
+    # 38 (the two stubs of one stretch marked paired, not joined) was dropped as equivalent: on
+    # a manifold mesh the rest of that stretch's boundary cycle is all rims and edges between
+    # link vertices of the set, which join its two ends anyway (props/README.md, 2026-12-24).
+    ("39-solver-max-work-checked-before-the-cost", "core/solver.cc",
+     "(options_.max_work > 0 && work_ + cost > options_.max_work)",
+     "(options_.max_work > 0 && work_ >= options_.max_work)",
+     "solver: max_work is checked before the test's cost is added: the last test may take the "
+     "plan's work past the cap"),
+    ("40-revalidate-plan-forgets-the-target", "core/plan.cc",
+     "    if (std::find(plan.tets.begin(), plan.tets.end(), plan.target) == plan.tets.end()) "
+     "return false;\n", "",
+     "revalidate_plan(): a plan that no longer holds its target (the forgotten case) passes"),
+    ("41-exact-search-quota-one-over", "core/exact_solver.cc",
+     "if (used == node_quota) return false;",
+     "if (used > node_quota) return false;",
+     "ExactSearch::advance(): one node more than the quota per call (off by one)"),
+    ("42-exact-search-resume-trusts-the-mesh", "core/exact_solver.cc",
+     "    if (!all_alive(s)) return;  // the mesh changed under the search: a dead end\n", "",
+     "ExactSearch resumed after the mesh changed: a set with a tet that died since is tested "
+     "and extended as if alive"),
+    ("43-extension-locality-and-for-or", "core/vertex_singularity.cc",
+     "(!path_local || !local_tets(mesh, target, comp))",
+     "(!path_local && !local_tets(mesh, target, comp))",
+     "3.4.2 locality pre-check: an extension is skipped only when both the path and the "
+     "component are not local (and for or): non-local extensions are offered"),
+    ("44-star-components-dead-seeds", "core/vertex_singularity.cc",
+     "if (out.marks.marked(seed) || !mesh.alive(seed)) continue;",
+     "if (out.marks.marked(seed)) continue;",
+     "3.4.2 star components: a dead tet of the star seeds a component (its liveness not read), "
+     "and the alive tets it reaches through raw_neighbor join it"),
 ]
 
 
