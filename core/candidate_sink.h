@@ -23,6 +23,10 @@ class CandidateSink {
     [[nodiscard]] virtual bool settled_below(std::size_t size) const = 0;
     //! True when the sink takes no more candidates (a cap was reached): the remedy stops.
     [[nodiscard]] virtual bool stopped() const = 0;
+    //! \brief Charges `units` of a remedy's own walk (core/work_units.h: walk_work()) against
+    //! the sink's work cap, before the remedy does that work. False when the sink takes no more
+    //! (it is stopped() from then on): the remedy stops. A sink without a cap takes it all.
+    virtual bool charge(std::size_t /*units*/) { return !stopped(); }
 
     virtual ~CandidateSink() = default;
 };

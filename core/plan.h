@@ -38,10 +38,11 @@ struct Plan {
     //! Work done: the set tests the heuristics ran plus the exact search's nodes.
     std::size_t candidates_tested = 0;
     std::size_t exact_nodes = 0;  //!< of which exact-search nodes (adopt_exact() adds them)
-    //! The same work in the units of core/work_units.h (set tests by their size, exact nodes).
+    //! The same work in the units of core/work_units.h (set tests by their size, 3.4.2's walk,
+    //! exact nodes).
     std::size_t work = 0;
     //! The heuristics stopped at SolverOptions::max_set_tests or max_work with candidates left
-    //! untested.
+    //! untested (or their search not walked to the end).
     bool cut_short = false;
 
     [[nodiscard]] bool resolved() const { return strategy != Strategy::unresolved; }

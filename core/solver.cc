@@ -149,8 +149,18 @@ class BestCandidate final : public CandidateSink {
     [[nodiscard]] bool settled_below(std::size_t size) const override {
         return found() && options_.criterion == Criterion::cardinality && size >= best_tets_.size();
     }
-    //! A candidate was refused untested because the set-test cap was reached.
+    //! A candidate was refused untested because the set-test cap was reached, or a remedy's
+    //! walk would have taken the work past options.max_work.
     [[nodiscard]] bool stopped() const override { return cut_short_; }
+    //! A remedy's walk counts against options.max_work like the set tests.
+    bool charge(std::size_t units) override {
+        if (cut_short_ || (options_.max_work > 0 && work_ + units > options_.max_work)) {
+            cut_short_ = true;
+            return false;
+        }
+        work_ += units;
+        return true;
+    }
 
     [[nodiscard]] bool found() const { return best_strategy_ != Strategy::unresolved; }
     [[nodiscard]] std::size_t tested() const { return tested_; }

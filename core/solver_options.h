@@ -33,8 +33,9 @@ struct SolverOptions {
     //! Counted work, never the clock. When the cap stops them, Plan::cut_short says so.
     std::size_t max_set_tests = 0;
     //! The heuristics: at most this much work (core/work_units.h: a set test of n tets costs
-    //! n + 2 units), 0 for no cap. A set test that would go past it is not run: the heuristics
-    //! stop there (Plan::cut_short). With max_set_tests, whichever binds first.
+    //! n + 2 units, 3.4.2's walk a unit per 24 tets), 0 for no cap. A set test or a stretch of
+    //! the walk that would go past it is not done: the heuristics stop there (Plan::cut_short).
+    //! With max_set_tests, whichever binds first.
     std::size_t max_work = 0;
     //! The heuristics: candidate sets of more tets than this are not tested (not a cut: the
     //! search goes on), 0 for no limit. A budgeted caller uses it to find only plans it can

@@ -9,6 +9,7 @@
 
 #include "core/id_marks.h"
 #include "core/locality.h"
+#include "core/work_units.h"
 
 namespace cautery {
 
@@ -111,6 +112,27 @@ void star_components(const TetMesh& mesh, VertexId u, const TetSet& removed, Sta
     }
 }
 
+// The search's own walk, charged to the sink (core/work_units.h: walk_work()) before it is
+// done, so that a capped solve's counted work bounds its real work: the units of every tet
+// walked so far, a unit begun counting whole. False once the sink refuses (its cap is reached).
+class WalkMeter {
+   public:
+    explicit WalkMeter(CandidateSink& sink) : sink_(sink) {}
+    bool walk(std::size_t tets) {
+        walked_ += tets;
+        const std::size_t due = walk_work(walked_);
+        if (due == charged_) return true;
+        if (!sink_.charge(due - charged_)) return false;
+        charged_ = due;
+        return true;
+    }
+
+   private:
+    CandidateSink& sink_;
+    std::size_t walked_ = 0;
+    std::size_t charged_ = 0;
+};
+
 // The search's buffers, kept by the thread from one solve to the next: a solve allocates
 // nothing once they have grown (the extended paths took a dozen allocations per path offered).
 struct Node {
@@ -159,7 +181,8 @@ bool local_tets(const TetMesh& mesh, TetId target, std::span<const TetId> tets) 
 // 3.4.2's additional heuristic: the path may split the star of one of the vertices it touches
 // into components; try the path extended with each component.
 void offer_extended_paths(const TetMesh& mesh, TetId target, const TetSet& path,
-                          const SolverOptions& options, CandidateSink& sink, SearchBuffers& buf) {
+                          const SolverOptions& options, CandidateSink& sink, SearchBuffers& buf,
+                          WalkMeter& meter) {
     std::vector<VertexId>& verts = buf.verts;
     verts.clear();
     for (VertexId v : mesh.vertices(target)) verts.push_back(v);  // the target's first
@@ -175,6 +198,8 @@ void offer_extended_paths(const TetMesh& mesh, TetId target, const TetSet& path,
         // An extension adds a tet at least: once nothing that large can beat what the sink
         // holds, the sink would refuse every extension untested, so none is built.
         if (sink.settled_below(path.size() + 1)) return;
+        // The set's marks, the star's scan and its tets put in components.
+        if (!meter.walk(path.size() + 2 * mesh.incident_tets(u).size())) return;
         star_components(mesh, u, path, comps);
         if (comps.size() < 2) continue;
         for (std::size_t c = 0; c < comps.size(); ++c) {
@@ -186,6 +211,7 @@ void offer_extended_paths(const TetMesh& mesh, TetId target, const TetSet& path,
             if (options.restrict_to_target_vertices &&
                 (!path_local || !local_tets(mesh, target, comp)))
                 continue;
+            if (!meter.walk(path.size() + comp.size())) return;
             TetSet& extended = buf.extended;
             extended.assign(path);
             extended.insert_all(comp);
@@ -208,18 +234,21 @@ void solve_vertex_singularity(const TetMesh& mesh, TetId target, VertexId v,
     nodes.push_back({target, npos, 1});
     MetTets met;
     met.add(target);
+    WalkMeter meter(sink);
     std::size_t head = 0;
     while (head < nodes.size() && !sink.stopped()) {
+        if (!meter.walk(1)) return;
         const Node node = nodes[head];
         const std::size_t self = head++;
         if (node.tet != target && touches_surface_at(mesh, node.tet, v)) {
+            if (!meter.walk(static_cast<std::size_t>(node.depth))) return;
             TetSet& path = buf.path;
             path.clear();
             for (std::size_t i = self; i != npos; i = nodes[i].parent) path.insert(nodes[i].tet);
             // Paths come in non-decreasing size; extended ones are larger than their path.
             if (sink.settled_below(path.size())) return;
             if (!sink.consider(path, Strategy::simple_path) && options.extended_paths)
-                offer_extended_paths(mesh, target, path, options, sink, buf);
+                offer_extended_paths(mesh, target, path, options, sink, buf, meter);
             continue;  // a path leaves the star here; do not search beyond the surface
         }
         if (node.depth >= options.max_path_depth) continue;

@@ -13,6 +13,7 @@
 
 #include "core/classification.h"
 #include "core/solver.h"
+#include "core/work_units.h"
 #include "testkit/carving.h"
 #include "testkit/grid_mesh.h"
 #include "testkit/remedies.h"
@@ -269,6 +270,110 @@ TEST(VertexSingularity, JudgedByTheValidatorItFindsTheSolversPlan) {
     });
     EXPECT_GT(resolved, 20);
     EXPECT_GT(unresolved, 0);
+}
+
+// The tets of star(v) the search reaches from the target breadth first in the raw arrays (a tet
+// touching the surface at v ends a path; none deeper than max_path_depth): the nodes it walks
+// when every candidate is refused.
+std::size_t raw_reached(const TetMesh& m, TetId target, VertexId v, int max_path_depth) {
+    const MeshData d = m.to_data();
+    const auto surface = testkit::raw_surface_faces(d);
+    const RawStar star = raw_star(d, v.value());
+    std::map<std::uint32_t, int> dist;
+    std::vector<std::size_t> queue;
+    for (std::size_t i = 0; i < star.tets.size(); ++i)
+        if (star.tets[i] == target.value()) queue.push_back(i);
+    dist[target.value()] = 0;
+    for (std::size_t h = 0; h < queue.size(); ++h) {
+        const std::uint32_t t = star.tets[queue[h]];
+        const int dt = dist[t];
+        if (t != target.value() && raw_touches(d, surface, t, v.value())) continue;
+        if (dt + 1 >= max_path_depth) continue;
+        for (std::size_t j : star.adjacent[queue[h]])
+            if (!dist.count(star.tets[j])) {
+                dist[star.tets[j]] = dt + 1;
+                queue.push_back(j);
+            }
+    }
+    return dist.size();
+}
+
+// Refuses every candidate and takes charges up to `cap` units (0: no cap), stopping after.
+class ChargedSink final : public CandidateSink {
+   public:
+    explicit ChargedSink(std::size_t cap) : cap_(cap) {}
+    bool consider(const TetSet& s, Strategy /*strategy*/) override {
+        offers.push_back(s);
+        return false;
+    }
+    [[nodiscard]] bool settled_below(std::size_t /*size*/) const override { return false; }
+    [[nodiscard]] bool stopped() const override { return stopped_; }
+    bool charge(std::size_t units) override {
+        if (stopped_ || (cap_ > 0 && charged + units > cap_)) {
+            stopped_ = true;
+            return false;
+        }
+        charged += units;
+        return true;
+    }
+    std::vector<TetSet> offers;
+    std::size_t charged = 0;
+
+   private:
+    std::size_t cap_;
+    bool stopped_ = false;
+};
+
+// The search's own walk is counted work (issue 11): the breadth-first nodes are charged to the
+// sink before they are walked, so a cap stops the walk itself, not only the set tests, and a
+// capped solve's work bounds what it did.
+TEST(VertexSingularity, TheWalkIsChargedAndACapStopsIt) {
+    std::size_t largest = 0;
+    TetMesh big;
+    TetId big_target;
+    VertexId big_v;
+    for_each_vertex_target([&](const TetMesh& m, TetId t, VertexId v) {
+        const SolverOptions o;
+        const std::size_t reached = raw_reached(m, t, v, o.max_path_depth);
+        ChargedSink whole(0);
+        solve_vertex_singularity(m, t, v, o, whole);
+        // Every reached node is charged, a unit for each kWalkTetsPerUnit begun.
+        EXPECT_GE(whole.charged, walk_work(reached)) << "target " << t.value();
+        if (whole.charged > largest) {
+            largest = whole.charged;
+            big = m;
+            big_target = t;
+            big_v = v;
+        }
+    });
+    ASSERT_GE(largest, 3u) << "no target walks a large star";
+    const SolverOptions o;
+    ChargedSink whole(0);
+    solve_vertex_singularity(big, big_target, big_v, o, whole);
+    ASSERT_FALSE(whole.offers.empty());
+    for (std::size_t cap = 1; cap < whole.charged; ++cap) {
+        SCOPED_TRACE("cap " + std::to_string(cap));
+        ChargedSink capped(cap);
+        solve_vertex_singularity(big, big_target, big_v, o, capped);
+        EXPECT_LE(capped.charged, cap);
+        EXPECT_TRUE(capped.stopped());
+        // What it offered before the cap is the uncapped sequence's start.
+        ASSERT_LT(capped.offers.size(), whole.offers.size() + 1);
+        for (std::size_t i = 0; i < capped.offers.size(); ++i)
+            EXPECT_EQ(capped.offers[i], whole.offers[i]);
+    }
+    // In the solver: a cap of just the first candidate's set test no longer admits it, as the
+    // walk to it is charged first; the plan is cut short within the cap.
+    for (std::size_t extra : {0u, 1u}) {
+        SolverOptions capped = o;
+        capped.max_work = set_test_work(whole.offers.front().size()) + extra;
+        const Plan p = solve_heuristics(big, big_target, capped);
+        EXPECT_LE(p.work, capped.max_work);
+        if (extra == 0) {
+            EXPECT_TRUE(p.cut_short);
+            EXPECT_EQ(p.candidates_tested, 0u);
+        }
+    }
 }
 
 }  // namespace

@@ -14,6 +14,14 @@
 // target (hit, 3.3.1 test, removal, the simulator's cheap invariants around it) costs about 4
 // units of time, though only about 0.2 unit of instructions: it touches tets and vertices no
 // other work of the step has brought into the cache (bench/README, 2026-12-24 core3).
+//
+// The 3.4.2 search's own walk is counted too (2026-12-24, core4): callgrind of sim_step on the
+// 10k liver (full mode, --toggle-collect=solve_vertex_singularity): of its 201.6 M instructions
+// 145.0 M are the candidates' consider() (set tests 140.9 M), 55.1 M the search itself (its
+// breadth-first walk, the paths built, the stars split into components and the extensions
+// built, all inlined) over 1.007 M tets walked in 8.6 k searches: 55 instructions a tet, so a
+// unit (about 1.3 k instructions) is 24 tets walked. 3.4.3's fan walk is not counted: a fan
+// side is walked once and then offered, its set test counting a unit a tet of it.
 #pragma once
 
 #include <cstddef>
@@ -41,6 +49,15 @@ inline constexpr std::size_t kClassifyWork = 2;
 //! The check whether a target counted unresolved is worth a retry: a walk over the stars of
 //! its vertices and of their vertices.
 inline constexpr std::size_t kRetryCheckWork = 2;
+
+//! Tets a remedy's own walk visits per work unit (3.4.2: a breadth-first node, a tet of a path
+//! built, a tet of a star scanned for its components or put in one, a tet of an extension built).
+inline constexpr std::size_t kWalkTetsPerUnit = 24;
+
+//! The work units of a walk over `tets` tets: a unit begun counts whole.
+[[nodiscard]] constexpr std::size_t walk_work(std::size_t tets) {
+    return (tets + kWalkTetsPerUnit - 1) / kWalkTetsPerUnit;
+}
 
 //! The work units of applying a plan of `tets` tets: per tet its removal (the surface counters),
 //! its record, and the simulator's cheap invariants around it after the step.

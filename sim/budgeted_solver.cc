@@ -200,7 +200,10 @@ bool BudgetedSolver::work_on(Pending& p) {
     if (!p.heuristics_done) {
         // The 3.3.1 test, then the removal of a target removable alone, or its classification
         // and the heuristics with what is left: with no room for the least of these, deferred.
-        if (limited() && left() < kEntryWork) return false;
+        // The heuristics get a unit at least: their 3.4.2 walk is charged from its first tet,
+        // so a cap of one unit (max_work 0 is no cap) would take the step past its budget.
+        if (limited() && left() < std::max(kEntryWork, kSingleTestWork + kClassifyWork + 1))
+            return false;
         const std::size_t cap = limited() ? left() - kSingleTestWork - kClassifyWork : 0;
         SolverOptions o = options_.solver;
         o.max_set_tests = 0;
