@@ -166,18 +166,6 @@ class BorrowedBuffers {
     SearchBuffers* b_;
 };
 
-// is_local() (core/locality.h) for tets not (yet) in a TetSet: every one contains a vertex of
-// the target.
-bool local_tets(const TetMesh& mesh, TetId target, std::span<const TetId> tets) {
-    const auto tv = mesh.vertices(target);
-    for (TetId t : tets) {
-        bool touches = false;
-        for (VertexId v : tv) touches = touches || mesh.contains(t, v);
-        if (!touches) return false;
-    }
-    return true;
-}
-
 // 3.4.2's additional heuristic: the path may split the star of one of the vertices it touches
 // into components; try the path extended with each component.
 void offer_extended_paths(const TetMesh& mesh, TetId target, const TetSet& path,
@@ -209,7 +197,7 @@ void offer_extended_paths(const TetMesh& mesh, TetId target, const TetSet& path,
             // one the sink would refuse untested is not built.
             if (sink.settled_below(path.size() + comp.size())) continue;
             if (options.restrict_to_target_vertices &&
-                (!path_local || !local_tets(mesh, target, comp)))
+                (!path_local || !is_local(mesh, target, comp)))
                 continue;
             if (!meter.walk(path.size() + comp.size())) return;
             TetSet& extended = buf.extended;

@@ -209,8 +209,8 @@ MUTANTS = [
      "ExactSearch resumed after the mesh changed: a set with a tet that died since is tested "
      "and extended as if alive"),
     ("43-extension-locality-and-for-or", "core/vertex_singularity.cc",
-     "(!path_local || !local_tets(mesh, target, comp))",
-     "(!path_local && !local_tets(mesh, target, comp))",
+     "(!path_local || !is_local(mesh, target, comp))",
+     "(!path_local && !is_local(mesh, target, comp))",
      "3.4.2 locality pre-check: an extension is skipped only when both the path and the "
      "component are not local (and for or): non-local extensions are offered"),
     ("44-star-components-dead-seeds", "core/vertex_singularity.cc",
