@@ -125,15 +125,14 @@ class BestCandidate final : public CandidateSink {
     bool consider(const TetSet& s, Strategy strategy) override {
         if (!could_improve(s)) return false;
         if (options_.max_plan_tets > 0 && s.size() > options_.max_plan_tets) return false;
-        const std::size_t cost = set_test_work(s.size());
-        if (cut_short_ || (options_.max_set_tests > 0 && tested_ >= options_.max_set_tests) ||
-            (options_.max_work > 0 && work_ + cost > options_.max_work)) {
+        if (cut_short_ || (options_.max_set_tests > 0 && tested_ >= options_.max_set_tests)) {
             cut_short_ = true;
             return false;
         }
-        // A set tested before counts again: the work counts do not depend on the cache.
+        // Its set test counts against options.max_work like a remedy's walk (charge()). A set
+        // tested before counts again: the work counts do not depend on the cache.
+        if (!charge(set_test_work(s.size()))) return false;
         ++tested_;
-        work_ += cost;
         const std::uint64_t h = RefusedSets::hash(s.tets());
         if ((*refused_).contains(s.tets(), h)) return false;
         if (!is_removable_set(mesh_, s.tets())) {

@@ -192,10 +192,10 @@ MUTANTS = [
     # a manifold mesh the rest of that stretch's boundary cycle is all rims and edges between
     # link vertices of the set, which join its two ends anyway (props/README.md, 2026-12-24).
     ("39-solver-max-work-checked-before-the-cost", "core/solver.cc",
-     "(options_.max_work > 0 && work_ + cost > options_.max_work)",
+     "(options_.max_work > 0 && work_ + units > options_.max_work)",
      "(options_.max_work > 0 && work_ >= options_.max_work)",
-     "solver: max_work is checked before the test's cost is added: the last test may take the "
-     "plan's work past the cap"),
+     "solver: max_work is checked before the test's (or the walk's) cost is added: the last "
+     "charge may take the plan's work past the cap"),
     ("40-revalidate-plan-forgets-the-target", "core/plan.cc",
      "    if (std::find(plan.tets.begin(), plan.tets.end(), plan.target) == plan.tets.end()) "
      "return false;\n", "",
