@@ -68,35 +68,52 @@ std::set<std::uint32_t> ids_of(const TetSet& s) {
     return r;
 }
 
+// The search as the paper describes it, on the raw arrays: breadth first from the target in
+// star(v); a tet touching the surface at v ends a path (the search does not go past it), and no
+// path is longer than max_path_depth tets. `dist` holds every tet reached (its depth),
+// `path_sizes` one path per reachable end, by its size; `starts` is how often the target is in
+// the star (1).
+struct RawSearch {
+    std::map<std::uint32_t, int> dist;
+    std::multiset<std::size_t> path_sizes;
+    std::size_t starts = 0;
+};
+
+RawSearch raw_search(const MeshData& d, const std::set<std::array<std::uint32_t, 3>>& surface,
+                     TetId target, VertexId v, int max_path_depth) {
+    const RawStar star = raw_star(d, v.value());
+    RawSearch r;
+    std::vector<std::size_t> queue;
+    for (std::size_t i = 0; i < star.tets.size(); ++i)
+        if (star.tets[i] == target.value()) queue.push_back(i);
+    r.starts = queue.size();
+    r.dist[target.value()] = 0;
+    for (std::size_t h = 0; h < queue.size(); ++h) {
+        const std::uint32_t t = star.tets[queue[h]];
+        const int dt = r.dist[t];
+        if (t != target.value() && raw_touches(d, surface, t, v.value())) {
+            r.path_sizes.insert(static_cast<std::size_t>(dt + 1));
+            continue;
+        }
+        if (dt + 1 >= max_path_depth) continue;
+        for (std::size_t j : star.adjacent[queue[h]])
+            if (!r.dist.count(star.tets[j])) {
+                r.dist[star.tets[j]] = dt + 1;
+                queue.push_back(j);
+            }
+    }
+    return r;
+}
+
 // Checks the remedy's offers for target t singular at v, with a sink that refuses everything.
 // Returns the number of extended paths offered.
 int check_offers(const TetMesh& m, TetId target, VertexId v, const SolverOptions& o) {
     const MeshData d = m.to_data();
     const auto surface = testkit::raw_surface_faces(d);
-    const RawStar star = raw_star(d, v.value());
-    // Breadth first from the target; a tet touching the surface at v ends a path (the search
-    // does not go past it), and no path is longer than max_path_depth tets.
-    std::map<std::uint32_t, int> dist;
-    std::vector<std::size_t> queue;
-    for (std::size_t i = 0; i < star.tets.size(); ++i)
-        if (star.tets[i] == target.value()) queue.push_back(i);
-    EXPECT_EQ(queue.size(), 1u) << "the target is not in the star of v";
-    dist[target.value()] = 0;
-    std::multiset<std::size_t> want_sizes;  // one path per reachable end, by its size
-    for (std::size_t h = 0; h < queue.size(); ++h) {
-        const std::uint32_t t = star.tets[queue[h]];
-        const int dt = dist[t];
-        if (t != target.value() && raw_touches(d, surface, t, v.value())) {
-            want_sizes.insert(static_cast<std::size_t>(dt + 1));
-            continue;
-        }
-        if (dt + 1 >= o.max_path_depth) continue;
-        for (std::size_t j : star.adjacent[queue[h]])
-            if (!dist.count(star.tets[j])) {
-                dist[star.tets[j]] = dt + 1;
-                queue.push_back(j);
-            }
-    }
+    const RawSearch search = raw_search(d, surface, target, v, o.max_path_depth);
+    EXPECT_EQ(search.starts, 1u) << "the target is not in the star of v";
+    const std::map<std::uint32_t, int>& dist = search.dist;
+    const std::multiset<std::size_t>& want_sizes = search.path_sizes;
 
     testkit::RecordingSink sink;
     solve_vertex_singularity(m, target, v, o, sink);
@@ -277,25 +294,7 @@ TEST(VertexSingularity, JudgedByTheValidatorItFindsTheSolversPlan) {
 // when every candidate is refused.
 std::size_t raw_reached(const TetMesh& m, TetId target, VertexId v, int max_path_depth) {
     const MeshData d = m.to_data();
-    const auto surface = testkit::raw_surface_faces(d);
-    const RawStar star = raw_star(d, v.value());
-    std::map<std::uint32_t, int> dist;
-    std::vector<std::size_t> queue;
-    for (std::size_t i = 0; i < star.tets.size(); ++i)
-        if (star.tets[i] == target.value()) queue.push_back(i);
-    dist[target.value()] = 0;
-    for (std::size_t h = 0; h < queue.size(); ++h) {
-        const std::uint32_t t = star.tets[queue[h]];
-        const int dt = dist[t];
-        if (t != target.value() && raw_touches(d, surface, t, v.value())) continue;
-        if (dt + 1 >= max_path_depth) continue;
-        for (std::size_t j : star.adjacent[queue[h]])
-            if (!dist.count(star.tets[j])) {
-                dist[star.tets[j]] = dt + 1;
-                queue.push_back(j);
-            }
-    }
-    return dist.size();
+    return raw_search(d, testkit::raw_surface_faces(d), target, v, max_path_depth).dist.size();
 }
 
 // Refuses every candidate and takes charges up to `cap` units (0: no cap), stopping after.
