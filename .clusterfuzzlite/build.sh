@@ -49,6 +49,13 @@ for f in $CXXFLAGS; do
     esac
 done
 
+# The standard library's out-of-line template code gets no coverage instrumentation, as in CMake
+# (fuzz/coverage_ignorelist.txt; fuzz/README.md, "Throughput of removal_fast"): with the engine's
+# coverage flags, every instrumented compile (the libraries and the targets' own sources) names it.
+coverage_flags=()
+[[ "$CXXFLAGS" == *fuzzer-no-link* || "$CXXFLAGS" == *-fsanitize-coverage=* ]] &&
+    coverage_flags=("-fsanitize-coverage-ignorelist=$repo/fuzz/coverage_ignorelist.txt")
+
 # The fuzz support (the harness, the mesh table, the readers' checks, the mutator) is the judge,
 # not the code under test: as in the CMake build (fuzz/CMakeLists.txt, `fuzz_judge`) it keeps the
 # sanitizers and gets no coverage instrumentation (its loops over every tet gave features that
@@ -98,7 +105,7 @@ compile() {  # source -> object in $work, named after its folder and file
     # loops over ids it only costs time; geom/ neither (its copies of core's out-of-line inline
     # functions were the ones the linker took). The judge (fuzz/) has no coverage at all.
     # (By the path inside the repository: the checkout's own path may contain /fuzz/.)
-    local flags=$CXXFLAGS rel=${src#"$repo"/}
+    local flags="$CXXFLAGS $COVERAGE_FLAGS" rel=${src#"$repo"/}
     case "$rel" in
         fuzz/*) flags=$JUDGE_FLAGS ;;
         core/* | geom/*)
@@ -117,8 +124,9 @@ PLAIN_FLAGS="${plain_flags[*]}"
 JUDGE_FLAGS="${judge_flags[*]}"
 INLINE_FLAGS="${inline_flags[*]}"
 RELEASE_FLAGS="${release_flags[*]}"
+COVERAGE_FLAGS="${coverage_flags[*]}"
 TETGEN_DIR=$tetgen_src
-export CXX CXXFLAGS PLAIN_FLAGS JUDGE_FLAGS INLINE_FLAGS RELEASE_FLAGS TETGEN_DIR repo work
+export CXX CXXFLAGS PLAIN_FLAGS JUDGE_FLAGS INLINE_FLAGS RELEASE_FLAGS COVERAGE_FLAGS TETGEN_DIR repo work
 printf '%s\n' "${sources[@]}" "$tetgen_src/tetgen.cxx" "$tetgen_src/predicates.cxx" |
     xargs -P "$jobs" -I{} bash -c 'compile "$@"' _ {}
 rm -f "$work/libcautery_fuzz.a"
@@ -139,7 +147,7 @@ for t in "${targets[@]}"; do
     own=("$repo/fuzz/$t.cc")
     [[ "$t" == removal_fast || "$t" == removal_sequence ]] && own+=("$repo/fuzz/removal_mutator_hooks.cc")
     # shellcheck disable=SC2086
-    $CXX $CXXFLAGS $RELEASE_FLAGS -std=c++20 -I"$repo" "${own[@]}" "$work/libcautery_fuzz.a" "${gmp_libs[@]}" \
+    $CXX $CXXFLAGS "${coverage_flags[@]}" $RELEASE_FLAGS -std=c++20 -I"$repo" "${own[@]}" "$work/libcautery_fuzz.a" "${gmp_libs[@]}" \
         $LIB_FUZZING_ENGINE -lz -o "$OUT/$t"
     if [[ -d "$repo/corpus/$t" ]]; then
         rm -f "$OUT/${t}_seed_corpus.zip"

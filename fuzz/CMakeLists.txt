@@ -19,6 +19,15 @@ if(CAUTERY_FUZZ)
     message(FATAL_ERROR "CAUTERY_FUZZ needs clang (libFuzzer); use the 'fuzz' preset")
   endif()
   set(fuzz_instrument -fsanitize=fuzzer-no-link -fno-omit-frame-pointer -g)
+  # The standard library's out-of-line template code gets no coverage instrumentation
+  # (coverage_ignorelist.txt: by mangled name; fuzz/README.md, "Throughput of removal_fast"). Its
+  # digest is on the command line so that an edit of the list rebuilds, also through ccache
+  # (which hashes the command line, not the files a flag names).
+  set(fuzz_ignorelist ${CMAKE_CURRENT_SOURCE_DIR}/coverage_ignorelist.txt)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${fuzz_ignorelist})
+  file(MD5 ${fuzz_ignorelist} fuzz_ignorelist_md5)
+  list(APPEND fuzz_instrument -fsanitize-coverage-ignorelist=${fuzz_ignorelist}
+       -DCAUTERY_COVERAGE_IGNORELIST_MD5=${fuzz_ignorelist_md5})
   # The judge (the harness, the mesh table, the readers' checks, the mutator): sanitizers, no
   # coverage instrumentation (see cautery_fuzz_support below).
   set(fuzz_judge -fno-omit-frame-pointer -g)
