@@ -196,6 +196,26 @@ TEST(VtuZlibErrors, LyingHeaders) {
     EXPECT_TRUE(fails_with([&] { read_vtu(bad, "t.vtu"); }, line, "compressed blocks of"));
 }
 
+// VTK's vtkZLibDataCompressor header gives the last block's size as 0 when the last block is
+// full (the data a multiple of the block size: VTK writes the remainder). The points, 78 * 24 =
+// 1872 bytes, in blocks of 104 are 18 full blocks; our writer says 104 there, VTK says 0: both
+// read as the mesh written (mutant 54 refused VTK's).
+TEST(VtuZlib, LastBlockSizeZeroMeansAFullBlock) {
+    const MeshData m = two_regions();
+    VtuWriteOptions o{VtuWriteOptions::Encoding::kAppendedRaw, true, false, false, 104};
+    std::string text = to_vtu(m, o);
+    const std::size_t header = text.find("   _") + 4;
+    ASSERT_EQ(io_detail::load_uint(text.data() + header, 4, false), 18u);
+    ASSERT_EQ(io_detail::load_uint(text.data() + header + 4, 4, false), 104u);
+    ASSERT_EQ(io_detail::load_uint(text.data() + header + 8, 4, false), 104u);
+    EXPECT_TRUE(same_mesh(read_vtu(text, "ours.vtu").mesh, m));
+    std::string vtk = text;
+    std::string zero;
+    io_detail::store_uint(zero, 0, 4, false);
+    vtk.replace(header + 8, 4, zero);
+    EXPECT_TRUE(same_mesh(read_vtu(vtk, "vtk.vtu").mesh, m));
+}
+
 TEST(VtuZlibErrors, BrokenCompressedData) {
     const Appended a = appended_zlib();
     const std::size_t data = a.header + 4 * (3 + 19);

@@ -149,6 +149,21 @@ TEST(GmshErrors, NegativeOverflowingAndNonFiniteNumbers) {
                            "x coordinate '1e999' is out of range"));
 }
 
+// A tag is a 32-bit integer: one past it is refused, not wrapped (4294967297 read as 1 would
+// silently merge regions 1 and 2^32 + 1; mutant 58). The largest and smallest fit.
+TEST(GmshErrors, TagsOutside32BitsAreRefused) {
+    const auto tet = [](const std::string& tags) {
+        return kHead + kFourNodes + "$Elements\n1\n1 4 2 " + tags + " 1 2 3 4\n$EndElements\n";
+    };
+    EXPECT_TRUE(
+        fails_with(reading(tet("4294967297 1")), 13, "tag '4294967297' does not fit in 32 bits"));
+    EXPECT_TRUE(
+        fails_with(reading(tet("1 -2147483649")), 13, "tag '-2147483649' does not fit in 32 bits"));
+    const ReadResult r = read_gmsh(tet("2147483647 -2147483648"), "t.msh");
+    EXPECT_EQ(r.mesh.labels, (std::vector<std::int32_t>{2147483647}));
+    EXPECT_EQ(r.mesh.entities, (std::vector<std::int32_t>{-2147483648}));
+}
+
 TEST(GmshErrors, LegacyTetWithThreeNodes) {
     EXPECT_TRUE(fails_with(reading("$NOD\n3\n1 0 0 0\n2 1 0 0\n3 0 1 0\n$ENDNOD\n"
                                    "$ELM\n1\n1 4 1 1 3 1 2 3\n$ENDELM\n"),

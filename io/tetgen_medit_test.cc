@@ -48,6 +48,25 @@ TEST(TetgenErrors, UnknownNodeDimensionAndExtraRecords) {
                    "point count 4000000000 is more than the rest"));
 }
 
+// A point index given twice (a hostile or badly merged .node): refused at the second, in the
+// consecutive numbering and in the sparse one. Accepted, the second point would hold an index
+// no tet can name and shift every later point by one against its number (mutant 52).
+TEST(TetgenErrors, DuplicatePointIndex) {
+    const std::string ele = "1 4 0\n1 1 2 3 4\n";
+    EXPECT_TRUE(fails_with(
+        [&] {
+            read_tetgen("5 3 0 0\n1 0 0 0\n2 1 0 0\n2 5 5 5\n3 0 1 0\n4 0 0 1\n", ele, "d.node",
+                        "d.ele");
+        },
+        4, "duplicate point index 2"));
+    EXPECT_TRUE(fails_with(
+        [&] {
+            read_tetgen("5 3 0 0\n1 0 0 0\n7 1 0 0\n3 0 1 0\n7 5 5 5\n4 0 0 1\n", ele, "s.node",
+                        "s.ele");
+        },
+        5, "duplicate point index 7"));
+}
+
 TEST(TetgenErrors, ErrorsNameTheRightFile) {
     try {
         read_tetgen("1 3 0 0\n1 0 0 0\n", "1 4 0\n7 1 1 1   \n", "x.node", "x.ele");
@@ -90,6 +109,17 @@ TEST(MeditErrors, MissingEndUnknownKeywordBadIndexDimension) {
     EXPECT_TRUE(fails_with(reading(verts + "Triangles 1\n1 1 1\nEnd\n"), 8, "bad Triangles 'End'"));
     EXPECT_TRUE(fails_with(reading("Vertices 999999999\n0 0 0 0\nEnd\n"), 1,
                            "vertex count 999999999 is more than the rest"));
+}
+
+// A MEDIT reference is a 32-bit integer: 2^31 is refused, not wrapped to -2^31 (mutant 58).
+TEST(MeditErrors, ReferenceOutside32Bits) {
+    const std::string verts =
+        "MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n";
+    EXPECT_TRUE(fails_with(
+        [&] { read_medit(verts + "Tetrahedra\n1\n1 2 3 4 2147483648\nEnd\n", "r.mesh"); }, 11,
+        "tetrahedron reference '2147483648' does not fit in 32 bits"));
+    EXPECT_EQ(read_medit(verts + "Tetrahedra\n1\n1 2 3 4 2147483647\nEnd\n", "r.mesh").mesh.labels,
+              (std::vector<std::int32_t>{2147483647}));
 }
 
 TEST(ReadMesh, FileLevelErrorsAreLineZero) {

@@ -124,6 +124,50 @@ CAUTERY_PROP(Solver, MaxWorkCapsTheHeuristics, 100, ()) {
     }
 }
 
+// SolverOptions::max_plan_tets caps the heuristics' plans (the budgeted simulator asks only for
+// plans a whole step's budget can apply): a capped plan never has more tets than the cap, is
+// removable by the validator, and under the cardinality criterion a cap at or above the uncapped
+// plan's size changes nothing (the sets it skips are larger than the minimum found anyway).
+CAUTERY_PROP(Solver, MaxPlanTetsCapsThePlan, 100, ()) {
+    const Scenario s = *gen_scenario().as("scenario");
+    Carver c = play(s);
+    const ReferenceMesh& m = c.model();
+    for (const Pick& pick : solver_targets(6)) {
+        const auto chosen = c.choose(pick);
+        if (!chosen) return;
+        const std::uint32_t t = *chosen;
+        SolverOptions o = s.options;
+        o.max_work = 0;
+        o.max_set_tests = 0;
+        o.max_plan_tets = 0;
+        const Plan whole = solve_heuristics(c.mesh(), TetId(t), o);
+        if (whole.resolved() && whole.tets.size() > 1) {
+            o.max_plan_tets = static_cast<std::size_t>(
+                *choice(1, static_cast<int>(whole.tets.size()) + 2).as("max_plan_tets"));
+            const Plan capped = solve_heuristics(c.mesh(), TetId(t), o);
+            count("max_plan_tets against the uncapped plan",
+                  o.max_plan_tets < whole.tets.size()    ? "below"
+                  : o.max_plan_tets == whole.tets.size() ? "at"
+                                                         : "above");
+            std::string why;
+            if (capped.tets.size() > o.max_plan_tets)
+                why = "a plan of " + std::to_string(capped.tets.size()) +
+                      " tets past max_plan_tets " + std::to_string(o.max_plan_tets);
+            else if (o.criterion == Criterion::cardinality &&
+                     o.max_plan_tets >= whole.tets.size() &&
+                     ids_of(capped.tets) != ids_of(whole.tets))
+                why = "max_plan_tets " + std::to_string(o.max_plan_tets) +
+                      " at or above the uncapped plan's " + std::to_string(whole.tets.size()) +
+                      " tets changes the plan";
+            else if (capped.resolved() && !m.manifold_after_removing(ids_of(capped.tets)))
+                why = "capped plan " + ids_text(ids_of(capped.tets)) + " not removable:\n" +
+                      m.report_after_removing(ids_of(capped.tets)).summary();
+            if (!why.empty()) c.fail("tet " + std::to_string(t) + ": " + why, c.state(), t, o);
+        }
+        if (*choice(0, 2)) c.remove(t, s.options);
+    }
+}
+
 // revalidate_plan() after the mesh changed (another plan applied first) says what the validator
 // says: true exactly when the plan's tets are all alive, hold its target, and their removal
 // keeps the mesh manifold; the same tets named for a target they do not hold never pass.

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numeric>
 #include <random>
 
@@ -102,6 +103,55 @@ TEST(BudgetedSolver, AFruitlessExactSearchNeverExceedsTheQuotaAndIsReportedLater
                 EXPECT_EQ(nodes % kExactNodeWork, 0u) << "step " << k;
             }
         }
+}
+
+// A target whose attempt ends unresolved after a plan changed its neighbourhood while the
+// attempt was under way (its fruitless exact search spread over steps, a tet sharing one of its
+// neighbourhood removed meanwhile) is retried when met again: the verdict was reached on a mesh
+// partly gone. Judged from outside the solver: the test removes a tet with a vertex in the
+// stars of the target's vertices' stars, so its neighbourhood changed after the attempt began,
+// whatever epochs the solver keeps (mutant 47 remembered the epoch the attempt ended at, and the
+// target was never tried again).
+TEST(BudgetedSolver, ATargetUnresolvedAfterItsNeighbourhoodChangedMeanwhileIsRetried) {
+    const TetMesh mesh = TetMesh::build(testkit::figure3_grid());
+    const TetId target(testkit::kFigure3Target);
+    const SolverOptions full;
+    const std::size_t budget = 150;
+    std::size_t tried = 0;
+    for (std::uint32_t i = 0; i < mesh.num_tets() && tried < 4; ++i) {
+        const TetId near(i);
+        if (near == target || !mesh.alive(near) || !is_removable(mesh, near)) continue;
+        // Its neighbourhood: the stars of its vertices and of their vertices (what the solver
+        // reads, budgeted_solver.h); `near` has a vertex in it.
+        std::vector<VertexId> ring;
+        for (VertexId v : mesh.vertices(target))
+            for (TetId t : mesh.incident_tets(v))
+                for (VertexId w : mesh.vertices(t)) ring.push_back(w);
+        const auto nv = mesh.vertices(near);
+        if (std::none_of(nv.begin(), nv.end(), [&](VertexId v) {
+                return std::find(ring.begin(), ring.end(), v) != ring.end();
+            }))
+            continue;
+        SCOPED_TRACE("near tet " + std::to_string(i));
+        TetMesh m = mesh;
+        RunLog log;
+        BudgetedSolver solver(m, {full, budget, false, kExactNodeWork}, log);
+        std::vector<TetId> removed;
+        std::int32_t step = 0;
+        solver.step(step++, hits_of({target}), 0, Point3{}, removed);
+        ASSERT_FALSE(solver.idle()) << "the target's search must take more than a step";
+        solver.step(step++, hits_of({near}), 0, Point3{}, removed);
+        ASSERT_FALSE(m.alive(near)) << "the tet beside the target is removed while it waits";
+        drain(solver, log, step, budget, removed);
+        if (log.first_unresolved != 1) continue;  // the change let the search find a set
+        ++tried;
+        EXPECT_EQ(log.retries, 0u);
+        solver.step(step++, hits_of({target}), 0, Point3{}, removed);
+        drain(solver, log, step, budget, removed);
+        EXPECT_EQ(log.retries, 1u) << "met again after its neighbourhood changed: not retried";
+        EXPECT_EQ(log.operations.size(), 2u);
+    }
+    EXPECT_GT(tried, 0u) << "no tet beside the target leaves it unresolved";
 }
 
 // A carved grid's targets whose full solve needs the exact search with more work than `units`

@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
 # Regenerates props/mutants/*.patch from the current sources: each mutant is one textual edit of
-# a file in core/ (or io/), applied to a scratch copy and written as `diff -u`. Run it when a
+# a file in core/, io/ or sim/, applied to a scratch copy and written as `diff -u`. Run it when a
 # patch stops applying (scripts/mutation-check says so); an edit whose text is gone fails loudly.
 #
 #   props/mutants/regenerate.py            # rewrite every patch
 #   props/mutants/regenerate.py --check    # only check that every edit still finds its text
+#
+# A mutant may name further judges than the property suite (JUDGES): the patch says so in a
+# "Judges:" line before its diff, which patch(1) skips as it skips the first.
 import os
 import subprocess
 import sys
@@ -218,7 +221,109 @@ MUTANTS = [
      "if (out.marks.marked(seed)) continue;",
      "3.4.2 star components: a dead tet of the star seeds a component (its liveness not read), "
      "and the alive tets it reaches through raw_neighbor join it"),
+    # Mutants 45 on (2026-12-24, evening): where the suites had none: the independent conformal
+    # judge, the simulator's budget (sim/budgeted_solver.cc and the solver's max_plan_tets), the
+    # readers facing hostile files and the atomic writes (io/). Each names its judges (JUDGES
+    # below); every kill is named in props/README.md.
+    ("45-conformal-repeated-vertex-from-the-second-pair", "core/conformal_validator.cc",
+     "        for (std::size_t i = 1; i < 4; ++i)\n            if (sorted[i] == sorted[i - 1]",
+     "        for (std::size_t i = 2; i < 4; ++i)\n            if (sorted[i] == sorted[i - 1]",
+     "conformal judge: the repeated-vertex scan starts at the second pair of sorted corners, so a "
+     "tet repeating its smallest vertex (0 0 1 2) is neither reported nor matched: the mesh passes"),
+    ("46-conformal-sort-never-moves-the-first-corner", "core/conformal_validator.cc",
+     "for (std::size_t j = i; j > 0 && s[j - 1] > s[j]; --j) {",
+     "for (std::size_t j = i; j > 1 && s[j - 1] > s[j]; --j) {",
+     "conformal judge: the insertion sort of a tet's corners stops above the first (off by one), "
+     "so faces of tets listed in different orders are not matched: duplicate tets and a face in "
+     "three tets pass"),
+    ("47-budget-unresolved-remembers-the-end-epoch", "sim/budgeted_solver.cc",
+     "unresolved_.emplace(p.target, Unresolved{p.start_epoch, p.operation});",
+     "unresolved_.emplace(p.target, Unresolved{epoch_, p.operation});",
+     "budgeted solver: a target found unresolved after being deferred remembers the epoch its "
+     "attempt ended at, not began at: a plan applied around it meanwhile never triggers its "
+     "retry (dropped instead of retried)"),
+    ("48-budget-unfinished-deferred-entry-dropped", "sim/budgeted_solver.cc",
+     "        if (!mine || !room || !work_on(*p)) {\n            queue_.push_back(std::move(p));\n"
+     "            continue;\n        }\n",
+     "        if (!mine || !room) {\n            queue_.push_back(std::move(p));\n"
+     "            continue;\n        }\n        if (!work_on(*p)) continue;\n",
+     "budgeted solver: a deferred entry worked on but still unfinished at the end of the step is "
+     "dropped from the queue instead of kept (and, still marked deferred, is never met again)"),
+    ("49-budget-stale-plan-applied-unchecked", "sim/budgeted_solver.cc",
+     "        if (!revalidate_plan(mesh_, p.plan)) {\n            ++log_.stale_plans;\n"
+     "            p.heuristics_done = false;  // solved again, from the heuristics\n"
+     "            p.plan = Plan{};\n            return work_on(p);\n        }\n", "",
+     "budgeted solver: a plan found before other plans changed the mesh has its fresh set test "
+     "paid for but not made: a stale plan is applied"),
+    ("50-budget-entry-check-off-by-one", "sim/budgeted_solver.cc",
+     "left() < std::max(kEntryWork, kSingleTestWork + kClassifyWork + 1)",
+     "left() < std::max(kEntryWork, kSingleTestWork + kClassifyWork)",
+     "budgeted solver: a new target is started with no unit left for its heuristics (off by "
+     "one): their walk's first unit takes the step past its budget"),
+    ("51-solver-max-plan-tets-ignored", "core/solver.cc",
+     "        if (options_.max_plan_tets > 0 && s.size() > options_.max_plan_tets) return false;\n",
+     "",
+     "solver: max_plan_tets is not read: a plan larger than a whole step's budget can apply is "
+     "returned (the simulator then goes over budget to apply it)"),
+    ("52-tetgen-duplicate-point-index-accepted", "io/tetgen_format.cc",
+     "            if (!ids.add(id)) s.fail(line, \"duplicate point index \" + std::to_string(id));",
+     "            ids.add(id);",
+     "io: the TetGen .node reader does not refuse a point index given twice: the second point is "
+     "kept but unreachable, tets use the first (a hostile or merged file reads silently wrong)"),
+    ("53-medit-vertex-index-zero-accepted", "io/medit.cc",
+     "if (v < 1 || static_cast<std::uint64_t>(v) > nv)",
+     "if (v < 0 || static_cast<std::uint64_t>(v) > nv)",
+     "io: the MEDIT reader checks its 1-based vertex indices as if 0-based at the low end: index "
+     "0 becomes vertex 4294967295 (a tet naming a point that does not exist)"),
+    ("54-vtu-zlib-last-block-size-zero-read-as-empty", "io/vtk_blocks.cc",
+     "(last == 0 ? block_size : last)", "last",
+     "io: a vtkZLibDataCompressor header whose last-block size is 0 (the last block is full: "
+     "data a multiple of the block size) is taken as an empty last block, and a valid file "
+     "is refused"),
+    ("55-write-files-renames-each-as-written", "io/file.cc",
+     "        open.back()->finish();\n", "        open.back()->commit();\n",
+     "io: write_files() renames each file into place as soon as it is written, not all after "
+     "all are: a failure on a later file leaves the earlier ones replaced (not all or none)"),
+    ("56-atomic-write-replaces-the-link", "io/file.cc",
+     "::rename(temp_.c_str(), target_.c_str())", "::rename(temp_.c_str(), path_.c_str())",
+     "io: the atomic write renames its temporary over the path as given, not the file the links "
+     "lead to: a symbolic link is replaced by a regular file and its target left old"),
+    ("57-gmsh-binary-element-block-overruns-the-count", "io/gmsh.cc",
+     "if (n <= 0 || static_cast<std::uint64_t>(n) > count - got)", "if (n <= 0)",
+     "io: a binary Gmsh 2.2 element block may hold more elements than the section declared "
+     "are left: a hostile file's extra elements are read"),
+    ("58-scanner-int32-range-unchecked", "io/text_scanner.cc",
+     "    if (v < std::numeric_limits<std::int32_t>::min() ||\n"
+     "        v > std::numeric_limits<std::int32_t>::max())\n"
+     "        fail_here(std::string(what) + \" \" + quote(tok) + \" does not fit in 32 bits\");\n",
+     "",
+     "io: a 32-bit text field (Gmsh tags, MEDIT references, VTK labels) is not range checked: "
+     "4294967297 is silently read as 1"),
 ]
+
+# The judges a mutant names beyond the property suite (props_tests and props_exhaustive, which
+# judge every mutant): written as the patch's "Judges:" line, which scripts/mutation-check reads.
+# A judge is a test binary (core_tests, io_tests, sim_tests, fuzz_tests: the whole of it, or
+# NAME:GTEST_FILTER) or replay_TARGET (the fuzz target's replay over corpus/TARGET/).
+# scripts/mutation-check builds them and runs them first, so a mutant its own unit tests kill
+# is killed in seconds.
+JUDGES = {
+    "45-conformal-repeated-vertex-from-the-second-pair": ["core_tests"],
+    "46-conformal-sort-never-moves-the-first-corner": ["core_tests"],
+    "47-budget-unresolved-remembers-the-end-epoch": ["sim_tests"],
+    "48-budget-unfinished-deferred-entry-dropped": ["sim_tests"],
+    "49-budget-stale-plan-applied-unchecked": ["sim_tests"],
+    "50-budget-entry-check-off-by-one": ["sim_tests"],
+    "51-solver-max-plan-tets-ignored": ["core_tests", "sim_tests"],
+    "52-tetgen-duplicate-point-index-accepted": ["io_tests", "replay_read_tetgen"],
+    "53-medit-vertex-index-zero-accepted": ["io_tests", "replay_read_medit"],
+    "54-vtu-zlib-last-block-size-zero-read-as-empty": ["io_tests", "replay_read_vtu"],
+    "55-write-files-renames-each-as-written": ["io_tests"],
+    "56-atomic-write-replaces-the-link": ["io_tests"],
+    "57-gmsh-binary-element-block-overruns-the-count": ["io_tests", "replay_read_gmsh"],
+    "58-scanner-int32-range-unchecked": ["io_tests", "replay_read_gmsh", "replay_read_medit",
+                                         "replay_read_vtk"],
+}
 
 
 def apply_edit(text, old, new, name):
@@ -230,6 +335,9 @@ def apply_edit(text, old, new, name):
 
 def main():
     check_only = "--check" in sys.argv[1:]
+    unknown = set(JUDGES) - {entry[0] for entry in MUTANTS}
+    if unknown:
+        raise SystemExit(f"JUDGES names mutants that are not in MUTANTS: {sorted(unknown)}")
     with tempfile.TemporaryDirectory() as tmp:
         for entry in MUTANTS:
             name, path = entry[0], entry[1]
@@ -255,7 +363,10 @@ def main():
                                    f"a/{path}", f"b/{path}"], cwd=tmp,
                                   capture_output=True, text=True).stdout
             with open(os.path.join(HERE, name + ".patch"), "w") as f:
-                f.write(f"Mutant {name}: {why}\n\n")
+                f.write(f"Mutant {name}: {why}\n")
+                if name in JUDGES:
+                    f.write(f"Judges: {' '.join(JUDGES[name])}\n")
+                f.write("\n")
                 f.write(diff)
     print("all mutant edits apply" if check_only else f"wrote {len(MUTANTS)} patches to {HERE}")
 
