@@ -380,7 +380,14 @@ void collect(const TetMesh& mesh, Scratch& s) {
             const std::uint32_t hi = std::max(t.vertex[i], t.vertex[j]);
             const auto next = static_cast<std::uint32_t>(s.edges.size());
             const std::uint32_t id = s.edge_index.find_or_insert(lo, hi, next);
-            if (id == next) s.edges.push_back({lo, hi, t.id});
+            // A new edge is filled in place: one built aside and copied in had the copy wait on
+            // its own stores (a third of collect()'s samples, perf).
+            if (id == next) {
+                SetEdge& fresh = s.edges.emplace_back();
+                fresh.a = lo;
+                fresh.b = hi;
+                fresh.start = t.id;
+            }
             // The faces of t containing the edge are those opposite its other two corners.
             SetEdge& e = s.edges[id];
             e.rest_faces +=
@@ -441,13 +448,24 @@ bool run_set_test(const TetMesh& mesh, std::span<const TetId> tets, SetTestResul
     s.set.erase(std::unique(s.set.begin(), s.set.end()), s.set.end());
     collect(mesh, s);
 
-    // Stage 2: every edge's fan.
-    for (SetEdge& e : s.edges) {
-        judge_edge(mesh, e, s);
-        if (!e.connected) {
-            removable = false;
-            if (!detail) return false;
-            detail->bad_edges.emplace_back(s.vertices[e.a], s.vertices[e.b]);
+    // Stage 2: every edge's fan, in two passes. A chain with one of its two surface faces in the
+    // set and one face towards the rest (the set a run at one end of it) keeps the rest in one
+    // run: its walk finds only what stage 3 needs (the chain's other end), so such edges are
+    // walked after all others passed. Most sets the solver offers fail at an edge, and 18% of
+    // the walks of removal_fast's corpus were of such edges in sets that did (fuzz/README.md,
+    // "Throughput of removal_fast"). Each edge is judged alone, so the order changes no verdict.
+    const auto only_ends_to_find = [](const SetEdge& e) {
+        return e.surface_faces == 1 && e.rest_faces == 1;
+    };
+    for (const bool second : {false, true}) {
+        for (SetEdge& e : s.edges) {
+            if (only_ends_to_find(e) != second) continue;
+            judge_edge(mesh, e, s);
+            if (!e.connected) {
+                removable = false;
+                if (!detail) return false;
+                detail->bad_edges.emplace_back(s.vertices[e.a], s.vertices[e.b]);
+            }
         }
     }
     // Stage 3: every vertex's new surface.
