@@ -39,6 +39,15 @@ fi
     exit 1
 }
 
+# OSS-Fuzz's UBSan flags add -fsanitize=unsigned-integer-overflow (recoverable, not undefined
+# behaviour): cautery's hashes and index arithmetic wrap on purpose, and so does libstdc++'s own
+# string compare, so with halt_on_error every target stopped at its first input unless the runner
+# set silence_unsigned_overflow=1. It is off here, as in the CMake fuzz preset (its `undefined`
+# group has no unsigned overflow check), so that the build does not depend on the runner's options.
+if [[ "$CXXFLAGS" == *unsigned-integer-overflow* ]]; then
+    CXXFLAGS="$CXXFLAGS -fno-sanitize=unsigned-integer-overflow"
+fi
+
 # $CXXFLAGS without instrumentation: for TetGen (third-party code, not under test; the fuzzers
 # run it in a forked child).
 plain_flags=()
