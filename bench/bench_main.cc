@@ -14,6 +14,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <new>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -193,6 +194,14 @@ struct Preemption {
     }
 };
 
+// The timed work of one batch, out of line so that callgrind can count exactly what is timed:
+// `valgrind --tool=callgrind --toggle-collect='*timed_batch*' cautery_bench ...` (one call per
+// batch; divide by the calls of TetMesh::remove, or of solve, for a figure per call).
+template <class Work>
+[[gnu::noinline]] void timed_batch(Work& work, const std::vector<TetId>& batch) {
+    work(batch);
+}
+
 // Removal mutates the mesh, so targets are removed a batch at a time: work(batch) is timed,
 // undo(batch) restores the mesh (untimed; also before a retry of a preempted batch). The batch
 // then counts as batch.size() iterations of equal manual time: the reported time is per call,
@@ -206,7 +215,7 @@ void batched(benchmark::State& state, const std::vector<std::vector<TetId>>& bat
     for (auto _ : state) {
         if (left == 0) {
             const auto& batch = batches[next++ % batches.size()];
-            const Measurement m = measure([&] { work(batch); }, [&] { undo(batch); });
+            const Measurement m = measure([&] { timed_batch(work, batch); }, [&] { undo(batch); });
             undo(batch);
             preemption.note(m);
             per_call = m.seconds / static_cast<double>(batch.size());
@@ -240,7 +249,11 @@ void size_for(std::vector<Plan>& plans, std::vector<char>& applied,
     applied.assign(longest, 0);
 }
 
-// solve + apply_plan per target of one outcome.
+// solve + apply_plan per target of one outcome, timed as a caller writes it: `Plan p =
+// solve(mesh, t); apply_plan(mesh, p, step);`. The plans are kept for the untimed undo, each
+// built in its slot as a local `Plan p` is (solve()'s result initializes plans[i] itself, no
+// move: a move-assignment into the slot was ~70 instructions a call that no caller runs), the
+// slot's previous plan destroyed first, as the local would be at the end of its scope.
 void solve_apply(benchmark::State& state, const std::string& shape, Outcome outcome) {
     Workload& w = workload(shape, state.range(0));
     const auto& batches = w.batches[static_cast<std::size_t>(outcome)];
@@ -253,8 +266,15 @@ void solve_apply(benchmark::State& state, const std::string& shape, Outcome outc
         [&](const std::vector<TetId>& batch) {
             const std::int32_t step = next_step();
             for (std::size_t i = 0; i < batch.size(); ++i) {
-                plans[i] = solve(w.mesh, batch[i]);
-                applied[i] = apply_plan(w.mesh, plans[i], step) ? 1 : 0;
+                Plan* slot = &plans[i];
+                std::destroy_at(slot);
+                try {
+                    ::new (static_cast<void*>(slot)) Plan(solve(w.mesh, batch[i]));
+                } catch (...) {
+                    ::new (static_cast<void*>(slot)) Plan();  // the vector destroys it again
+                    throw;
+                }
+                applied[i] = apply_plan(w.mesh, *slot, step) ? 1 : 0;
             }
         },
         [&](const std::vector<TetId>& batch) {
