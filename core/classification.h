@@ -4,12 +4,14 @@
 // at one vertex only it is a vertex singularity; at several it has several singularities.
 #pragma once
 
+#include <cstdint>
+
 #include "core/fixed_list.h"
 #include "core/tet_mesh.h"
 
 namespace cautery {
 
-enum class SingularityKind {
+enum class SingularityKind : std::uint8_t {
     none,      //!< removable on its own (3.3.1)
     vertex,    //!< one singular vertex (1 surface face, or 0 faces and one surface vertex)
     edge,      //!< one singular edge (2 surface faces)

@@ -45,12 +45,23 @@ bool distinct_and_alive(const TetMesh& mesh, const Plan& plan) {
     return increasing || distinct_once_sorted(plan.tets);
 }
 
+// apply_plan() for a plan of several tets (out of line: the one-tet case needs no frame).
+[[gnu::noinline]] bool apply_plan_of_many(TetMesh& mesh, const Plan& plan, std::int32_t step) {
+    if (!distinct_and_alive(mesh, plan)) return false;
+    for (TetId t : plan.tets) mesh.remove(t, step);
+    return true;
+}
+
 }  // namespace
 
 bool apply_plan(TetMesh& mesh, const Plan& plan, std::int32_t step) {
     // Check everything before changing anything: all or nothing.
-    if (step < 0 || !distinct_and_alive(mesh, plan)) return false;
-    for (TetId t : plan.tets) mesh.remove(t, step);
+    if (step < 0 || !plan.resolved()) return false;
+    if (plan.tets.size() != 1) return apply_plan_of_many(mesh, plan, step);
+    // A removable target's plan (the common case): its one tet alive, no loop.
+    const TetId t = plan.tets[0];
+    if (t.value() >= mesh.num_tets() || !mesh.alive(t)) return false;
+    mesh.remove(t, step);
     return true;
 }
 

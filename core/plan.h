@@ -12,7 +12,7 @@ namespace cautery {
 
 //! How a plan was found. The first five are the paper's; `exact` is the bounded exhaustive
 //! search used as a fallback (beyond the paper).
-enum class Strategy {
+enum class Strategy : std::uint8_t {
     single,           //!< the target alone (3.3.1)
     simple_path,      //!< a path to the surface around the singular vertex (3.4.2)
     extended_path,    //!< such a path plus one component of a split vertex star (3.4.2)
@@ -30,20 +30,20 @@ struct Plan {
     //! third of a removable solve's instructions above its 3.3.1 test.)
     Plan() noexcept {}
     TetId target = kNoTet;
+    Strategy strategy = Strategy::unresolved;
+    //! The heuristics stopped at SolverOptions::max_set_tests or max_work with candidates left
+    //! untested (or their search not walked to the end).
+    bool cut_short = false;
     //! Contains target unless unresolved; sorted by id. Held inline up to TetList::kInline
     //! tets: a solve allocates nothing for them.
     TetList tets;
     Classification classification;
-    Strategy strategy = Strategy::unresolved;
     //! Work done: the set tests the heuristics ran plus the exact search's nodes.
     std::size_t candidates_tested = 0;
     std::size_t exact_nodes = 0;  //!< of which exact-search nodes (adopt_exact() adds them)
     //! The same work in the units of core/work_units.h (set tests by their size, 3.4.2's walk,
     //! exact nodes).
     std::size_t work = 0;
-    //! The heuristics stopped at SolverOptions::max_set_tests or max_work with candidates left
-    //! untested (or their search not walked to the end).
-    bool cut_short = false;
 
     [[nodiscard]] bool resolved() const { return strategy != Strategy::unresolved; }
 };

@@ -192,29 +192,24 @@ class BestCandidate final : public CandidateSink {
     bool cut_short_ = false;
 };
 
-}  // namespace
-
-ExactOptions fallback_exact_options(const SolverOptions& options) {
-    ExactOptions eo;
-    eo.bound = options.exact_bound;
-    eo.node_limit = options.exact_node_limit;
-    eo.restrict_to_target_vertices = options.restrict_to_target_vertices;
-    return eo;
+// The common case of a solve, inline in solve() and solve_heuristics(): from the 3.3.1 case
+// analysis alone, a removable target is its own plan (classify() would add nothing but the face
+// count). The test runs before the plan is built, so that the compiler knows the plan's members
+// when it fills them in: a handful of stores.
+[[gnu::always_inline]] inline bool solve_single(const SingleTetCase& single, TetId target,
+                                                Plan& plan) {
+    plan.target = target;
+    if (!single.removable) return false;
+    plan.classification.surface_faces = single.surface_faces;
+    plan.tets.push_back(target);
+    plan.strategy = Strategy::single;
+    return true;
 }
 
-Plan solve_heuristics(const TetMesh& mesh, TetId target, const SolverOptions& options) {
-    CAUTERY_ASSERT(mesh.alive(target), "solve() of a dead tet");
-    Plan plan;
-    plan.target = target;
-    // The common case first, from the 3.3.1 case analysis alone: a removable target is its own
-    // plan (classify() would add nothing but the face count).
-    const SingleTetCase single = test_single_tet(mesh, target);
-    if (single.removable) {
-        plan.classification.surface_faces = single.surface_faces;
-        plan.tets.push_back(target);
-        plan.strategy = Strategy::single;
-        return plan;
-    }
+// The rest of solve_heuristics() for a target that is not removable alone (out of line: the
+// removable case does not pay for its frame).
+[[gnu::noinline]] void solve_singular(const TetMesh& mesh, TetId target,
+                                      const SolverOptions& options, Plan& plan) {
     plan.classification = classify(mesh, target);
     const Classification& c = plan.classification;
 
@@ -239,6 +234,23 @@ Plan solve_heuristics(const TetMesh& mesh, TetId target, const SolverOptions& op
         case SingularityKind::none: break;
     }
     best.fill(plan);
+}
+
+}  // namespace
+
+ExactOptions fallback_exact_options(const SolverOptions& options) {
+    ExactOptions eo;
+    eo.bound = options.exact_bound;
+    eo.node_limit = options.exact_node_limit;
+    eo.restrict_to_target_vertices = options.restrict_to_target_vertices;
+    return eo;
+}
+
+Plan solve_heuristics(const TetMesh& mesh, TetId target, const SolverOptions& options) {
+    CAUTERY_ASSERT(mesh.alive(target), "solve() of a dead tet");
+    const SingleTetCase single = test_single_tet(mesh, target);
+    Plan plan;
+    if (!solve_single(single, target, plan)) solve_singular(mesh, target, options, plan);
     return plan;
 }
 
@@ -269,9 +281,14 @@ void adopt_exact(Plan& plan, const ExactResult& exact) {
 }
 
 Plan solve(const TetMesh& mesh, TetId target, const SolverOptions& options) {
-    Plan plan = solve_heuristics(mesh, target, options);
-    // A removable target (the common case) never asks the exact search: no call to find out.
-    if (plan.strategy != Strategy::single && exact_search_wanted(plan, options))
+    // solve_heuristics(), written out so that a removable target (the common case) costs its
+    // 3.3.1 test and a few stores: no call to the heuristics, none to exact_search_wanted().
+    CAUTERY_ASSERT(mesh.alive(target), "solve() of a dead tet");
+    const SingleTetCase single = test_single_tet(mesh, target);
+    Plan plan;
+    if (solve_single(single, target, plan)) return plan;
+    solve_singular(mesh, target, options, plan);
+    if (exact_search_wanted(plan, options))
         adopt_exact(plan, solve_exact(mesh, target, exact_options_for(plan, options)));
     return plan;
 }

@@ -33,7 +33,7 @@ namespace cautery {
 //! (`candidates_tested`, `work`) and whether a cap cut it short (`cut_short`).
 //! \pre mesh is manifold and mesh.alive(target).
 [[nodiscard]] Plan solve_heuristics(const TetMesh& mesh, TetId target,
-                                    const SolverOptions& options = {});
+                                    const SolverOptions& options = kDefaultSolverOptions);
 
 //! \brief Would solve() ask the exact search after these heuristics? Full mode only, with
 //! options.exact_bound > 0, for a singular target the heuristics left unresolved, or resolved
@@ -48,6 +48,7 @@ void adopt_exact(Plan& plan, const ExactResult& exact);
 //! \brief solve_heuristics(), then, when exact_search_wanted(), solve_exact() with
 //! exact_options_for() and adopt_exact(): the whole solve in one call.
 //! \pre mesh is manifold and mesh.alive(target).
-[[nodiscard]] Plan solve(const TetMesh& mesh, TetId target, const SolverOptions& options = {});
+[[nodiscard]] Plan solve(const TetMesh& mesh, TetId target,
+                         const SolverOptions& options = kDefaultSolverOptions);
 
 }  // namespace cautery

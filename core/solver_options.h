@@ -43,4 +43,8 @@ struct SolverOptions {
     std::size_t max_plan_tets = 0;
 };
 
+//! The default options, one object: the solve functions' default argument (`= {}` built a
+//! temporary at every call, ten stores a removable solve).
+inline constexpr SolverOptions kDefaultSolverOptions{};
+
 }  // namespace cautery

@@ -6,9 +6,9 @@
 #pragma once
 
 #include <algorithm>
-#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <iterator>
 #include <memory>
 #include <span>
@@ -91,8 +91,8 @@ class TetList {
 
     [[nodiscard]] std::size_t size() const { return size_; }
     [[nodiscard]] bool empty() const { return size_ == 0; }
-    [[nodiscard]] TetId* data() { return heap_ ? heap_.get() : inline_.data(); }
-    [[nodiscard]] const TetId* data() const { return heap_ ? heap_.get() : inline_.data(); }
+    [[nodiscard]] TetId* data() { return heap_ ? heap_.get() : inline_.tets; }
+    [[nodiscard]] const TetId* data() const { return heap_ ? heap_.get() : inline_.tets; }
     [[nodiscard]] iterator begin() { return data(); }
     [[nodiscard]] iterator end() { return data() + size_; }
     [[nodiscard]] const_iterator begin() const { return data(); }
@@ -121,17 +121,27 @@ class TetList {
         if (other.heap_) {
             heap_ = std::move(other.heap_);
             capacity_ = other.capacity_;
-            size_ = other.size_;
+        } else if (heap_) {
+            // At most kInline tets: they fit in this list's heap buffer.
+            std::copy(other.begin(), other.end(), heap_.get());
         } else {
-            // At most kInline tets: they fit in whichever buffer this list has.
-            std::copy(other.begin(), other.end(), data());
-            size_ = other.size_;
+            // The whole buffer, unset slots included: a fixed-size copy (two vector moves), not
+            // a memmove call of size() tets.
+            std::memcpy(&inline_, &other.inline_, sizeof inline_);
         }
+        size_ = other.size_;
         other.size_ = 0;
         other.capacity_ = static_cast<std::uint32_t>(kInline);
     }
 
-    std::array<TetId, kInline> inline_;
+    // The inline buffer's slots past size() are never read, so they are left uninitialized (in
+    // a union, TetId's default constructor does not run for them): an empty list is built with
+    // three stores.
+    union Inline {
+        Inline() {}
+        TetId tets[kInline];
+    };
+    Inline inline_;
     std::unique_ptr<TetId[]> heap_;
     std::uint32_t size_ = 0;
     std::uint32_t capacity_ = static_cast<std::uint32_t>(kInline);
