@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <numeric>
 #include <random>
+#include <span>
 
 #include "core/manifold_validator.h"
 #include "core/removability.h"
@@ -426,6 +427,33 @@ TEST(BudgetedSolver, ABudgetThatNeverBindsGivesSolvesRemovals) {
         EXPECT_EQ(log.deferred, 0u);
         EXPECT_EQ(log.cut_short, 0u);
     }
+}
+
+// Meeting the hits is paid whatever they turn out to be: a unit for every 4 hits, a group of 4
+// begun counting whole (core/work_units.h). A step whose hits are all dead tets does that and
+// nothing else; the counts are written out here, not read from meet_work() (mutant 59 rounded
+// down: a step of 1 to 3 hits paid nothing for them).
+TEST(BudgetedSolver, MeetingTheHitsCostsAUnitForEveryFourBegun) {
+    TetMesh m = TetMesh::build(testkit::grid_mesh(3, 3, 3));
+    std::vector<TetHit> dead;
+    for (std::uint32_t i = 0; i < 9; ++i) {
+        m.remove(TetId(i), 0);
+        dead.push_back({TetId(i), 0});
+    }
+    const std::size_t expected[] = {0, 1, 1, 1, 1, 2, 2, 2, 2, 3};
+    for (const std::size_t budget : {std::size_t{0}, std::size_t{150}})
+        for (std::size_t n = 0; n <= dead.size(); ++n) {
+            SCOPED_TRACE("budget " + std::to_string(budget) + ", " + std::to_string(n) + " hits");
+            RunLog log;
+            BudgetedSolver solver(m, {SolverOptions{}, budget, false}, log);
+            std::vector<TetId> removed;
+            const std::span<const TetHit> hits(dead.data(), n);
+            EXPECT_EQ(solver.step(0, hits, 0, Point3{}, removed), expected[n]);
+            ASSERT_EQ(log.step_work.size(), 1u);
+            EXPECT_EQ(log.step_work[0], expected[n]);
+            EXPECT_TRUE(removed.empty());
+            EXPECT_TRUE(log.operations.empty());
+        }
 }
 
 TEST(BudgetedSolver, BudgetUnitsFromMicroseconds) {

@@ -299,6 +299,14 @@ MUTANTS = [
      "",
      "io: a 32-bit text field (Gmsh tags, MEDIT references, VTK labels) is not range checked: "
      "4294967297 is silently read as 1"),
+    ("59-meet-work-rounds-down", "core/work_units.h",
+     "return (hits + 3) / 4; }", "return hits / 4; }",
+     "work units: meeting a step's hits is rounded down, not up: a step of 1-3 hits pays nothing "
+     "for them, 5-7 one unit (the budget undercounts the step)"),
+    ("60-walk-work-rounds-down", "core/work_units.h",
+     "return (tets + kWalkTetsPerUnit - 1) / kWalkTetsPerUnit;", "return tets / kWalkTetsPerUnit;",
+     "work units: a remedy's walk is rounded down, not up (a unit begun is not counted): walks of "
+     "fewer than 24 tets are free, so max_work does not bound them"),
 ]
 
 # The judges a mutant names beyond the property suite (props_tests and props_exhaustive, which
@@ -323,6 +331,8 @@ JUDGES = {
     "57-gmsh-binary-element-block-overruns-the-count": ["io_tests", "replay_read_gmsh"],
     "58-scanner-int32-range-unchecked": ["io_tests", "replay_read_gmsh", "replay_read_medit",
                                          "replay_read_vtk"],
+    "59-meet-work-rounds-down": ["sim_tests", "core_tests"],
+    "60-walk-work-rounds-down": ["core_tests", "sim_tests"],
 }
 
 
