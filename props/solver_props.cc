@@ -85,13 +85,14 @@ CAUTERY_PROP(Solver, LocalAndShapedPlans, 100, ()) {
     }
 }
 
-// SolverOptions::max_work caps the heuristics' counted work: a plan never reports more, a cap at
-// or above what the uncapped search spends changes nothing, and what a capped search keeps is
-// removable by the validator (the cap cuts the search short, never the set test).
-CAUTERY_PROP(Solver, MaxWorkCapsTheHeuristics, 100, ()) {
+// The loop of the two cap properties below: up to six targets of a played scenario, each with
+// the scenario's options less their work caps (max_work, max_set_tests), judged by `judge(c, t, o)`
+// (a failure, or empty; it may set a cap in `o`, which the failure then reports), then removed or
+// not at random.
+template <class Judge>
+void judge_capped_targets(Judge&& judge) {
     const Scenario s = *gen_scenario().as("scenario");
     Carver c = play(s);
-    const ReferenceMesh& m = c.model();
     for (const Pick& pick : solver_targets(6)) {
         const auto chosen = c.choose(pick);
         if (!chosen) return;
@@ -99,29 +100,42 @@ CAUTERY_PROP(Solver, MaxWorkCapsTheHeuristics, 100, ()) {
         SolverOptions o = s.options;
         o.max_work = 0;
         o.max_set_tests = 0;
-        const Plan whole = solve_heuristics(c.mesh(), TetId(t), o);
-        if (whole.work > 0) {
-            o.max_work =
-                static_cast<std::size_t>(*choice(1, static_cast<int>(whole.work) + 3).as("cap"));
-            const Plan capped = solve_heuristics(c.mesh(), TetId(t), o);
-            count("max_work against the uncapped work", o.max_work < whole.work    ? "below"
-                                                        : o.max_work == whole.work ? "at"
-                                                                                   : "above");
-            std::string why;
-            if (capped.work > o.max_work)
-                why = "work " + std::to_string(capped.work) + " past max_work " +
-                      std::to_string(o.max_work);
-            else if (o.max_work >= whole.work && (capped.cut_short || capped.work != whole.work ||
-                                                  ids_of(capped.tets) != ids_of(whole.tets)))
-                why = "max_work " + std::to_string(o.max_work) + " at or above the uncapped work " +
-                      std::to_string(whole.work) + " changes the plan";
-            else if (capped.resolved() && !m.manifold_after_removing(ids_of(capped.tets)))
-                why = "capped plan " + ids_text(ids_of(capped.tets)) + " not removable:\n" +
-                      m.report_after_removing(ids_of(capped.tets)).summary();
-            if (!why.empty()) c.fail("tet " + std::to_string(t) + ": " + why, c.state(), t, o);
-        }
+        const std::string why = judge(c, t, o);
+        if (!why.empty()) c.fail("tet " + std::to_string(t) + ": " + why, c.state(), t, o);
         if (*choice(0, 2)) c.remove(t, s.options);
     }
+}
+
+// What the validator says of a capped plan's tets: empty when their removal keeps the mesh
+// manifold (or the plan is unresolved).
+std::string capped_plan_not_removable(const Carver& c, const Plan& capped) {
+    if (!capped.resolved() || c.model().manifold_after_removing(ids_of(capped.tets))) return {};
+    return "capped plan " + ids_text(ids_of(capped.tets)) + " not removable:\n" +
+           c.model().report_after_removing(ids_of(capped.tets)).summary();
+}
+
+// SolverOptions::max_work caps the heuristics' counted work: a plan never reports more, a cap at
+// or above what the uncapped search spends changes nothing, and what a capped search keeps is
+// removable by the validator (the cap cuts the search short, never the set test).
+CAUTERY_PROP(Solver, MaxWorkCapsTheHeuristics, 100, ()) {
+    judge_capped_targets([](const Carver& c, std::uint32_t t, SolverOptions& o) -> std::string {
+        const Plan whole = solve_heuristics(c.mesh(), TetId(t), o);
+        if (whole.work == 0) return {};
+        o.max_work =
+            static_cast<std::size_t>(*choice(1, static_cast<int>(whole.work) + 3).as("cap"));
+        const Plan capped = solve_heuristics(c.mesh(), TetId(t), o);
+        count("max_work against the uncapped work", o.max_work < whole.work    ? "below"
+                                                    : o.max_work == whole.work ? "at"
+                                                                               : "above");
+        if (capped.work > o.max_work)
+            return "work " + std::to_string(capped.work) + " past max_work " +
+                   std::to_string(o.max_work);
+        if (o.max_work >= whole.work && (capped.cut_short || capped.work != whole.work ||
+                                         ids_of(capped.tets) != ids_of(whole.tets)))
+            return "max_work " + std::to_string(o.max_work) + " at or above the uncapped work " +
+                   std::to_string(whole.work) + " changes the plan";
+        return capped_plan_not_removable(c, capped);
+    });
 }
 
 // SolverOptions::max_plan_tets caps the heuristics' plans (the budgeted simulator asks only for
@@ -129,43 +143,27 @@ CAUTERY_PROP(Solver, MaxWorkCapsTheHeuristics, 100, ()) {
 // removable by the validator, and under the cardinality criterion a cap at or above the uncapped
 // plan's size changes nothing (the sets it skips are larger than the minimum found anyway).
 CAUTERY_PROP(Solver, MaxPlanTetsCapsThePlan, 100, ()) {
-    const Scenario s = *gen_scenario().as("scenario");
-    Carver c = play(s);
-    const ReferenceMesh& m = c.model();
-    for (const Pick& pick : solver_targets(6)) {
-        const auto chosen = c.choose(pick);
-        if (!chosen) return;
-        const std::uint32_t t = *chosen;
-        SolverOptions o = s.options;
-        o.max_work = 0;
-        o.max_set_tests = 0;
+    judge_capped_targets([](const Carver& c, std::uint32_t t, SolverOptions& o) -> std::string {
         o.max_plan_tets = 0;
         const Plan whole = solve_heuristics(c.mesh(), TetId(t), o);
-        if (whole.resolved() && whole.tets.size() > 1) {
-            o.max_plan_tets = static_cast<std::size_t>(
-                *choice(1, static_cast<int>(whole.tets.size()) + 2).as("max_plan_tets"));
-            const Plan capped = solve_heuristics(c.mesh(), TetId(t), o);
-            count("max_plan_tets against the uncapped plan",
-                  o.max_plan_tets < whole.tets.size()    ? "below"
-                  : o.max_plan_tets == whole.tets.size() ? "at"
-                                                         : "above");
-            std::string why;
-            if (capped.tets.size() > o.max_plan_tets)
-                why = "a plan of " + std::to_string(capped.tets.size()) +
-                      " tets past max_plan_tets " + std::to_string(o.max_plan_tets);
-            else if (o.criterion == Criterion::cardinality &&
-                     o.max_plan_tets >= whole.tets.size() &&
-                     ids_of(capped.tets) != ids_of(whole.tets))
-                why = "max_plan_tets " + std::to_string(o.max_plan_tets) +
-                      " at or above the uncapped plan's " + std::to_string(whole.tets.size()) +
-                      " tets changes the plan";
-            else if (capped.resolved() && !m.manifold_after_removing(ids_of(capped.tets)))
-                why = "capped plan " + ids_text(ids_of(capped.tets)) + " not removable:\n" +
-                      m.report_after_removing(ids_of(capped.tets)).summary();
-            if (!why.empty()) c.fail("tet " + std::to_string(t) + ": " + why, c.state(), t, o);
-        }
-        if (*choice(0, 2)) c.remove(t, s.options);
-    }
+        if (!whole.resolved() || whole.tets.size() <= 1) return {};
+        o.max_plan_tets = static_cast<std::size_t>(
+            *choice(1, static_cast<int>(whole.tets.size()) + 2).as("max_plan_tets"));
+        const Plan capped = solve_heuristics(c.mesh(), TetId(t), o);
+        count("max_plan_tets against the uncapped plan",
+              o.max_plan_tets < whole.tets.size()    ? "below"
+              : o.max_plan_tets == whole.tets.size() ? "at"
+                                                     : "above");
+        if (capped.tets.size() > o.max_plan_tets)
+            return "a plan of " + std::to_string(capped.tets.size()) + " tets past max_plan_tets " +
+                   std::to_string(o.max_plan_tets);
+        if (o.criterion == Criterion::cardinality && o.max_plan_tets >= whole.tets.size() &&
+            ids_of(capped.tets) != ids_of(whole.tets))
+            return "max_plan_tets " + std::to_string(o.max_plan_tets) +
+                   " at or above the uncapped plan's " + std::to_string(whole.tets.size()) +
+                   " tets changes the plan";
+        return capped_plan_not_removable(c, capped);
+    });
 }
 
 // revalidate_plan() after the mesh changed (another plan applied first) says what the validator
