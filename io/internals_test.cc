@@ -113,6 +113,33 @@ TEST(XmlTokenizer, EventsAttributesAndLines) {
     EXPECT_EQ(x.next().kind, XmlEvent::Kind::kEof);
 }
 
+// Character references written with lower-case hexadecimal digits, upper-case ones and decimal
+// ones, beside the UTF-8 they stand for (written out here, not computed).
+TEST(XmlTokenizer, HexadecimalCharacterReferences) {
+    XmlTokenizer x("<a k=\"&#x6c;&#x4A;&#xe9;&#XFF;&#108;\"/>", "x.xml");
+    const XmlEvent e = x.next();
+    ASSERT_EQ(e.kind, XmlEvent::Kind::kStart);
+    ASSERT_NE(e.attribute("k"), nullptr);
+    EXPECT_EQ(*e.attribute("k"), "lJ\xC3\xA9\xC3\xBFl");
+}
+
+// Line breaks inside an attribute value count: the tag after it, and an error after it, are on
+// the lines a reader of the file sees.
+TEST(XmlTokenizer, LinesCountInsideAttributeValues) {
+    XmlTokenizer x("<a k=\"1\n2\n3\">\n<b/></a>", "x.xml");
+    EXPECT_EQ(x.next().line, 1u);
+    EXPECT_EQ(x.next().kind, XmlEvent::Kind::kText);
+    const XmlEvent b = x.next();
+    EXPECT_EQ(b.name, "b");
+    EXPECT_EQ(b.line, 4u);
+    EXPECT_TRUE(fails_with(
+        [] {
+            XmlTokenizer y("<a\nk='x\ny'\nj=v>", "y.xml");
+            y.next();
+        },
+        4, "expected a quoted value for attribute j"));
+}
+
 TEST(XmlTokenizer, LexicalErrors) {
     auto lex_all = [](std::string text) {
         return [text = std::move(text)] {

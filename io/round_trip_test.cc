@@ -180,6 +180,27 @@ TEST_F(FileRoundTrip, WriteMeshAndReadMeshByExtension) {
     EXPECT_TRUE(same_mesh(read_mesh(path("a.ele")).mesh, plain));
 }
 
+// The extension is what follows the last dot of the file name: a name with other dots, and a
+// directory with a dot, leave it so.
+TEST_F(FileRoundTrip, ExtensionIsAfterTheLastDot) {
+    const MeshData m = awkward_mesh();
+    const MeshData plain = alive_only(m);
+    std::filesystem::create_directories(dir_ / "out.d");
+    const std::pair<const char*, const char*> cases[] = {
+        {"run.1.vtk", "vtk-ascii"}, {"x.vtu.msh", "gmsh-2.2"}, {"out.d/m.mesh", "medit"}};
+    for (const auto& [name, format] : cases) {
+        SCOPED_TRACE(name);
+        write_mesh(path(name), m);
+        const ReadResult r = read_mesh(path(name));
+        EXPECT_EQ(r.format, format);
+        EXPECT_TRUE(same_mesh(r.mesh, std::string(format) == "vtk-ascii" ? m : plain));
+    }
+    write_mesh(path("out.d/t.2.node"), m);
+    EXPECT_TRUE(std::filesystem::exists(path("out.d/t.2.ele")));
+    EXPECT_EQ(read_mesh(path("out.d/t.2.ele")).format, "tetgen");
+    EXPECT_THROW(write_mesh(path("out.d/noext"), m), std::invalid_argument);
+}
+
 TEST_F(FileRoundTrip, BinaryFileWriters) {
     const MeshData m = awkward_mesh();
     write_vtu(path("b.vtu"), m, true);

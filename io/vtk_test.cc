@@ -96,6 +96,12 @@ TEST(VtkErrors, TetraWithThreePoints) {
                            "cell 0 has type 10 (tetra) but 3 points"));
 }
 
+// A tetra is 4 points, not at least 4: a fifth point is a malformed cell, not ignored.
+TEST(VtkErrors, TetraWithFivePoints) {
+    EXPECT_TRUE(fails_with(reading(kHead + kPoints + "CELLS 1 6\n5 0 1 2 3 0\nCELL_TYPES 1\n10\n"),
+                           10, "cell 0 has type 10 (tetra) but 5 points"));
+}
+
 TEST(VtkErrors, CellTypesMismatchOrMissing) {
     EXPECT_TRUE(fails_with(reading(kHead + kPoints + "CELLS 1 5\n4 0 1 2 3\nCELL_TYPES 2\n10 10\n"),
                            9, "CELL_TYPES count 2 does not match the 1 cells"));

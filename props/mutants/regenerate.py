@@ -307,6 +307,52 @@ MUTANTS = [
      "return (tets + kWalkTetsPerUnit - 1) / kWalkTetsPerUnit;", "return tets / kWalkTetsPerUnit;",
      "work units: a remedy's walk is rounded down, not up (a unit begun is not counted): walks of "
      "fewer than 24 tets are free, so max_work does not bound them"),
+    # Mutants 61 on (2026-12-24, late): the io/ files no mutant had touched (base64, the XML
+    # tokenizer, the scanner's line count, the legacy VTK reader, the cell checks, the dispatch
+    # by extension). Each names its judges; every kill is named in props/README.md.
+    ("61-base64-padding-after-one-character", "io/base64.cc",
+     "            if (have_ < 2) {", "            if (have_ < 1) {",
+     "io: the base64 decoder takes '=' after a single character of a quantum ('Q==='): the "
+     "character's 6 bits make no byte and are dropped silently instead of refused"),
+    ("62-xml-attribute-value-closes-at-double-quote", "io/xml_tokenizer.cc",
+     "const std::size_t close = text_.find(q, pos_ + 1);",
+     "const std::size_t close = text_.find('\"', pos_ + 1);",
+     "io: an XML attribute value in single quotes is closed at the next double quote, not at "
+     "its own quote (name='a' type=\"Int32\" reads as one value)"),
+    ("63-xml-hex-entity-letters-off-by-ten", "io/xml_tokenizer.cc",
+     "if (hex && c >= 'a' && c <= 'f') d = c - 'a' + 10;",
+     "if (hex && c >= 'a' && c <= 'f') d = c - 'a';",
+     "io: a hexadecimal character reference with lower-case letters (&#x6c;) is decoded with "
+     "a..f worth 0..5 (the +10 forgotten): the wrong character, silently"),
+    ("64-xml-attribute-newlines-not-counted", "io/xml_tokenizer.cc",
+     "            advance(close + 1);\n            ev.attributes", 
+     "            pos_ = close + 1;\n            ev.attributes",
+     "io: the XML tokenizer steps over an attribute value without counting its line breaks: "
+     "every error after a multi-line value names a line too early"),
+    ("65-scanner-binary-bytes-lines-not-counted", "io/text_scanner.cc",
+     "    line_ += static_cast<std::size_t>(std::count(out.begin(), out.end(), '\\n'));\n", "",
+     "io: the scanner's bytes() does not count the line breaks inside a binary block: an error "
+     "after binary data (legacy VTK, Gmsh) names a line too early"),
+    ("66-mesh-io-extension-from-the-first-dot", "io/mesh_io.cc",
+     "const std::size_t dot = path.find_last_of('.');",
+     "const std::size_t dot = path.find_first_of('.');",
+     "io: read_mesh/write_mesh take the extension from the first dot, not the last: run.1.vtk "
+     "is refused, out.vtu.msh written as VTU, a path through a dotted directory loses its "
+     "extension"),
+    ("67-vtk-tetra-point-count-at-least-four", "io/mesh_fields.cc",
+     "if (type == 10) return n == 4;", "if (type == 10) return n >= 4;",
+     "io: a VTK cell of type 10 (tetra) with more than 4 points is accepted (its first four "
+     "taken) instead of refused as a malformed cell"),
+    ("68-vtk-cell-data-count-trusted", "io/vtk.cc",
+     "                if (n != num_cells_)\n                    s_.fail_here(\"CELL_DATA count \"",
+     "                if (false)\n                    s_.fail_here(\"CELL_DATA count \"",
+     "io: the legacy VTK CELL_DATA count is not checked against the cells: a short removed_at "
+     "array leaves the last tets alive (absent), silently"),
+    ("69-vtk-binary-ints-little-endian", "io/vtk.cc",
+     "if (!io_detail::load_int(block.data() + i * t.size, t, true, v))",
+     "if (!io_detail::load_int(block.data() + i * t.size, t, false, v))",
+     "io: binary legacy VTK integers (offsets, connectivity, cell types, fields) are read "
+     "little-endian; the format is big-endian"),
 ]
 
 # The judges a mutant names beyond the property suite (props_tests and props_exhaustive, which
@@ -333,6 +379,16 @@ JUDGES = {
                                          "replay_read_vtk"],
     "59-meet-work-rounds-down": ["sim_tests", "core_tests"],
     "60-walk-work-rounds-down": ["core_tests", "sim_tests"],
+    "61-base64-padding-after-one-character": ["io_tests", "replay_read_vtu"],
+    "62-xml-attribute-value-closes-at-double-quote": ["io_tests", "replay_read_vtu"],
+    "63-xml-hex-entity-letters-off-by-ten": ["io_tests", "replay_read_vtu"],
+    "64-xml-attribute-newlines-not-counted": ["io_tests", "replay_read_vtu"],
+    "65-scanner-binary-bytes-lines-not-counted": ["io_tests", "replay_read_vtk",
+                                                  "replay_read_gmsh"],
+    "66-mesh-io-extension-from-the-first-dot": ["io_tests"],
+    "67-vtk-tetra-point-count-at-least-four": ["io_tests", "replay_read_vtk", "replay_read_vtu"],
+    "68-vtk-cell-data-count-trusted": ["io_tests", "replay_read_vtk"],
+    "69-vtk-binary-ints-little-endian": ["io_tests", "replay_read_vtk"],
 }
 
 
