@@ -87,6 +87,19 @@ TEST(Medit, SkipsOtherKindsAndCountsElements) {
     EXPECT_EQ(r.skipped_elements, 3u);  // one edge, two triangles
 }
 
+// A prism is 6 vertices and a reference: skipped whole, the tetrahedron after it read as written.
+TEST(Medit, PrismsAreSkippedWhole) {
+    const ReadResult r = read_medit(
+        "MeshVersionFormatted 2\nDimension 3\nVertices\n6\n0 0 0 0\n1 0 0 0\n0 1 0 0\n"
+        "0 0 1 0\n1 1 0 0\n1 0 1 0\nPrisms\n2\n1 2 3 4 5 6 9\n2 3 4 5 6 1 9\n"
+        "Tetrahedra\n1\n1 2 3 4 7\nEnd\n",
+        "p.mesh");
+    EXPECT_EQ(r.mesh.points.size(), 6u);
+    EXPECT_EQ(r.mesh.tets, (std::vector<Tet>{{0, 1, 2, 3}}));
+    EXPECT_EQ(r.mesh.labels, (std::vector<std::int32_t>{7}));
+    EXPECT_EQ(r.skipped_elements, 2u);
+}
+
 TEST(Medit, TetrahedraBeforeVerticesAndFreeFormat) {
     const ReadResult r = read_medit(
         "MeshVersionFormatted 1 Dimension 3 Tetrahedra 1 4 3 2 1 0\r\n"

@@ -138,6 +138,25 @@ TEST(VtkErrors, BinaryTruncatedOrHuge) {
                            "CELLS size 2 is too small for its 2 cells"));
 }
 
+// unsigned_int is unsigned: a binary removed_at of 7 reads as 7, and one of 2^32 - 1 is refused
+// as past 32 bits, not read as -1 (alive).
+TEST(VtkErrors, BinaryUnsignedIntFieldPast32Bits) {
+    const std::string head = "# vtk DataFile Version 3.0\nt\nBINARY\nDATASET UNSTRUCTURED_GRID\n";
+    auto be32 = [](std::uint32_t v) {
+        return std::string{static_cast<char>(v >> 24), static_cast<char>((v >> 16) & 0xff),
+                           static_cast<char>((v >> 8) & 0xff), static_cast<char>(v & 0xff)};
+    };
+    // Lines 5-11: the cell type 10 is the byte 0x0a, a line break to the scanner.
+    const std::string mesh = head + "POINTS 4 float\n" + std::string(48, '\0') + "\nCELLS 1 5\n" +
+                             be32(4) + be32(0) + be32(1) + be32(2) + be32(3) + "\nCELL_TYPES 1\n" +
+                             be32(10) + "\nCELL_DATA 1\nSCALARS removed_at unsigned_int 1\n" +
+                             "LOOKUP_TABLE default\n";
+    EXPECT_EQ(read_vtk(mesh + be32(7) + "\n", "u.vtk").mesh.removed_at,
+              (std::vector<std::int32_t>{7}));
+    EXPECT_TRUE(fails_with(reading(mesh + be32(0xffffffffu) + "\n"), 15,
+                           "removed_at value 4294967295 of cell 0 does not fit in 32 bits"));
+}
+
 TEST(VtkErrors, AsciiHugeCounts) {
     EXPECT_TRUE(fails_with(reading(kHead + "POINTS 4000000000 float\n0 0 0\n"), 5,
                            "point coordinate count 12000000000 is more than the rest"));

@@ -353,6 +353,14 @@ MUTANTS = [
      "if (!io_detail::load_int(block.data() + i * t.size, t, false, v))",
      "io: binary legacy VTK integers (offsets, connectivity, cell types, fields) are read "
      "little-endian; the format is big-endian"),
+    ("70-medit-prisms-one-value-short", "io/medit.cc",
+     "{\"Prisms\", 7},", "{\"Prisms\", 6},",
+     "io: the MEDIT reader takes a prism as 5 vertices and a reference (6 values, not 7): the "
+     "rest of the file is read out of step"),
+    ("71-vtk-unsigned-int-read-as-signed", "io/vtk_types.cc",
+     "{\"unsigned_int\", {4, false, false}},", "{\"unsigned_int\", {4, false, true}},",
+     "io: legacy VTK unsigned_int is read as signed: a binary removed_at (or label) of "
+     "4294967295 becomes -1 (alive) instead of refused as past 32 bits"),
 ]
 
 # The judges a mutant names beyond the property suite (props_tests and props_exhaustive, which
@@ -389,6 +397,8 @@ JUDGES = {
     "67-vtk-tetra-point-count-at-least-four": ["io_tests", "replay_read_vtk", "replay_read_vtu"],
     "68-vtk-cell-data-count-trusted": ["io_tests", "replay_read_vtk"],
     "69-vtk-binary-ints-little-endian": ["io_tests", "replay_read_vtk"],
+    "70-medit-prisms-one-value-short": ["io_tests", "replay_read_medit"],
+    "71-vtk-unsigned-int-read-as-signed": ["io_tests", "replay_read_vtk"],
 }
 
 
