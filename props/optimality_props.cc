@@ -14,14 +14,20 @@
 namespace cautery::props {
 namespace {
 
+// The exact search of the properties below: small enough to stay cheap when no small set exists
+// (the search then runs to its limit).
+ExactOptions cheap_exact_options() {
+    ExactOptions eo;
+    eo.bound = 4;
+    eo.node_limit = 3000;
+    return eo;
+}
+
 CAUTERY_PROP(Optimality, NeverBelowExactMinimum, 80, ()) {
     const Scenario s = *gen_scenario().as("scenario");
     Carver c = play(s);
     const ReferenceMesh& m = c.model();
-    // Small enough to stay cheap when no small set exists (the search then runs to its limit).
-    ExactOptions eo;
-    eo.bound = 4;
-    eo.node_limit = 3000;
+    const ExactOptions eo = cheap_exact_options();
     for (const Pick& pick : solver_targets(6)) {
         const auto chosen = c.choose(pick);
         if (!chosen) return;
@@ -95,9 +101,7 @@ CAUTERY_PROP(Exact, ResumedSearchKeepsItsContract, 60, ()) {
     const Scenario s = *gen_scenario().as("scenario");
     Carver c = play(s);
     const ReferenceMesh& m = c.model();
-    ExactOptions eo;
-    eo.bound = 4;
-    eo.node_limit = 3000;
+    const ExactOptions eo = cheap_exact_options();
     // Quotas of 0 to 5 nodes, the last at least 1 so that the search moves on (inRange would
     // give only 0 at size 0).
     auto quotas = *rc::gen::container<std::vector<int>>(8, choice(0, 6)).as("quotas");
