@@ -72,7 +72,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     static RemovalHarness h;
     const auto& keys = fast_meshes();
     h.reset(fuzz_mesh(keys[input.header[0] % keys.size()]), full_check_from_env(FullCheck::local));
-    h.set_explain(explain_rejections({data, size}));
+    const bool thorough = explain_rejections({data, size});
+    h.set_explain(thorough);
+    h.set_cross_check_budgets(thorough);
     for (const RemovalOp& op : input.operations()) h.run(op, kLimits);
     finish_input(h);
     ++g_inputs;

@@ -89,10 +89,21 @@ SolverOptions solver_options_from_byte(std::uint8_t b, bool exact) {
     o.restrict_to_target_vertices = (b & 8) == 0;
     o.max_path_depth = kDepths[(b >> 4) & 3];
     o.exact_bound = exact ? kBounds[(b >> 6) & 3] : 0;
-    // Without the exact search the same bits cap the set tests of a solve (the simulator's
-    // budget, SolverOptions::max_set_tests): none for half of the values, then 2 or 10.
-    static constexpr std::size_t kSetTestCaps[4] = {0, 0, 2, 10};
-    o.max_set_tests = exact ? 0 : kSetTestCaps[(b >> 6) & 3];
+    // Without the exact search the same bits give the solve the counted budgets a real-time
+    // caller gives it (sim/budgeted_solver.h): none; the simulator's default step budget as the
+    // work cap (100 us at 1.5 units a microsecond, SolverOptions::max_work); two set tests
+    // (max_set_tests); a small work cap with ten set tests and plans of at most six tets
+    // (max_plan_tets), the three caps at once.
+    if (!exact) {
+        struct Caps {
+            std::size_t work, set_tests, plan_tets;
+        };
+        static constexpr Caps kCaps[4] = {{0, 0, 0}, {150, 0, 0}, {0, 2, 0}, {40, 10, 6}};
+        const Caps& c = kCaps[(b >> 6) & 3];
+        o.max_work = c.work;
+        o.max_set_tests = c.set_tests;
+        o.max_plan_tets = c.plan_tets;
+    }
     o.exact_node_limit = 300;  // enough for small sets; an unresolvable tet stays cheap
     return o;
 }
@@ -107,7 +118,9 @@ std::string describe(const SolverOptions& o) {
            " depth=" + std::to_string(o.max_path_depth) +
            " exact_bound=" + std::to_string(o.exact_bound) +
            " exact_nodes=" + std::to_string(o.exact_node_limit) +
-           " max_set_tests=" + std::to_string(o.max_set_tests);
+           " max_set_tests=" + std::to_string(o.max_set_tests) +
+           " max_work=" + std::to_string(o.max_work) +
+           " max_plan_tets=" + std::to_string(o.max_plan_tets);
 }
 
 void RemovalHarness::reset(const FuzzMesh& base, FullCheck full_check) {
@@ -128,6 +141,7 @@ void RemovalHarness::reset(const FuzzMesh& base, FullCheck full_check) {
     op_index_ = 0;
     unresolved_ = 0;
     explain_ = false;
+    cross_check_budgets_ = false;
     const char* sabotage = std::getenv("CAUTERY_FUZZ_SABOTAGE");
     sabotage_ = sabotage != nullptr && std::string(sabotage) == "raw-remove";
 }
@@ -302,15 +316,36 @@ void RemovalHarness::check_plan(const Plan& plan, TetId target, const SolverOpti
                to_string(plan.strategy) + " " + tet_list(plan.tets);
     };
     if (plan.target != target) fail("plan target", where());
-    // The set-test cap (a budget of counted work): never exceeded, and "cut short" only when it
-    // was reached.
+    // The counted budgets: never exceeded, and "cut short" only when one of them stopped the
+    // search (the set-test cap reached, or a test or walk refused for the work cap).
     if (options.max_set_tests > 0 && plan.candidates_tested > options.max_set_tests)
         fail("a solve makes at most max_set_tests set tests",
              where() + ": " + std::to_string(plan.candidates_tested) + " tested");
-    if (plan.cut_short &&
+    if (options.max_work > 0 && plan.work > options.max_work)
+        fail("a solve's counted work stays within max_work",
+             cat(where(), ": ", plan.work, " units"));
+    if (options.max_plan_tets > 0 && plan.tets.size() > options.max_plan_tets)
+        fail("a plan has at most max_plan_tets tets", where());
+    if (plan.cut_short && options.max_work == 0 &&
         (options.max_set_tests == 0 || plan.candidates_tested != options.max_set_tests))
-        fail("a plan is cut short only when the set-test cap is reached",
+        fail("a plan is cut short only when a counted budget stopped it",
              where() + ": " + std::to_string(plan.candidates_tested) + " tested");
+    // A budget that did not bind changes nothing: the same solve without the work and set-test
+    // caps (and no more work than the capped one did) gives the same plan.
+    if (cross_check_budgets_ && !plan.cut_short &&
+        (options.max_work > 0 || options.max_set_tests > 0)) {
+        SolverOptions uncapped = options;
+        uncapped.max_work = 0;
+        uncapped.max_set_tests = 0;
+        const Plan same = solve(mesh_, target, uncapped);
+        if (same.strategy != plan.strategy || same.work != plan.work ||
+            same.candidates_tested != plan.candidates_tested ||
+            !std::equal(same.tets.begin(), same.tets.end(), plan.tets.begin(), plan.tets.end()))
+            fail("a budget that does not bind changes no plan",
+                 cat(where(), "; without the caps: ", to_string(same.strategy), " ",
+                     tet_list(same.tets), ", ", same.work, " units, ", same.candidates_tested,
+                     " tested (capped: ", plan.work, ", ", plan.candidates_tested, ")"));
+    }
     const bool single_ok = is_removable(mesh_, target);
     if ((plan.classification.kind == SingularityKind::none) != single_ok)
         fail("classification agrees with 3.3.1",
