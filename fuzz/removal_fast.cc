@@ -74,7 +74,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     h.reset(fuzz_mesh(keys[input.header[0] % keys.size()]), full_check_from_env(FullCheck::local));
     const bool thorough = explain_rejections({data, size});
     h.set_explain(thorough);
-    h.set_cross_check_budgets(thorough);
+    h.set_cross_checks(thorough);
     for (const RemovalOp& op : input.operations()) h.run(op, kLimits);
     finish_input(h);
     ++g_inputs;

@@ -141,7 +141,7 @@ void RemovalHarness::reset(const FuzzMesh& base, FullCheck full_check) {
     op_index_ = 0;
     unresolved_ = 0;
     explain_ = false;
-    cross_check_budgets_ = false;
+    cross_checks_ = false;
     const char* sabotage = std::getenv("CAUTERY_FUZZ_SABOTAGE");
     sabotage_ = sabotage != nullptr && std::string(sabotage) == "raw-remove";
 }
@@ -332,8 +332,7 @@ void RemovalHarness::check_plan(const Plan& plan, TetId target, const SolverOpti
              where() + ": " + std::to_string(plan.candidates_tested) + " tested");
     // A budget that did not bind changes nothing: the same solve without the work and set-test
     // caps (and no more work than the capped one did) gives the same plan.
-    if (cross_check_budgets_ && !plan.cut_short &&
-        (options.max_work > 0 || options.max_set_tests > 0)) {
+    if (cross_checks_ && !plan.cut_short && (options.max_work > 0 || options.max_set_tests > 0)) {
         SolverOptions uncapped = options;
         uncapped.max_work = 0;
         uncapped.max_set_tests = 0;
@@ -389,7 +388,7 @@ void RemovalHarness::check_plan(const Plan& plan, TetId target, const SolverOpti
     // may keep its tets in its own order).
     if (!revalidate_plan(mesh_, plan))
         fail("a fresh plan revalidates (revalidate_plan: 3.3.2 set test)", where());
-    if (plan.tets.size() > 1) {
+    if (cross_checks_ && plan.tets.size() > 1) {
         reversed_.tets.assign(plan.tets.begin(), plan.tets.end());
         std::reverse(reversed_.tets.begin(), reversed_.tets.end());
         reversed_.target = plan.target;

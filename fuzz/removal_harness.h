@@ -57,8 +57,8 @@ inline constexpr bool kReplayBuild = false;
 #endif
 
 //! \brief Whether an input's rejected trial removals are explained both ways
-//! (RemovalHarness::set_explain) and its budgets that did not bind cross-checked
-//! (RemovalHarness::set_cross_check_budgets): always in the replay build (`replay`: CI and the
+//! (RemovalHarness::set_explain) and its plans cross-checked
+//! (RemovalHarness::set_cross_checks): always in the replay build (`replay`: CI and the
 //! coverage report); in libFuzzer builds for one input in eight, chosen by its bytes so that an
 //! input always runs the same checks, which keeps the words out of most executions.
 //! CAUTERY_FUZZ_EXPLAIN=all or none overrides both.
@@ -96,11 +96,13 @@ class RemovalHarness {
     //! the removal) against the validator's report in words (after it). See explain_rejection().
     void set_explain(bool on) { explain_ = on; }
 
-    //! \brief For the input that reset() started: whether every solve under a counted budget
-    //! (SolverOptions::max_work, max_set_tests) that did not cut it short is solved again without
-    //! the caps and must give the same plan and the same counted work (a budget that does not
-    //! bind changes nothing). The targets sample it like set_explain() (explain_rejections()).
-    void set_cross_check_budgets(bool on) { cross_check_budgets_ = on; }
+    //! \brief For the input that reset() started: whether each plan is also cross-checked
+    //! against a second call: every solve under a counted budget (SolverOptions::max_work,
+    //! max_set_tests) that did not cut it short is solved again without the caps and must give
+    //! the same plan and the same counted work (a budget that does not bind changes nothing),
+    //! and a plan of several tets must revalidate with its tets in reverse order too. The
+    //! targets sample it like set_explain() (explain_rejections()).
+    void set_cross_checks(bool on) { cross_checks_ = on; }
 
     //! \brief Records the operation that follows (for failure messages; no formatting here):
     //! a label ("remove", "carve", "query", ...), the decoded operation, the tets it resolved to.
@@ -214,9 +216,9 @@ class RemovalHarness {
     std::vector<TetHit> hits_;
     NearTipIndex::Alive alive_in_record_ = [this](TetId t) { return alive_in_record(t); };
     std::vector<TetId> set_;
-    SetTestResult set_detail_;  // the set test's list of what fails, for the set being judged
-    bool explain_ = false;      // set_explain()
-    bool cross_check_budgets_ = false;  // set_cross_check_budgets()
+    SetTestResult set_detail_;   // the set test's list of what fails, for the set being judged
+    bool explain_ = false;       // set_explain()
+    bool cross_checks_ = false;  // set_cross_checks()
     Plan undo_plan_;
     Plan reversed_;  // check_plan(): the plan's tets in reverse order
     std::int32_t step_ = 0;

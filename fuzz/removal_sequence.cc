@@ -35,7 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     h.reset(fuzz_mesh(mesh_key(hdr[0], hdr[1], hdr[2])), full_check_from_env());
     const bool thorough = explain_rejections({data, size});
     h.set_explain(thorough);
-    h.set_cross_check_budgets(thorough);
+    h.set_cross_checks(thorough);
     std::size_t n = 0;
     for (const RemovalOp& op : input.operations()) {
         h.run(op, kLimits);
