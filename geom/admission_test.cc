@@ -64,6 +64,19 @@ TEST(Admission, APinchedVertexIsNotManifold) {
     EXPECT_EQ(lines[0].rfind("vertex 0: ", 0), 0u) << lines[0];
 }
 
+// problems_text(max_lines): the first max_lines lines, then "... and N more" only when some
+// were left out. The bow-tie has exactly one problem line (its pinched vertex), so a list of
+// one line fits a limit of one with nothing after it (mutant 88 added "... and 0 more").
+TEST(Admission, TheProblemListIsCutOnlyWhenLinesAreLeftOut) {
+    const AdmissionReport r = admit(bowtie());
+    const auto lines = r.problem_lines();
+    ASSERT_EQ(lines.size(), 1u);
+    EXPECT_EQ(r.problems_text(1, "  "), "  " + lines[0] + "\n");
+    EXPECT_EQ(r.problems_text(2, "  ", "(use --all)"), "  " + lines[0] + "\n");
+    EXPECT_EQ(r.problems_text(0, "  "), "  ... and 1 more\n");
+    EXPECT_EQ(r.problems_text(0, "  ", "(use --all)"), "  ... and 1 more (use --all)\n");
+}
+
 TEST(Admission, AnIndexOutOfRangeSkipsTheManifoldCheck) {
     MeshData d = two_tets();
     d.tets.push_back({0, 1, 3, 9});

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "io/mesh_io.h"
 #include "io/test_helpers.h"
@@ -58,6 +60,46 @@ TEST(Gmsh, VersionTwoWithoutMinorAndTrailingBlanks) {
                                        "$Elements  \n1\n7 4 0 1 2 3 4   \n$EndElements",
                                    "t.msh");
     EXPECT_EQ(r.mesh.tets, (std::vector<Tet>{{0, 1, 2, 3}}));
+}
+
+// Every Lagrange tetrahedron Gmsh numbers (types 4, 11, 29-31, 71-75: orders 1 to 10) is a tet,
+// read by its four corners: its node count is the tetrahedral number (p+1)(p+2)(p+3)/6, worked
+// out here from the order, not read from the reader's table. Type 31 (order 5, 56 nodes) taken
+// as another element would be skipped silently, its tets lost (mutant 80).
+TEST(Gmsh, EveryLagrangeTetTypeIsReadByItsCorners) {
+    const std::vector<std::pair<int, int>> types = {{4, 1},  {11, 2}, {29, 3}, {30, 4}, {31, 5},
+                                                    {71, 6}, {72, 7}, {73, 8}, {74, 9}, {75, 10}};
+    for (const auto& [type, order] : types) {
+        SCOPED_TRACE(::testing::Message() << "type " << type << " order " << order);
+        const int n = (order + 1) * (order + 2) * (order + 3) / 6;
+        const std::string count = std::to_string(n), kind = std::to_string(type);
+        std::string points = count;  // the corners of the unit tet, then the others inside
+        points += "\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n";
+        std::string ids;
+        for (int i = 5; i <= n; ++i) (points += std::to_string(i)) += " 0.25 0.25 0.25\n";
+        for (int i = 1; i <= n; ++i) (ids += ' ') += std::to_string(i);
+        std::string text = kHead;
+        ((((text += "$Nodes\n") += points) += "$EndNodes\n$Elements\n1\n1 ") += kind) += " 2 8 3";
+        (text += ids) += "\n$EndElements\n";
+        const ReadResult r = read_gmsh(text, "t.msh");
+        EXPECT_EQ(r.mesh.tets, (std::vector<Tet>{{0, 1, 2, 3}}));
+        EXPECT_EQ(r.mesh.labels, (std::vector<std::int32_t>{8}));
+        EXPECT_EQ(r.skipped_elements, 0u);
+        EXPECT_EQ(r.higher_order_tets, order > 1 ? 1u : 0u);
+        // The legacy dialect names the node count: the same tet, and one node short is refused
+        // at the element's line (after $NOD, the count, n nodes, $ENDNOD, $ELM and the count).
+        std::string legacy = "$NOD\n";
+        ((((legacy += points) += "$ENDNOD\n$ELM\n1\n1 ") += kind) += " 8 3 ");
+        std::string whole = legacy, cut = legacy;
+        ((whole += count) += ids) += "\n$ENDELM\n";
+        ((cut += std::to_string(n - 1)) += ids.substr(0, ids.find_last_of(' '))) += "\n$ENDELM\n";
+        const ReadResult l = read_gmsh(whole, "l.msh");
+        EXPECT_EQ(l.mesh.tets, (std::vector<Tet>{{0, 1, 2, 3}}));
+        EXPECT_EQ(l.skipped_elements, 0u);
+        std::string why = "tetrahedron 1 (type ";
+        ((((why += kind) += ") has ") += std::to_string(n - 1)) += " nodes, expected ") += count;
+        EXPECT_TRUE(fails_with(reading(cut), static_cast<std::size_t>(n) + 6, why));
+    }
 }
 
 TEST(GmshErrors, Truncated) {
@@ -162,6 +204,19 @@ TEST(GmshErrors, TagsOutside32BitsAreRefused) {
     const ReadResult r = read_gmsh(tet("2147483647 -2147483648"), "t.msh");
     EXPECT_EQ(r.mesh.labels, (std::vector<std::int32_t>{2147483647}));
     EXPECT_EQ(r.mesh.entities, (std::vector<std::int32_t>{-2147483648}));
+}
+
+// A section given twice, or out of order, is refused at its own header's line (the line read
+// when the section was met), not at the line after it (mutant 82).
+TEST(GmshErrors, RepeatedAndMisplacedSectionsNameTheirHeaderLine) {
+    const std::string tet = "$Elements\n1\n1 4 0 1 2 3 4\n$EndElements\n";  // 4 lines
+    EXPECT_TRUE(fails_with(reading(kHead + kFourNodes + tet + tet), 15,
+                           "second element section $Elements"));
+    EXPECT_TRUE(
+        fails_with(reading(kHead + kFourNodes + kFourNodes), 11, "second node section $Nodes"));
+    EXPECT_TRUE(fails_with(reading(kHead + kHead), 4, "second $MeshFormat section"));
+    EXPECT_TRUE(fails_with(reading(kHead + tet), 4, "$Elements before the node section"));
+    EXPECT_TRUE(fails_with(reading("\n" + kFourNodes), 2, "missing $MeshFormat before $Nodes"));
 }
 
 TEST(GmshErrors, LegacyTetWithThreeNodes) {

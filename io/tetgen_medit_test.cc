@@ -100,6 +100,62 @@ TEST(Medit, PrismsAreSkippedWhole) {
     EXPECT_EQ(r.skipped_elements, 2u);
 }
 
+// Every other MEDIT keyword is read past whole, its entry's size written here from the format
+// (vertices then a reference for elements; the index lists and real lists by their own
+// layout): two entries of it, then a tetrahedron that must read as written. One value short or
+// over (mutant 84: a hexahedron as 8 values) reads the rest of the file out of step.
+TEST(Medit, EveryOtherKindIsSkippedWhole) {
+    struct Kind {
+        const char* keyword;
+        int values;
+        bool element;
+    };
+    const Kind kinds[] = {{"Edges", 2 + 1, true},
+                          {"Triangles", 3 + 1, true},
+                          {"Quadrilaterals", 4 + 1, true},
+                          {"Pyramids", 5 + 1, true},
+                          {"Prisms", 6 + 1, true},
+                          {"Hexahedra", 8 + 1, true},
+                          {"EdgesP2", 3 + 1, true},
+                          {"TrianglesP2", 6 + 1, true},
+                          {"QuadrilateralsQ2", 9 + 1, true},
+                          {"HexahedraQ2", 27 + 1, true},
+                          {"Corners", 1, false},
+                          {"RequiredVertices", 1, false},
+                          {"Ridges", 1, false},
+                          {"RequiredEdges", 1, false},
+                          {"RequiredTriangles", 1, false},
+                          {"RequiredQuadrilaterals", 1, false},
+                          {"RequiredTetrahedra", 1, false},
+                          {"NormalAtVertices", 2, false},
+                          {"TangentAtVertices", 2, false},
+                          {"NormalAtTriangleVertices", 3, false},
+                          {"NormalAtQuadrilateralVertices", 3, false},
+                          {"Normals", 3, false},
+                          {"Tangents", 3, false}};
+    std::string head = "MeshVersionFormatted 2\nDimension 3\nVertices\n4\n";
+    head += "0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n";
+    for (const Kind& k : kinds) {
+        SCOPED_TRACE(k.keyword);
+        const bool reals =
+            std::string(k.keyword) == "Normals" || std::string(k.keyword) == "Tangents";
+        std::string text = head;
+        (text += k.keyword) += "\n2\n";
+        for (int e = 0; e < 2; ++e) {
+            for (int i = 0; i < k.values; ++i) {
+                if (i > 0) text += ' ';
+                text += reals ? "0.5" : "1";
+            }
+            text += '\n';
+        }
+        text += "Tetrahedra\n1\n4 3 2 1 7\nEnd\n";
+        const ReadResult r = read_medit(text, "k.mesh");
+        EXPECT_EQ(r.mesh.tets, (std::vector<Tet>{{3, 2, 1, 0}}));
+        EXPECT_EQ(r.mesh.labels, (std::vector<std::int32_t>{7}));
+        EXPECT_EQ(r.skipped_elements, k.element ? 2u : 0u);
+    }
+}
+
 TEST(Medit, TetrahedraBeforeVerticesAndFreeFormat) {
     const ReadResult r = read_medit(
         "MeshVersionFormatted 1 Dimension 3 Tetrahedra 1 4 3 2 1 0\r\n"

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 # Regenerates props/mutants/*.patch from the current sources: each mutant is one textual edit of
-# a file in core/, io/ or sim/, applied to a scratch copy and written as `diff -u`. Run it when a
+# a file in core/, geom/, io/ or sim/, applied to a scratch copy and written as `diff -u`. Run it when a
 # patch stops applying (scripts/mutation-check says so); an edit whose text is gone fails loudly.
 #
 #   props/mutants/regenerate.py            # rewrite every patch
@@ -361,12 +361,87 @@ MUTANTS = [
      "{\"unsigned_int\", {4, false, false}},", "{\"unsigned_int\", {4, false, true}},",
      "io: legacy VTK unsigned_int is read as signed: a binary removed_at (or label) of "
      "4294967295 becomes -1 (alive) instead of refused as past 32 bits"),
+    # Mutants 72 on (2026-12-24, night): geom/ (the near-tip index, the exact orientation's
+    # fallback, the geometric judge, the intersection search) and io/ readers' text paths no
+    # mutant had touched (Gmsh text, MEDIT keywords, TetGen attributes, the TetGen pair's write).
+    # Each names its judges; every kill is named in props/README.md.
+    ("72-near-tip-radius-exclusive", "geom/near_tip.cc",
+     "if (d2 <= r2 && alive(t))", "if (d2 < r2 && alive(t))",
+     "near tip: within() leaves out a tet whose centroid is exactly at the radius (the radius "
+     "is inclusive: d <= r)"),
+    ("73-near-tip-nearest-tie-to-the-higher-id", "geom/near_tip.cc",
+     "(d2_t == d2 && t > tet)", "(d2_t == d2 && t < tet)",
+     "near tip: nearest() breaks a tie of distances by the higher id, not the lower (the "
+     "answer then depends on the scan order, not only on the mesh)"),
+    ("74-near-tip-within-ties-by-the-higher-id", "geom/near_tip.cc",
+     "(u.distance == v.distance && u.tet < v.tet)", "(u.distance == v.distance && u.tet > v.tet)",
+     "near tip: within() orders tets at the same distance by descending id"),
+    ("75-orientation-exact-fallback-swaps-two-corners", "geom/orientation.cc",
+     "return cgal_orientation(a_, b_, c_, d); }", "return cgal_orientation(b_, a_, c_, d); }",
+     "orientation: the exact fallback (taken only when the floating-point filter cannot decide) "
+     "is asked with two corners swapped: near-degenerate tets get the opposite sign"),
+    ("76-geometry-repeated-vertex-read-unsorted", "geom/conformal_geometry.cc",
+     "std::adjacent_find(sorted.begin(), sorted.end())", "std::adjacent_find(tet.begin(), tet.end())",
+     "geometric judge: a repeated vertex is looked for among adjacent corners as given, not "
+     "sorted: tet 0 1 0 2 is reported as coplanar points, not as a repeated vertex"),
+    ("77-intersections-edge-sharing-pairs-skipped", "geom/intersections.cc",
+     "if (n >= 3) return;", "if (n >= 2) return;",
+     "intersection search: pairs of tets sharing an edge are taken as touching and never "
+     "judged (only a shared face or a duplicate is left to the other checks)"),
+    ("78-intersections-inverted-tets-not-reoriented", "geom/intersections.cc",
+     "            if (j.sign < 0) std::swap(box.v[0], box.v[1]);\n", "",
+     "intersection search: a negatively oriented tet is not reoriented before the tests that "
+     "assume positive tets (its faces' inner sides read the wrong way round)"),
+    ("79-gmsh-end-keyword-optional-at-end-of-file", "io/gmsh.cc",
+     "        if (!tok) s_.fail_eof(end);\n        if (*tok != end)\n            "
+     "s_.fail_here(\"expected \" + std::string(end) + \" after \"",
+     "        if (!tok) return;\n        if (*tok != end)\n            "
+     "s_.fail_here(\"expected \" + std::string(end) + \" after \"",
+     "io: a Gmsh section's end keyword ($EndElements, $EndNodes, $EndMeshFormat) is not "
+     "required at the end of the file: a file cut after its last element reads silently"),
+    ("80-gmsh-fifth-order-tet-not-a-tet", "io/gmsh.cc",
+     "(type >= 29 && type <= 31)", "(type >= 29 && type < 31)",
+     "io: Gmsh element type 31 (the 56-node tetrahedron) is not taken as a tet (an off-by-one "
+     "in the range): its tets are skipped as other elements, silently"),
+    ("81-gmsh-node-id-zero-accepted", "io/gmsh.cc",
+     "if (id <= 0) v.fail(\"node id \"", "if (id < 0) v.fail(\"node id \"",
+     "io: a Gmsh node id 0 is accepted (ids are positive): a hostile file names a node Gmsh "
+     "cannot write"),
+    # 82 (a second $Elements section reported with fail_here, not at its header's line) was
+    # dropped as equivalent: fail_here() reports the line of the last token read, which is the
+    # header's (end_line() reads no token), so the message is the same (props/README.md).
+    ("83-medit-end-keyword-optional", "io/medit.cc",
+     "if (!tok) s.fail(s.last_line(), \"missing End keyword\");", "if (!tok) break;",
+     "io: a MEDIT file without its End keyword is accepted: a file cut between two sections "
+     "reads silently"),
+    ("84-medit-hexahedra-one-value-short", "io/medit.cc",
+     "{\"Hexahedra\", 9},", "{\"Hexahedra\", 8},",
+     "io: the MEDIT reader takes a hexahedron as 8 values (its reference forgotten): the rest "
+     "of the file is read out of step"),
+    ("85-medit-dimension-two-accepted", "io/medit.cc",
+     "            if (d != 3)\n", "            if (d > 3)\n",
+     "io: the MEDIT reader accepts Dimension 2 (and below): a 2-D file's vertices (x y ref) "
+     "are read as 3-D ones"),
+    ("86-tetgen-region-from-the-last-attribute", "io/tetgen_format.cc",
+     "if (k == 0) regions.push_back(a);", "if (k + 1 == nattr) regions.push_back(a);",
+     "io: the TetGen .ele reader takes the region (label) from the last attribute, not the "
+     "first (the same for files with one attribute)"),
+    ("87-mesh-io-tetgen-pair-written-one-by-one", "io/mesh_io.cc",
+     "        return write_files(pair);\n",
+     "        write_file(pair[0].path, pair[0].bytes);\n"
+     "        return write_file(pair[1].path, pair[1].bytes);\n",
+     "io: write_mesh() writes the TetGen .node and .ele one after the other, each atomic but "
+     "not the pair: a failure on the .ele leaves a new .node beside an old .ele"),
+    ("88-admission-problem-list-cut-one-early", "geom/admission.cc",
+     "    if (lines.size() > max_lines) {", "    if (lines.size() >= max_lines) {",
+     "admission report: a list of exactly max_lines problems ends in \"... and 0 more\" (an "
+     "off-by-one in the cut)"),
 ]
 
 # The judges a mutant names beyond the property suite (props_tests and props_exhaustive, which
 # judge every mutant): written as the patch's "Judges:" line, which scripts/mutation-check reads.
-# A judge is a test binary (core_tests, io_tests, sim_tests, fuzz_tests: the whole of it, or
-# NAME:GTEST_FILTER) or replay_TARGET (the fuzz target's replay over corpus/TARGET/).
+# A judge is a test binary (core_tests, geom_tests, io_tests, sim_tests, fuzz_tests: the whole
+# of it, or NAME:GTEST_FILTER) or replay_TARGET (the fuzz target's replay over corpus/TARGET/).
 # scripts/mutation-check builds them and runs them first, so a mutant its own unit tests kill
 # is killed in seconds.
 JUDGES = {
@@ -399,6 +474,22 @@ JUDGES = {
     "69-vtk-binary-ints-little-endian": ["io_tests", "replay_read_vtk"],
     "70-medit-prisms-one-value-short": ["io_tests", "replay_read_medit"],
     "71-vtk-unsigned-int-read-as-signed": ["io_tests", "replay_read_vtk"],
+    "72-near-tip-radius-exclusive": ["geom_tests", "sim_tests"],
+    "73-near-tip-nearest-tie-to-the-higher-id": ["geom_tests", "sim_tests"],
+    "74-near-tip-within-ties-by-the-higher-id": ["geom_tests", "sim_tests"],
+    "75-orientation-exact-fallback-swaps-two-corners": ["geom_tests"],
+    "76-geometry-repeated-vertex-read-unsorted": ["geom_tests"],
+    "77-intersections-edge-sharing-pairs-skipped": ["geom_tests"],
+    "78-intersections-inverted-tets-not-reoriented": ["geom_tests"],
+    "79-gmsh-end-keyword-optional-at-end-of-file": ["io_tests", "replay_read_gmsh"],
+    "80-gmsh-fifth-order-tet-not-a-tet": ["io_tests", "replay_read_gmsh"],
+    "81-gmsh-node-id-zero-accepted": ["io_tests", "replay_read_gmsh"],
+    "83-medit-end-keyword-optional": ["io_tests", "replay_read_medit"],
+    "84-medit-hexahedra-one-value-short": ["io_tests", "replay_read_medit"],
+    "85-medit-dimension-two-accepted": ["io_tests", "replay_read_medit"],
+    "86-tetgen-region-from-the-last-attribute": ["io_tests", "replay_read_tetgen"],
+    "87-mesh-io-tetgen-pair-written-one-by-one": ["io_tests"],
+    "88-admission-problem-list-cut-one-early": ["geom_tests"],
 }
 
 
