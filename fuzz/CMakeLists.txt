@@ -3,7 +3,15 @@
 # replay_<name>, which ctest runs on every file of corpus/<name>/ (label fuzz-replay).
 set(CAUTERY_FUZZ_ENGINE "-fsanitize=fuzzer" CACHE STRING
     "Link flags that bring the fuzzing engine (OSS-Fuzz: $LIB_FUZZING_ENGINE)")
-set(CAUTERY_FUZZ_SANITIZERS "address,undefined" CACHE STRING
+# The fuzz builds' sanitizers: address, and undefined behaviour as OSS-Fuzz and ClusterFuzzLite
+# check it (their UBSan flags: `undefined` less alignment, pointer-overflow, float-cast-overflow
+# and nonnull-attribute; less unsigned-integer-overflow too, which they add: cautery's unsigned
+# arithmetic wraps on purpose). Those four checks cost removal_fast a seventh of its executions
+# (fuzz/README.md, "Throughput of removal_fast"); the whole of `undefined` stays in the asan
+# preset, whose build replays every corpus in CI (ctest -L fuzz-replay).
+set(CAUTERY_FUZZ_UBSAN_CHECKS
+    "array-bounds,bool,builtin,enum,float-divide-by-zero,function,integer-divide-by-zero,null,object-size,return,returns-nonnull-attribute,shift,signed-integer-overflow,unreachable,vla-bound,vptr")
+set(CAUTERY_FUZZ_SANITIZERS "address,${CAUTERY_FUZZ_UBSAN_CHECKS}" CACHE STRING
     "Sanitizers for the fuzz build; empty when CMAKE_CXX_FLAGS already carry them")
 option(CAUTERY_FUZZ_TETGEN "Link TetGen into the fuzz targets (off: pre-generated meshes)" ON)
 
