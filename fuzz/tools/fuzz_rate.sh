@@ -22,13 +22,7 @@ done
 [[ -x "$bin" ]] || { echo "fuzz_rate: no $bin (build the fuzz preset)" >&2; exit 1; }
 [[ "$runs" =~ ^[1-9][0-9]*$ && "$seed" =~ ^[0-9]+$ ]] || { echo "fuzz_rate: RUNS and SEED are counts" >&2; exit 2; }
 
-opts=()
-if [[ -f "$repo/corpus/$target.options" ]]; then
-    while IFS= read -r line; do
-        [[ "$line" =~ ^[[:space:]]*([a-z_]+)[[:space:]]*=[[:space:]]*([^[:space:]#]+) ]] || continue
-        opts+=("-${BASH_REMATCH[1]}=${BASH_REMATCH[2]}")
-    done <"$repo/corpus/$target.options"
-fi
+mapfile -t opts < <("$repo/fuzz/tools/libfuzzer_flags.sh" "$repo/corpus/$target.options")
 [[ -f "$repo/corpus/$target.dict" ]] && opts+=("-dict=$repo/corpus/$target.dict")
 
 work=$(mktemp -d)

@@ -18,13 +18,7 @@ modes=("$@")
 out="$repo/fuzz-out/ab-$target"
 rm -rf "$out"
 
-opts=()
-if [[ -f "$repo/corpus/$target.options" ]]; then
-    while IFS= read -r line; do
-        [[ "$line" =~ ^[[:space:]]*([a-z_]+)[[:space:]]*=[[:space:]]*([^[:space:]#]+) ]] || continue
-        opts+=("-${BASH_REMATCH[1]}=${BASH_REMATCH[2]}")
-    done <"$repo/corpus/$target.options"
-fi
+mapfile -t opts < <("$repo/fuzz/tools/libfuzzer_flags.sh" "$repo/corpus/$target.options")
 
 pids=()
 for m in "${modes[@]}"; do
