@@ -67,6 +67,31 @@ TEST(TetgenErrors, DuplicatePointIndex) {
         5, "duplicate point index 7"));
 }
 
+// The .node boundary markers (header flag 1): one integer after the attributes, any sign. A
+// marker that is not an integer is refused at its line; a flag other than 0 or 1 at the header.
+TEST(TetgenErrors, BoundaryMarkersAreIntegersAfterTheAttributes) {
+    const std::string ele = "1 4 0\n1 1 2 3 4\n";
+    const ReadResult r = read_tetgen(
+        "4 3 1 1\n1 0 0 0 0.25 -1\n2 1 0 0 0.5 0\n3 0 1 0 0.75 7\n4 0 0 1 1e3 2147483647\n", ele,
+        "m.node", "m.ele");
+    EXPECT_EQ(r.mesh.points, (std::vector<Point3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}));
+    EXPECT_EQ(r.mesh.tets, (std::vector<Tet>{{0, 1, 2, 3}}));
+    EXPECT_TRUE(fails_with(
+        [&] {
+            read_tetgen("4 3 0 1\n1 0 0 0 1\n2 1 0 0 1\n3 0 1 0 1.5\n4 0 0 1 1\n", ele, "m.node",
+                        "m.ele");
+        },
+        4, "bad boundary marker '1.5' (expected an integer)"));
+    EXPECT_TRUE(fails_with(
+        [&] {
+            read_tetgen("4 3 0 1\n1 0 0 0 1\n2 1 0 0 1e3\n3 0 1 0 1\n4 0 0 1 1\n", ele, "m.node",
+                        "m.ele");
+        },
+        3, "bad boundary marker '1e3' (expected an integer)"));
+    EXPECT_TRUE(fails_with([&] { read_tetgen("4 3 0 2\n1 0 0 0 1 1\n", ele, "m.node", "m.ele"); },
+                           1, "boundary marker flag must be 0 or 1"));
+}
+
 TEST(TetgenErrors, ErrorsNameTheRightFile) {
     try {
         read_tetgen("1 3 0 0\n1 0 0 0\n", "1 4 0\n7 1 1 1   \n", "x.node", "x.ele");

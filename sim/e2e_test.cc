@@ -162,6 +162,24 @@ TEST(Replay, SameSeedSameReportAndMesh) {
     EXPECT_NE(a.mesh.to_data(), c.mesh.to_data()) << "the seed should matter";
 }
 
+TEST(Replay, TheSeedAloneChangesTheEncoderNoise) {
+    // "sweep" is not seeded: with noise the seed is all that tells two runs apart, so the device
+    // readings of seeds 5 and 6 differ, and seed 5 twice gives the same ones; without noise the
+    // seed changes nothing.
+    const auto readings = [](std::uint64_t seed, double noise) {
+        RunSpec spec = spec_for("liver.msh", "sweep", 300);
+        spec.noise_counts = noise;
+        spec.seed = seed;
+        spec.record_readings = true;
+        return run_spec(spec).log.readings;
+    };
+    const auto five = readings(5, 3);
+    ASSERT_EQ(five.size(), 300u);
+    EXPECT_EQ(readings(5, 3), five);
+    EXPECT_NE(readings(6, 3), five) << "the seed should reach the encoder noise";
+    EXPECT_EQ(readings(5, 0), readings(6, 0));
+}
+
 TEST(Replay, RecordedCsvReplaysExactly) {
     RunSpec spec = spec_for("liver3970", "strokes", CAUTERY_E2E_LIGHT ? 1500 : 5000);
     spec.noise_counts = 2;

@@ -2,6 +2,10 @@
 // the definitions in report.h; and the JSON keys the issue asks for.
 #include "sim/report.h"
 
+#include <sstream>
+#include <string>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -102,6 +106,80 @@ TEST(Report, EmptyTablesAreNullNotZero) {
     EXPECT_TRUE(j["vertex"]["simple_path"].is_null());
     EXPECT_EQ(j["importance"]["removable"], 1.0);
     EXPECT_TRUE(j["manifold_after_every_step"].is_null());
+}
+
+//! The cells of the row under `title`'s header line in print_report's text, split at blanks.
+std::vector<std::string> text_row(const std::string& text, const std::string& title) {
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line) && line.rfind(title, 0) != 0) {
+    }
+    std::getline(in, line);  // the header
+    std::getline(in, line);  // our row
+    std::istringstream cells(line);
+    std::vector<std::string> out;
+    for (std::string c; cells >> c;) out.push_back(c);
+    return out;
+}
+
+TEST(Report, TheTextAndTheJsonCarryTheTablesValues) {
+    // ten_operations() with the step times 2000 down to 1: every value by hand (the first
+    // test's tables; nearest rank p50 1000, p99 ceil(0.99 * 2000) = 1980, p99.9 1998).
+    RunLog log = ten_operations();
+    log.step_time_us.clear();
+    for (int i = 2000; i >= 1; --i) log.step_time_us.push_back(i);
+    log.steps = 2000;
+    const Report r = make_report(log, "m", "full");
+    std::ostringstream out;
+    print_report(out, r);
+    const std::string text = out.str();
+    using Cells = std::vector<std::string>;
+    EXPECT_EQ(text_row(text, "Importance of the algorithm"),
+              (Cells{"10", "60.0%", "20.0%", "10.0%", "10.0%"}))
+        << text;
+    // problems, simple path, extended path, exact, non resolved, average card.
+    EXPECT_EQ(text_row(text, "Algorithm on the vertices"),
+              (Cells{"2", "50.0%", "0.0%", "0.0%", "50.0%", "3.0"}))
+        << text;
+    // problems, half adjacency, whole adjacency, exact, non resolved, average card.
+    EXPECT_EQ(text_row(text, "Algorithm on the edges"),
+              (Cells{"1", "0.0%", "100.0%", "0.0%", "0.0%", "4.0"}))
+        << text;
+    EXPECT_EQ(text_row(text, "Other problems"), (Cells{"1", "100.0%", "0.0%", "2.0"})) << text;
+    // 1 of 10 unsolved, 15 tets over the 9 solved; 1 of the 4 problems, 9 tets over 3.
+    EXPECT_EQ(text_row(text, "Global figures"), (Cells{"10.0%", "1.67", "25.0%", "3.00"})) << text;
+    EXPECT_NE(text.find("  step time: p50 1000.0 us, p99 1980.0 us, p99.9 1998.0 us, max "
+                        "2000.0 us\n"),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find("  the 2000 steps the machine did not preempt: p50 1000.0 us, p99 1980.0 "
+                        "us, p99.9 1998.0 us, max 2000.0 us\n"),
+              std::string::npos)
+        << text;
+
+    const nlohmann::json j = nlohmann::json::parse(report_json(r));
+    EXPECT_EQ(j["vertex"]["simple_path"], 0.5);
+    EXPECT_EQ(j["vertex"]["extended_path"], 0.0);
+    EXPECT_EQ(j["vertex"]["exact"], 0.0);
+    EXPECT_EQ(j["vertex"]["unresolved"], 0.5);
+    EXPECT_EQ(j["vertex"]["mean_cardinality"], 3.0);
+    EXPECT_EQ(j["edge"]["half_adjacency"], 0.0);
+    EXPECT_EQ(j["edge"]["whole_adjacency"], 1.0);
+    EXPECT_EQ(j["edge"]["exact"], 0.0);
+    EXPECT_EQ(j["edge"]["unresolved"], 0.0);
+    EXPECT_EQ(j["edge"]["mean_cardinality"], 4.0);
+    EXPECT_EQ(j["other"]["resolved"], 1.0);
+    EXPECT_EQ(j["other"]["unresolved"], 0.0);
+    EXPECT_EQ(j["other"]["mean_cardinality"], 2.0);
+    EXPECT_EQ(j["global"]["unsolved"], 0.1);
+    EXPECT_EQ(j["global"]["problems_unsolved"], 0.25);
+    EXPECT_EQ(j["global"]["problems_mean_cardinality"], 3.0);
+    for (const char* tail : {"step_time_us", "unpreempted_step_time_us"}) {
+        EXPECT_EQ(j[tail]["p50"], 1000.0) << tail;
+        EXPECT_EQ(j[tail]["p99"], 1980.0) << tail;
+        EXPECT_EQ(j[tail]["p999"], 1998.0) << tail;
+        EXPECT_EQ(j[tail]["max"], 2000.0) << tail;
+    }
 }
 
 TEST(Report, JsonHasTheIssuesKeys) {

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -754,6 +755,112 @@ TEST(CliRemove, NoVerifySkipsTheAdmissionCheck) {
     EXPECT_TRUE(contains(text.out, "not checked (--no-verify)")) << text.out;
 }
 
+TEST(CliRemove, NoVerifyOnAMeshTheBuildRefusesExitsOne) {
+    // --no-verify skips the admission check, so TetMesh::build is the first to see a mesh that
+    // is not conformal: that is the input's fault (exit 1, as a refused mesh), not a bug of
+    // ours (4). Three tets on the face (0, 1, 2), and a tet with a repeated vertex.
+    const fs::path dir = scratch();
+    MeshData three;
+    three.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, -1}, {1, 1, 1}};
+    three.tets = {{0, 1, 2, 3}, {0, 2, 1, 4}, {0, 1, 2, 5}};
+    MeshData repeated;
+    repeated.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    repeated.tets = {{0, 1, 2, 3}, {0, 1, 1, 2}};
+    const std::vector<std::pair<MeshData, std::string>> cases = {{three, "shared by 3 tets"},
+                                                                 {repeated, "vertex 1 repeated"}};
+    for (const auto& [mesh, why] : cases) {
+        const fs::path in = dir / "bad.vtu";
+        const fs::path out = dir / "out.vtu";
+        write_mesh(in.string(), mesh);
+        const Outcome r =
+            cautery({"remove", in.string(), "--tet", "0", "--no-verify", "-o", out.string()});
+        EXPECT_EQ(r.code, 1) << why << "\n" << r.out << r.err;
+        EXPECT_TRUE(contains(r.err, "cautery remove: " + in.string() + ": ")) << r.err;
+        EXPECT_TRUE(contains(r.err, why)) << r.err;
+        EXPECT_FALSE(fs::exists(out));
+        const Outcome j = cautery({"remove", in.string(), "--tet", "0", "--no-verify", "--json"});
+        EXPECT_EQ(j.code, 1);
+        EXPECT_EQ(parse_json(j.out).at("error").at("exit_code"), 1) << j.out;
+    }
+}
+
+TEST(CliRemove, MaxLinesCapsTheProblemsOfARefusedMesh) {
+    // 25 pairs of tets touching at one vertex each: 25 problem lines, one per pinched vertex.
+    MeshData d;
+    for (int k = 0; k < 25; ++k) {
+        const double x = 10.0 * k;
+        const auto base = static_cast<std::uint32_t>(d.points.size());
+        d.points.insert(d.points.end(), {{x, 0, 0},
+                                         {x + 1, 0, 0},
+                                         {x, 1, 0},
+                                         {x, 0, 1},
+                                         {x - 1, 0, 0},
+                                         {x, -1, 0},
+                                         {x, 0, -1}});
+        d.tets.push_back({base, base + 1, base + 2, base + 3});
+        d.tets.push_back({base, base + 4, base + 6, base + 5});
+    }
+    const fs::path file = scratch() / "pinched.vtk";
+    write_mesh(file.string(), d);
+    // The default, 20, then 3, 25 (all of them: no count of the rest) and 0 (only the count).
+    const std::vector<std::tuple<std::vector<std::string>, std::size_t, std::string>> cases = {
+        {{}, 20, "  ... and 5 more (--json lists them all)"},
+        {{"--max-lines", "3"}, 3, "  ... and 22 more (--json lists them all)"},
+        {{"--max-lines", "25"}, 25, ""},
+        {{"--max-lines", "0"}, 0, "  ... and 25 more (--json lists them all)"},
+    };
+    for (const auto& [extra, lines, more] : cases) {
+        std::vector<std::string> args = {"remove", file.string(), "--tet", "0"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const Outcome r = cautery(args);
+        SCOPED_TRACE(lines);
+        EXPECT_EQ(r.code, 1) << r.err;
+        EXPECT_EQ(lines_starting(r.err, "  vertex ").size(), lines) << r.err;
+        EXPECT_EQ(lines_starting(r.err, "  ... and ").size(), more.empty() ? 0u : 1u) << r.err;
+        if (!more.empty()) {
+            EXPECT_TRUE(contains(r.err, more + "\n")) << r.err;
+        }
+    }
+}
+
+TEST(CliRemove, DepthAndBoundAreRangeChecked) {
+    // --max-depth takes 1 to 1000 tets, --exact-bound 0 to 64 (remove --help): the ends are
+    // accepted, one past them is a usage error naming the option, before anything is solved.
+    const std::string liver = kMeshes + "liver.msh";
+    for (const char* depth : {"1", "1000"}) {
+        const Outcome r = cautery({"remove", liver, "--tet", "0", "--max-depth", depth, "--json"});
+        EXPECT_EQ(r.code, 0) << depth << r.err;
+        EXPECT_EQ(parse_json(r.out).at("solver").at("max_path_depth"), std::stoi(depth));
+    }
+    for (const char* bound : {"0", "64"}) {
+        const Outcome r =
+            cautery({"remove", liver, "--tet", "0", "--exact-bound", bound, "--json"});
+        EXPECT_EQ(r.code, 0) << bound << r.err;
+        EXPECT_EQ(parse_json(r.out).at("solver").at("exact_bound"), std::stoi(bound));
+    }
+    const std::vector<std::pair<std::string, std::string>> bad = {
+        {"--max-depth", "0"}, {"--max-depth", "1001"}, {"--exact-bound", "65"}};
+    for (const auto& [flag, value] : bad) {
+        const Outcome r = cautery({"remove", liver, "--tet", "0", flag, value});
+        EXPECT_EQ(r.code, 2) << flag << " " << value << "\n" << r.out << r.err;
+        EXPECT_TRUE(contains(r.err, flag)) << r.err;
+        EXPECT_FALSE(contains(r.out, "target 0")) << "solved before refusing:\n" << r.out;
+    }
+}
+
+TEST(CliRemove, TheDefaultsAreTheDocumentedOnes) {
+    // remove --help: "--solver ... full (default)", minimum number of tets; the depth 10 and
+    // the exact bound 6 of core/solver_options.h; candidates share a vertex with the target.
+    const Outcome r = cautery({"remove", kMeshes + "liver.msh", "--tet", "0", "--json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const json s = parse_json(r.out).at("solver");
+    EXPECT_EQ(s.at("mode"), "full");
+    EXPECT_EQ(s.at("criterion"), "cardinality");
+    EXPECT_EQ(s.at("max_path_depth"), 10);
+    EXPECT_EQ(s.at("exact_bound"), 6);
+    EXPECT_EQ(s.at("restrict_to_target_vertices"), true);
+}
+
 // ---------------------------------------------------------------------------------------------
 // info
 
@@ -804,6 +911,42 @@ TEST(CliInfo, SkippedElementsAndRemovedTetsAreCounted) {
     EXPECT_EQ(j.at("tets"), 6);
     EXPECT_EQ(j.at("alive_tets"), 4);
     EXPECT_EQ(j.at("removed_tets"), 2);
+}
+
+TEST(CliInfo, RemovedTetsAreNotComponents) {
+    // By hand: tets 0 and 1 share the face (1, 2, 3), one component of 6 surface faces on
+    // vertices 0-4; tet 2, far away, was removed (removed_at 0): not a component, not surface,
+    // its vertices not used; tet 3 was removed too, beside tet 1 (it shares the face (2, 3, 4)).
+    MeshData d;
+    d.points = {{0, 0, 0},  {1, 0, 0},  {0, 1, 0},  {0, 0, 1},  {1, 1, 1},
+                {10, 0, 0}, {11, 0, 0}, {10, 1, 0}, {10, 0, 1}, {0, 2, 2}};
+    d.tets = {{0, 1, 2, 3}, {1, 2, 3, 4}, {5, 6, 7, 8}, {2, 3, 4, 9}};
+    d.removed_at = {-1, -1, 0, 1};
+    const fs::path file = scratch() / "carved.vtu";
+    write_mesh(file.string(), d);
+    const Outcome r = cautery({"info", file.string(), "--json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const json j = parse_json(r.out);
+    EXPECT_EQ(j.at("components"), 1);
+    EXPECT_EQ(j.at("alive_tets"), 2);
+    EXPECT_EQ(j.at("removed_tets"), 2);
+    EXPECT_EQ(j.at("surface_faces"), 6);
+    EXPECT_EQ(j.at("surface_vertices"), 5);
+    EXPECT_EQ(j.at("used_vertices"), 5);
+    EXPECT_EQ(j.at("vertices"), 10);
+    EXPECT_EQ(j.at("bounding_box").at("max"), json::array({1.0, 1.0, 1.0}));
+    // The text rows: "name:", spaces to align the values, the value.
+    const Outcome text = cautery({"info", file.string()});
+    const auto value_of = [&](const std::string& name) {
+        const auto rows = lines_starting(text.out, name + ":");
+        if (rows.size() != 1) return std::string("(" + std::to_string(rows.size()) + " rows)");
+        const std::string& row = rows[0];
+        return row.substr(row.find_first_not_of(' ', name.size() + 1));
+    };
+    EXPECT_EQ(value_of("components"), "1 (tets connected through faces)") << text.out;
+    EXPECT_EQ(value_of("tets"), "2 alive, 2 removed (4 in the file)") << text.out;
+    EXPECT_EQ(value_of("vertices"), "10 (5 used by alive tets)") << text.out;
+    EXPECT_EQ(value_of("surface"), "6 faces, 5 vertices") << text.out;
 }
 
 TEST(CliInfo, MissingFileExitsTwo) {

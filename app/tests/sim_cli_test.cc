@@ -134,6 +134,30 @@ TEST(CliSim, UnwritableOutputsFailBeforeTheRun) {
     }
 }
 
+TEST(CliSim, OutputsReplaceTheFilesTheyNameNotWriteIntoThem) {
+    // The report and the recording are written to a temporary file renamed over the target
+    // (io/file.h write_file): a reader never sees half a file, and an old file is replaced, not
+    // overwritten in place, so a hard link to it keeps the old contents.
+    const fs::path dir = scratch();
+    for (const char* name : {"r.json", "session.csv"}) {
+        std::ofstream(dir / name) << "old\n";
+        fs::create_hard_link(dir / name, dir / (std::string("kept-") + name));
+    }
+    const Outcome o = run_cli({"--mesh", data_file("liver.msh"), "--gesture", "sweep", "--steps",
+                               "300", "--report", (dir / "r.json").string(), "--record",
+                               (dir / "session.csv").string()});
+    ASSERT_EQ(o.code, 0) << o.err;
+    for (const char* name : {"r.json", "session.csv"}) {
+        EXPECT_EQ(slurp(dir / (std::string("kept-") + name)), "old\n") << name;
+        EXPECT_NE(slurp(dir / name), "old\n") << name;
+        EXPECT_EQ(fs::hard_link_count(dir / name), 1u) << name;
+    }
+    std::ifstream rj(dir / "r.json");
+    EXPECT_TRUE(nlohmann::json::parse(rj).at("operations").is_number());
+    EXPECT_EQ(slurp(dir / "session.csv").rfind("time,pitch,yaw,insertion,roll,pedal", 0), 0u)
+        << slurp(dir / "session.csv").substr(0, 200);
+}
+
 TEST(CliSim, WritesTheReportTheMeshTheFramesThePictureAndTheRecording) {
     const fs::path dir = scratch();
     const std::string steps = CAUTERY_E2E_LIGHT ? "600" : "2000";

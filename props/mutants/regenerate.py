@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 # Regenerates props/mutants/*.patch from the current sources: each mutant is one textual edit of
-# a file in core/, geom/, io/ or sim/, applied to a scratch copy and written as `diff -u`. Run it when a
-# patch stops applying (scripts/mutation-check says so); an edit whose text is gone fails loudly.
+# a file in core/, geom/, io/, sim/ or app/, applied to a scratch copy and written as `diff -u`. Run
+# it when a patch stops applying (scripts/mutation-check says so); an edit whose text is gone fails
+# loudly.
 #
 #   props/mutants/regenerate.py            # rewrite every patch
 #   props/mutants/regenerate.py --check    # only check that every edit still finds its text
@@ -436,12 +437,91 @@ MUTANTS = [
      "    if (lines.size() > max_lines) {", "    if (lines.size() >= max_lines) {",
      "admission report: a list of exactly max_lines problems ends in \"... and 0 more\" (an "
      "off-by-one in the cut)"),
+    # Mutants 89 on (2026-12-24, late night): app/, the `cautery` command (scripts/mutation-check
+    # copies app/ now; app_tests and app_sim_tests are judges), then code no mutant had touched
+    # (sim/report.cc's tables, the device's seed, the TetGen markers, the zlib block list, the
+    # embedding proof's walk). Each names its judges; every kill is named in props/README.md.
+    ("89-app-remove-unresolved-exits-one", "app/cmd_remove.cc",
+     "if (unresolved) exit_with(kExitUnresolved);", "if (unresolved) exit_with(kExitInvalid);",
+     "app: `remove` with an unresolved target exits 1 (not manifold) instead of 3 (unresolved)"),
+    ("90-app-unreadable-exits-one", "app/mesh_files.cc",
+     "    fail_with(command, kExitBadInput, message, doc, /*prefixed=*/false);",
+     "    fail_with(command, kExitInvalid, message, doc, /*prefixed=*/false);",
+     "app: an unreadable file exits 1 (not valid) instead of 2 (unreadable); the JSON error "
+     "object still says 2"),
+    ("91-app-no-verify-build-failure-is-internal", "app/cmd_remove.cc",
+     'fail("remove", kExitInvalid, o.mesh + ": " + e.what(), {{"file", o.mesh}});',
+     'fail("remove", kExitInternal, o.mesh + ": " + e.what(), {{"file", o.mesh}});',
+     "app: `remove --no-verify` on a mesh TetMesh::build refuses (a face in three tets, a "
+     "repeated vertex) exits 4 (internal error) instead of 1 (not conformal)"),
+    ("92-app-remove-refusal-ignores-max-lines", "app/cmd_remove.cc",
+     'validity.problems_text(o.max_lines, "  ", "(--json lists them all)")',
+     'validity.problems_text(20, "  ", "(--json lists them all)")',
+     "app: `remove` refusing a mesh lists 20 problems whatever --max-lines says (the default "
+     "written in)"),
+    ("93-app-max-depth-range-admits-zero", "app/main.cc",
+     "->check(CLI::Range(1, 1000));", "->check(CLI::Range(0, 1000));",
+     "app: `remove --max-depth 0` is accepted (the range starts at 1): a search of depth 0"),
+    ("94-app-remove-default-solver-paper", "app/commands.h",
+     'std::string solver = "full";', 'std::string solver = "paper";',
+     "app: `remove`'s default solver is the paper's, not full (as --help and the README say)"),
+    ("95-app-remove-id-check-off-by-one", "app/cmd_remove.cc",
+     "static_cast<std::uint64_t>(id) >= data.tets.size())",
+     "static_cast<std::uint64_t>(id) > data.tets.size())",
+     "app: `remove --tet N` on a mesh of N tets passes the range check (off by one): the "
+     "target is one past the last tet"),
+    ("96-app-info-components-count-removed-tets", "app/mesh_stats.cc",
+     "    for (std::uint32_t t : alive)\n",
+     "    for (std::uint32_t t = 0; t < data.tets.size(); ++t)\n",
+     "app: `info` counts components over every tet of the file: each removed (or malformed) "
+     "tet is a component of its own"),
+    ("97-app-sim-outputs-written-in-place", "app/cmd_sim.cc",
+     [("#include <filesystem>\n", "#include <filesystem>\n#include <fstream>\n"),
+      ("        write_file(path, bytes);\n",
+       "        if (!(std::ofstream(path, std::ios::binary) << bytes))\n"
+       "            throw WriteError(path, \"cannot write\");\n")],
+     "app: `sim` writes --report and --record in place (truncate, then write), not atomically: "
+     "a reader (or a hard link) sees the file half written, and an old one is destroyed first"),
+    ("98-report-text-vertex-exact-and-unresolved-swapped", "sim/report.cc",
+     "pct(r.vertex.exact),   pct(r.vertex.unresolved),  num(r.vertex.mean_cardinality)",
+     "pct(r.vertex.unresolved), pct(r.vertex.exact),   num(r.vertex.mean_cardinality)",
+     "report: the printed vertex table has its exact and non resolved columns swapped (the "
+     "header stays): the paper's table 2 misread"),
+    ("99-report-text-p999-prints-p99", "sim/report.cc",
+     '<< num(t.p999) << " us, max "', '<< num(t.p99) << " us, max "',
+     "report: the printed step time's p99.9 is the p99 (the wrong rank, copy and paste)"),
+    ("100-report-json-edge-unresolved-from-the-vertex-table", "sim/report.cc",
+     '{"unresolved", value(r.edge.unresolved)},', '{"unresolved", value(r.vertex.unresolved)},',
+     "report: the JSON edge table's unresolved share is the vertex table's (copy and paste)"),
+    ("101-report-json-p999-is-p99", "sim/report.cc",
+     '{"p999", value(t.p999)},', '{"p999", value(t.p99)},',
+     "report: the JSON tails' p999 is the p99 (the wrong rank)"),
+    ("102-scenario-device-noise-ignores-the-seed", "sim/scenario.cc",
+     "    device.seed = spec.seed;\n", "",
+     "simulator: the device's encoder noise keeps its default seed whatever --seed says: two "
+     "seeds of an unseeded gesture (sweep) give the same run"),
+    ("103-tetgen-boundary-marker-read-as-a-real", "io/tetgen_format.cc",
+     'if (nmark == 1) s.int_field("boundary marker");',
+     'if (nmark == 1) s.double_field("boundary marker");',
+     "io: a TetGen .node boundary marker is read as a real number: a marker 1.5 (or 1e3) is "
+     "accepted instead of refused at its line"),
+    ("104-vtu-zlib-full-last-block-refused", "io/vtk_blocks.cc",
+     "if (blocks > 0 && (block_size == 0 || last > block_size)) {",
+     "if (blocks > 0 && (block_size == 0 || last >= block_size)) {",
+     "io: a zlib-compressed .vtu block list whose last block is a full one, its size given "
+     "(last == block size, as our writer and VTK write data of a multiple of the block size), "
+     "is refused (off by one)"),
+    ("105-embedding-pinched-vertex-check-one-sided", "geom/embedding.cc",
+     "            if (steps != degree[u])\n", "            if (steps > degree[u])\n",
+     "embedding proof: the walk around a boundary vertex that comes back before it met every "
+     "triangle there (a pinched surface: two cones at one vertex) is taken as a disk"),
 ]
 
 # The judges a mutant names beyond the property suite (props_tests and props_exhaustive, which
 # judge every mutant): written as the patch's "Judges:" line, which scripts/mutation-check reads.
-# A judge is a test binary (core_tests, geom_tests, io_tests, sim_tests, fuzz_tests: the whole
-# of it, or NAME:GTEST_FILTER) or replay_TARGET (the fuzz target's replay over corpus/TARGET/).
+# A judge is a test binary (core_tests, geom_tests, io_tests, sim_tests, fuzz_tests, app_tests,
+# app_sim_tests, sim_e2e_tests: the whole of it, or NAME:GTEST_FILTER) or replay_TARGET (the fuzz
+# target's replay over corpus/TARGET/).
 # scripts/mutation-check builds them and runs them first, so a mutant its own unit tests kill
 # is killed in seconds.
 JUDGES = {
@@ -490,6 +570,23 @@ JUDGES = {
     "86-tetgen-region-from-the-last-attribute": ["io_tests", "replay_read_tetgen"],
     "87-mesh-io-tetgen-pair-written-one-by-one": ["io_tests"],
     "88-admission-problem-list-cut-one-early": ["geom_tests"],
+    "89-app-remove-unresolved-exits-one": ["app_tests"],
+    "90-app-unreadable-exits-one": ["app_tests"],
+    "91-app-no-verify-build-failure-is-internal": ["app_tests"],
+    "92-app-remove-refusal-ignores-max-lines": ["app_tests"],
+    "93-app-max-depth-range-admits-zero": ["app_tests"],
+    "94-app-remove-default-solver-paper": ["app_tests"],
+    "95-app-remove-id-check-off-by-one": ["app_tests"],
+    "96-app-info-components-count-removed-tets": ["app_tests"],
+    "97-app-sim-outputs-written-in-place": ["app_sim_tests"],
+    "98-report-text-vertex-exact-and-unresolved-swapped": ["sim_tests", "app_sim_tests"],
+    "99-report-text-p999-prints-p99": ["sim_tests", "app_sim_tests"],
+    "100-report-json-edge-unresolved-from-the-vertex-table": ["sim_tests", "app_sim_tests"],
+    "101-report-json-p999-is-p99": ["sim_tests", "app_sim_tests"],
+    "102-scenario-device-noise-ignores-the-seed": ["sim_e2e_tests:Replay.TheSeedAloneChangesTheEncoderNoise"],
+    "103-tetgen-boundary-marker-read-as-a-real": ["io_tests", "replay_read_tetgen"],
+    "104-vtu-zlib-full-last-block-refused": ["io_tests", "replay_read_vtu"],
+    "105-embedding-pinched-vertex-check-one-sided": ["geom_tests"],
 }
 
 
