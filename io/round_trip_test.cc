@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 
@@ -231,6 +232,48 @@ TEST(Writers, RefuseInconsistentMeshes) {
         EXPECT_THROW(to_gmsh(*m), std::invalid_argument);
         EXPECT_THROW(to_medit(*m), std::invalid_argument);
         EXPECT_THROW(to_tetgen(*m), std::invalid_argument);
+    }
+}
+
+// A per-tet field of another length than the tets, longer as well as shorter: every writer
+// refuses it, naming the field and both counts (a longer one cut silently would write another
+// mesh's removal steps or regions).
+TEST(Writers, RefuseFieldsOfAnotherLengthThanTheTets) {
+    struct Case {
+        MeshData mesh;
+        std::string message;
+    };
+    std::vector<Case> cases;
+    MeshData long_removed = awkward_mesh();
+    long_removed.removed_at.push_back(-1);
+    cases.push_back({long_removed, "removed_at has 4 entries for 3 tets"});
+    MeshData long_labels = awkward_mesh();
+    long_labels.labels = {1, 2, 3, 4};
+    cases.push_back({long_labels, "labels has 4 entries for 3 tets"});
+    MeshData short_labels = awkward_mesh();
+    short_labels.labels = {1, 2};
+    cases.push_back({short_labels, "labels has 2 entries for 3 tets"});
+    MeshData long_entities = awkward_mesh();
+    long_entities.entities = {5, 6, 7, 8, 9};
+    cases.push_back({long_entities, "entities has 5 entries for 3 tets"});
+    for (const Case& c : cases) {
+        const std::vector<std::pair<const char*, std::function<std::string()>>> writers = {
+            {"vtk", [&] { return to_vtk(c.mesh); }},
+            {"vtk binary", [&] { return to_vtk(c.mesh, true); }},
+            {"vtu", [&] { return to_vtu(c.mesh); }},
+            {"vtu binary", [&] { return to_vtu(c.mesh, true); }},
+            {"gmsh", [&] { return to_gmsh(c.mesh); }},
+            {"medit", [&] { return to_medit(c.mesh); }},
+            {"tetgen", [&] { return to_tetgen(c.mesh).ele; }},
+        };
+        for (const auto& [name, write] : writers) {
+            try {
+                write();
+                ADD_FAILURE() << name << " wrote a mesh whose " << c.message;
+            } catch (const std::invalid_argument& e) {
+                EXPECT_EQ(std::string(e.what()), c.message) << name;
+            }
+        }
     }
 }
 

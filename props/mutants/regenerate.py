@@ -515,6 +515,21 @@ MUTANTS = [
      "            if (steps != degree[u])\n", "            if (steps > degree[u])\n",
      "embedding proof: the walk around a boundary vertex that comes back before it met every "
      "triangle there (a pinched surface: two cones at one vertex) is taken as a disk"),
+    ("106-writers-accept-a-longer-field", "io/mesh_fields.cc",
+     "        if (!field->empty() && field->size() != mesh.tets.size())",
+     "        if (!field->empty() && field->size() < mesh.tets.size())",
+     "io: the writers refuse a per-tet field shorter than the tets but take a longer one, cut "
+     "to the tets silently (another mesh's removal steps or regions written)"),
+    ("107-alive-part-keeps-the-tets-of-step-zero", "io/mesh_fields.cc",
+     "        if (mesh.removed_at[t] >= 0) continue;",
+     "        if (mesh.removed_at[t] > 0) continue;",
+     "io: the alive-only writers (Gmsh, MEDIT, TetGen) keep the tets removed at step 0 (an "
+     "off-by-one in removed_at's 'alive' test)"),
+    ("108-report-mean-cardinality-over-the-unresolved-too", "sim/report.cc",
+     "        return mean(tets, count - unresolved - taken);",
+     "        return mean(tets, count - taken);",
+     "report: a table's average cardinality is over every operation not taken, the unresolved "
+     "ones (0 tets each) included: the paper's averages pulled down"),
 ]
 
 # The judges a mutant names beyond the property suite (props_tests and props_exhaustive, which
@@ -587,6 +602,9 @@ JUDGES = {
     "103-tetgen-boundary-marker-read-as-a-real": ["io_tests", "replay_read_tetgen"],
     "104-vtu-zlib-full-last-block-refused": ["io_tests", "replay_read_vtu"],
     "105-embedding-pinched-vertex-check-one-sided": ["geom_tests"],
+    "106-writers-accept-a-longer-field": ["io_tests"],
+    "107-alive-part-keeps-the-tets-of-step-zero": ["io_tests", "app_tests"],
+    "108-report-mean-cardinality-over-the-unresolved-too": ["sim_tests"],
 }
 
 
