@@ -55,6 +55,28 @@ MeshData oriented(MeshData d) {
     return d;
 }
 
+//! `pairs` pairs of tets, each pair touching at one vertex only (both tets positively oriented),
+//! written as scratch()/pinched.vtk: a mesh with `pairs` bad vertices, one problem line each.
+fs::path write_pinched_pairs(int pairs) {
+    MeshData d;
+    for (int k = 0; k < pairs; ++k) {
+        const double x = 10.0 * k;
+        const auto base = static_cast<std::uint32_t>(d.points.size());
+        d.points.insert(d.points.end(), {{x, 0, 0},
+                                         {x + 1, 0, 0},
+                                         {x, 1, 0},
+                                         {x, 0, 1},
+                                         {x - 1, 0, 0},
+                                         {x, -1, 0},
+                                         {x, 0, -1}});
+        d.tets.push_back({base, base + 1, base + 2, base + 3});
+        d.tets.push_back({base, base + 4, base + 6, base + 5});
+    }
+    const fs::path file = scratch() / "pinched.vtk";
+    write_mesh(file.string(), d);
+    return file;
+}
+
 std::vector<std::string> lines_starting(const std::string& text, const std::string& prefix) {
     std::vector<std::string> out;
     std::istringstream in(text);
@@ -238,22 +260,7 @@ TEST(CliCheck, ArmadilloNamesTheVertexWithADisconnectedLink) {
 
 TEST(CliCheck, TextIsCappedButJsonListsEveryProblem) {
     // 25 pairs of tets, each pair touching at one vertex only: 25 bad vertices.
-    MeshData d;
-    for (int k = 0; k < 25; ++k) {
-        const double x = 10.0 * k;
-        const auto base = static_cast<std::uint32_t>(d.points.size());
-        d.points.insert(d.points.end(), {{x, 0, 0},
-                                         {x + 1, 0, 0},
-                                         {x, 1, 0},
-                                         {x, 0, 1},
-                                         {x - 1, 0, 0},
-                                         {x, -1, 0},
-                                         {x, 0, -1}});
-        d.tets.push_back({base, base + 1, base + 2, base + 3});
-        d.tets.push_back({base, base + 4, base + 6, base + 5});  // both positively oriented
-    }
-    const fs::path file = scratch() / "pinched.vtk";
-    write_mesh(file.string(), d);
+    const fs::path file = write_pinched_pairs(25);
 
     const Outcome text = cautery({"check", file.string()});
     EXPECT_EQ(text.code, 1);
@@ -786,22 +793,7 @@ TEST(CliRemove, NoVerifyOnAMeshTheBuildRefusesExitsOne) {
 
 TEST(CliRemove, MaxLinesCapsTheProblemsOfARefusedMesh) {
     // 25 pairs of tets touching at one vertex each: 25 problem lines, one per pinched vertex.
-    MeshData d;
-    for (int k = 0; k < 25; ++k) {
-        const double x = 10.0 * k;
-        const auto base = static_cast<std::uint32_t>(d.points.size());
-        d.points.insert(d.points.end(), {{x, 0, 0},
-                                         {x + 1, 0, 0},
-                                         {x, 1, 0},
-                                         {x, 0, 1},
-                                         {x - 1, 0, 0},
-                                         {x, -1, 0},
-                                         {x, 0, -1}});
-        d.tets.push_back({base, base + 1, base + 2, base + 3});
-        d.tets.push_back({base, base + 4, base + 6, base + 5});
-    }
-    const fs::path file = scratch() / "pinched.vtk";
-    write_mesh(file.string(), d);
+    const fs::path file = write_pinched_pairs(25);
     // The default, 20, then 3, 25 (all of them: no count of the rest) and 0 (only the count).
     const std::vector<std::tuple<std::vector<std::string>, std::size_t, std::string>> cases = {
         {{}, 20, "  ... and 5 more (--json lists them all)"},
