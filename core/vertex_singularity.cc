@@ -9,6 +9,7 @@
 
 #include "core/id_marks.h"
 #include "core/locality.h"
+#include "core/star_split.h"
 #include "core/work_units.h"
 
 namespace cautery {
@@ -65,53 +66,6 @@ bool touches_surface_at(const TetMesh& mesh, TetId t, VertexId v) {
     return false;
 }
 
-// The connected components of star(u) minus a set, connected through faces containing u, as
-// runs of one list, one component after the other, in the order of their first tet in star(u)
-// (by id). The caller keeps it from one vertex to the next (and the thread from one solve to the
-// next), so the extended paths allocate nothing once the buffers have grown.
-struct StarComponents {
-    IdMarks<TetId> marks;           // the set's tets and the tets already put in a component
-    std::vector<TetId> tets;        // the components' tets
-    std::vector<std::size_t> ends;  // where each component ends in `tets`
-
-    [[nodiscard]] std::size_t size() const { return ends.size(); }
-    [[nodiscard]] std::span<const TetId> component(std::size_t i) const {
-        return {tets.data() + (i == 0 ? 0 : ends[i - 1]), tets.data() + ends[i]};
-    }
-    [[nodiscard]] std::span<const TetId> front() const { return component(0); }
-};
-
-// A tet across a face of t that contains u contains u: the search through such faces stays in
-// star(u) without looking it up, and a tet is taken when it is alive, outside the set and not
-// yet taken (one mark each).
-void star_components(const TetMesh& mesh, VertexId u, const TetSet& removed, StarComponents& out) {
-    out.marks.clear(mesh.num_tets());
-    for (TetId t : removed) out.marks.mark(t);
-    out.tets.clear();
-    out.ends.clear();
-    // Breadth first, with the component's run of `tets` as the queue (a component's tets are
-    // taken in any order: an extension is a sorted set); a neighbour already taken or in the set
-    // is passed over before its liveness is read.
-    for (const TetId seed : mesh.incident_tets(u)) {
-        if (out.marks.marked(seed) || !mesh.alive(seed)) continue;
-        std::size_t head = out.tets.size();
-        out.marks.mark(seed);
-        out.tets.push_back(seed);
-        while (head < out.tets.size()) {
-            const TetId t = out.tets[head++];
-            const int iu = mesh.local_index(t, u);
-            for (int f = 0; f < 4; ++f) {
-                if (f == iu) continue;
-                const TetId n = mesh.raw_neighbor(t, f);
-                if (!n.valid() || out.marks.marked(n) || !mesh.alive(n)) continue;
-                out.marks.mark(n);
-                out.tets.push_back(n);
-            }
-        }
-        out.ends.push_back(out.tets.size());
-    }
-}
-
 // The search's own walk, charged to the sink (core/work_units.h: walk_work()) before it is
 // done, so that a capped solve's counted work bounds its real work: the units of every tet
 // walked so far, a unit begun counting whole. False once the sink refuses (its cap is reached).
@@ -143,6 +97,7 @@ struct Node {
 struct SearchBuffers {
     std::vector<Node> nodes;
     std::vector<VertexId> verts;
+    StarSplitter stars;  // reset at the start of each solve: the mesh may have changed
     StarComponents comps;
     TetSet path, extended;  // the candidates offered, built in place
     bool busy = false;
@@ -188,7 +143,7 @@ void offer_extended_paths(const TetMesh& mesh, TetId target, const TetSet& path,
         if (sink.settled_below(path.size() + 1)) return;
         // The set's marks, the star's scan and its tets put in components.
         if (!meter.walk(path.size() + 2 * mesh.incident_tets(u).size())) return;
-        star_components(mesh, u, path, comps);
+        buf.stars.split(mesh, u, path.tets(), comps);
         if (comps.size() < 2) continue;
         for (std::size_t c = 0; c < comps.size(); ++c) {
             const std::span<const TetId> comp = comps.component(c);
@@ -219,6 +174,7 @@ void solve_vertex_singularity(const TetMesh& mesh, TetId target, VertexId v,
     SearchBuffers& buf = *borrowed;
     std::vector<Node>& nodes = buf.nodes;
     nodes.clear();
+    buf.stars.reset(mesh);
     nodes.push_back({target, npos, 1});
     MetTets met;
     met.add(target);

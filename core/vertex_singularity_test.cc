@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -193,6 +195,57 @@ int check_offers(const TetMesh& m, TetId target, VertexId v, const SolverOptions
         }
     }
     EXPECT_EQ(got_sizes, want_sizes);
+    if (o.extended_paths) {
+        // And every extension is offered: after each path (the sink refused it), the path plus
+        // each component of each star it splits, the star of every vertex of the path (the
+        // target's among them) minus the path, counted once per vertex whose star gives it;
+        // with the restriction, only where the path and the component are local.
+        const auto local = [&](std::uint32_t t) {
+            for (VertexId tv : m.vertices(target))
+                if (has_corner(d, t, tv.value())) return true;
+            return false;
+        };
+        for (std::size_t i = 0; i < sink.offers.size(); ++i) {
+            if (sink.offers[i].strategy != Strategy::simple_path) continue;
+            const std::set<std::uint32_t> path = ids_of(sink.offers[i].set);
+            std::multiset<std::set<std::uint32_t>> offered, expected;
+            for (std::size_t j = i + 1;
+                 j < sink.offers.size() && sink.offers[j].strategy == Strategy::extended_path; ++j)
+                offered.insert(ids_of(sink.offers[j].set));
+            std::set<std::uint32_t> vertices;
+            for (std::uint32_t t : path) vertices.insert(d.tets[t].begin(), d.tets[t].end());
+            const bool path_local = std::all_of(path.begin(), path.end(), local);
+            for (std::uint32_t u : vertices) {
+                const RawStar rest = raw_star(d, u, path);
+                std::vector<int> comp(rest.tets.size(), -1);
+                int n = 0;
+                for (std::size_t s0 = 0; s0 < rest.tets.size(); ++s0) {
+                    if (comp[s0] >= 0) continue;
+                    std::vector<std::size_t> stack{s0};
+                    comp[s0] = n;
+                    while (!stack.empty()) {
+                        const std::size_t x = stack.back();
+                        stack.pop_back();
+                        for (std::size_t y : rest.adjacent[x])
+                            if (comp[y] < 0) comp[y] = n, stack.push_back(y);
+                    }
+                    ++n;
+                }
+                if (n < 2) continue;
+                for (int k = 0; k < n; ++k) {
+                    std::set<std::uint32_t> c;
+                    for (std::size_t s0 = 0; s0 < rest.tets.size(); ++s0)
+                        if (comp[s0] == k) c.insert(rest.tets[s0]);
+                    if (o.restrict_to_target_vertices &&
+                        (!path_local || !std::all_of(c.begin(), c.end(), local)))
+                        continue;
+                    c.insert(path.begin(), path.end());
+                    expected.insert(c);
+                }
+            }
+            EXPECT_EQ(offered, expected) << "the extensions of path " << i;
+        }
+    }
     return extended;
 }
 
@@ -287,6 +340,61 @@ TEST(VertexSingularity, JudgedByTheValidatorItFindsTheSolversPlan) {
     });
     EXPECT_GT(resolved, 20);
     EXPECT_GT(unresolved, 0);
+}
+
+// A double cone: apexes a above and b below the centre c of a ring of n points, 2n tets around
+// the axis (each (c, ring i, ring i+1, apex)), so that star(c) has 2n tets and star(a) n. The
+// lower tet halfway round is removed: c is on the surface there only, and the upper tet at
+// ring 0 (its one surface face opposite c) is singular at c, its paths half way round.
+struct GappedCone {
+    TetMesh mesh;
+    TetId target;
+    VertexId centre;
+};
+
+GappedCone gapped_cone(std::uint32_t n) {
+    MeshData d;
+    d.points.push_back({0, 0, 0});   // c
+    d.points.push_back({0, 0, 1});   // a
+    d.points.push_back({0, 0, -1});  // b
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const double phi = 2 * 3.14159265358979 * i / n;
+        d.points.push_back({std::cos(phi), std::sin(phi), 0});
+    }
+    const auto ring = [&](std::uint32_t i) { return 3 + i % n; };
+    for (std::uint32_t i = 0; i < n; ++i) d.tets.push_back({0, ring(i), ring(i + 1), 1});
+    for (std::uint32_t i = 0; i < n; ++i) d.tets.push_back({0, ring(i + 1), ring(i), 2});
+    d.removed_at.assign(d.tets.size(), -1);
+    d.removed_at[n + n / 2] = 0;
+    return {TetMesh::build(d), TetId(0), VertexId(0)};
+}
+
+// Stars of more than 64 tets (StarSplitter splits those by lists, not masks): every path and
+// every extension, against the raw arrays, and the solver's plan.
+TEST(VertexSingularity, StarsOfMoreThanSixtyFourTets) {
+    for (const std::uint32_t n : {40u, 70u}) {
+        SCOPED_TRACE("ring of " + std::to_string(n));
+        const GappedCone cone = gapped_cone(n);
+        const Classification c = classify(cone.mesh, cone.target);
+        ASSERT_EQ(c.kind, SingularityKind::vertex);
+        ASSERT_EQ(c.vertex, cone.centre);
+        ASSERT_GT(cone.mesh.incident_tets(cone.centre).size(), 64u);
+        SolverOptions o;
+        o.max_path_depth = static_cast<int>(n);
+        // (Its paths split no star: StarSplit's tests split large stars.)
+        check_offers(cone.mesh, cone.target, cone.centre, o);
+        o.restrict_to_target_vertices = false;
+        check_offers(cone.mesh, cone.target, cone.centre, o);
+        SolverOptions paper = o;
+        paper.mode = SolverMode::paper;
+        testkit::ValidatorJudgedSink judge(cone.mesh);
+        solve_vertex_singularity(cone.mesh, cone.target, cone.centre, paper, judge);
+        const Plan p = solve_heuristics(cone.mesh, cone.target, paper);
+        ASSERT_EQ(judge.best.has_value(), p.resolved());
+        if (p.resolved()) {
+            EXPECT_EQ(judge.best->tets(), p.tets);
+        }
+    }
 }
 
 // The tets of star(v) the search reaches from the target breadth first in the raw arrays (a tet

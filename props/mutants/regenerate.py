@@ -217,11 +217,11 @@ MUTANTS = [
      "(!path_local && !is_local(mesh, target, comp))",
      "3.4.2 locality pre-check: an extension is skipped only when both the path and the "
      "component are not local (and for or): non-local extensions are offered"),
-    ("44-star-components-dead-seeds", "core/vertex_singularity.cc",
-     "if (out.marks.marked(seed) || !mesh.alive(seed)) continue;",
-     "if (out.marks.marked(seed)) continue;",
-     "3.4.2 star components: a dead tet of the star seeds a component (its liveness not read), "
-     "and the alive tets it reaches through raw_neighbor join it"),
+    ("44-star-components-dead-seeds", "core/star_split.cc",
+     "        if (mesh.alive(t)) st.alive |= std::uint64_t{1} << i;",
+     "        st.alive |= std::uint64_t{1} << i;",
+     "3.4.2 star components: a dead tet of the star is read as alive, so it seeds a component "
+     "or joins one, and the alive tets it reaches through raw_neighbor join it"),
     # Mutants 45 on (2026-12-24, evening): where the suites had none: the independent conformal
     # judge, the simulator's budget (sim/budgeted_solver.cc and the solver's max_plan_tets), the
     # readers facing hostile files and the atomic writes (io/). Each names its judges (JUDGES
@@ -530,6 +530,18 @@ MUTANTS = [
      "        return mean(tets, count - taken);",
      "report: a table's average cardinality is over every operation not taken, the unresolved "
      "ones (0 tets each) included: the paper's averages pulled down"),
+    # Mutants 120 on (2026-12-25, lead): core/star_split.cc, the star splits of 3.4.2's extended
+    # paths read once per solve into bit masks (numbered apart from the night's other rounds).
+    ("120-star-split-position-at-the-wrong-corner", "core/star_split.cc",
+     "        position_[t.value()][static_cast<std::size_t>(iu)] = static_cast<std::uint8_t>(i);",
+     "        position_[t.value()][0] = static_cast<std::uint8_t>(i);",
+     "3.4.2 star components: a tet's local number is kept for its first corner whatever the "
+     "star, so the path's tets are taken out of another star's numbering"),
+    ("121-star-split-frontier-takes-what-is-not-left", "core/star_split.cc",
+     "            frontier = reached & left & ~comp;",
+     "            frontier = reached & ~comp;",
+     "3.4.2 star components: a component grows into the path's tets, dead tets and the tets "
+     "of components already made"),
 ]
 
 # The judges a mutant names beyond the property suite (props_tests and props_exhaustive, which
@@ -605,6 +617,7 @@ JUDGES = {
     "106-writers-accept-a-longer-field": ["io_tests"],
     "107-alive-part-keeps-the-tets-of-step-zero": ["io_tests", "app_tests"],
     "108-report-mean-cardinality-over-the-unresolved-too": ["sim_tests"],
+    "120-star-split-position-at-the-wrong-corner": ["core_tests"],
 }
 
 
