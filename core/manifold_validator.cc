@@ -1,10 +1,11 @@
 // The independent, brute-force manifold check. Everything here is rebuilt from the raw
-// MeshData arrays with sorted std::vectors (runs of equal keys stand for map entries); nothing from
-// the fast path (TetMesh, removability, solver) is used, on purpose. The vectors are per-thread
-// buffers (Scratch), cleared and refilled on every use, so that the post-removal check a fuzzer
-// runs after every operation allocates nothing; the logic is the same as with fresh ones. A
-// verdict alone (is_manifold_after) formats nothing: a problem is put into words only for a
-// report.
+// MeshData arrays with plain std::vectors (sorted lists whose runs of equal keys stand for map
+// entries; in a link, its vertices numbered 0..m-1, lists of edges per vertex and union-finds);
+// nothing from the fast path (TetMesh, removability, solver) is used, on purpose. The vectors
+// are per-thread buffers (Scratch), cleared and refilled on every use, so that the post-removal
+// check a fuzzer runs after every operation allocates nothing; the logic is the same as with
+// fresh ones. A verdict alone (is_manifold_after) formats nothing: a problem is put into words
+// only for a report.
 //
 // Definitions used (see manifold_validator.h):
 //  * A tet is alive when removed_at is empty, or shorter than the tet list (missing entries
@@ -35,9 +36,9 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
-#include <numeric>
 #include <set>
 #include <span>
 #include <stdexcept>
@@ -63,44 +64,33 @@ bool repeats_a_vertex(const Tet& tet) {
 
 Pair make_pair_sorted(std::uint32_t a, std::uint32_t b) { return a < b ? Pair{a, b} : Pair{b, a}; }
 
-//! Plain union-find over 0..n-1 (held on the stack up to kInline elements: links and fans are
-//! small, and the check makes one per link and per link vertex; the inline array is left
-//! uninitialised but for its first n).
-class UnionFind {
-   public:
-    //! `spill`: where to keep more than kInline elements (a buffer of the caller's, so that
-    //! repeated use allocates nothing; its contents do not matter), or a vector of its own.
-    explicit UnionFind(std::size_t n, std::vector<std::size_t>* spill = nullptr)
-        : n_(n), spill_(spill != nullptr ? spill : &heap_) {
-        if (n > kInline) spill_->resize(n);
-        std::iota(parent(), parent() + n, std::size_t{0});
+//! Plain union-find in a caller's buffer `parent` (each element its own root when added):
+//! the root of i, halving the path on the way.
+[[gnu::always_inline]] inline std::uint32_t find_root(std::uint32_t* parent, std::uint32_t i) {
+    while (parent[i] != i) {
+        parent[i] = parent[parent[i]];
+        i = parent[i];
     }
-    UnionFind(const UnionFind&) = delete;
-    UnionFind& operator=(const UnionFind&) = delete;
-    std::size_t find(std::size_t i) {
-        std::size_t* p = parent();
-        while (p[i] != i) {
-            p[i] = p[p[i]];
-            i = p[i];
-        }
-        return i;
-    }
-    void unite(std::size_t a, std::size_t b) { parent()[find(a)] = find(b); }
-    std::size_t count() {
-        std::size_t roots = 0;
-        for (std::size_t i = 0; i < n_; ++i)
-            if (find(i) == i) ++roots;
-        return roots;
-    }
+    return i;
+}
 
-   private:
-    static constexpr std::size_t kInline = 64;
-    std::size_t* parent() { return n_ > kInline ? spill_->data() : inline_.data(); }
-    std::size_t n_;
-    std::vector<std::size_t>* spill_;
-    std::array<std::size_t, kInline> inline_;  // NOLINT(cppcoreguidelines-pro-type-member-init)
-    std::vector<std::size_t> heap_;
-};
+//! Joins the sets of a and b; whether they were two (the number of sets is the number of
+//! elements less the joins that returned true).
+[[gnu::always_inline]] inline bool join(std::uint32_t* parent, std::uint32_t a, std::uint32_t b) {
+    a = find_root(parent, a);
+    b = find_root(parent, b);
+    if (a == b) return false;
+    parent[a] = b;
+    return true;
+}
+
+//! Grows `v` to at least n elements (never shrinks it: what is kept is overwritten before use,
+//! and growing only once keeps repeated use from zero-filling again).
+template <class T>
+T* at_least(std::vector<T>& v, std::size_t n) {
+    if (v.size() < n) v.resize(n);
+    return v.data();
+}
 
 //! Number of vertex labels two tets (or triangles) have in common.
 template <std::size_t N, std::size_t M>
@@ -137,12 +127,6 @@ struct Incidence {
         const auto [lo, hi] = std::equal_range(list.begin(), list.end(), v, ByVertex{});
         return {lo, hi};
     }
-    //! The tets of `v` in `list`, in id order, into `out`.
-    static void tets(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& list,
-                     std::uint32_t v, std::vector<std::uint32_t>& out) {
-        out.clear();
-        for (const auto& entry : run(list, v)) out.push_back(entry.second);
-    }
 };
 
 //! What the link of v says about the fan of one edge (v, w), w a link vertex: the fan of the
@@ -157,23 +141,48 @@ struct EdgeFan {
 
 constexpr std::uint32_t kNone = 0xffffffffu;
 
+//! One link vertex of analyse_link() (by its local number).
+struct LinkVertex {
+    std::uint32_t copies;     //!< tets holding it beyond one per distinct triangle (duplicates)
+    std::uint32_t edges;      //!< its first link edge towards a larger local number (kNone: none)
+    std::uint32_t triangles;  //!< distinct link triangles at it (its slots)
+    std::uint32_t joined;     //!< joins among its slots (its fans: triangles - joined)
+    std::uint32_t boundary;   //!< boundary edges at it
+};
+
+//! One link edge (a, b) of analyse_link(), local ends a < b: the distinct link triangles
+//! holding it are counted and joined to the first one.
+struct LinkEdge {
+    std::uint32_t a, b;
+    std::uint32_t next;       //!< the next edge of a towards a larger number (kNone: last)
+    std::uint32_t triangles;  //!< distinct link triangles holding it
+    std::uint32_t first;      //!< 4 * the first of them + which of its edges this is
+    std::uint32_t lowest;     //!< the latest distinct triangle whose two smaller corners are
+                              //!< (a, b) (kNone: none), chained through LinkTriangle::same_low
+};
+
+//! One distinct link triangle of analyse_link() (local corners, ascending).
+struct LinkTriangle {
+    Tri t;
+    std::uint32_t same_low;  //!< the previous triangle with the same two smaller corners
+    std::uint32_t copies;    //!< tets giving it (more than one: duplicate tets)
+};
+
 //! Buffers the check reuses from one call to the next (one set per thread), so that the
 //! post-removal check allocates nothing once they have grown. Only storage: every list is
 //! cleared and rebuilt from the raw arrays on every use.
 struct Scratch {
     // analyse_link()
-    std::vector<Tri> all, tris;
-    std::vector<std::pair<std::uint64_t, std::size_t>> edge_list;
-    std::vector<std::size_t> holding, first, next, uf_edge, uf_slots, uf_vertex;
-    std::vector<Pair> boundary;
-    std::vector<std::uint32_t> corners, verts, local_of;
+    std::vector<LinkVertex> lv;
+    std::vector<LinkEdge> le;
+    std::vector<LinkTriangle> lt;
+    std::vector<std::uint32_t> uf_triangles, uf_slots, uf_vertices, seen, listed, boundary;
+    std::vector<std::uint32_t> verts, local_of;
     // check_vertices()
-    std::vector<std::uint32_t> star;
     std::vector<EdgeFan> fans;
     // check_manifold_after(), and sort_by_vertex() for its incidence
     Incidence incidence;
-    std::vector<std::uint32_t> vertices;
-    std::vector<char> marked;
+    std::vector<std::uint32_t> vertices, marked, touching;
     std::vector<std::size_t> counts;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> sorted;
 };
@@ -237,17 +246,6 @@ Incidence build_incidence(const MeshData& data) {
     return inc;
 }
 
-//! The end of the run of triangles of `sorted` equal to sorted[i]. (Compared corner by corner:
-//! std::array's == is a memcmp call, which libFuzzer builds intercept on every use.)
-std::size_t run_end(const std::vector<Tri>& sorted, std::size_t i) {
-    const Tri& t = sorted[i];
-    std::size_t j = i + 1;
-    while (j < sorted.size() && sorted[j][0] == t[0] && sorted[j][1] == t[1] &&
-           sorted[j][2] == t[2])
-        ++j;
-    return j;
-}
-
 //! Where the check's findings go: into words (a report for people), or only counted (a
 //! verdict: nothing is formatted and nothing allocated). The same checks run either way; a
 //! finding's words are built only when there is a list to put them in.
@@ -267,177 +265,182 @@ class Findings {
     std::size_t count_ = 0;
 };
 
-//! Builds the link of v from its (well-formed, alive) tets and checks it; appends the fan of
-//! each edge (v, w) to `fans`, in ascending w. The link vertices get local numbers 0..m-1 in
-//! ascending label order, so every sorted list below is in the order of the labels. Its
-//! problems go to `problems` (in the order below: duplicate triangles, link edges in more than
-//! two triangles, components, pinched vertices, Euler characteristic, boundary cycle).
+//! Builds the link of v from its (well-formed, alive) tets, the second members of `star`, and
+//! checks it; appends the fan of each edge (v, w) to `fans` (one per link vertex w, in no
+//! particular order). Its problems go to `problems` (in the order below: duplicate triangles,
+//! link edges in more than two triangles, components, pinched vertices, Euler characteristic,
+//! boundary cycle; each kind in ascending label order of its simplices).
 LinkSummary analyse_link(const MeshData& data, std::uint32_t v,
-                         const std::vector<std::uint32_t>& tets, std::vector<EdgeFan>& fans,
-                         Findings& problems) {
+                         std::span<const std::pair<std::uint32_t, std::uint32_t>> star,
+                         std::vector<EdgeFan>& fans, Findings& problems) {
     LinkSummary out;
-    if (tets.empty()) return out;
+    if (star.empty()) return out;
     const std::size_t problems_before = problems.count();
 
     Scratch& s = scratch();
-    // The link vertices: the other corners of the tets, each once, ascending.
-    std::vector<std::uint32_t>& corners = s.corners;  // three per tet, in tet order
-    corners.clear();
-    for (auto t : tets)
-        for (auto u : data.tets[t])
-            if (u != v) corners.push_back(u);
-    std::vector<std::uint32_t>& labels = s.verts;
-    // Labels that index points get their local number from `local_of` (kNone for every label
-    // between calls, so reset below); any other label by a binary search in `labels`.
+    // The link vertices: the other corners of the tets, numbered 0..m-1 in the order the tets
+    // show them (what is reported in label order is sorted for the words). Labels that index
+    // points get their local number from `local_of` (kNone for every label between calls, so
+    // reset below); any other label by a search among `labels`.
     std::vector<std::uint32_t>& local_of = s.local_of;
     if (local_of.size() < data.points.size()) local_of.resize(data.points.size(), kNone);
-    labels.clear();
-    for (auto u : corners) {
-        if (u < local_of.size()) {
-            if (local_of[u] != kNone) continue;
-            local_of[u] = 0;  // seen
-        }
-        labels.push_back(u);
-    }
-    std::sort(labels.begin(), labels.end());
-    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
-    const std::size_t m = labels.size();
-    for (std::size_t i = 0; i < m; ++i)
-        if (labels[i] < local_of.size()) local_of[labels[i]] = static_cast<std::uint32_t>(i);
+    const std::size_t indexed = local_of.size();
+    std::uint32_t* const labels = at_least(s.verts, 3 * star.size());
+    LinkVertex* const lv = at_least(s.lv, 3 * star.size());
+    std::uint32_t m = 0;
     auto local = [&](std::uint32_t u) {
-        if (u < local_of.size()) return local_of[u];
-        return static_cast<std::uint32_t>(std::lower_bound(labels.begin(), labels.end(), u) -
-                                          labels.begin());
+        std::uint32_t w = m;
+        if (u < indexed) {
+            if (local_of[u] != kNone) return local_of[u];
+            local_of[u] = w;
+        } else {
+            for (std::uint32_t k = 0; k < m; ++k)
+                if (labels[k] == u) return k;
+        }
+        labels[w] = u;
+        lv[w] = {0, kNone, 0, 0, 0};
+        ++m;
+        return w;
     };
-    auto label_tri = [&](const Tri& t) { return Tri{labels[t[0]], labels[t[1]], labels[t[2]]}; };
-    // How many of the tets hold each link vertex (an edge's tets, duplicates counted).
-    std::vector<std::size_t>& holding = s.holding;
-    holding.assign(m, 0);
+    // Words in label order: a triangle's or an edge's labels, ascending.
+    auto label_tri = [&](const Tri& t) {
+        Tri l = {labels[t[0]], labels[t[1]], labels[t[2]]};
+        std::sort(l.begin(), l.end());
+        return l;
+    };
+    auto label_pair = [&](std::uint32_t a, std::uint32_t b) {
+        return make_pair_sorted(labels[a], labels[b]);
+    };
 
-    // Link triangles, with multiplicity: sorted, then each run of equal triangles is one.
-    std::vector<Tri>& all = s.all;
-    all.clear();
-    for (std::size_t i = 0; i < corners.size(); i += 3) {
-        Tri tri = {local(corners[i]), local(corners[i + 1]), local(corners[i + 2])};
-        for (auto u : tri) ++holding[u];
-        std::sort(tri.begin(), tri.end());
-        all.push_back(tri);
-    }
-    for (auto u : labels)
-        if (u < local_of.size()) local_of[u] = kNone;
-    std::sort(all.begin(), all.end());
-    std::vector<Tri>& tris = s.tris;  // distinct, ascending
-    tris.clear();
-    for (std::size_t i = 0, j = 0; i < all.size(); i = j) {
-        j = run_end(all, i);
-        tris.push_back(all[i]);
-        if (j - i > 1)
-            problems.add([&] {
-                return cat("link triangle ", tri_text(label_tri(all[i])), " appears ", j - i,
-                           " times (duplicate tets)");
-            });
-    }
-
-    // Link edges, each with the (distinct) triangles containing it: a list of (edge, 4 *
-    // triangle + which of the triangle's edges) in ascending edge order (a counting sort by the
-    // smaller end, then a small sort inside each bucket), the edge as one key (its local ends,
-    // smaller first). Triangle i's edges: 0 is (t[0], t[1]), 1 is (t[0], t[2]), 2 is (t[1], t[2]).
-    std::vector<std::pair<std::uint64_t, std::size_t>>& edge_list = s.edge_list;
-    {
-        auto edge_key = [](std::uint32_t a, std::uint32_t b) {
-            return std::uint64_t{a} << 32 | std::uint64_t{b};
-        };
-        std::vector<std::size_t>& bucket = s.first;  // bucket a: [bucket[a], bucket[a + 1])
-        bucket.assign(m + 1, 0);
-        for (const Tri& t : tris) {
-            bucket[t[0] + 1] += 2;
-            bucket[t[1] + 1] += 1;
-        }
-        for (std::size_t a = 0; a < m; ++a) bucket[a + 1] += bucket[a];
-        edge_list.resize(3 * tris.size());
-        std::vector<std::size_t>& next = s.next;
-        next.assign(bucket.begin(), bucket.end() - 1);
-        for (std::size_t i = 0; i < tris.size(); ++i) {
-            const Tri& t = tris[i];
-            edge_list[next[t[0]]++] = {edge_key(t[0], t[1]), 4 * i};
-            edge_list[next[t[0]]++] = {edge_key(t[0], t[2]), 4 * i + 1};
-            edge_list[next[t[1]]++] = {edge_key(t[1], t[2]), 4 * i + 2};
-        }
-        for (std::size_t a = 0; a < m; ++a)
-            std::sort(edge_list.begin() + static_cast<std::ptrdiff_t>(bucket[a]),
-                      edge_list.begin() + static_cast<std::ptrdiff_t>(bucket[a + 1]));
-    }
-
-    // Pinched link vertices: the triangles around w must form one fan, i.e. be connected through
-    // link edges that contain w (two distinct triangles containing w share such an edge exactly
-    // when they share a second vertex). Each triangle has a slot at each of its corners (slot
-    // 3 i + p: triangle i at tris[i][p]); a link edge (a, b) joins the slots at a of its
-    // triangles, and their slots at b. The fans at w are the pieces among w's slots.
-    int boundary_edges = 0;
-    int ne = 0;
-    UnionFind by_edge(tris.size(), &s.uf_edge);     // connectivity through shared edges
-    UnionFind slots(3 * tris.size(), &s.uf_slots);  // the fans around each link vertex
-    std::vector<Pair>& boundary = s.boundary;       // edges in exactly one triangle (local ends)
-    boundary.clear();
+    // Link triangles, distinct, and link edges, each with the distinct triangles holding it.
+    // The edges of a vertex a towards larger numbers are a list from lv[a].edges, walked to find
+    // (a, b) (a link vertex has a few). A triangle (a, b, c) repeats an earlier one exactly when
+    // that one's two smaller corners are (a, b) too and its third is c: the list of such
+    // triangles hangs from the edge (a, b). Triangle i's edges: 0 is (t[0], t[1]), 1 is (t[0],
+    // t[2]), 2 is (t[1], t[2]). Pinched link vertices: the triangles around w must form one fan,
+    // i.e. be connected through link edges that contain w (two distinct triangles containing w
+    // share such an edge exactly when they share a second vertex). Each triangle has a slot at
+    // each of its corners (slot 3 i + p: triangle i at t[p]); a link edge (a, b) joins the slots
+    // at a of its triangles, and their slots at b. The fans at w are the pieces among w's slots.
+    LinkEdge* const le = at_least(s.le, 3 * star.size());
+    LinkTriangle* const lt = at_least(s.lt, star.size());
+    std::uint32_t* const by_edge = at_least(s.uf_triangles, star.size());  // through shared edges
+    std::uint32_t* const slots = at_least(s.uf_slots, 3 * star.size());  // the fans at each vertex
+    std::uint32_t nf = 0, ne = 0, joined_by_edge = 0;
+    bool repeated = false;
+    auto edge = [&](std::uint32_t a, std::uint32_t b) {
+        for (std::uint32_t e = lv[a].edges; e != kNone; e = le[e].next)
+            if (le[e].b == b) return e;
+        le[ne] = {a, b, lv[a].edges, 0, kNone, kNone};
+        lv[a].edges = ne;
+        return ne++;
+    };
     // Where edge `which` of a triangle has its smaller and its larger end.
-    static constexpr std::array<std::size_t, 3> kLowEnd = {0, 0, 1}, kHighEnd = {1, 2, 2};
-    for (std::size_t i = 0, j = 0; i < edge_list.size(); i = j) {
-        j = i + 1;
-        while (j < edge_list.size() && edge_list[j].first == edge_list[i].first) ++j;
-        const std::uint64_t key = edge_list[i].first;
-        const std::size_t run = j - i;
-        ++ne;
-        const Pair e{static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key)};
-        if (run == 1) {
-            ++boundary_edges;
-            boundary.push_back(e);
+    static constexpr std::array<std::uint32_t, 3> kLowEnd = {0, 0, 1}, kHighEnd = {1, 2, 2};
+    for (const auto& entry : star) {
+        Tri t{};
+        std::size_t k = 0;
+        for (auto u : data.tets[entry.second])
+            if (u != v) t[k++] = local(u);  // (a well-formed tet of v has three other corners)
+        if (t[0] > t[1]) std::swap(t[0], t[1]);
+        if (t[1] > t[2]) std::swap(t[1], t[2]);
+        if (t[0] > t[1]) std::swap(t[0], t[1]);
+        const std::uint32_t low = edge(t[0], t[1]);
+        std::uint32_t same = le[low].lowest;
+        while (same != kNone && lt[same].t[2] != t[2]) same = lt[same].same_low;
+        if (same != kNone) {
+            ++lt[same].copies;
+            for (auto u : t) ++lv[u].copies;
+            repeated = true;
+            continue;
         }
-        if (run > 2)
-            problems.add([&] {
-                return cat("link edge ", pair_text({labels[e.first], labels[e.second]}), " in ",
-                           run, " triangles");
-            });
-        const std::size_t t0 = edge_list[i].second / 4, w0 = edge_list[i].second % 4;
-        for (std::size_t k = i + 1; k < j; ++k) {
-            const std::size_t t = edge_list[k].second / 4, w = edge_list[k].second % 4;
-            by_edge.unite(t0, t);
-            slots.unite(3 * t0 + kLowEnd[w0], 3 * t + kLowEnd[w]);
-            slots.unite(3 * t0 + kHighEnd[w0], 3 * t + kHighEnd[w]);
+        const std::uint32_t i = nf++;
+        lt[i] = {t, le[low].lowest, 1};
+        le[low].lowest = i;
+        by_edge[i] = i;
+        for (std::uint32_t p = 0; p < 3; ++p) {
+            slots[3 * i + p] = 3 * i + p;
+            ++lv[t[p]].triangles;
+        }
+        const std::array<std::uint32_t, 3> held = {low, edge(t[0], t[2]), edge(t[1], t[2])};
+        for (std::uint32_t which = 0; which < 3; ++which) {
+            LinkEdge& d = le[held[which]];
+            if (d.triangles++ == 0) {
+                d.first = 4 * i + which;
+                continue;
+            }
+            const std::uint32_t t0 = d.first / 4, w0 = d.first % 4;
+            if (join(by_edge, t0, i)) ++joined_by_edge;
+            if (join(slots, 3 * t0 + kLowEnd[w0], 3 * i + kLowEnd[which])) ++lv[d.a].joined;
+            if (join(slots, 3 * t0 + kHighEnd[w0], 3 * i + kHighEnd[which])) ++lv[d.b].joined;
         }
     }
-    std::vector<std::size_t>& fans_at = s.first;  // pieces among the slots at each link vertex
-    fans_at.assign(m, 0);
-    std::vector<std::size_t>& slots_at = s.next;  // slots at each link vertex
-    slots_at.assign(m, 0);
-    for (std::size_t i = 0; i < tris.size(); ++i)
-        for (std::size_t p = 0; p < 3; ++p) {
-            ++slots_at[tris[i][p]];
-            if (slots.find(3 * i + p) == 3 * i + p) ++fans_at[tris[i][p]];
-        }
+    // (Listed in ascending label order of their simplices, for the words.)
+    std::vector<std::uint32_t>& listed = s.listed;
+    if (repeated) {
+        listed.clear();
+        for (std::uint32_t i = 0; i < nf; ++i)
+            if (lt[i].copies > 1) listed.push_back(i);
+        std::sort(listed.begin(), listed.end(), [&](std::uint32_t x, std::uint32_t y) {
+            return label_tri(lt[x].t) < label_tri(lt[y].t);
+        });
+        for (auto i : listed)
+            problems.add([&] {
+                return cat("link triangle ", tri_text(label_tri(lt[i].t)), " appears ",
+                           lt[i].copies, " times (duplicate tets)");
+            });
+    }
+    int boundary_edges = 0;
+    std::uint32_t* const boundary = at_least(s.boundary, ne);  // the edges in one triangle
+    bool crowded = false;                                      // an edge in more than two triangles
+    for (std::uint32_t e = 0; e < ne; ++e) {
+        if (le[e].triangles > 2) crowded = true;
+        if (le[e].triangles != 1) continue;
+        boundary[boundary_edges++] = e;
+        ++lv[le[e].a].boundary;
+        ++lv[le[e].b].boundary;
+    }
+    if (crowded) {
+        listed.clear();
+        for (std::uint32_t e = 0; e < ne; ++e)
+            if (le[e].triangles > 2) listed.push_back(e);
+        std::sort(listed.begin(), listed.end(), [&](std::uint32_t x, std::uint32_t y) {
+            return label_pair(le[x].a, le[x].b) < label_pair(le[y].a, le[y].b);
+        });
+        for (auto e : listed)
+            problems.add([&] {
+                return cat("link edge ", pair_text(label_pair(le[e].a, le[e].b)), " in ",
+                           le[e].triangles, " triangles");
+            });
+    }
     int nv = 0;
     std::size_t pinched = 0;  // reported after the components
     for (std::size_t w = 0; w < m; ++w) {
-        if (slots_at[w] == 0) continue;
+        if (lv[w].triangles == 0) continue;
         ++nv;
-        fans.push_back({labels[w], holding[w], fans_at[w]});
-        if (fans_at[w] > 1) ++pinched;
+        const std::uint32_t fans_at = lv[w].triangles - lv[w].joined;
+        fans.push_back({labels[w], lv[w].triangles + lv[w].copies, fans_at});
+        if (fans_at > 1) ++pinched;
     }
-    const std::size_t components = by_edge.count();
+    const std::size_t components = nf - joined_by_edge;
     if (components > 1)
         problems.add([&] {
             // Connectivity through shared vertices, for the words only: each triangle joined to
             // the first one seen at each of its corners.
-            UnionFind by_vertex(tris.size(), &s.uf_vertex);
-            std::vector<std::size_t>& seen = s.next;  // 1 + the first triangle at w, 0: none yet
-            seen.assign(m, 0);
-            for (std::size_t i = 0; i < tris.size(); ++i)
-                for (auto u : tris[i]) {
+            std::uint32_t* const by_vertex = at_least(s.uf_vertices, nf);
+            std::uint32_t* const seen = at_least(s.seen, m);  // 1 + the first triangle at w
+            std::fill(seen, seen + m, 0);
+            std::uint32_t joined = 0;
+            for (std::uint32_t i = 0; i < nf; ++i) {
+                by_vertex[i] = i;
+                for (auto u : lt[i].t) {
                     if (seen[u] == 0)
                         seen[u] = i + 1;
-                    else
-                        by_vertex.unite(seen[u] - 1, i);
+                    else if (join(by_vertex, seen[u] - 1, i))
+                        ++joined;
                 }
-            const std::size_t vertex_components = by_vertex.count();
+            }
+            const std::size_t vertex_components = nf - joined;
             std::string why = cat("link has ", components, " components");
             if (vertex_components == 1)
                 why += " (touching only at vertices)";
@@ -445,16 +448,21 @@ LinkSummary analyse_link(const MeshData& data, std::uint32_t v,
                 why += cat(" (", vertex_components, " when joined at shared vertices)");
             return why;
         });
-    if (pinched > 0)  // (the words of the components reuse slots_at's buffer, not fans_at's)
-        for (std::size_t w = 0; w < m; ++w)
-            if (fans_at[w] > 1)
-                problems.add([&] {
-                    return cat("link vertex ", labels[w], " is pinched (", fans_at[w], " fans)");
-                });
+    if (pinched > 0) {
+        listed.clear();
+        for (std::uint32_t w = 0; w < m; ++w)
+            if (lv[w].triangles - lv[w].joined > 1) listed.push_back(w);
+        std::sort(listed.begin(), listed.end(),
+                  [&](std::uint32_t x, std::uint32_t y) { return labels[x] < labels[y]; });
+        for (auto w : listed)
+            problems.add([&] {
+                return cat("link vertex ", labels[w], " is pinched (",
+                           lv[w].triangles - lv[w].joined, " fans)");
+            });
+    }
 
     // Euler characteristic of the link as a 2-complex of distinct simplices.
-    const int nf = static_cast<int>(tris.size());
-    const int chi = nv - ne + nf;
+    const int chi = nv - static_cast<int>(ne) + static_cast<int>(nf);
     const bool has_boundary = boundary_edges > 0;
     const int expected = has_boundary ? 1 : 2;
     if (chi != expected)
@@ -466,40 +474,40 @@ LinkSummary analyse_link(const MeshData& data, std::uint32_t v,
     // The boundary of a disk is one simple cycle: every boundary vertex on exactly two
     // boundary edges, and the boundary edges connected.
     if (has_boundary) {
-        std::vector<std::size_t>& degree = s.next;  // boundary edges at each local vertex
-        degree.assign(m, 0);
-        UnionFind loops(m, &s.uf_vertex);
-        for (const Pair& e : boundary) {
-            ++degree[e.first];
-            ++degree[e.second];
-            loops.unite(e.first, e.second);
+        std::uint32_t* const loops = at_least(s.uf_vertices, m);
+        for (std::uint32_t w = 0; w < m; ++w) loops[w] = w;
+        std::size_t on_boundary = 0, joined = 0;  // pieces: the vertices less the joins
+        for (int k = 0; k < boundary_edges; ++k)
+            if (join(loops, le[boundary[k]].a, le[boundary[k]].b)) ++joined;
+        std::uint32_t bad_vertex = m;  // the smallest label on other than two boundary edges
+        for (std::uint32_t w = 0; w < m; ++w) {
+            if (lv[w].boundary == 0) continue;
+            ++on_boundary;
+            if (lv[w].boundary != 2 && (bad_vertex == m || labels[w] < labels[bad_vertex]))
+                bad_vertex = w;
         }
-        std::size_t pieces = 0;
-        std::size_t bad_vertex = m;  // the first on other than two boundary edges (m: none)
-        for (std::size_t w = 0; w < m; ++w) {
-            if (degree[w] == 0) continue;
-            if (loops.find(w) == w) ++pieces;
-            if (degree[w] != 2 && bad_vertex == m) bad_vertex = w;
-        }
+        const std::size_t pieces = on_boundary - joined;
         if (pieces != 1 || bad_vertex != m)
             problems.add([&] {
                 const std::string where = bad_vertex == m
                                               ? std::string()
                                               : cat(", link vertex ", labels[bad_vertex], " on ",
-                                                    degree[bad_vertex], " boundary edges");
+                                                    lv[bad_vertex].boundary, " boundary edges");
                 return cat("link boundary is not a single cycle (", pieces,
                            pieces == 1 ? " piece" : " pieces", where, ")");
             });
     }
 
     out.vertices = nv;
-    out.edges = ne;
-    out.triangles = nf;
+    out.edges = static_cast<int>(ne);
+    out.triangles = static_cast<int>(nf);
     out.boundary_edges = boundary_edges;
     out.components = static_cast<int>(components);
     out.kind = problems.count() != problems_before ? LinkKind::other
                : has_boundary                      ? LinkKind::disk
                                                    : LinkKind::sphere;
+    for (std::uint32_t w = 0; w < m; ++w)
+        if (labels[w] < indexed) local_of[labels[w]] = kNone;
     return out;
 }
 
@@ -514,7 +522,6 @@ bool check_vertices(const MeshData& data, const Incidence& inc,
     Scratch& s = scratch();
     std::vector<std::string> words;  // one vertex's link problems (a report only)
     Findings problems(report != nullptr ? &words : nullptr);
-    std::vector<std::uint32_t>& star = s.star;
     std::vector<EdgeFan>& fans = s.fans;
     // `vertices` ascends, and so do both lists: each is walked once, front to back.
     std::size_t at = 0, at_degenerate = 0;
@@ -530,12 +537,12 @@ bool check_vertices(const MeshData& data, const Incidence& inc,
                                                ", which repeats a vertex")});
         }
         while (at < inc.tets_of.size() && inc.tets_of[at].first < v) ++at;
-        star.clear();
-        for (; at < inc.tets_of.size() && inc.tets_of[at].first == v; ++at)
-            star.push_back(inc.tets_of[at].second);
-        if (star.empty()) continue;
+        const std::size_t from = at;
+        while (at < inc.tets_of.size() && inc.tets_of[at].first == v) ++at;
+        if (at == from) continue;
         fans.clear();
-        (void)analyse_link(data, v, star, fans, problems);
+        (void)analyse_link(data, v, std::span(inc.tets_of).subspan(from, at - from), fans,
+                           problems);
         if (report == nullptr) {
             if (problems.count() > 0) return false;
             for (const EdgeFan& f : fans)
@@ -609,7 +616,8 @@ ManifoldReport check_manifold_around(const MeshData& data,
 namespace {
 
 //! The region of check_manifold_after(): the corners of the `changed` tets into s.vertices
-//! (ascending, distinct) and the incidence of the alive tets touching them into s.incidence.
+//! (ascending, distinct) and, into s.incidence, the alive tets with a corner among them, listed
+//! at those corners only (check_vertices() reads no other vertex's entries).
 void cut_region(const MeshData& data, std::span<const std::uint32_t> changed, Scratch& s) {
     std::vector<std::uint32_t>& vertices = s.vertices;
     vertices.clear();
@@ -620,32 +628,73 @@ void cut_region(const MeshData& data, std::span<const std::uint32_t> changed, Sc
     }
     std::sort(vertices.begin(), vertices.end());
     vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-    if (vertices.empty()) {
-        s.incidence.tets_of.clear();
-        s.incidence.degenerate_of.clear();
-        return;
-    }
-    // The region: the alive tets with a corner among `vertices` (marks for labels that index
-    // points, a binary search for any other label), in their original ids. The marks are all
-    // clear between calls.
-    std::vector<char>& marked = s.marked;
-    if (marked.size() < data.points.size()) marked.resize(data.points.size(), 0);
-    const std::size_t points = data.points.size();
-    for (const auto v : vertices)
-        if (v < points) marked[v] = 1;
-    const auto touched = [&](std::uint32_t v) {
-        return v < points ? marked[v] != 0
-                          : std::binary_search(vertices.begin(), vertices.end(), v);
+    Incidence& inc = s.incidence;
+    inc.tets_of.clear();
+    inc.degenerate_of.clear();
+    if (vertices.empty()) return;
+    // Each label's place among `vertices`, plus one (0: not in the region): marks for the
+    // labels below `cap`, the number of points rounded up to a power of two (all clear between
+    // calls), a binary search for any other label. A tet's four labels are all below `cap`
+    // exactly when their bitwise or is: then its marks are read without a test each.
+    const std::size_t cap = std::bit_ceil(std::max<std::size_t>(data.points.size(), 1));
+    std::uint32_t* const marked = at_least(s.marked, cap);
+    for (std::size_t k = 0; k < vertices.size(); ++k)
+        if (vertices[k] < cap) marked[vertices[k]] = static_cast<std::uint32_t>(k + 1);
+    const bool beyond = vertices.back() >= cap;  // a region label without a mark
+    const auto place = [&](std::uint32_t u) -> std::uint32_t {
+        if (u < cap) return marked[u];
+        if (!beyond) return 0;
+        const auto it = std::lower_bound(vertices.begin(), vertices.end(), u);
+        return it != vertices.end() && *it == u
+                   ? static_cast<std::uint32_t>(it - vertices.begin()) + 1
+                   : 0;
     };
-    build_incidence(
-        data,
-        [&](std::size_t t) {
-            const Tet& tet = data.tets[t];
-            return touched(tet[0]) || touched(tet[1]) || touched(tet[2]) || touched(tet[3]);
-        },
-        s.incidence, s.counts, s.sorted);
+    // The tets with a corner in the region, in tet order (every tet is written at the end of
+    // the list, and the list grows past it when it has such a corner).
+    const Tet* const tets = data.tets.data();
+    const std::size_t count = data.tets.size();
+    std::uint32_t* const touching = at_least(s.touching, count + 1);
+    std::size_t touched = 0;
+    for (std::size_t t = 0; t < count; ++t) {
+        const Tet& tet = tets[t];
+        const std::uint32_t hit =
+            (tet[0] | tet[1] | tet[2] | tet[3]) < cap
+                ? marked[tet[0]] | marked[tet[1]] | marked[tet[2]] | marked[tet[3]]
+                : place(tet[0]) | place(tet[1]) | place(tet[2]) | place(tet[3]);
+        touching[touched] = static_cast<std::uint32_t>(t);
+        touched += hit != 0 ? 1 : 0;
+    }
+    // Their (place, tet) entries at the region's vertices, the alive well-formed ones, then a
+    // counting sort by place (stable: each vertex's tets stay ascending).
+    std::pair<std::uint32_t, std::uint32_t>* const found = at_least(s.sorted, 4 * touched);
+    std::size_t entries = 0;
+    for (std::size_t k = 0; k < touched; ++k) {
+        const std::uint32_t id = touching[k];
+        if (!is_alive(data, id)) continue;
+        const Tet& tet = tets[id];
+        const std::array at =
+            (tet[0] | tet[1] | tet[2] | tet[3]) < cap
+                ? std::array{marked[tet[0]], marked[tet[1]], marked[tet[2]], marked[tet[3]]}
+                : std::array{place(tet[0]), place(tet[1]), place(tet[2]), place(tet[3])};
+        if (repeats_a_vertex(tet)) {
+            const std::set<std::uint32_t> corners(tet.begin(), tet.end());
+            for (auto u : corners)
+                if (place(u) != 0) inc.degenerate_of.emplace_back(u, id);
+        } else {
+            for (auto p : at)
+                if (p != 0) found[entries++] = {p, id};
+        }
+    }
+    std::sort(inc.degenerate_of.begin(), inc.degenerate_of.end());
+    std::vector<std::size_t>& next = s.counts;  // where the entries of place p go next
+    next.assign(vertices.size() + 1, 0);
+    for (std::size_t k = 0; k < entries; ++k) ++next[found[k].first];
+    for (std::size_t p = 1; p < next.size(); ++p) next[p] += next[p - 1];
+    inc.tets_of.resize(entries);
+    for (std::size_t k = 0; k < entries; ++k)
+        inc.tets_of[next[found[k].first - 1]++] = {vertices[found[k].first - 1], found[k].second};
     for (const auto v : vertices)
-        if (v < points) marked[v] = 0;
+        if (v < cap) marked[v] = 0;
 }
 
 }  // namespace
@@ -664,8 +713,7 @@ bool is_manifold_after(const MeshData& data, std::span<const std::uint32_t> chan
 
 LinkSummary describe_link(const MeshData& data, std::uint32_t vertex) {
     const Incidence inc = build_incidence(data);
-    std::vector<std::uint32_t> star;
-    Incidence::tets(inc.tets_of, vertex, star);
+    const auto star = Incidence::run(inc.tets_of, vertex);
     const bool degenerate = !Incidence::run(inc.degenerate_of, vertex).empty();
     if (star.empty()) {
         LinkSummary s;
