@@ -54,7 +54,7 @@ MUTANTS = [
      "    if (plan.tets.empty()) return false;\n    for (TetId t : plan.tets) {\n        if (t.value() >= mesh.num_tets() || !mesh.alive(t)) return false;\n        mesh.remove(t, step);\n    }",
      "apply_plan checks each tet while removing: a stale plan is half applied"),
     ("09-validator-accepts-pinched-link", "core/manifold_validator.cc",
-     [("        if (fans_at[w] > 1) ++pinched;", "        if (fans_at[w] > 2) ++pinched;"),
+     [("        if (fans_at > 1) ++pinched;", "        if (fans_at > 2) ++pinched;"),
       ("        if (pieces != 1 || bad_vertex != m)", "        if (pieces != 1)")],
      "validator: a link vertex in two fans does not count as pinched, and the boundary "
      "test only counts pieces, so a pinched link passes"),
@@ -530,6 +530,17 @@ MUTANTS = [
      "        return mean(tets, count - taken);",
      "report: a table's average cardinality is over every operation not taken, the unresolved "
      "ones (0 tets each) included: the paper's averages pulled down"),
+    # Mutants 109-110 (2026-12-25): the validator's link edges and per-thread link numbers.
+    ("109-validator-link-triangle-held-by-two-edges", "core/manifold_validator.cc",
+     "        for (std::uint32_t which = 0; which < 3; ++which) {\n            LinkEdge& d",
+     "        for (std::uint32_t which = 0; which < 2; ++which) {\n            LinkEdge& d",
+     "validator: a link triangle is counted on its first two edges only, never on (t[1], t[2]) "
+     "(an edge kind missing): boundary edges and fans come out wrong"),
+    ("110-validator-link-numbers-cleared-from-the-second", "core/manifold_validator.cc",
+     "    for (std::uint32_t w = 0; w < m; ++w)\n        if (labels[w] < indexed) local_of",
+     "    for (std::uint32_t w = 1; w < m; ++w)\n        if (labels[w] < indexed) local_of",
+     "validator: a link's numbers are cleared from its second vertex on (off by one): the first "
+     "one keeps its number into the next link, which then takes it for one of its own"),
     # Mutants 120 on (2026-12-25, lead): core/star_split.cc, the star splits of 3.4.2's extended
     # paths read once per solve into bit masks (numbered apart from the night's other rounds).
     ("120-star-split-position-at-the-wrong-corner", "core/star_split.cc",
@@ -617,6 +628,8 @@ JUDGES = {
     "106-writers-accept-a-longer-field": ["io_tests"],
     "107-alive-part-keeps-the-tets-of-step-zero": ["io_tests", "app_tests"],
     "108-report-mean-cardinality-over-the-unresolved-too": ["sim_tests"],
+    "109-validator-link-triangle-held-by-two-edges": ["core_tests"],
+    "110-validator-link-numbers-cleared-from-the-second": ["core_tests"],
     "120-star-split-position-at-the-wrong-corner": ["core_tests"],
 }
 
