@@ -10,6 +10,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -557,6 +558,65 @@ TEST(manifold_validator, TheVerdictAloneIsTheReportsOnEverySingleAndPairRemovalO
     const std::uint32_t bad[] = {1};
     EXPECT_THROW((void)is_manifold_after(one, bad), std::out_of_range);
     EXPECT_TRUE(is_manifold_after(one, {}));
+}
+
+TEST(manifold_validator, LabelsBeyondThePointsAreJudgedAsLabels) {
+    // Vertex indices are plain labels, also where no point has them (the checker numbers them by
+    // a search, not by its per-point marks): the edge contact above with 0 and 1 relabelled
+    // 7000000 and 5000000 gives the same words under those labels, whole and after a change,
+    // with the points of 2..5 kept and with none at all.
+    MeshData d = from_tets({{0, 1, 2, 3}, {4, 1, 5, 0}});
+    for (auto& t : d.tets)
+        for (auto& v : t) v = v == 0 ? 7000000 : v == 1 ? 5000000 : v;
+    const std::string words =
+        "vertex 5000000: link has 2 components (touching only at vertices)\n"
+        "vertex 5000000: link vertex 7000000 is pinched (2 fans)\n"
+        "vertex 5000000: link boundary is not a single cycle (1 piece, link vertex 7000000 on 4 "
+        "boundary edges)\n"
+        "vertex 7000000: link has 2 components (touching only at vertices)\n"
+        "vertex 7000000: link vertex 5000000 is pinched (2 fans)\n"
+        "vertex 7000000: link boundary is not a single cycle (1 piece, link vertex 5000000 on 4 "
+        "boundary edges)\n"
+        "edge (5000000,7000000): fan of 2 tets falls into 2 pieces\n";
+    const std::uint32_t both[] = {0, 1};
+    for (const bool points : {true, false}) {
+        if (!points) d.points.clear();
+        EXPECT_EQ(check_manifold(d).summary(), words) << points;
+        EXPECT_EQ(check_manifold_after(d, both).summary(), words) << points;
+        EXPECT_FALSE(is_manifold_after(d, both)) << points;
+        const LinkSummary link = describe_link(d, 2);  // the triangle (3, 5000000, 7000000)
+        EXPECT_EQ(link.kind, LinkKind::disk) << points;
+        EXPECT_EQ(link.vertices, 3) << points;
+    }
+
+    // A 2x2x2 grid with its odd vertices relabelled beyond the points (its centre, 13, among
+    // them): every single removal is judged as in the grid itself, and every link is described
+    // the same.
+    const Grid g = make_grid(2);
+    MeshData far = g.data;
+    const auto relabel = [](std::uint32_t v) { return v % 2 == 1 ? 4000000 + v : v; };
+    for (auto& t : far.tets)
+        for (auto& v : t) v = relabel(v);
+    const auto n = static_cast<std::uint32_t>(g.data.tets.size());
+    for (std::uint32_t t = 0; t < n; ++t) {
+        MeshData near = g.data;
+        near.removed_at.assign(n, -1);
+        near.removed_at[t] = 0;
+        far.removed_at = near.removed_at;
+        const std::uint32_t changed[] = {t};
+        const ManifoldReport a = check_manifold_after(near, changed),
+                             b = check_manifold_after(far, changed);
+        EXPECT_EQ(a.vertices.size(), b.vertices.size()) << "tet " << t;
+        EXPECT_EQ(a.edges.size(), b.edges.size()) << "tet " << t;
+        EXPECT_EQ(is_manifold_after(far, changed), a.ok()) << "tet " << t;
+        for (std::uint32_t v = 0; v < 27; ++v) {
+            const LinkSummary x = describe_link(near, v), y = describe_link(far, relabel(v));
+            EXPECT_EQ(x.kind, y.kind) << "tet " << t << " vertex " << v;
+            EXPECT_EQ(std::tuple(x.vertices, x.edges, x.triangles, x.boundary_edges, x.components),
+                      std::tuple(y.vertices, y.edges, y.triangles, y.boundary_edges, y.components))
+                << "tet " << t << " vertex " << v;
+        }
+    }
 }
 
 }  // namespace

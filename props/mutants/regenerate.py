@@ -541,6 +541,16 @@ MUTANTS = [
      "    for (std::uint32_t w = 1; w < m; ++w)\n        if (labels[w] < indexed) local_of",
      "validator: a link's numbers are cleared from its second vertex on (off by one): the first "
      "one keeps its number into the next link, which then takes it for one of its own"),
+    ("111-validator-label-search-skips-the-last", "core/manifold_validator.cc",
+     "            for (std::uint32_t k = 0; k < m; ++k)\n                if (labels[k] == u)",
+     "            for (std::uint32_t k = 0; k + 1 < m; ++k)\n                if (labels[k] == u)",
+     "validator: a label beyond the points is looked for among the link's vertices but the "
+     "last one numbered (off by one): met again at once, it becomes a second link vertex"),
+    ("112-validator-region-beyond-from-the-smallest", "core/manifold_validator.cc",
+     "    const bool beyond = vertices.back() >= cap;",
+     "    const bool beyond = vertices.front() >= cap;",
+     "validator: whether the region has a label beyond the marks is asked of its smallest label, "
+     "not its largest: the tets at a region vertex beyond the points are left out of the region"),
     # Mutants 120 on (2026-12-25, lead): core/star_split.cc, the star splits of 3.4.2's extended
     # paths read once per solve into bit masks (numbered apart from the night's other rounds).
     ("120-star-split-position-at-the-wrong-corner", "core/star_split.cc",
@@ -630,6 +640,8 @@ JUDGES = {
     "108-report-mean-cardinality-over-the-unresolved-too": ["sim_tests"],
     "109-validator-link-triangle-held-by-two-edges": ["core_tests"],
     "110-validator-link-numbers-cleared-from-the-second": ["core_tests"],
+    "111-validator-label-search-skips-the-last": ["core_tests"],
+    "112-validator-region-beyond-from-the-smallest": ["core_tests"],
     "120-star-split-position-at-the-wrong-corner": ["core_tests"],
 }
 
