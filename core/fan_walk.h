@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <type_traits>
 
 #include "core/tet_mesh.h"
 
@@ -20,7 +21,8 @@ struct WalkEnd {
 };
 
 // Walks the fan of (a, b) from `start`, leaving each tet through its face that contains a and b
-// and is opposite `exit`; calls met(tet) for every tet met but the start.
+// and is opposite `exit`; calls met(tet) for every tet met but the start. A met() that returns
+// bool stops the walk by returning false: the end is then that tet, with no third vertex.
 template <class Met>
 inline WalkEnd walk_fan(const TetMesh& mesh, TetId start, VertexId a, VertexId b, VertexId exit,
                         std::size_t guard, Met&& met) {
@@ -39,7 +41,11 @@ inline WalkEnd walk_fan(const TetMesh& mesh, TetId start, VertexId a, VertexId b
         const TetId n = mesh.neighbor(cur, exit_face);
         if (!n.valid()) return {cur, w, false, false};
         if (n == start) return {cur, w, true, false};
-        met(n);
+        if constexpr (std::is_same_v<decltype(met(n)), bool>) {
+            if (!met(n)) return {n, kNoVertex, false, false};
+        } else {
+            met(n);
+        }
         exit = w;
         cur = n;
     }

@@ -14,24 +14,14 @@ namespace {
 
 constexpr std::uint32_t npos = static_cast<std::uint32_t>(-1);
 
-// The six edges of a tet, in the order (0 1) (0 2) (0 3) (1 2) (1 3) (2 3), each as its two
-// corners and its other two corners (the faces opposite those contain the edge).
-constexpr std::array<std::array<int, 4>, 6> kEdgeCorners = {
-    {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2}, {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}}};
-
-// What lies across a face of a tet of the set.
-enum class Across : std::uint8_t {
-    set,      //!< another tet of the set: the face goes with the set
-    rest,     //!< an alive tet that stays: the face becomes surface
-    surface,  //!< nothing alive: the face is on the surface now and goes with the set
-};
-
 // A tet of the set, its corners as indices into Scratch::vertices, and what lies across each of
-// its faces (face i is opposite corner i).
+// its faces (face i is opposite corner i): bit i of `rest` is set when it is an alive tet that
+// stays (the face becomes surface), bit i of `surface` when it is nothing (the face is on the
+// surface now and goes with the set); neither, another tet of the set (the face goes with it).
 struct SetTet {
     TetId id;
     std::array<std::uint32_t, 4> vertex;
-    std::array<Across, 4> across;
+    std::uint8_t rest, surface;
 };
 
 // An edge of the set (ends as indices into Scratch::vertices) and what is known of its fan.
@@ -39,10 +29,15 @@ struct SetEdge {
     std::uint32_t a, b;
     TetId start;  //!< a tet of the set that has the edge
     //! Faces containing the edge, of tets of the set, by what lies across them.
-    std::uint8_t rest_faces = 0, surface_faces = 0;
-    bool open = false;       //!< on the surface: the fan is a chain with two surface faces
-    bool lost = false;       //!< the fan is not as a manifold mesh has it (precondition broken)
-    bool connected = false;  //!< the tets of the fan that stay form one piece
+    std::uint8_t rest_faces, surface_faces;
+    bool open;           //!< on the surface: the fan is a chain with two surface faces
+    bool lost;           //!< the fan is not as a manifold mesh has it (precondition broken)
+    bool connected;      //!< the tets of the fan that stay form one piece
+    bool far_end_found;  //!< false while the end not in the set is stage 3's to walk to
+    //! The first two faces towards the rest, each as its tet and the corner opposite it (a walk
+    //! out of the set through that face starts there).
+    std::array<std::uint8_t, 2> rest_corner;
+    std::array<TetId, 2> rest_tet;
     //! When open: the two surface faces containing the edge, each as its tet, whether that tet
     //! is in the set (then the face goes with it), and the face's third vertex (known when the
     //! tet stays).
@@ -90,11 +85,12 @@ class StampedMap {
             if (slot.key == key) return slot.value;
         }
     }
-    [[nodiscard]] bool contains(std::uint64_t key) const {
+    //! The value of key, or npos when it is absent.
+    [[nodiscard]] std::uint32_t find(std::uint64_t key) const {
         for (std::size_t i = home(key);; i = (i + 1) & mask_) {
             const Slot& slot = slots_[i];
-            if (slot.stamp != stamp_) return false;
-            if (slot.key == key) return true;
+            if (slot.stamp != stamp_) return npos;
+            if (slot.key == key) return slot.value;
         }
     }
 
@@ -129,11 +125,12 @@ class EdgeIndex {
             stamp_ = 1;
         }
     }
-    std::uint32_t find_or_insert(std::uint32_t lo, std::uint32_t hi, std::uint32_t value) {
-        if (!direct_) return map_.find_or_insert(std::uint64_t{lo} << 32 | hi, value);
-        Entry& e = table_[static_cast<std::size_t>(lo) * kDirect + hi];
-        if (e.stamp != stamp_) e = {stamp_, value};
-        return e.value;
+    [[nodiscard]] bool direct() const { return direct_; }
+    //! The index of the edge (lo, hi), or npos when the set has no such edge.
+    [[nodiscard]] std::uint32_t find(std::uint32_t lo, std::uint32_t hi) const {
+        if (!direct_) return map_.find(std::uint64_t{lo} << 32 | hi);
+        const Entry& e = table_[static_cast<std::size_t>(lo) * kDirect + hi];
+        return e.stamp == stamp_ ? e.value : npos;
     }
 
    private:
@@ -142,6 +139,35 @@ class EdgeIndex {
         std::uint32_t stamp = 0;
         std::uint32_t value = 0;
     };
+
+   public:
+    //! The index for one round of insertions, its table and stamp held apart from the stores
+    //! into the edges (a byte store may alias anything, so members would be reloaded after each).
+    class DirectView {
+       public:
+        explicit DirectView(EdgeIndex& index) : table_(index.table_.data()), stamp_(index.stamp_) {}
+        std::uint32_t find_or_insert(std::uint32_t lo, std::uint32_t hi, std::uint32_t value) {
+            Entry& e = table_[static_cast<std::size_t>(lo) * kDirect + hi];
+            if (e.stamp != stamp_) e = {stamp_, value};
+            return e.value;
+        }
+
+       private:
+        Entry* table_;
+        std::uint32_t stamp_;
+    };
+    class MapView {
+       public:
+        explicit MapView(EdgeIndex& index) : map_(index.map_) {}
+        std::uint32_t find_or_insert(std::uint32_t lo, std::uint32_t hi, std::uint32_t value) {
+            return map_.find_or_insert(std::uint64_t{lo} << 32 | hi, value);
+        }
+
+       private:
+        StampedMap& map_;
+    };
+
+   private:
     std::vector<Entry> table_;
     std::uint32_t stamp_ = 0;
     bool direct_ = false;
@@ -157,7 +183,8 @@ struct Scratch {
     std::vector<VertexId> vertices;  // the set's vertices, in the order first met
     IdMarks<VertexId> vertex_index;  // marked with the index into vertices
     EdgeIndex edge_index;
-    std::vector<SetEdge> edges;
+    std::vector<SetEdge> edges;  // the first num_edges are the set's (the rest is room)
+    std::size_t num_edges = 0;
     // Per vertex (CSR): its edges, and the faces at it between the set and the rest (as their
     // other two vertices: the edges of its link that become surface).
     std::vector<std::uint32_t> edge_begin, vertex_edges;
@@ -168,23 +195,84 @@ struct Scratch {
     // lie on the link's surface edges after the removal, and the stubs of the surface cycle.
     std::vector<std::uint32_t> parent;
     std::vector<char> on_surface;
+    std::vector<std::uint32_t> tets_at;  // per vertex, the tets of the set at it
+    std::vector<char> lone_on_surface;   // with one: whether it has a surface face at the vertex
     std::vector<Stub> stubs;
 };
 
-Scratch& scratch() {
+// Out of line, so that the stages take the buffers as an ordinary pointer: inlined, the
+// thread-local's address was propagated into them as a constant and re-derived at every access.
+[[gnu::noinline]] Scratch& scratch() {
     thread_local Scratch s;
     return s;
 }
 
 bool in_set(const Scratch& s, TetId t) { return s.members.marked(t); }
 
+// Walks the fan of (a, b) out of the set through the edge's k-th face towards the rest, across
+// the tets that stay, up to the surface (the end: its last tet and third vertex) or a tet of the
+// set (`back_in_set`).
+struct RestSide {
+    WalkEnd end;
+    bool back_in_set;
+};
+[[gnu::always_inline]] inline RestSide walk_rest(const TetMesh& mesh, const SetEdge& e, int k,
+                                                 const Scratch& s) {
+    const VertexId a = s.vertices[e.a], b = s.vertices[e.b];
+    const TetId from = e.rest_tet[k];
+    bool back = false;
+    const WalkEnd end = walk_fan(mesh, from, a, b, mesh.vertex(from, e.rest_corner[k]),
+                                 mesh.incident_tets(a).size(), [&](TetId t) {
+                                     back = in_set(s, t);
+                                     return !back;
+                                 });
+    return {end, back || end.closed};
+}
+
+// The whole fan of an edge of the set from its start, both ways: whether it is a chain, and its
+// two ends (for stage 3).
+void walk_whole_fan(const TetMesh& mesh, SetEdge& e, const Scratch& s) {
+    const VertexId a = s.vertices[e.a], b = s.vertices[e.b];
+    VertexId other[2];
+    int k = 0;
+    for (int i = 0; i < 4; ++i) {
+        const VertexId x = mesh.vertex(e.start, i);
+        if (x != a && x != b) other[k++] = x;
+    }
+    const std::size_t guard = mesh.incident_tets(a).size();
+    const WalkEnd one = walk_fan(mesh, e.start, a, b, other[0], guard, [](TetId) {});
+    e.lost = one.lost;
+    if (!one.closed && !one.lost) {
+        const WalkEnd two = walk_fan(mesh, e.start, a, b, other[1], guard, [](TetId) {});
+        e.lost = two.lost || two.closed;
+        e.open = true;
+        e.end_tet = {one.tet, two.tet};
+        e.end_vertex = {one.third, two.third};
+        e.end_in_set = {in_set(s, one.tet), in_set(s, two.tet)};
+    }
+}
+
+// The far end of an edge whose chain has the set as a run at one end (found in stage 3).
+void find_far_end(const TetMesh& mesh, SetEdge& e, const Scratch& s) {
+    const RestSide side = walk_rest(mesh, e, 0, s);
+    e.lost = side.end.lost || side.back_in_set;
+    e.end_tet[1] = side.end.tet;
+    e.end_vertex[1] = side.end.third;
+    e.far_end_found = true;
+}
+
 // Stage 2 of 3.3.2 for one edge, from the faces of the set's tets that contain it when they
 // tell enough, else by walking its fan. On a manifold mesh the fan is a cycle (the edge is
 // inside) or a chain that ends in the edge's two surface faces; the tets of the set in it form
 // runs, each bounded by faces towards tets that stay (`rest`) or by surface faces. With s of
 // the surface faces in the set and r faces towards the rest, the tets that stay form r/2 runs
-// around a cycle and (r - s)/2 + 1 along a chain (none when the set has it all).
-void judge_edge(const TetMesh& mesh, SetEdge& e, const Scratch& s) {
+// around a cycle and (r - s)/2 + 1 along a chain (none when the set has it all). So only a fan
+// with r = 2, s = 0 and both ends on the surface needs a walk for its verdict (cycle or chain?),
+// from a face towards the rest across what stays: back into the set around a cycle, to the
+// surface along a chain. With `ends`, the walks also find what stage 3 needs of a fan that
+// fails (its two ends); a chain with the set at one end (s = 1, r = 1) passes, and stage 3
+// finds its far end.
+void judge_edge(const TetMesh& mesh, SetEdge& e, const Scratch& s, bool ends) {
     const VertexId a = s.vertices[e.a], b = s.vertices[e.b];
     if (e.surface_faces > 2 || (e.surface_faces == 1 && e.rest_faces == 0)) {
         e.lost = true;  // more than two surface faces, or a run of the set with one end
@@ -201,35 +289,28 @@ void judge_edge(const TetMesh& mesh, SetEdge& e, const Scratch& s) {
         e.connected = e.rest_faces <= 2;  // a cycle: wholly in the set, or inside the mesh
         return;
     }
-    // Walk: one way from the start, then, unless it came round, the other way, counting the
-    // runs of tets that stay (the start, in the set, separates the two ways and closes a cycle).
-    VertexId other[2];
-    int k = 0;
-    for (int i = 0; i < 4; ++i) {
-        const VertexId x = mesh.vertex(e.start, i);
-        if (x != a && x != b) other[k++] = x;
-    }
-    std::size_t staying = 0, runs = 0;
-    bool previous_stays = false;
-    auto met = [&](TetId t) {
-        const bool stays = !in_set(s, t);
-        staying += stays ? 1 : 0;
-        runs += stays && !previous_stays ? 1 : 0;
-        previous_stays = stays;
-    };
-    const std::size_t guard = mesh.incident_tets(a).size();
-    const WalkEnd one = walk_fan(mesh, e.start, a, b, other[0], guard, met);
-    e.lost = one.lost;
-    if (!one.closed && !one.lost) {
-        previous_stays = false;
-        const WalkEnd two = walk_fan(mesh, e.start, a, b, other[1], guard, met);
-        e.lost = two.lost || two.closed;
+    if (e.surface_faces == 1 && e.rest_faces == 1) {  // a chain, one end in the set
         e.open = true;
-        e.end_tet = {one.tet, two.tet};
-        e.end_vertex = {one.third, two.third};
-        e.end_in_set = {in_set(s, one.tet), in_set(s, two.tet)};
+        e.end_in_set = {true, false};
+        e.far_end_found = false;
+        e.connected = true;
+        return;
     }
-    e.connected = !e.lost && (staying <= 1 || runs == 1);
+    if (e.surface_faces == 0 && e.rest_faces == 2) {  // one run of the set: a cycle or a chain?
+        const RestSide one = walk_rest(mesh, e, 0, s);
+        e.lost = one.end.lost;
+        e.connected = !e.lost && one.back_in_set;
+        if (e.connected || e.lost || !ends) return;
+        const RestSide two = walk_rest(mesh, e, 1, s);  // a chain: its other end
+        e.lost = two.end.lost || two.back_in_set;
+        e.open = true;
+        e.end_tet = {one.end.tet, two.end.tet};
+        e.end_vertex = {one.end.third, two.end.third};
+        e.end_in_set = {false, false};
+        return;
+    }
+    e.connected = false;  // several runs of the set: what stays falls apart
+    if (ends) walk_whole_fan(mesh, e, s);
 }
 
 std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t x) {
@@ -244,12 +325,9 @@ void unite(std::vector<std::uint32_t>& parent, std::uint32_t x, std::uint32_t y)
 // The index (into Scratch::vertices) of x if it is a link vertex of the set at vertex vi (an end
 // of one of the set's edges at vi), else npos.
 std::uint32_t link_vertex(const Scratch& s, std::uint32_t vi, VertexId x) {
-    for (std::uint32_t k = s.edge_begin[vi]; k < s.edge_begin[vi + 1]; ++k) {
-        const SetEdge& e = s.edges[s.vertex_edges[k]];
-        const std::uint32_t p = e.a == vi ? e.b : e.a;
-        if (s.vertices[p] == x) return p;
-    }
-    return npos;
+    if (!s.vertex_index.marked(x)) return npos;
+    const std::uint32_t p = s.vertex_index.value(x);
+    return s.edge_index.find(std::min(vi, p), std::max(vi, p)) != npos ? p : npos;
 }
 
 // From a stub of v's surface cycle, follows the cycle (the surface faces at v) past the link
@@ -306,7 +384,8 @@ bool vertex_keeps_one_cycle(const TetMesh& mesh, std::uint32_t vi, Scratch& s) {
         bool touches = false;
         s.stubs.clear();
         for (std::uint32_t k = s.edge_begin[vi]; k < s.edge_begin[vi + 1]; ++k) {
-            const SetEdge& e = s.edges[s.vertex_edges[k]];
+            SetEdge& e = s.edges[s.vertex_edges[k]];
+            if (!e.far_end_found) find_far_end(mesh, e, s);
             if (e.lost) return false;
             if (!e.open) continue;
             touches = true;
@@ -348,6 +427,57 @@ bool vertex_keeps_one_cycle(const TetMesh& mesh, std::uint32_t vi, Scratch& s) {
     return components <= 1;
 }
 
+// Stage 1 for one edge of a tet t of the set, its corners I and J: the edge, new or met before
+// (`count` edges so far), and the faces of t containing it (those opposite its other two corners
+// F and G). Unrolled by the edge (constant corners) and by the index's kind.
+template <int I, int J, int F, int G, class Index>
+inline void add_tet_edge(SetEdge* edges, std::uint32_t& count, Index& index, const SetTet& t) {
+    const std::uint32_t lo = std::min(t.vertex[I], t.vertex[J]);
+    const std::uint32_t hi = std::max(t.vertex[I], t.vertex[J]);
+    const std::uint32_t id = index.find_or_insert(lo, hi, count);
+    SetEdge& e = edges[id];
+    // A new edge is filled in place: one built aside and copied in had the copy wait on its own
+    // stores (a third of collect()'s samples, perf).
+    if (id == count) {
+        ++count;
+        e.a = lo;
+        e.b = hi;
+        e.start = t.id;
+        e.rest_faces = e.surface_faces = 0;
+        e.open = e.lost = e.connected = false;
+        e.far_end_found = true;
+    }
+    e.surface_faces += static_cast<std::uint8_t>((t.surface >> F & 1) + (t.surface >> G & 1));
+    if ((t.rest & (1u << F | 1u << G)) == 0) return;
+    for (const int c : {F, G}) {
+        if ((t.rest >> c & 1) == 0) continue;
+        if (e.rest_faces < 2) {
+            e.rest_tet[e.rest_faces] = t.id;
+            e.rest_corner[e.rest_faces] = static_cast<std::uint8_t>(c);
+        }
+        ++e.rest_faces;
+    }
+}
+
+template <class Index>
+void collect_edges(Scratch& s) {
+    Index index(s.edge_index);
+    SetEdge* const edges = s.edges.data();
+    std::uint32_t count = 0;
+    const SetTet* const tets = s.tets.data();
+    const std::size_t n = s.tets.size();
+    for (std::size_t k = 0; k < n; ++k) {
+        const SetTet t = tets[k];
+        add_tet_edge<0, 1, 2, 3>(edges, count, index, t);
+        add_tet_edge<0, 2, 1, 3>(edges, count, index, t);
+        add_tet_edge<0, 3, 1, 2>(edges, count, index, t);
+        add_tet_edge<1, 2, 0, 3>(edges, count, index, t);
+        add_tet_edge<1, 3, 0, 2>(edges, count, index, t);
+        add_tet_edge<2, 3, 0, 1>(edges, count, index, t);
+    }
+    s.num_edges = count;
+}
+
 // Stage 1 of 3.3.2: the vertices and edges of the set, and what lies across each face of its
 // tets (which the edges' counts of faces towards the rest and towards the surface come from);
 // what the vertex test needs beyond that is collect_links()'s.
@@ -361,6 +491,7 @@ void collect(const TetMesh& mesh, Scratch& s) {
         SetTet& t = s.tets[k];
         t.id = s.set[k];
         CAUTERY_ASSERT(mesh.alive(t.id), "set test of a dead tet");
+        std::uint8_t rest = 0, surface = 0;
         for (int i = 0; i < 4; ++i) {
             const VertexId v = mesh.vertex(t.id, i);
             if (!s.vertex_index.marked(v)) {
@@ -369,32 +500,21 @@ void collect(const TetMesh& mesh, Scratch& s) {
             }
             t.vertex[i] = s.vertex_index.value(v);
             const TetId n = mesh.neighbor(t.id, i);
-            t.across[i] = !n.valid() ? Across::surface : in_set(s, n) ? Across::set : Across::rest;
+            if (!n.valid())
+                surface |= static_cast<std::uint8_t>(1u << i);
+            else if (!in_set(s, n))
+                rest |= static_cast<std::uint8_t>(1u << i);
         }
+        t.rest = rest;
+        t.surface = surface;
     }
-    s.edges.clear();
+    s.num_edges = 0;
+    if (s.edges.size() < 6 * s.set.size()) s.edges.resize(6 * s.set.size());
     s.edge_index.reset(s.vertices.size(), 6 * s.set.size());
-    for (const SetTet& t : s.tets)
-        for (const auto& [i, j, f, g] : kEdgeCorners) {
-            const std::uint32_t lo = std::min(t.vertex[i], t.vertex[j]);
-            const std::uint32_t hi = std::max(t.vertex[i], t.vertex[j]);
-            const auto next = static_cast<std::uint32_t>(s.edges.size());
-            const std::uint32_t id = s.edge_index.find_or_insert(lo, hi, next);
-            // A new edge is filled in place: one built aside and copied in had the copy wait on
-            // its own stores (a third of collect()'s samples, perf).
-            if (id == next) {
-                SetEdge& fresh = s.edges.emplace_back();
-                fresh.a = lo;
-                fresh.b = hi;
-                fresh.start = t.id;
-            }
-            // The faces of t containing the edge are those opposite its other two corners.
-            SetEdge& e = s.edges[id];
-            e.rest_faces +=
-                (t.across[f] == Across::rest ? 1 : 0) + (t.across[g] == Across::rest ? 1 : 0);
-            e.surface_faces +=
-                (t.across[f] == Across::surface ? 1 : 0) + (t.across[g] == Across::surface ? 1 : 0);
-        }
+    if (s.edge_index.direct())
+        collect_edges<EdgeIndex::DirectView>(s);
+    else
+        collect_edges<EdgeIndex::MapView>(s);
 }
 
 // Stage 1 for the vertex test, built only once every edge has passed (most candidates the
@@ -403,22 +523,23 @@ void collect(const TetMesh& mesh, Scratch& s) {
 void collect_links(Scratch& s) {
     const auto nv = static_cast<std::uint32_t>(s.vertices.size());
     s.edge_begin.assign(nv + 1, 0);
-    for (const SetEdge& e : s.edges) {
+    const std::span<const SetEdge> edges(s.edges.data(), s.num_edges);
+    for (const SetEdge& e : edges) {
         ++s.edge_begin[e.a + 1];
         ++s.edge_begin[e.b + 1];
     }
     for (std::uint32_t i = 0; i < nv; ++i) s.edge_begin[i + 1] += s.edge_begin[i];
     s.vertex_edges.resize(s.edge_begin[nv]);
     s.fill.assign(nv, 0);
-    for (std::uint32_t id = 0; id < s.edges.size(); ++id) {
-        const SetEdge& e = s.edges[id];
+    for (std::uint32_t id = 0; id < edges.size(); ++id) {
+        const SetEdge& e = edges[id];
         s.vertex_edges[s.edge_begin[e.a] + s.fill[e.a]++] = id;
         s.vertex_edges[s.edge_begin[e.b] + s.fill[e.b]++] = id;
     }
     s.rim_begin.assign(nv + 1, 0);
     for (const SetTet& t : s.tets)
         for (int f = 0; f < 4; ++f)
-            if (t.across[f] == Across::rest)
+            if (t.rest >> f & 1)
                 for (int i = 0; i < 4; ++i)
                     if (i != f) ++s.rim_begin[t.vertex[i] + 1];
     for (std::uint32_t i = 0; i < nv; ++i) s.rim_begin[i + 1] += s.rim_begin[i];
@@ -426,7 +547,7 @@ void collect_links(Scratch& s) {
     s.fill.assign(nv, 0);
     for (const SetTet& t : s.tets)
         for (int f = 0; f < 4; ++f) {
-            if (t.across[f] != Across::rest) continue;
+            if ((t.rest >> f & 1) == 0) continue;
             const auto& c = kFaceVertices[f];  // the face's corners, in t
             for (int i = 0; i < 3; ++i) {
                 const std::uint32_t v = t.vertex[c[i]];
@@ -436,6 +557,28 @@ void collect_links(Scratch& s) {
         }
     s.parent.resize(nv);
     s.on_surface.resize(nv);
+    // The tets of the set at each vertex, and for a vertex with one, whether that tet has a
+    // surface face at it.
+    s.tets_at.assign(nv, 0);
+    s.lone_on_surface.resize(nv);
+    for (const SetTet& t : s.tets)
+        for (int i = 0; i < 4; ++i) {
+            const std::uint32_t v = t.vertex[i];
+            ++s.tets_at[v];
+            s.lone_on_surface[v] = (t.surface & ~(1u << i)) != 0 ? 1 : 0;
+        }
+}
+
+// Stage 3 at a vertex v with one tet T of the set, once every edge of the set has passed stage
+// 2: T's triangle leaves v's link in one piece with one boundary cycle unless v is on the surface
+// and T has no surface face at v. (T's faces at v are towards the rest or on the surface, none
+// towards the set. An inner v: its link, a sphere, less one triangle. A surface v: its link is a
+// disk; a triangle with an edge on the disk's boundary is cut off along a path of it, one whose
+// corner alone is on it would pinch the link there, which the edge from v to that corner, a chain
+// with two faces towards the rest, failed in stage 2; one inside the disk opens a second cycle.)
+// The same verdict as vertex_keeps_one_cycle(), for none of its work.
+bool lone_tet_keeps_one_cycle(const TetMesh& mesh, std::uint32_t vi, const Scratch& s) {
+    return !mesh.is_surface_vertex(s.vertices[vi]) || s.lone_on_surface[vi];
 }
 
 // The test; with `detail`, every failing edge and vertex is listed there, without, it stops at
@@ -448,30 +591,21 @@ bool run_set_test(const TetMesh& mesh, std::span<const TetId> tets, SetTestResul
     s.set.erase(std::unique(s.set.begin(), s.set.end()), s.set.end());
     collect(mesh, s);
 
-    // Stage 2: every edge's fan, in two passes. A chain with one of its two surface faces in the
-    // set and one face towards the rest (the set a run at one end of it) keeps the rest in one
-    // run: its walk finds only what stage 3 needs (the chain's other end), so such edges are
-    // walked after all others passed. Most sets the solver offers fail at an edge, and 18% of
-    // the walks of removal_fast's corpus were of such edges in sets that did (fuzz/README.md,
-    // "Throughput of removal_fast"). Each edge is judged alone, so the order changes no verdict.
-    const auto only_ends_to_find = [](const SetEdge& e) {
-        return e.surface_faces == 1 && e.rest_faces == 1;
-    };
-    for (const bool second : {false, true}) {
-        for (SetEdge& e : s.edges) {
-            if (only_ends_to_find(e) != second) continue;
-            judge_edge(mesh, e, s);
-            if (!e.connected) {
-                removable = false;
-                if (!detail) return false;
-                detail->bad_edges.emplace_back(s.vertices[e.a], s.vertices[e.b]);
-            }
+    // Stage 2: every edge's fan.
+    for (SetEdge& e : std::span(s.edges.data(), s.num_edges)) {
+        judge_edge(mesh, e, s, detail != nullptr);
+        if (!e.connected) {
+            removable = false;
+            if (!detail) return false;
+            detail->bad_edges.emplace_back(s.vertices[e.a], s.vertices[e.b]);
         }
     }
     // Stage 3: every vertex's new surface.
     collect_links(s);
     for (std::uint32_t vi = 0; vi < s.vertices.size(); ++vi) {
-        if (!vertex_keeps_one_cycle(mesh, vi, s)) {
+        const bool one_cycle = !detail && s.tets_at[vi] == 1 ? lone_tet_keeps_one_cycle(mesh, vi, s)
+                                                             : vertex_keeps_one_cycle(mesh, vi, s);
+        if (!one_cycle) {
             removable = false;
             if (!detail) return false;
             detail->bad_vertices.push_back(s.vertices[vi]);

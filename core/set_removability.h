@@ -1,10 +1,11 @@
 // Section 3.3.2 of the paper: may a set of tets be removed at once without making the mesh
 // non-manifold? Stage 2 tests every edge of the set (its remaining fan stays connected), stage 3
 // every vertex of the set (its surface triangles after the removal form at most one cycle).
-// The cost follows what the set touches: an edge is judged by walking its fan through
-// neighbor(), a vertex through the faces between the set and the rest and, when it was on the
-// surface, the surface edges at it that those fans end in. No allocation once the per-thread
-// buffers have grown.
+// The cost follows what the set touches: an edge is judged by the faces of the set's tets at it
+// and, where they do not tell, by walking the part of its fan that stays through neighbor(); a
+// vertex through the faces between the set and the rest and, when it was on the surface, the
+// surface edges at it that those fans end in. No allocation once the per-thread buffers have
+// grown.
 // \pre the mesh is manifold before the (hypothetical) removal.
 #pragma once
 

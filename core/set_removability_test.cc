@@ -110,6 +110,41 @@ TEST(SetTest, TwoTetsSharingOnlyAnEdgeBreakThatEdge) {
     EXPECT_GT(cases, 10);
 }
 
+// The same on the surface: two of the six tets of a slab's corner cube that share only its
+// diagonal, an inner edge with both ends on the surface. Its fan falls in two pieces (for the
+// vertex test's sake the whole fan is walked, and comes back to its start), and so do the fans
+// of the surface edges the pair leaves hanging, as the validator says; the new surface triangles
+// at every vertex still meet through those edges (at the slab's corner, the two notches in its
+// link meet at the diagonal's other end), so no vertex is named.
+TEST(SetTest, TwoCornerTetsSharingOnlyTheDiagonalBreakIt) {
+    const TetMesh m = TetMesh::build(grid_mesh(3, 3, 1));
+    const VertexId corner(grid_vertex(3, 3, 0, 0, 0)), far(grid_vertex(3, 3, 1, 1, 1));
+    ASSERT_TRUE(m.is_surface_vertex(corner));
+    ASSERT_TRUE(m.is_surface_vertex(far));
+    const auto s = star(m, corner);
+    ASSERT_EQ(s.size(), 6u);
+    int cases = 0;
+    for (TetId a : s)
+        for (TetId b : s) {
+            if (!(a < b) || shared_vertices(m, a, b) != 2) continue;
+            const TetId pair[] = {a, b};
+            const SetTestResult r = test_removable_set(m, pair);
+            EXPECT_FALSE(r.removable);
+            EXPECT_FALSE(is_removable_set(m, pair));
+            const ManifoldReport brute = report_after_removing(m, pair);
+            EXPECT_FALSE(brute.ok());
+            std::vector<Edge> brute_edges;
+            for (const auto& e : brute.edges)
+                brute_edges.emplace_back(VertexId(e.a), VertexId(e.b));
+            std::sort(brute_edges.begin(), brute_edges.end());
+            EXPECT_EQ(r.bad_edges, brute_edges);
+            EXPECT_EQ(std::count(r.bad_edges.begin(), r.bad_edges.end(), Edge(corner, far)), 1);
+            EXPECT_TRUE(r.bad_vertices.empty());
+            ++cases;
+        }
+    EXPECT_EQ(cases, 9);  // around the diagonal's cycle of six: 6 pairs two apart, 3 opposite
+}
+
 // Figure 2, left: the six Kuhn tets of a cube around its diagonal, one removed. The one opposite
 // splits the fan; one side of it, or the whole rest, goes.
 TEST(SetTest, Figure2TheSplitFanAndItsSides) {
@@ -150,6 +185,9 @@ TEST(SetTest, Figure4AHoleInThePlanisphere) {
     EXPECT_FALSE(r.removable);
     EXPECT_EQ(r.bad_vertices, std::vector<VertexId>{centre});
     EXPECT_TRUE(r.bad_edges.empty());
+    // The verdict alone: the centre has this one tet of the set, whose only surface face is the
+    // one opposite it (the shortcut for a vertex with one tet must not count that face).
+    EXPECT_FALSE(is_removable_set(m, one));
 }
 
 // 3.1: removing one tet at a time can neither pierce a slab nor cut a bar in two without a

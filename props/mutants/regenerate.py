@@ -58,10 +58,14 @@ MUTANTS = [
       ("        if (pieces != 1 || bad_vertex != m)", "        if (pieces != 1)")],
      "validator: a link vertex in two fans does not count as pinched, and the boundary "
      "test only counts pieces, so a pinched link passes"),
+    # 10 and 35 follow the set test's walks of 2026-12-25 (only what stays is walked, the counts
+    # decide the rest): the same bugs where that code has them.
     ("10-set-test-ignores-two-tet-fans", "core/set_removability.cc",
-     "    e.connected = !e.lost && (staying <= 1 || runs == 1);",
-     "    e.connected = !e.lost && (staying <= 2 || runs == 1);",
-     "3.3.2 edge test: a fan left with two tets is assumed connected"),
+     "        e.connected = !e.lost && one.back_in_set;",
+     "        e.connected = !e.lost;",
+     "3.3.2 edge test: a fan with one run of the set, both ends on the surface and no surface "
+     "face in the set, is assumed connected (the walk that tells a chain, split in two, from a "
+     "cycle is not read)"),
     ("11-set-test-misses-faces-towards-the-set", "core/set_removability.cc",
      "    for (std::uint32_t k = s.rim_begin[vi]; k < s.rim_begin[vi + 1]; ++k)",
      "    for (std::uint32_t k = s.rim_begin[vi]; k < s.rim_begin[vi]; ++k)",
@@ -178,15 +182,19 @@ MUTANTS = [
      "3.3.2 edge test: a surface edge whose two surface faces go with the set, leaving one run "
      "of the fan behind, is taken as split (off by one)"),
     ("35-set-test-second-walk-keeps-the-last-run", "core/set_removability.cc",
-     "        previous_stays = false;\n        const WalkEnd two",
-     "        const WalkEnd two",
-     "3.3.2 edge test: the run state of the first walk is not reset for the second (a stale "
-     "flag): a staying tet beside the start on the second side continues the first side's run"),
+     "        e.open = e.lost = e.connected = false;\n",
+     "        e.lost = e.connected = false;\n",
+     "3.3.2 stage 1: a new edge's `open` is not reset (a stale flag): an edge slot reused from an "
+     "earlier set test keeps that test's chain and its ends for stage 3"),
+    # 36 follows the walks of 2026-12-25 too: the line it had is now walked only for the detail
+    # lists of a surface edge with the set at one end and a second run inside (s = 1, r >= 3),
+    # which no judge reaches (there it survived); the same copy and paste in the walks of a
+    # chain split by one run of the set, whose ends stage 3 follows in the detail lists.
     ("36-set-test-second-end-read-from-the-first", "core/set_removability.cc",
-     "e.end_in_set = {in_set(s, one.tet), in_set(s, two.tet)};",
-     "e.end_in_set = {in_set(s, one.tet), in_set(s, one.tet)};",
-     "3.3.2 edge test: whether the second surface face goes with the set is read at the first "
-     "walk's end (copy and paste)"),
+     "        e.end_vertex = {one.end.third, two.end.third};",
+     "        e.end_vertex = {one.end.third, one.end.third};",
+     "3.3.2 edge test: the second surface face's third vertex is read at the first walk's end "
+     "(copy and paste)"),
     ("37-set-test-members-marked-as-met", "core/set_removability.cc",
      [("    for (const TetId t : s.set) s.members.mark(t);\n", ""),
       ("        t.id = s.set[k];\n", "        t.id = s.set[k];\n        s.members.mark(t.id);\n")],
@@ -563,6 +571,20 @@ MUTANTS = [
      "            frontier = reached & ~comp;",
      "3.4.2 star components: a component grows into the path's tets, dead tets and the tets "
      "of components already made"),
+    # Mutants 130 on (2026-12-25, core): the set test's counts, walks of what stays and lone-tet
+    # vertices (numbered apart from the night's other rounds).
+    ("130-set-test-lone-tet-face-opposite-counted", "core/set_removability.cc",
+     "            s.lone_on_surface[v] = (t.surface & ~(1u << i)) != 0 ? 1 : 0;",
+     "            s.lone_on_surface[v] = t.surface != 0 ? 1 : 0;",
+     "3.3.2 vertex test, one tet of the set at a vertex: its surface face opposite the vertex "
+     "is counted as one at it (a tet under the surface at a surface vertex, whose removal opens "
+     "a second cycle in the link, passes)"),
+    ("131-set-test-walk-back-at-its-start-not-seen", "core/set_removability.cc",
+     "    return {end, back || end.closed};",
+     "    return {end, back};",
+     "3.3.2 edge test: a walk out of the set across what stays that comes back to the tet it "
+     "left (the set's run is that one tet) is not seen as back in the set: a cycle is taken "
+     "for a chain"),
 ]
 
 # The judges a mutant names beyond the property suite (props_tests and props_exhaustive, which
@@ -573,6 +595,13 @@ MUTANTS = [
 # scripts/mutation-check builds them and runs them first, so a mutant its own unit tests kill
 # is killed in seconds.
 JUDGES = {
+    # 32: since the set test's walks stop at the set (2026-12-25), only the detail lists' walk of
+    # a whole fan can still come back to its start; 36: the detail lists' ends of a chain split
+    # by one run of the set. SetTest.TwoCornerTetsSharingOnlyTheDiagonalBreakIt judges both.
+    "32-fan-walk-forgets-the-closed-cycle": ["core_tests"],
+    "36-set-test-second-end-read-from-the-first": ["core_tests"],
+    "130-set-test-lone-tet-face-opposite-counted": ["core_tests"],
+    "131-set-test-walk-back-at-its-start-not-seen": ["core_tests"],
     "45-conformal-repeated-vertex-from-the-second-pair": ["core_tests"],
     "46-conformal-sort-never-moves-the-first-corner": ["core_tests"],
     "47-budget-unresolved-remembers-the-end-epoch": ["sim_tests"],
