@@ -118,7 +118,7 @@ TEST(BudgetedSolver, ATargetUnresolvedAfterItsNeighbourhoodChangedMeanwhileIsRet
     const TetId target(testkit::kFigure3Target);
     const SolverOptions full;
     const std::size_t budget = 150;
-    std::size_t tried = 0;
+    std::size_t tried = 0, resolved_on_retry = 0;
     for (std::uint32_t i = 0; i < mesh.num_tets() && tried < 4; ++i) {
         const TetId near(i);
         if (near == target || !mesh.alive(near) || !is_removable(mesh, near)) continue;
@@ -151,8 +151,31 @@ TEST(BudgetedSolver, ATargetUnresolvedAfterItsNeighbourhoodChangedMeanwhileIsRet
         drain(solver, log, step, budget, removed);
         EXPECT_EQ(log.retries, 1u) << "met again after its neighbourhood changed: not retried";
         EXPECT_EQ(log.operations.size(), 2u);
+        // The retry resolved it exactly when the target is gone now.
+        EXPECT_EQ(log.retries_resolved, m.alive(target) ? 0u : 1u);
+        // Still there: the tets at its corners go, one solve at a time, and it is met again after
+        // each, until a retry resolves it (the target gone when met) or another tet's plan takes
+        // it (gone before it is met: no retry of it resolved).
+        bool by_retry = false;
+        for (std::uint32_t j = 0; j < m.num_tets() && m.alive(target); ++j) {
+            const TetId t(j);
+            if (t == target || !m.alive(t)) continue;
+            const auto tv = m.vertices(t);
+            if (std::none_of(tv.begin(), tv.end(),
+                             [&](VertexId v) { return m.contains(target, v); }))
+                continue;
+            solver.step(step++, hits_of({t}), 0, Point3{}, removed);
+            drain(solver, log, step, budget, removed);
+            if (!m.alive(target)) break;
+            solver.step(step++, hits_of({target}), 0, Point3{}, removed);
+            drain(solver, log, step, budget, removed);
+            by_retry = !m.alive(target);
+        }
+        EXPECT_EQ(log.retries_resolved, by_retry ? 1u : 0u);
+        resolved_on_retry += by_retry ? 1 : 0;
     }
     EXPECT_GT(tried, 0u) << "no tet beside the target leaves it unresolved";
+    EXPECT_GT(resolved_on_retry, 0u) << "no retry resolved its target";
 }
 
 // A carved grid's targets whose full solve needs the exact search with more work than `units`

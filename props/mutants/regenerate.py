@@ -571,6 +571,11 @@ MUTANTS = [
      "            frontier = reached & ~comp;",
      "3.4.2 star components: a component grows into the path's tets, dead tets and the tets "
      "of components already made"),
+    ("122-budget-retry-resolved-counted-unresolved-too", "sim/budgeted_solver.cc",
+     "        if (!plan.resolved()) return;\n        ++log_.retries_resolved;",
+     "        ++log_.retries_resolved;\n        if (!plan.resolved()) return;",
+     "budget: a retried target counts as resolved on retry whether or not a plan was found (the "
+     "report's retries line overstated)"),
     # Mutants 130 on (2026-12-25, core): the set test's counts, walks of what stays and lone-tet
     # vertices (numbered apart from the night's other rounds).
     ("130-set-test-lone-tet-face-opposite-counted", "core/set_removability.cc",
@@ -672,6 +677,7 @@ JUDGES = {
     "111-validator-label-search-skips-the-last": ["core_tests"],
     "112-validator-region-beyond-from-the-smallest": ["core_tests"],
     "120-star-split-position-at-the-wrong-corner": ["core_tests"],
+    "122-budget-retry-resolved-counted-unresolved-too": ["sim_tests"],
 }
 
 
