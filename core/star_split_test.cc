@@ -1,7 +1,7 @@
 // StarSplitter against the raw arrays: the components of star(u) minus a set, found by brute
-// force (the alive tets with corner u, joined when they share three corners, u among them), in
-// the order of their first tet and each in id order. Small stars (bit masks) on grids, large ones
-// (lists) on a double cone; random sets and dead tets from a printed seed.
+// force (testkit::raw_star_components), in the order of their first tet and each in id order. Small
+// stars (bit masks) on grids, large ones (lists) on a double cone; random sets and dead tets from a
+// printed seed.
 #include "core/star_split.h"
 
 #include <gtest/gtest.h>
@@ -14,45 +14,12 @@
 #include <vector>
 
 #include "testkit/grid_mesh.h"
+#include "testkit/remedies.h"
 
 namespace cautery {
 namespace {
 
 using Components = std::vector<std::vector<std::uint32_t>>;
-
-Components raw_components(const MeshData& d, std::uint32_t u, const std::set<std::uint32_t>& out) {
-    std::vector<std::uint32_t> star;
-    for (std::uint32_t t = 0; t < d.tets.size(); ++t) {
-        const auto& c = d.tets[t];
-        if (is_alive(d, t) && !out.count(t) && std::find(c.begin(), c.end(), u) != c.end())
-            star.push_back(t);
-    }
-    const auto shared = [&](std::uint32_t s, std::uint32_t t) {
-        int n = 0;
-        for (std::uint32_t a : d.tets[s])
-            for (std::uint32_t b : d.tets[t]) n += a == b ? 1 : 0;
-        return n;
-    };
-    std::vector<int> comp(star.size(), -1);
-    Components result;
-    for (std::size_t s = 0; s < star.size(); ++s) {
-        if (comp[s] >= 0) continue;
-        const int k = static_cast<int>(result.size());
-        std::vector<std::size_t> stack{s};
-        comp[s] = k;
-        while (!stack.empty()) {
-            const std::size_t x = stack.back();
-            stack.pop_back();
-            for (std::size_t y = 0; y < star.size(); ++y)
-                if (comp[y] < 0 && shared(star[x], star[y]) == 3) comp[y] = k, stack.push_back(y);
-        }
-        std::vector<std::uint32_t> c;
-        for (std::size_t y = 0; y < star.size(); ++y)
-            if (comp[y] == k) c.push_back(star[y]);
-        result.push_back(c);  // ascending: star is
-    }
-    return result;
-}
 
 Components got_components(const StarComponents& c) {
     Components result;
@@ -88,7 +55,7 @@ int check_every_star(const TetMesh& m, std::mt19937& rng, int rounds) {
             ids.insert(removed.back().value());
             std::shuffle(removed.begin(), removed.end(), rng);
             splitter.split(m, v, removed, out);
-            const Components want = raw_components(d, u, ids);
+            const Components want = testkit::raw_star_components(d, u, ids);
             EXPECT_EQ(got_components(out), want) << "vertex " << u << ", round " << r;
             split += want.size() >= 2 ? 1 : 0;
         }
@@ -156,7 +123,7 @@ TEST(StarSplit, ResetReadsTheChangedMesh) {
         m.remove(TetId(n / 2), 1);  // two gaps in the upper ring: two pieces
         splitter.reset(m);
         splitter.split(m, VertexId(1), {}, out);
-        const Components want = raw_components(m.to_data(), 1, {});
+        const Components want = testkit::raw_star_components(m.to_data(), 1);
         ASSERT_EQ(want.size(), 2u);
         EXPECT_EQ(got_components(out), want);
     }

@@ -7,7 +7,6 @@
 #include <span>
 #include <vector>
 
-#include "core/id_marks.h"
 #include "core/locality.h"
 #include "core/star_split.h"
 #include "core/work_units.h"
@@ -141,7 +140,9 @@ void offer_extended_paths(const TetMesh& mesh, TetId target, const TetSet& path,
         // An extension adds a tet at least: once nothing that large can beat what the sink
         // holds, the sink would refuse every extension untested, so none is built.
         if (sink.settled_below(path.size() + 1)) return;
-        // The set's marks, the star's scan and its tets put in components.
+        // The split as the work model counts it (the set's tets, the star's scan and its tets
+        // put in components), whether the splitter reads the star now or read it for an earlier
+        // path: the counted work does not depend on the cache.
         if (!meter.walk(path.size() + 2 * mesh.incident_tets(u).size())) return;
         buf.stars.split(mesh, u, path.tets(), comps);
         if (comps.size() < 2) continue;

@@ -107,29 +107,6 @@ RawSearch raw_search(const MeshData& d, const std::set<std::array<std::uint32_t,
     return r;
 }
 
-// The components of what `path` leaves of u's star, from the raw arrays.
-std::vector<std::set<std::uint32_t>> split_star(const MeshData& d, std::uint32_t u,
-                                                const std::set<std::uint32_t>& path) {
-    const RawStar rest = raw_star(d, u, path);
-    std::vector<int> comp(rest.tets.size(), -1);
-    std::vector<std::set<std::uint32_t>> comps;
-    for (std::size_t s = 0; s < rest.tets.size(); ++s) {
-        if (comp[s] >= 0) continue;
-        const int n = static_cast<int>(comps.size());
-        std::vector<std::size_t> stack{s};
-        comp[s] = n;
-        std::set<std::uint32_t>& c = comps.emplace_back();
-        while (!stack.empty()) {
-            const std::size_t x = stack.back();
-            stack.pop_back();
-            c.insert(rest.tets[x]);
-            for (std::size_t y : rest.adjacent[x])
-                if (comp[y] < 0) comp[y] = n, stack.push_back(y);
-        }
-    }
-    return comps;
-}
-
 // Checks the remedy's offers for target t singular at v, with a sink that refuses everything.
 // Returns the number of extended paths offered.
 int check_offers(const TetMesh& m, TetId target, VertexId v, const SolverOptions& o) {
@@ -183,9 +160,10 @@ int check_offers(const TetMesh& m, TetId target, VertexId v, const SolverOptions
         std::set<std::uint32_t> vertices;
         for (std::uint32_t t : path) vertices.insert(d.tets[t].begin(), d.tets[t].end());
         for (std::uint32_t u : vertices) {
-            const std::vector<std::set<std::uint32_t>> comps = split_star(d, u, path);
+            const auto comps = testkit::raw_star_components(d, u, path);
             if (comps.size() < 2) continue;
-            for (const auto& c : comps) is_component = is_component || c == extra;
+            for (const auto& c : comps)
+                is_component = is_component || std::set<std::uint32_t>(c.begin(), c.end()) == extra;
         }
         EXPECT_TRUE(is_component) << "the extension is no component of a split star";
         if (o.restrict_to_target_vertices) {
@@ -219,9 +197,10 @@ int check_offers(const TetMesh& m, TetId target, VertexId v, const SolverOptions
             for (std::uint32_t t : path) vertices.insert(d.tets[t].begin(), d.tets[t].end());
             const bool path_local = std::all_of(path.begin(), path.end(), local);
             for (std::uint32_t u : vertices) {
-                const std::vector<std::set<std::uint32_t>> comps = split_star(d, u, path);
+                const auto comps = testkit::raw_star_components(d, u, path);
                 if (comps.size() < 2) continue;
-                for (std::set<std::uint32_t> c : comps) {
+                for (const auto& component : comps) {
+                    std::set<std::uint32_t> c(component.begin(), component.end());
                     if (o.restrict_to_target_vertices &&
                         (!path_local || !std::all_of(c.begin(), c.end(), local)))
                         continue;

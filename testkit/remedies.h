@@ -103,6 +103,43 @@ inline std::vector<TetId> tets_around(const TetMesh& m, TetId target) {
     return local;
 }
 
+//! The connected components of the star of `u` minus `without`, by brute force: the alive tets
+//! with corner u, joined when they share three corners (a face containing u). Each component in
+//! id order, the components in the order of their first tet.
+inline std::vector<std::vector<std::uint32_t>> raw_star_components(
+    const MeshData& data, std::uint32_t u, const std::set<std::uint32_t>& without = {}) {
+    std::vector<std::uint32_t> star;
+    for (std::uint32_t t = 0; t < data.tets.size(); ++t) {
+        const auto& c = data.tets[t];
+        if (is_alive(data, t) && !without.count(t) && std::find(c.begin(), c.end(), u) != c.end())
+            star.push_back(t);
+    }
+    const auto shared = [&](std::uint32_t s, std::uint32_t t) {
+        int n = 0;
+        for (std::uint32_t a : data.tets[s])
+            for (std::uint32_t b : data.tets[t]) n += a == b ? 1 : 0;
+        return n;
+    };
+    std::vector<int> comp(star.size(), -1);
+    std::vector<std::vector<std::uint32_t>> result;
+    for (std::size_t s = 0; s < star.size(); ++s) {
+        if (comp[s] >= 0) continue;
+        const int k = static_cast<int>(result.size());
+        std::vector<std::size_t> stack{s};
+        comp[s] = k;
+        while (!stack.empty()) {
+            const std::size_t x = stack.back();
+            stack.pop_back();
+            for (std::size_t y = 0; y < star.size(); ++y)
+                if (comp[y] < 0 && shared(star[x], star[y]) == 3) comp[y] = k, stack.push_back(y);
+        }
+        std::vector<std::uint32_t>& c = result.emplace_back();
+        for (std::size_t y = 0; y < star.size(); ++y)
+            if (comp[y] == k) c.push_back(star[y]);  // ascending: star is
+    }
+    return result;
+}
+
 //! The surface of the alive tets of `data`, by brute force: each face (sorted corners) that
 //! belongs to exactly one alive tet.
 inline std::set<std::array<std::uint32_t, 3>> raw_surface_faces(const MeshData& data) {
