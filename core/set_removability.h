@@ -30,6 +30,11 @@ struct SetTestResult {
 //! \pre tets alive and distinct; the mesh is manifold.
 [[nodiscard]] bool is_removable_set(const TetMesh& mesh, std::span<const TetId> set);
 
+//! \brief As is_removable_set; when the answer is no because the tets that stay around an edge
+//! of the set would fall into two runs or more (stage 2), `split` gets that edge, else an edge
+//! of two invalid vertices. (What core/split_fans.h keeps.)
+[[nodiscard]] bool is_removable_set(const TetMesh& mesh, std::span<const TetId> set, Edge& split);
+
 //! \brief As is_removable_set, but lists every failing vertex and edge.
 [[nodiscard]] SetTestResult test_removable_set(const TetMesh& mesh, std::span<const TetId> set);
 

@@ -11,6 +11,7 @@
 #include "core/exact_solver.h"
 #include "core/removability.h"
 #include "core/set_removability.h"
+#include "core/split_fans.h"
 #include "core/tet_set.h"
 #include "core/vertex_singularity.h"
 #include "core/work_units.h"
@@ -135,8 +136,13 @@ class BestCandidate final : public CandidateSink {
         ++tested_;
         const std::uint64_t h = RefusedSets::hash(s.tets());
         if ((*refused_).contains(s.tets(), h)) return false;
-        if (!is_removable_set(mesh_, s.tets())) {
+        // The verdict the set test would give, without it: the set splits the fan of an edge
+        // that a refused candidate split.
+        if (split_fans_.splits(s.tets())) return false;
+        Edge split;
+        if (!is_removable_set(mesh_, s.tets(), split)) {
             (*refused_).add(s.tets(), h);
+            if (split.a.valid()) split_fans_.add(mesh_, split);
             return false;
         }
         best_volume_ = set_volume(mesh_, s);
@@ -184,6 +190,7 @@ class BestCandidate final : public CandidateSink {
     const TetMesh& mesh_;
     const SolverOptions& options_;
     BorrowedRefusedSets refused_;
+    SplitFans split_fans_;
     TetSet best_tets_;
     Strategy best_strategy_ = Strategy::unresolved;
     double best_volume_ = 0;

@@ -63,21 +63,6 @@ int check_every_star(const TetMesh& m, std::mt19937& rng, int rounds) {
     return split;
 }
 
-// A double cone: apexes a (1) above and b (2) below the centre c (0) of a ring of n points,
-// 2n tets around the axis, so that star(c) has 2n tets and star(a), star(b) n each.
-TetMesh double_cone(std::uint32_t n) {
-    MeshData d;
-    d.points = {{0, 0, 0}, {0, 0, 1}, {0, 0, -1}};
-    for (std::uint32_t i = 0; i < n; ++i) {
-        const double phi = 6.283185307179586 * i / n;
-        d.points.push_back({std::cos(phi), std::sin(phi), 0});
-    }
-    const auto ring = [&](std::uint32_t i) { return 3 + i % n; };
-    for (std::uint32_t i = 0; i < n; ++i) d.tets.push_back({0, ring(i), ring(i + 1), 1});
-    for (std::uint32_t i = 0; i < n; ++i) d.tets.push_back({0, ring(i + 1), ring(i), 2});
-    return TetMesh::build(d);
-}
-
 // Kills some tets at random (the splits must leave dead tets out).
 void kill_some(TetMesh& m, std::mt19937& rng, double p) {
     for (std::uint32_t t = 0; t < m.num_tets(); ++t)
@@ -100,7 +85,7 @@ TEST(StarSplit, LargeStarsOfADoubleConeAgainstTheRawArrays) {
     std::mt19937 rng(seed);
     for (const std::uint32_t n : {31u, 32u, 33u, 40u, 70u}) {
         SCOPED_TRACE("ring of " + std::to_string(n));
-        TetMesh m = double_cone(n);
+        TetMesh m = TetMesh::build(testkit::double_cone(n));
         ASSERT_EQ(m.incident_tets(VertexId(0)).size(), 2 * n);
         EXPECT_GT(check_every_star(m, rng, 8), 10);
         kill_some(m, rng, 0.15);
@@ -112,7 +97,7 @@ TEST(StarSplit, LargeStarsOfADoubleConeAgainstTheRawArrays) {
 // the stars again.
 TEST(StarSplit, ResetReadsTheChangedMesh) {
     for (const std::uint32_t n : {20u, 40u}) {
-        TetMesh m = double_cone(n);
+        TetMesh m = TetMesh::build(testkit::double_cone(n));
         StarSplitter splitter;
         StarComponents out;
         splitter.reset(m);

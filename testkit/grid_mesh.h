@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 #include "core/mesh_data.h"
@@ -62,6 +63,23 @@ inline MeshData figure3_grid() {
                   21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 34, 36, 37, 38, 39,
                   40, 41, 43, 46, 49, 50, 51, 52, 53, 54, 55, 56, 61, 64, 66, 67})
         d.removed_at[static_cast<std::size_t>(t)] = 0;
+    return d;
+}
+
+//! \brief A double cone: apexes 1 above and 2 below the centre 0 of a ring of n points (3 to
+//! n + 2), 2n tets around the axis: tet i (i < n) is (0, ring i, ring i + 1, 1), tet n + i the
+//! one below it. The star of 0 has 2n tets, those of 1 and 2 n each, and the edge (0, 1) a cycle
+//! of n tets around it: stars and fans as large as wanted.
+inline MeshData double_cone(std::uint32_t n) {
+    MeshData d;
+    d.points = {{0, 0, 0}, {0, 0, 1}, {0, 0, -1}};
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const double phi = 6.283185307179586 * i / n;
+        d.points.push_back({std::cos(phi), std::sin(phi), 0});
+    }
+    const auto ring = [&](std::uint32_t i) { return 3 + i % n; };
+    for (std::uint32_t i = 0; i < n; ++i) d.tets.push_back({0, ring(i), ring(i + 1), 1});
+    for (std::uint32_t i = 0; i < n; ++i) d.tets.push_back({0, ring(i + 1), ring(i), 2});
     return d;
 }
 
