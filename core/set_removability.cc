@@ -584,7 +584,7 @@ bool lone_tet_keeps_one_cycle(const TetMesh& mesh, std::uint32_t vi, const Scrat
 // The test; with `detail`, every failing edge and vertex is listed there, without, it stops at
 // the first (and allocates nothing).
 bool run_set_test(const TetMesh& mesh, std::span<const TetId> tets, SetTestResult* detail,
-                  Edge* split = nullptr) {
+                  SetTestFailure* failure = nullptr) {
     bool removable = true;
     Scratch& s = scratch();
     s.set.assign(tets.begin(), tets.end());
@@ -597,7 +597,8 @@ bool run_set_test(const TetMesh& mesh, std::span<const TetId> tets, SetTestResul
         judge_edge(mesh, e, s, detail != nullptr);
         if (!e.connected) {
             removable = false;
-            if (split != nullptr && !e.lost) *split = Edge(s.vertices[e.a], s.vertices[e.b]);
+            if (failure != nullptr && !e.lost)
+                failure->edge = Edge(s.vertices[e.a], s.vertices[e.b]);
             if (!detail) return false;
             detail->bad_edges.emplace_back(s.vertices[e.a], s.vertices[e.b]);
         }
@@ -609,6 +610,7 @@ bool run_set_test(const TetMesh& mesh, std::span<const TetId> tets, SetTestResul
                                                              : vertex_keeps_one_cycle(mesh, vi, s);
         if (!one_cycle) {
             removable = false;
+            if (failure != nullptr) failure->vertex = s.vertices[vi];
             if (!detail) return false;
             detail->bad_vertices.push_back(s.vertices[vi]);
         }
@@ -627,9 +629,9 @@ bool is_removable_set(const TetMesh& mesh, std::span<const TetId> set) {
     return run_set_test(mesh, set, nullptr);
 }
 
-bool is_removable_set(const TetMesh& mesh, std::span<const TetId> set, Edge& split) {
-    split = Edge();
-    return run_set_test(mesh, set, nullptr, &split);
+bool is_removable_set(const TetMesh& mesh, std::span<const TetId> set, SetTestFailure& failure) {
+    failure = {};
+    return run_set_test(mesh, set, nullptr, &failure);
 }
 
 SetTestResult test_removable_set(const TetMesh& mesh, std::span<const TetId> set) {

@@ -30,10 +30,18 @@ struct SetTestResult {
 //! \pre tets alive and distinct; the mesh is manifold.
 [[nodiscard]] bool is_removable_set(const TetMesh& mesh, std::span<const TetId> set);
 
-//! \brief As is_removable_set; when the answer is no because the tets that stay around an edge
-//! of the set would fall into two runs or more (stage 2), `split` gets that edge, else an edge
-//! of two invalid vertices. (What core/split_fans.h keeps.)
-[[nodiscard]] bool is_removable_set(const TetMesh& mesh, std::span<const TetId> set, Edge& split);
+//! \brief Where a set test said no first: an edge of the set whose fan of tets that stay would
+//! fall into two runs or more (stage 2), else a vertex whose surface triangles after the removal
+//! would not form one piece (stage 3). Invalid ids where it did not (what core/split_fans.h and
+//! core/cut_links.h keep).
+struct SetTestFailure {
+    Edge edge;
+    VertexId vertex;
+};
+
+//! \brief As is_removable_set, naming in `failure` where the answer was no.
+[[nodiscard]] bool is_removable_set(const TetMesh& mesh, std::span<const TetId> set,
+                                    SetTestFailure& failure);
 
 //! \brief As is_removable_set, but lists every failing vertex and edge.
 [[nodiscard]] SetTestResult test_removable_set(const TetMesh& mesh, std::span<const TetId> set);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/candidate_sink.h"
+#include "core/cut_links.h"
 #include "core/edge_singularity.h"
 #include "core/exact_solver.h"
 #include "core/removability.h"
@@ -136,13 +137,16 @@ class BestCandidate final : public CandidateSink {
         ++tested_;
         const std::uint64_t h = RefusedSets::hash(s.tets());
         if ((*refused_).contains(s.tets(), h)) return false;
-        // The verdict the set test would give, without it: the set splits the fan of an edge
-        // that a refused candidate split.
-        if (split_fans_.splits(s.tets())) return false;
-        Edge split;
-        if (!is_removable_set(mesh_, s.tets(), split)) {
+        // The verdict the set test would give, without it: the set splits the fan of an edge,
+        // or cuts the link of a vertex, where a refused candidate did.
+        if (split_fans_.splits(s.tets()) || cut_links_.cuts(s.tets())) return false;
+        SetTestFailure failure;
+        if (!is_removable_set(mesh_, s.tets(), failure)) {
             (*refused_).add(s.tets(), h);
-            if (split.a.valid()) split_fans_.add(mesh_, split);
+            if (failure.edge.a.valid())
+                split_fans_.add(mesh_, failure.edge);
+            else if (failure.vertex.valid())
+                cut_links_.add(mesh_, failure.vertex);
             return false;
         }
         best_volume_ = set_volume(mesh_, s);
@@ -191,6 +195,7 @@ class BestCandidate final : public CandidateSink {
     const SolverOptions& options_;
     BorrowedRefusedSets refused_;
     SplitFans split_fans_;
+    CutLinks cut_links_;
     TetSet best_tets_;
     Strategy best_strategy_ = Strategy::unresolved;
     double best_volume_ = 0;

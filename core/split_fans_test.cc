@@ -176,18 +176,22 @@ TEST(SplitFans, TheSetTestNamesTheEdgeItFailsAt) {
         for (int trial = 0; trial < 150; ++trial) {
             const std::vector<TetId> set = random_set(m, rng);
             if (set.empty()) continue;
-            Edge e(VertexId(7), VertexId(9));
-            const bool removable = is_removable_set(m, set, e);
+            SetTestFailure failure{Edge(VertexId(7), VertexId(9)), VertexId(3)};
+            const bool removable = is_removable_set(m, set, failure);
             ASSERT_EQ(removable, is_removable_set(m, set));
             const std::set<Edge> brute = split_by_validator(m, set);
+            const Edge e = failure.edge;
             if (removable || !e.a.valid()) {
                 EXPECT_FALSE(e.a.valid() || e.b.valid());
+                // No, and not at an edge: at a vertex (core/cut_links_test.cc).
+                EXPECT_EQ(failure.vertex.valid(), !removable);
                 if (!removable) {
                     EXPECT_TRUE(brute.empty()) << "trial " << trial;  // stage 2 passed every edge
                     ++at_vertex;
                 }
                 continue;
             }
+            EXPECT_FALSE(failure.vertex.valid());  // the first failure only
             ASSERT_EQ(brute.count(e), 1u) << "trial " << trial;
             SplitFans fans;
             ASSERT_TRUE(fans.add(m, e));

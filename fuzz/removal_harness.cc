@@ -385,10 +385,13 @@ void RemovalHarness::check_plan(const Plan& plan, TetId target, const SolverOpti
         fail("a 'single' plan is the removable target alone", where());
     // A fresh plan revalidates (what a caller holding a plan across steps relies on): its tets
     // distinct, alive, with the target, and passing the 3.3.2 set test; in any order (a caller
-    // may keep its tets in its own order).
+    // may keep its tets in its own order). A cross-check of revalidate_plan() against the solve,
+    // sampled with the others (every input of a replay): whether the plan keeps the mesh manifold
+    // is the validator's to judge, after every operation.
+    if (!cross_checks_) return;
     if (!revalidate_plan(mesh_, plan))
         fail("a fresh plan revalidates (revalidate_plan: 3.3.2 set test)", where());
-    if (cross_checks_ && plan.tets.size() > 1) {
+    if (plan.tets.size() > 1) {
         reversed_.tets.assign(plan.tets.begin(), plan.tets.end());
         std::reverse(reversed_.tets.begin(), reversed_.tets.end());
         reversed_.target = plan.target;

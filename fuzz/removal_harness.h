@@ -100,8 +100,8 @@ class RemovalHarness {
     //! against a second call: every solve under a counted budget (SolverOptions::max_work,
     //! max_set_tests) that did not cut it short is solved again without the caps and must give
     //! the same plan and the same counted work (a budget that does not bind changes nothing),
-    //! and a plan of several tets must revalidate with its tets in reverse order too. The
-    //! targets sample it like set_explain() (explain_rejections()).
+    //! and a plan must revalidate (revalidate_plan), a plan of several tets with its tets in
+    //! reverse order too. The targets sample it like set_explain() (explain_rejections()).
     void set_cross_checks(bool on) { cross_checks_ = on; }
 
     //! \brief Records the operation that follows (for failure messages; no formatting here):
