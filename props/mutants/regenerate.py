@@ -590,6 +590,29 @@ MUTANTS = [
      "3.3.2 edge test: a walk out of the set across what stays that comes back to the tet it "
      "left (the set's run is that one tet) is not seen as back in the set: a cycle is taken "
      "for a chain"),
+    # Mutants 144 on (2026-12-25 morning, lead): what a solve remembers of its refusals
+    # (core/split_fans.cc, core/cut_links.cc): a wrong memo refuses candidates the set test
+    # would keep, so plans change while every removal stays manifold.
+    ("144-split-fans-cycle-ends-not-joined", "core/split_fans.cc",
+     "        if (fan.closed && (stays & 1) != 0 && (stays >> (fan.tets - 1) & 1) != 0) --runs;",
+     "        if (fan.closed && (stays & 1) != 0 && (stays >> fan.tets & 1) != 0) --runs;",
+     "split fans: around a cycle, the run of tets that stay through its last and first places "
+     "is counted as two (a set that takes one arc of an inner edge's fan is refused)"),
+    ("145-split-fans-second-way-in-walk-order", "core/split_fans.cc",
+     "            order[--first] = t;",
+     "            order[++last] = t;",
+     "split fans: the second way round a chain is put after the first, not before the start, "
+     "so the fan's order around the edge is wrong"),
+    ("146-cut-links-surface-faces-of-the-set-kept", "core/cut_links.cc",
+     "            if ((taken >> (boundary[b] / 3) & 1) == 0) join(faces[boundary[b]]);",
+     "            join(faces[boundary[b]]);",
+     "cut links: the surface faces at the vertex of the set's own tets are counted as staying "
+     "surface after the removal"),
+    ("147-cut-links-face-towards-the-set-not-seen", "core/cut_links.cc",
+     "                if (f->across != kNone && (taken >> f->across & 1) == 0) join(*f);",
+     "                if (f->across != kNone && (taken >> f->across & 1) != 0) join(*f);",
+     "cut links: the faces between the set and the tets that stay are not seen as new surface "
+     "(those between two tets of the set are instead)"),
 ]
 
 # The judges a mutant names beyond the property suite (props_tests and props_exhaustive, which
@@ -678,6 +701,10 @@ JUDGES = {
     "112-validator-region-beyond-from-the-smallest": ["core_tests"],
     "120-star-split-position-at-the-wrong-corner": ["core_tests"],
     "122-budget-retry-resolved-counted-unresolved-too": ["sim_tests"],
+    "144-split-fans-cycle-ends-not-joined": ["core_tests"],
+    "145-split-fans-second-way-in-walk-order": ["core_tests"],
+    "146-cut-links-surface-faces-of-the-set-kept": ["core_tests"],
+    "147-cut-links-face-towards-the-set-not-seen": ["core_tests"],
 }
 
 
