@@ -622,7 +622,9 @@ void RemovalHarness::finish() {
     full_check(true);
     // Everything the input removed and did not undo, as one set on the mesh it started from:
     // the validator accepted every state on the way, so the end is manifold, and 3.3.2 on the
-    // base mesh must agree (sets far larger than any one plan, up to every tet removed).
+    // base mesh must agree (sets far larger than any one plan, up to every tet removed). A
+    // cross-check of the set test, sampled with the others (every input of a replay).
+    if (!cross_checks_) return;
     set_.clear();
     for (std::size_t t = 0; t < record_.removed_at.size(); ++t)
         if (record_.removed_at[t] >= 0) set_.push_back(TetId(static_cast<std::uint32_t>(t)));
