@@ -1,5 +1,6 @@
 #include "core/classification.h"
 
+#include "core/fan_walk.h"
 #include "core/removability.h"
 
 namespace cautery {
@@ -38,7 +39,7 @@ Classification classify(const TetMesh& mesh, TetId t) {
     for (int i = 0; i < 4; ++i)
         for (int j = i + 1; j < 4; ++j)
             if (mesh.is_surface_vertex(v[i]) && mesh.is_surface_vertex(v[j]) &&
-                mesh.is_surface_edge(Edge(v[i], v[j])))
+                tet_edge_on_surface(mesh, t, i, j))
                 c.surface_edges.emplace_back(v[i], v[j]);
     if (c.surface_vertices.size() == 1) {
         c.kind = SingularityKind::vertex;

@@ -2,7 +2,8 @@
 // through its face that holds the edge, tet by tet, until the surface or back at the start. On a
 // manifold mesh the fan is a cycle (an inner edge) or a chain ending in two surface faces, so a
 // walk costs the fan's size (a few tets), where scanning a star costs the star. Used by the 3.3.1
-// test (is the opposite edge on the surface?) and the 3.3.2 set test (stage 2 and 3).
+// test (is the opposite edge on the surface?), the 3.4.1 classification, the 3.3.2 set test
+// (stage 2 and 3) and what a solve remembers of its refusals (split_fans.h).
 #pragma once
 
 #include <cstddef>
@@ -50,6 +51,22 @@ inline WalkEnd walk_fan(const TetMesh& mesh, TetId start, VertexId a, VertexId b
         cur = n;
     }
     return {cur, kNoVertex, false, true};
+}
+
+// Is the edge joining corners i and j of alive tet t on the surface (in some surface face)? Its
+// fan is walked from t, out through the face opposite one of t's other corners: reaching the
+// surface, the edge is on it (its fan is a chain); coming back to t, the fan is closed and the
+// edge inside. The walk costs the fan, where TetMesh::is_surface_edge scans a star; a walk that
+// gets lost (the mesh is not manifold there) gets the star scan's answer. (3.3.1's two-face case
+// and 3.4.1's classification of a tet without surface faces.)
+inline bool tet_edge_on_surface(const TetMesh& mesh, TetId t, int i, int j) {
+    const VertexId a = mesh.vertex(t, i), b = mesh.vertex(t, j);
+    int k = 0;
+    while (k == i || k == j) ++k;
+    const WalkEnd end =
+        walk_fan(mesh, t, a, b, mesh.vertex(t, k), mesh.incident_tets(a).size(), [](TetId) {});
+    if (end.lost) return mesh.is_surface_edge(Edge(a, b));
+    return !end.closed;
 }
 
 }  // namespace cautery

@@ -24,7 +24,7 @@ MUTANTS = [
      "return !mesh.is_surface_vertex(mesh.vertex(t, (faces[0] + 1) % 4));",
      "3.3.1, one surface face: tests a corner of the face instead of the opposite vertex"),
     ("02-removable-two-faces-ends-not-edge", "core/removability.cc",
-     "return !opposite_edge_on_surface(mesh, t, faces[0], faces[1]);",
+     "return !tet_edge_on_surface(mesh, t, faces[0], faces[1]);",
      "return !(mesh.is_surface_vertex(mesh.vertex(t, faces[0])) &&\n"
      "                     mesh.is_surface_vertex(mesh.vertex(t, faces[1])));",
      "3.3.1, two surface faces: tests the edge's two ends instead of the edge"),
