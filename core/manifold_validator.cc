@@ -4,8 +4,10 @@
 // nothing from the fast path (TetMesh, removability, solver) is used, on purpose. The vectors
 // are per-thread buffers (Scratch), cleared and refilled on every use, so that the post-removal
 // check a fuzzer runs after every operation allocates nothing; the logic is the same as with
-// fresh ones. A verdict alone (is_manifold_after) formats nothing: a problem is put into words
-// only for a report.
+// fresh ones. The one thing kept from a call to the next is the tets around each label, with
+// the tet list they were built from: compared in full with the list a call is given, and built
+// again when it differs. A verdict alone (is_manifold_after) formats nothing: a problem is put
+// into words only for a report, and it stops at its first problem.
 //
 // Definitions used (see manifold_validator.h):
 //  * A tet is alive when removed_at is empty, or shorter than the tet list (missing entries
@@ -36,9 +38,9 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <set>
 #include <span>
 #include <stdexcept>
@@ -52,8 +54,9 @@ namespace cautery {
 namespace {
 
 using Tet = std::array<std::uint32_t, 4>;
-using Tri = std::array<std::uint32_t, 3>;              // sorted ascending
-using Pair = std::pair<std::uint32_t, std::uint32_t>;  // first < second
+using Tri = std::array<std::uint32_t, 3>;               // sorted ascending
+using Pair = std::pair<std::uint32_t, std::uint32_t>;   // first < second
+using Entry = std::pair<std::uint32_t, std::uint32_t>;  // (vertex, tet) of an incidence
 
 bool repeats_a_vertex(const Tet& tet) {
     for (int i = 0; i < 4; ++i)
@@ -129,6 +132,15 @@ struct Incidence {
     }
 };
 
+//! An incidence's two lists as check_vertices() reads them (an Incidence's, or the region's
+//! of check_manifold_after(), which lives in per-thread buffers).
+struct Lists {
+    std::span<const Entry> tets_of, degenerate_of;
+    explicit Lists(const Incidence& inc) : tets_of(inc.tets_of), degenerate_of(inc.degenerate_of) {}
+    Lists(std::span<const Entry> tets, std::span<const Entry> degenerate)
+        : tets_of(tets), degenerate_of(degenerate) {}
+};
+
 //! What the link of v says about the fan of one edge (v, w), w a link vertex: the fan of the
 //! edge's tets (their link triangles, the ones containing w) and its pieces. It is the
 //! pinched-link-vertex test of w in v's link, and also the edge-fan test of (v, w): two tets at
@@ -168,23 +180,122 @@ struct LinkTriangle {
     std::uint32_t copies;    //!< tets giving it (more than one: duplicate tets)
 };
 
+//! Every tet at every label of a mesh's tet list (alive or dead, well-formed or not), built
+//! from the list and kept with a copy of it: check_manifold_after() compares the copy with
+//! data.tets in full on every call (one pass over the tets, label for label) and rebuilds it
+//! when they differ, so it never answers for other tets than those it is given, whatever
+//! storage they are in. Whether a tet is alive is read from data.removed_at on every use.
+class TetStars {
+   public:
+    //! Makes these the stars of `tets` (nothing to do when they are already).
+    void update(std::span<const Tet> tets) {
+        if (built_ && tets.size() == copy_.size() &&
+            (tets.empty() || std::memcmp(tets.data(), copy_.data(), tets.size_bytes()) == 0))
+            return;
+        build(tets);
+    }
+    //! The tets with label u among their corners, ascending (each once).
+    [[nodiscard]] std::span<const std::uint32_t> of(std::uint32_t u) const {
+        std::size_t k = 0;
+        if (dense_) {
+            if (u >= first_.size() - 1) return {};
+            k = u;
+        } else {
+            const auto it = std::lower_bound(keys_.begin(), keys_.end(), u);
+            if (it == keys_.end() || *it != u) return {};
+            k = static_cast<std::size_t>(it - keys_.begin());
+        }
+        return std::span(star_).subspan(first_[k], first_[k + 1] - first_[k]);
+    }
+    //! Whether tet t (of those given) repeats a vertex.
+    [[nodiscard]] bool repeats(std::uint32_t t) const { return repeats_[t] != 0; }
+
+   private:
+    void build(std::span<const Tet> tets) {
+        built_ = false;  // (until it is)
+        copy_.assign(tets.begin(), tets.end());
+        repeats_.resize(tets.size());
+        std::uint32_t top = 0;
+        for (std::size_t t = 0; t < tets.size(); ++t) {
+            const Tet& tet = tets[t];
+            top = std::max({top, tet[0], tet[1], tet[2], tet[3]});
+            repeats_[t] = repeats_a_vertex(tet) ? 1 : 0;
+        }
+        // Labels index the offsets directly unless they are too sparse for one counter each;
+        // then their rank among the distinct labels does.
+        dense_ = std::size_t{top} <= 4 * tets.size() + 1024;
+        keys_.clear();
+        if (!dense_) {
+            for (const Tet& tet : tets) keys_.insert(keys_.end(), tet.begin(), tet.end());
+            std::sort(keys_.begin(), keys_.end());
+            keys_.erase(std::unique(keys_.begin(), keys_.end()), keys_.end());
+        }
+        const auto index = [&](std::uint32_t u) {
+            return dense_ ? std::size_t{u}
+                          : static_cast<std::size_t>(
+                                std::lower_bound(keys_.begin(), keys_.end(), u) - keys_.begin());
+        };
+        // A counting sort of (label, tet) over each tet's distinct corners, in tet order.
+        first_.assign((dense_ ? std::size_t{top} + 1 : keys_.size()) + 1, 0);
+        std::size_t* const first = first_.data();
+        const auto distinct = [&](const Tet& tet, int i) {
+            return std::find(tet.begin(), tet.begin() + i, tet[i]) == tet.begin() + i;
+        };
+        for (std::size_t t = 0; t < tets.size(); ++t) {
+            const Tet& tet = tets[t];
+            if (dense_ && repeats_[t] == 0) {
+                for (auto u : tet) ++first[std::size_t{u} + 1];
+                continue;
+            }
+            for (int i = 0; i < 4; ++i)
+                if (distinct(tet, i)) ++first[index(tet[i]) + 1];
+        }
+        for (std::size_t k = 1; k < first_.size(); ++k) first[k] += first[k - 1];
+        star_.resize(first_.back());
+        std::uint32_t* const star = star_.data();
+        next_.assign(first_.begin(), first_.end() - 1);
+        std::size_t* const next = next_.data();
+        for (std::size_t t = 0; t < tets.size(); ++t) {
+            const Tet& tet = tets[t];
+            const auto id = static_cast<std::uint32_t>(t);
+            if (dense_ && repeats_[t] == 0) {
+                for (auto u : tet) star[next[u]++] = id;
+                continue;
+            }
+            for (int i = 0; i < 4; ++i)
+                if (distinct(tet, i)) star[next[index(tet[i])]++] = id;
+        }
+        built_ = true;
+    }
+
+    bool built_ = false;
+    bool dense_ = true;
+    std::vector<Tet> copy_;              //!< the tets these are the stars of
+    std::vector<std::uint8_t> repeats_;  //!< per tet: 1 when it repeats a vertex
+    std::vector<std::uint32_t> keys_;    //!< sparse labels: the distinct ones, ascending
+    //! label (index) k's tets: star_[first_[k]..first_[k+1]); next_: the counting sort's
+    std::vector<std::size_t> first_, next_;
+    std::vector<std::uint32_t> star_;
+};
+
 //! Buffers the check reuses from one call to the next (one set per thread), so that the
 //! post-removal check allocates nothing once they have grown. Only storage: every list is
-//! cleared and rebuilt from the raw arrays on every use.
+//! cleared and rebuilt from the raw arrays on every use, but for the stars of the tets, which
+//! are kept as long as the tets they were built from are the ones given (see TetStars).
 struct Scratch {
     // analyse_link()
     std::vector<LinkVertex> lv;
     std::vector<LinkEdge> le;
     std::vector<LinkTriangle> lt;
-    std::vector<std::uint32_t> uf_triangles, uf_slots, uf_vertices, seen, listed, boundary;
+    std::vector<std::uint32_t> uf_triangles, uf_slots, uf_vertices, uf_loops, seen, listed;
     std::vector<std::uint32_t> verts, local_of;
     // check_vertices()
     std::vector<EdgeFan> fans;
-    // check_manifold_after(), and sort_by_vertex() for its incidence
-    Incidence incidence;
-    std::vector<std::uint32_t> vertices, marked, touching;
-    std::vector<std::size_t> counts;
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> sorted;
+    // check_manifold_after()'s region (cut_region()): the stars of the last tets it was given,
+    // its vertices and its lists.
+    TetStars stars;
+    std::vector<std::uint32_t> vertices;
+    std::vector<Entry> region, degenerate;
 };
 
 Scratch& scratch() {
@@ -248,7 +359,8 @@ Incidence build_incidence(const MeshData& data) {
 
 //! Where the check's findings go: into words (a report for people), or only counted (a
 //! verdict: nothing is formatted and nothing allocated). The same checks run either way; a
-//! finding's words are built only when there is a list to put them in.
+//! finding's words are built only when there is a list to put them in, and a verdict stops at
+//! its first finding (analyse_link() returns as soon as one is made).
 class Findings {
    public:
     explicit Findings(std::vector<std::string>* words) : words_(words) {}
@@ -258,7 +370,11 @@ class Findings {
         ++count_;
         if (words_ != nullptr) words_->push_back(words());
     }
+    //! A finding of a verdict (no words are wanted).
+    void add() { ++count_; }
     [[nodiscard]] std::size_t count() const { return count_; }
+    //! Whether only a verdict is wanted: then the first finding settles it.
+    [[nodiscard]] bool verdict() const { return words_ == nullptr; }
 
    private:
     std::vector<std::string>* words_;
@@ -267,28 +383,31 @@ class Findings {
 
 //! Builds the link of v from its (well-formed, alive) tets, the second members of `star`, and
 //! checks it; appends the fan of each edge (v, w) to `fans` (one per link vertex w, in no
-//! particular order). Its problems go to `problems` (in the order below: duplicate triangles,
-//! link edges in more than two triangles, components, pinched vertices, Euler characteristic,
-//! boundary cycle; each kind in ascending label order of its simplices).
+//! particular order) when `fans` is given. Its problems go to `problems` (in the order below:
+//! duplicate triangles, link edges in more than two triangles, components, pinched vertices,
+//! Euler characteristic, boundary cycle; each kind in ascending label order of its simplices).
+//! For a verdict (problems.verdict()) it returns at the first problem it finds, in whatever
+//! order the checks come to one, with the summary's counts unset.
 LinkSummary analyse_link(const MeshData& data, std::uint32_t v,
                          std::span<const std::pair<std::uint32_t, std::uint32_t>> star,
-                         std::vector<EdgeFan>& fans, Findings& problems) {
+                         std::vector<EdgeFan>* fans, Findings& problems) {
     LinkSummary out;
     if (star.empty()) return out;
     const std::size_t problems_before = problems.count();
+    const bool verdict = problems.verdict();
 
     Scratch& s = scratch();
     // The link vertices: the other corners of the tets, numbered 0..m-1 in the order the tets
     // show them (what is reported in label order is sorted for the words). Labels that index
     // points get their local number from `local_of` (kNone for every label between calls, so
-    // reset below); any other label by a search among `labels`.
+    // reset by release() before any return); any other label by a search among `labels`.
     std::vector<std::uint32_t>& local_of = s.local_of;
     if (local_of.size() < data.points.size()) local_of.resize(data.points.size(), kNone);
     const std::size_t indexed = local_of.size();
     std::uint32_t* const labels = at_least(s.verts, 3 * star.size());
     LinkVertex* const lv = at_least(s.lv, 3 * star.size());
     std::uint32_t m = 0;
-    auto local = [&](std::uint32_t u) {
+    auto local = [&](std::uint32_t u) __attribute__((always_inline)) {
         std::uint32_t w = m;
         if (u < indexed) {
             if (local_of[u] != kNone) return local_of[u];
@@ -301,6 +420,20 @@ LinkSummary analyse_link(const MeshData& data, std::uint32_t v,
         lv[w] = {0, kNone, 0, 0, 0};
         ++m;
         return w;
+    };
+    auto release = [&] {
+        for (std::uint32_t w = 0; w < m; ++w)
+            if (labels[w] < indexed) local_of[labels[w]] = kNone;
+    };
+    // A verdict's first problem: nothing more to learn (once the local numbers are released).
+    auto settled = [&] {
+        problems.add();
+        out.kind = LinkKind::other;
+        return out;
+    };
+    auto stop = [&] {
+        release();
+        return settled();
     };
     // Words in label order: a triangle's or an edge's labels, ascending.
     auto label_tri = [&](const Tri& t) {
@@ -328,7 +461,7 @@ LinkSummary analyse_link(const MeshData& data, std::uint32_t v,
     std::uint32_t* const slots = at_least(s.uf_slots, 3 * star.size());  // the fans at each vertex
     std::uint32_t nf = 0, ne = 0, joined_by_edge = 0;
     bool repeated = false;
-    auto edge = [&](std::uint32_t a, std::uint32_t b) {
+    auto edge = [&](std::uint32_t a, std::uint32_t b) __attribute__((always_inline)) {
         for (std::uint32_t e = lv[a].edges; e != kNone; e = le[e].next)
             if (le[e].b == b) return e;
         le[ne] = {a, b, lv[a].edges, 0, kNone, kNone};
@@ -349,6 +482,7 @@ LinkSummary analyse_link(const MeshData& data, std::uint32_t v,
         std::uint32_t same = le[low].lowest;
         while (same != kNone && lt[same].t[2] != t[2]) same = lt[same].same_low;
         if (same != kNone) {
+            if (verdict) return stop();  // a duplicate triangle
             ++lt[same].copies;
             for (auto u : t) ++lv[u].copies;
             repeated = true;
@@ -369,13 +503,61 @@ LinkSummary analyse_link(const MeshData& data, std::uint32_t v,
                 d.first = 4 * i + which;
                 continue;
             }
+            if (verdict && d.triangles > 2) return stop();  // a link edge in three triangles
             const std::uint32_t t0 = d.first / 4, w0 = d.first % 4;
             if (join(by_edge, t0, i)) ++joined_by_edge;
             if (join(slots, 3 * t0 + kLowEnd[w0], 3 * i + kLowEnd[which])) ++lv[d.a].joined;
             if (join(slots, 3 * t0 + kHighEnd[w0], 3 * i + kHighEnd[which])) ++lv[d.b].joined;
         }
     }
-    // (Listed in ascending label order of their simplices, for the words.)
+    // The boundary edges (in one triangle), each end counting them, joined in the union-find
+    // of the boundary cycle check (over the link vertices).
+    int boundary_edges = 0;
+    std::size_t joined = 0;  // boundary pieces: the vertices on it less these joins
+    std::uint32_t* const loops = at_least(s.uf_loops, m);
+    for (std::uint32_t w = 0; w < m; ++w) loops[w] = w;
+    bool crowded = false;  // an edge in more than two triangles
+    for (std::uint32_t e = 0; e < ne; ++e) {
+        const LinkEdge& d = le[e];
+        if (d.triangles > 2) crowded = true;
+        if (d.triangles != 1) continue;
+        ++boundary_edges;
+        ++lv[d.a].boundary;
+        ++lv[d.b].boundary;
+        if (join(loops, d.a, d.b)) ++joined;
+    }
+    // Every link vertex is a corner of a distinct triangle (a duplicate repeats the corners of
+    // one): the link has m vertices.
+    const int nv = static_cast<int>(m);
+    const std::size_t components = nf - joined_by_edge;
+    // Euler characteristic of the link as a 2-complex of distinct simplices.
+    const int chi = nv - static_cast<int>(ne) + static_cast<int>(nf);
+    const bool has_boundary = boundary_edges > 0;
+    const int expected = has_boundary ? 1 : 2;
+    if (verdict && (components > 1 || chi != expected)) return stop();
+    // Per link vertex: its fans (the edge (v, w)'s fan, and whether w is pinched), its boundary
+    // edges; then its local number is released.
+    std::size_t pinched = 0, on_boundary = 0;
+    std::uint32_t bad_vertex = m;  // the smallest label on other than two boundary edges
+    for (std::uint32_t w = 0; w < m; ++w) {
+        const LinkVertex& x = lv[w];
+        const std::uint32_t fans_at = x.triangles - x.joined;
+        if (fans != nullptr) fans->push_back({labels[w], x.triangles + x.copies, fans_at});
+        if (fans_at > 1) ++pinched;
+        if (x.boundary != 0) {
+            ++on_boundary;
+            if (x.boundary != 2 && (bad_vertex == m || labels[w] < labels[bad_vertex]))
+                bad_vertex = w;
+        }
+        if (labels[w] < indexed) local_of[labels[w]] = kNone;
+    }
+    if (verdict && (pinched > 0 || bad_vertex != m)) return settled();
+    // The boundary of a disk is one simple cycle: every boundary vertex on exactly two
+    // boundary edges, and the boundary edges connected (joined above).
+    const std::size_t pieces = on_boundary - joined;
+    if (verdict && has_boundary && pieces != 1) return settled();
+
+    // The words, kind by kind (listed in ascending label order of their simplices).
     std::vector<std::uint32_t>& listed = s.listed;
     if (repeated) {
         listed.clear();
@@ -390,16 +572,6 @@ LinkSummary analyse_link(const MeshData& data, std::uint32_t v,
                            lt[i].copies, " times (duplicate tets)");
             });
     }
-    int boundary_edges = 0;
-    std::uint32_t* const boundary = at_least(s.boundary, ne);  // the edges in one triangle
-    bool crowded = false;                                      // an edge in more than two triangles
-    for (std::uint32_t e = 0; e < ne; ++e) {
-        if (le[e].triangles > 2) crowded = true;
-        if (le[e].triangles != 1) continue;
-        boundary[boundary_edges++] = e;
-        ++lv[le[e].a].boundary;
-        ++lv[le[e].b].boundary;
-    }
     if (crowded) {
         listed.clear();
         for (std::uint32_t e = 0; e < ne; ++e)
@@ -413,34 +585,24 @@ LinkSummary analyse_link(const MeshData& data, std::uint32_t v,
                            le[e].triangles, " triangles");
             });
     }
-    int nv = 0;
-    std::size_t pinched = 0;  // reported after the components
-    for (std::size_t w = 0; w < m; ++w) {
-        if (lv[w].triangles == 0) continue;
-        ++nv;
-        const std::uint32_t fans_at = lv[w].triangles - lv[w].joined;
-        fans.push_back({labels[w], lv[w].triangles + lv[w].copies, fans_at});
-        if (fans_at > 1) ++pinched;
-    }
-    const std::size_t components = nf - joined_by_edge;
     if (components > 1)
         problems.add([&] {
             // Connectivity through shared vertices, for the words only: each triangle joined to
             // the first one seen at each of its corners.
             std::uint32_t* const by_vertex = at_least(s.uf_vertices, nf);
-            std::uint32_t* const seen = at_least(s.seen, m);  // 1 + the first triangle at w
-            std::fill(seen, seen + m, 0);
-            std::uint32_t joined = 0;
+            std::uint32_t* const seen = at_least(s.seen, m);
+            std::fill(seen, seen + m, 0);  // 1 + the first triangle at w
+            std::uint32_t joined_at_vertices = 0;
             for (std::uint32_t i = 0; i < nf; ++i) {
                 by_vertex[i] = i;
                 for (auto u : lt[i].t) {
                     if (seen[u] == 0)
                         seen[u] = i + 1;
                     else if (join(by_vertex, seen[u] - 1, i))
-                        ++joined;
+                        ++joined_at_vertices;
                 }
             }
-            const std::size_t vertex_components = nf - joined;
+            const std::size_t vertex_components = nf - joined_at_vertices;
             std::string why = cat("link has ", components, " components");
             if (vertex_components == 1)
                 why += " (touching only at vertices)";
@@ -460,43 +622,20 @@ LinkSummary analyse_link(const MeshData& data, std::uint32_t v,
                            lv[w].triangles - lv[w].joined, " fans)");
             });
     }
-
-    // Euler characteristic of the link as a 2-complex of distinct simplices.
-    const int chi = nv - static_cast<int>(ne) + static_cast<int>(nf);
-    const bool has_boundary = boundary_edges > 0;
-    const int expected = has_boundary ? 1 : 2;
     if (chi != expected)
         problems.add([&] {
             return cat("link Euler characteristic ", chi, " (expected ", expected,
                        has_boundary ? " for a disk)" : " for a sphere)");
         });
-
-    // The boundary of a disk is one simple cycle: every boundary vertex on exactly two
-    // boundary edges, and the boundary edges connected.
-    if (has_boundary) {
-        std::uint32_t* const loops = at_least(s.uf_vertices, m);
-        for (std::uint32_t w = 0; w < m; ++w) loops[w] = w;
-        std::size_t on_boundary = 0, joined = 0;  // pieces: the vertices less the joins
-        for (int k = 0; k < boundary_edges; ++k)
-            if (join(loops, le[boundary[k]].a, le[boundary[k]].b)) ++joined;
-        std::uint32_t bad_vertex = m;  // the smallest label on other than two boundary edges
-        for (std::uint32_t w = 0; w < m; ++w) {
-            if (lv[w].boundary == 0) continue;
-            ++on_boundary;
-            if (lv[w].boundary != 2 && (bad_vertex == m || labels[w] < labels[bad_vertex]))
-                bad_vertex = w;
-        }
-        const std::size_t pieces = on_boundary - joined;
-        if (pieces != 1 || bad_vertex != m)
-            problems.add([&] {
-                const std::string where = bad_vertex == m
-                                              ? std::string()
-                                              : cat(", link vertex ", labels[bad_vertex], " on ",
-                                                    lv[bad_vertex].boundary, " boundary edges");
-                return cat("link boundary is not a single cycle (", pieces,
-                           pieces == 1 ? " piece" : " pieces", where, ")");
-            });
-    }
+    if (has_boundary && (pieces != 1 || bad_vertex != m))
+        problems.add([&] {
+            const std::string where = bad_vertex == m
+                                          ? std::string()
+                                          : cat(", link vertex ", labels[bad_vertex], " on ",
+                                                lv[bad_vertex].boundary, " boundary edges");
+            return cat("link boundary is not a single cycle (", pieces,
+                       pieces == 1 ? " piece" : " pieces", where, ")");
+        });
 
     out.vertices = nv;
     out.edges = static_cast<int>(ne);
@@ -506,15 +645,13 @@ LinkSummary analyse_link(const MeshData& data, std::uint32_t v,
     out.kind = problems.count() != problems_before ? LinkKind::other
                : has_boundary                      ? LinkKind::disk
                                                    : LinkKind::sphere;
-    for (std::uint32_t w = 0; w < m; ++w)
-        if (labels[w] < indexed) local_of[labels[w]] = kNone;
     return out;
 }
 
 //! Checks the links of `vertices` (ascending) and the fans of their edges. With a `report`,
 //! every problem goes into it in words; without one (a verdict), the check stops at the first
 //! problem and formats nothing. Returns whether there was none.
-bool check_vertices(const MeshData& data, const Incidence& inc,
+bool check_vertices(const MeshData& data, const Lists& inc,
                     const std::vector<std::uint32_t>& vertices, ManifoldReport* report) {
     // The edges at a checked vertex v are (v, w) for the link vertices w of v, and their fans
     // come with v's link: each edge is reported once (from its smaller end when both ends are
@@ -540,15 +677,16 @@ bool check_vertices(const MeshData& data, const Incidence& inc,
         const std::size_t from = at;
         while (at < inc.tets_of.size() && inc.tets_of[at].first == v) ++at;
         if (at == from) continue;
-        fans.clear();
-        (void)analyse_link(data, v, std::span(inc.tets_of).subspan(from, at - from), fans,
-                           problems);
+        const auto star = inc.tets_of.subspan(from, at - from);
         if (report == nullptr) {
+            // A verdict needs no fans: the fan of (v, w) falls into pieces exactly when w is a
+            // pinched link vertex of v (the same count), a problem of v's link.
+            (void)analyse_link(data, v, star, nullptr, problems);
             if (problems.count() > 0) return false;
-            for (const EdgeFan& f : fans)
-                if (f.pieces >= 2) return false;
             continue;
         }
+        fans.clear();
+        (void)analyse_link(data, v, star, &fans, problems);
         for (auto& why : words) report->vertices.push_back({v, std::move(why)});
         words.clear();
         for (const EdgeFan& f : fans) {
@@ -569,7 +707,7 @@ bool check_vertices(const MeshData& data, const Incidence& inc,
 }
 
 //! A report of every problem of `vertices` (see check_vertices).
-ManifoldReport report_vertices(const MeshData& data, const Incidence& inc,
+ManifoldReport report_vertices(const MeshData& data, const Lists& inc,
                                const std::vector<std::uint32_t>& vertices) {
     ManifoldReport report;
     (void)check_vertices(data, inc, vertices, &report);
@@ -604,21 +742,22 @@ ManifoldReport check_manifold(const MeshData& data) {
                            vertices.end());
     }
     vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-    return report_vertices(data, inc, vertices);
+    return report_vertices(data, Lists(inc), vertices);
 }
 
 ManifoldReport check_manifold_around(const MeshData& data,
                                      const std::vector<std::uint32_t>& vertices) {
     const Incidence inc = build_incidence(data);
-    return report_vertices(data, inc, distinct(vertices));
+    return report_vertices(data, Lists(inc), distinct(vertices));
 }
 
 namespace {
 
 //! The region of check_manifold_after(): the corners of the `changed` tets into s.vertices
-//! (ascending, distinct) and, into s.incidence, the alive tets with a corner among them, listed
-//! at those corners only (check_vertices() reads no other vertex's entries).
-void cut_region(const MeshData& data, std::span<const std::uint32_t> changed, Scratch& s) {
+//! (ascending, distinct) and the lists of the alive tets with a corner among them, listed at
+//! those corners only (check_vertices() reads no other vertex's entries): the well-formed ones
+//! in s.region, the others in s.degenerate, both by vertex then tet.
+Lists cut_region(const MeshData& data, std::span<const std::uint32_t> changed, Scratch& s) {
     std::vector<std::uint32_t>& vertices = s.vertices;
     vertices.clear();
     for (const auto t : changed) {
@@ -628,87 +767,40 @@ void cut_region(const MeshData& data, std::span<const std::uint32_t> changed, Sc
     }
     std::sort(vertices.begin(), vertices.end());
     vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-    Incidence& inc = s.incidence;
-    inc.tets_of.clear();
-    inc.degenerate_of.clear();
-    if (vertices.empty()) return;
-    // Each label's place among `vertices`, plus one (0: not in the region): marks for the
-    // labels below `cap`, the number of points rounded up to a power of two (all clear between
-    // calls), a binary search for any other label. A tet's four labels are all below `cap`
-    // exactly when their bitwise or is: then its marks are read without a test each.
-    const std::size_t cap = std::bit_ceil(std::max<std::size_t>(data.points.size(), 1));
-    std::uint32_t* const marked = at_least(s.marked, cap);
-    for (std::size_t k = 0; k < vertices.size(); ++k)
-        if (vertices[k] < cap) marked[vertices[k]] = static_cast<std::uint32_t>(k + 1);
-    const bool beyond = vertices.back() >= cap;  // a region label without a mark
-    const auto place = [&](std::uint32_t u) -> std::uint32_t {
-        if (u < cap) return marked[u];
-        if (!beyond) return 0;
-        const auto it = std::lower_bound(vertices.begin(), vertices.end(), u);
-        return it != vertices.end() && *it == u
-                   ? static_cast<std::uint32_t>(it - vertices.begin()) + 1
-                   : 0;
-    };
-    // The tets with a corner in the region, in tet order (every tet is written at the end of
-    // the list, and the list grows past it when it has such a corner).
-    const Tet* const tets = data.tets.data();
-    const std::size_t count = data.tets.size();
-    std::uint32_t* const touching = at_least(s.touching, count + 1);
-    std::size_t touched = 0;
-    for (std::size_t t = 0; t < count; ++t) {
-        const Tet& tet = tets[t];
-        const std::uint32_t hit =
-            (tet[0] | tet[1] | tet[2] | tet[3]) < cap
-                ? marked[tet[0]] | marked[tet[1]] | marked[tet[2]] | marked[tet[3]]
-                : place(tet[0]) | place(tet[1]) | place(tet[2]) | place(tet[3]);
-        touching[touched] = static_cast<std::uint32_t>(t);
-        touched += hit != 0 ? 1 : 0;
-    }
-    // Their (place, tet) entries at the region's vertices, the alive well-formed ones, then a
-    // counting sort by place (stable: each vertex's tets stay ascending).
-    std::pair<std::uint32_t, std::uint32_t>* const found = at_least(s.sorted, 4 * touched);
+    std::vector<Entry>& degenerate = s.degenerate;
+    degenerate.clear();
+    if (vertices.empty()) return Lists({}, {});
+    s.stars.update(data.tets);
+    std::size_t most = 0;  // entries at most: the tets at the region's vertices
+    for (const auto v : vertices) most += s.stars.of(v).size();
+    Entry* const region = at_least(s.region, most);
     std::size_t entries = 0;
-    for (std::size_t k = 0; k < touched; ++k) {
-        const std::uint32_t id = touching[k];
-        if (!is_alive(data, id)) continue;
-        const Tet& tet = tets[id];
-        const std::array at =
-            (tet[0] | tet[1] | tet[2] | tet[3]) < cap
-                ? std::array{marked[tet[0]], marked[tet[1]], marked[tet[2]], marked[tet[3]]}
-                : std::array{place(tet[0]), place(tet[1]), place(tet[2]), place(tet[3])};
-        if (repeats_a_vertex(tet)) {
-            const std::set<std::uint32_t> corners(tet.begin(), tet.end());
-            for (auto u : corners)
-                if (place(u) != 0) inc.degenerate_of.emplace_back(u, id);
-        } else {
-            for (auto p : at)
-                if (p != 0) found[entries++] = {p, id};
-        }
-    }
-    std::sort(inc.degenerate_of.begin(), inc.degenerate_of.end());
-    std::vector<std::size_t>& next = s.counts;  // where the entries of place p go next
-    next.assign(vertices.size() + 1, 0);
-    for (std::size_t k = 0; k < entries; ++k) ++next[found[k].first];
-    for (std::size_t p = 1; p < next.size(); ++p) next[p] += next[p - 1];
-    inc.tets_of.resize(entries);
-    for (std::size_t k = 0; k < entries; ++k)
-        inc.tets_of[next[found[k].first - 1]++] = {vertices[found[k].first - 1], found[k].second};
+    // is_alive(data, t), its arrays read once.
+    const std::int32_t* const removed_at = data.removed_at.data();
+    const std::size_t recorded = data.removed_at.size();
     for (const auto v : vertices)
-        if (v < cap) marked[v] = 0;
+        for (const auto t : s.stars.of(v)) {
+            if (t < recorded && removed_at[t] >= 0) continue;
+            if (s.stars.repeats(t))
+                degenerate.emplace_back(v, t);
+            else
+                region[entries++] = {v, t};
+        }
+    return Lists({region, entries}, degenerate);
 }
 
 }  // namespace
 
 ManifoldReport check_manifold_after(const MeshData& data, std::span<const std::uint32_t> changed) {
     Scratch& s = scratch();
-    cut_region(data, changed, s);
-    return report_vertices(data, s.incidence, s.vertices);
+    const Lists region = cut_region(data, changed, s);
+    return report_vertices(data, region, s.vertices);
 }
 
 bool is_manifold_after(const MeshData& data, std::span<const std::uint32_t> changed) {
     Scratch& s = scratch();
-    cut_region(data, changed, s);
-    return check_vertices(data, s.incidence, s.vertices, nullptr);
+    const Lists region = cut_region(data, changed, s);
+    return check_vertices(data, region, s.vertices, nullptr);
 }
 
 LinkSummary describe_link(const MeshData& data, std::uint32_t vertex) {
@@ -723,7 +815,7 @@ LinkSummary describe_link(const MeshData& data, std::uint32_t vertex) {
     std::vector<EdgeFan> fans;
     std::vector<std::string> problems;
     Findings findings(&problems);
-    LinkSummary s = analyse_link(data, vertex, star, fans, findings);
+    LinkSummary s = analyse_link(data, vertex, star, &fans, findings);
     if (degenerate) s.kind = LinkKind::other;
     return s;
 }

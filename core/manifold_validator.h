@@ -66,9 +66,11 @@ struct LinkSummary {
 //! the links of the corners of the `changed` tets and the fans of the edges at those corners,
 //! on the alive tets of `data` that touch them. `data` holds the mesh after the change (its
 //! removed_at says which tets are dead); nothing else can have changed, so this equals
-//! check_manifold(data) on a mesh that was manifold before. Cost: one pass over data.tets plus
-//! the region; no allocation once its per-thread buffers have grown (but for the problems it
-//! reports). \throws std::out_of_range for a changed tet id not in data.tets.
+//! check_manifold(data) on a mesh that was manifold before. Cost: one comparison of data.tets
+//! with the tets of the previous call (the tets around each vertex are kept from one call to
+//! the next while the tets are the same, and built again from them when not) plus the region;
+//! no allocation once its per-thread buffers have grown (but for the problems it reports).
+//! \throws std::out_of_range for a changed tet id not in data.tets.
 [[nodiscard]] ManifoldReport check_manifold_after(const MeshData& data,
                                                   std::span<const std::uint32_t> changed);
 

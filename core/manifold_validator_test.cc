@@ -589,6 +589,17 @@ TEST(manifold_validator, LabelsBeyondThePointsAreJudgedAsLabels) {
         EXPECT_EQ(link.vertices, 3) << points;
     }
 
+    // The same contact with only 1 relabelled (5000000): 0, the smallest label of a mesh whose
+    // labels are too sparse to index, is judged after a change as the whole check judges it.
+    MeshData low = from_tets({{0, 1, 2, 3}, {4, 1, 5, 0}});
+    for (auto& t : low.tets)
+        for (auto& v : t) v = v == 1 ? 5000000 : v;
+    const std::string low_words = check_manifold(low).summary();
+    ASSERT_NE(low_words.find("vertex 0: link vertex 5000000 is pinched (2 fans)"),
+              std::string::npos)
+        << low_words;
+    EXPECT_EQ(check_manifold_after(low, both).summary(), low_words);
+
     // A 2x2x2 grid with its odd vertices relabelled beyond the points (its centre, 13, among
     // them): every single removal is judged as in the grid itself, and every link is described
     // the same.
@@ -616,6 +627,38 @@ TEST(manifold_validator, LabelsBeyondThePointsAreJudgedAsLabels) {
                       std::tuple(y.vertices, y.edges, y.triangles, y.boundary_edges, y.components))
                 << "tet " << t << " vertex " << v;
         }
+    }
+}
+
+TEST(manifold_validator, TheTetsAroundEachVertexAreKeptOnlyForTheSameTets) {
+    // check_manifold_after() keeps the tets around each vertex from one call to the next while
+    // it is given the same tets (it compares them, all of them, with those it kept). A 2x2x2
+    // grid, then the grid with its last tet turned into a copy of its first (a duplicate: the
+    // links of tet 0's corners each repeat a triangle), in fresh storage and in the same storage
+    // changed in place, judged in turns: each time as the whole-mesh incidence of
+    // check_manifold_around() judges the same corners.
+    const Grid g = make_grid(2);
+    MeshData twin = g.data;
+    twin.tets.back() = twin.tets.front();
+    const std::uint32_t first[] = {0};
+    const std::vector<std::uint32_t> corners(g.data.tets[0].begin(), g.data.tets[0].end());
+    const std::string grid_words = check_manifold_around(g.data, corners).summary();
+    const std::string twin_words = check_manifold_around(twin, corners).summary();
+    ASSERT_EQ(grid_words, "");
+    ASSERT_NE(twin_words.find("appears 2 times (duplicate tets)"), std::string::npos) << twin_words;
+    MeshData same = g.data;  // one storage for both meshes
+    for (int round = 0; round < 2; ++round) {
+        EXPECT_EQ(check_manifold_after(g.data, first).summary(), grid_words) << round;
+        EXPECT_TRUE(is_manifold_after(g.data, first)) << round;
+        EXPECT_EQ(check_manifold_after(twin, first).summary(), twin_words) << round;
+        EXPECT_FALSE(is_manifold_after(twin, first)) << round;
+        same.tets.back() = g.data.tets.back();
+        EXPECT_TRUE(is_manifold_after(same, first)) << round;
+        same.tets.back() = twin.tets.back();
+        EXPECT_FALSE(is_manifold_after(same, first)) << round;
+        EXPECT_EQ(check_manifold_after(same, first).summary(), twin_words) << round;
+        same.tets.back() = g.data.tets.back();
+        EXPECT_EQ(check_manifold_after(same, first).summary(), grid_words) << round;
     }
 }
 

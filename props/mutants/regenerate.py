@@ -55,7 +55,10 @@ MUTANTS = [
      "apply_plan checks each tet while removing: a stale plan is half applied"),
     ("09-validator-accepts-pinched-link", "core/manifold_validator.cc",
      [("        if (fans_at > 1) ++pinched;", "        if (fans_at > 2) ++pinched;"),
-      ("        if (pieces != 1 || bad_vertex != m)", "        if (pieces != 1)")],
+      ("    if (verdict && (pinched > 0 || bad_vertex != m)) return settled();",
+       "    if (verdict && pinched > 0) return settled();"),
+      ("    if (has_boundary && (pieces != 1 || bad_vertex != m))",
+       "    if (has_boundary && pieces != 1)")],
      "validator: a link vertex in two fans does not count as pinched, and the boundary "
      "test only counts pieces, so a pinched link passes"),
     # 10 and 35 follow the set test's walks of 2026-12-25 (only what stays is walked, the counts
@@ -545,8 +548,8 @@ MUTANTS = [
      "validator: a link triangle is counted on its first two edges only, never on (t[1], t[2]) "
      "(an edge kind missing): boundary edges and fans come out wrong"),
     ("110-validator-link-numbers-cleared-from-the-second", "core/manifold_validator.cc",
-     "    for (std::uint32_t w = 0; w < m; ++w)\n        if (labels[w] < indexed) local_of",
-     "    for (std::uint32_t w = 1; w < m; ++w)\n        if (labels[w] < indexed) local_of",
+     "        if (labels[w] < indexed) local_of[labels[w]] = kNone;\n    }\n    if (verdict",
+     "        if (w > 0 && labels[w] < indexed) local_of[labels[w]] = kNone;\n    }\n    if (verdict",
      "validator: a link's numbers are cleared from its second vertex on (off by one): the first "
      "one keeps its number into the next link, which then takes it for one of its own"),
     ("111-validator-label-search-skips-the-last", "core/manifold_validator.cc",
@@ -555,10 +558,11 @@ MUTANTS = [
      "validator: a label beyond the points is looked for among the link's vertices but the "
      "last one numbered (off by one): met again at once, it becomes a second link vertex"),
     ("112-validator-region-beyond-from-the-smallest", "core/manifold_validator.cc",
-     "    const bool beyond = vertices.back() >= cap;",
-     "    const bool beyond = vertices.front() >= cap;",
-     "validator: whether the region has a label beyond the marks is asked of its smallest label, "
-     "not its largest: the tets at a region vertex beyond the points are left out of the region"),
+     "            const auto it = std::lower_bound(keys_.begin(), keys_.end(), u);",
+     "            const auto it = std::lower_bound(keys_.begin() + 1, keys_.end(), u);",
+     "validator (rewritten for the kept stars of 2026-12-25 morning): when labels are sparse "
+     "(some far beyond the points) a label is looked for among them from the second smallest "
+     "on: the tets at a region vertex with the smallest label are left out of the region"),
     # Mutants 120 on (2026-12-25, lead): core/star_split.cc, the star splits of 3.4.2's extended
     # paths read once per solve into bit masks (numbered apart from the night's other rounds).
     ("120-star-split-position-at-the-wrong-corner", "core/star_split.cc",
@@ -578,6 +582,18 @@ MUTANTS = [
      "report's retries line overstated)"),
     # Mutants 130 on (2026-12-25, core): the set test's counts, walks of what stays and lone-tet
     # vertices (numbered apart from the night's other rounds).
+    # Mutants 140 on (2026-12-25 morning, validator): the tets around each vertex kept by
+    # core/manifold_validator.cc from one call of check_manifold_after() to the next.
+    ("140-validator-kept-stars-compared-by-count-of-bytes", "core/manifold_validator.cc",
+     "std::memcmp(tets.data(), copy_.data(), tets.size_bytes()) == 0",
+     "std::memcmp(tets.data(), copy_.data(), tets.size()) == 0",
+     "validator: the kept tet list is compared with the given one over size() bytes, not "
+     "size_bytes(): only its first sixteenth is compared, and tets changed after it are judged "
+     "with the stars of the old ones"),
+    ("141-validator-region-takes-tets-removed-at-step-0", "core/manifold_validator.cc",
+     "            if (t < recorded && removed_at[t] >= 0) continue;",
+     "            if (t < recorded && removed_at[t] > 0) continue;",
+     "validator: the region counts a tet removed at step 0 as alive (removed_at >= 0 is dead)"),
     ("130-set-test-lone-tet-face-opposite-counted", "core/set_removability.cc",
      "            s.lone_on_surface[v] = (t.surface & ~(1u << i)) != 0 ? 1 : 0;",
      "            s.lone_on_surface[v] = t.surface != 0 ? 1 : 0;",
