@@ -38,6 +38,21 @@ class TetSet {
     void clear() { tets_.clear(); }
     //! Replaces the contents by `other`'s, in the room this set already has.
     void assign(const TetSet& other) { tets_.assign(other.tets_.begin(), other.tets_.end()); }
+    //! Replaces the contents by the tets of `sorted` (in increasing order, without repeats; a
+    //! range outside this set): a copy, without a sort.
+    void assign_sorted(std::span<const TetId> sorted) {
+        tets_.assign(sorted.begin(), sorted.end());
+    }
+    //! Replaces the contents by the union of `a` and `b` (b in increasing order, none of its tets
+    //! in a; neither is this set): a's tets copied, then the two lists merged from the back in
+    //! place, where assign(a) then insert_all(b) appended b and sorted the whole.
+    void assign_union(const TetSet& a, std::span<const TetId> b) {
+        tets_.assign(a.tets_.begin(), a.tets_.end());
+        for (TetId t : b) tets_.push_back(t);  // the room (b's own tets as placeholders)
+        TetId* const d = tets_.data();
+        std::size_t i = a.size(), j = b.size(), k = i + j;
+        while (j > 0) d[--k] = (i > 0 && b[j - 1] < d[i - 1]) ? d[--i] : b[--j];
+    }
     [[nodiscard]] std::size_t size() const { return tets_.size(); }
     [[nodiscard]] bool empty() const { return tets_.empty(); }
     [[nodiscard]] const TetList& tets() const { return tets_; }

@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "core/id_marks.h"
 #include "core/locality.h"
 #include "core/star_split.h"
 #include "core/work_units.h"
@@ -14,56 +15,6 @@
 namespace cautery {
 
 namespace {
-
-// The tets a search has met: an open-addressing set keyed by tet id, in a table on the stack
-// big enough for a vertex star of a few dozen tets, on the heap beyond (no allocation per solve
-// on a sane mesh, and a constant-time test where a list took a scan of everything met).
-class MetTets {
-   public:
-    //! Adds t; false when it was met already.
-    bool add(TetId t) {
-        if (2 * (count_ + 1) > capacity_) grow();
-        return place(t);
-    }
-
-   private:
-    static constexpr std::size_t kInline = 128;  // slots; a power of two
-    TetId* slots() { return heap_.empty() ? inline_.data() : heap_.data(); }
-    bool place(TetId t) {
-        TetId* s = slots();
-        const std::size_t mask = capacity_ - 1;
-        const std::uint64_t hash = std::uint64_t{t.value()} * 0x9E3779B97F4A7C15ULL;
-        for (std::size_t i = static_cast<std::size_t>(hash >> 32) & mask;; i = (i + 1) & mask) {
-            if (!s[i].valid()) {
-                s[i] = t;
-                ++count_;
-                return true;
-            }
-            if (s[i] == t) return false;
-        }
-    }
-    void grow() {
-        std::vector<TetId> old(slots(), slots() + capacity_);
-        heap_.assign(2 * capacity_, kNoTet);
-        capacity_ *= 2;
-        count_ = 0;
-        for (TetId t : old)
-            if (t.valid()) place(t);
-    }
-    std::array<TetId, kInline> inline_;  // every slot starts as kNoTet (free)
-    std::vector<TetId> heap_;
-    std::size_t capacity_ = kInline;
-    std::size_t count_ = 0;
-};
-
-// Does t have a surface face containing v (its triangle in v's link touches the link's
-// boundary along an edge)?
-bool touches_surface_at(const TetMesh& mesh, TetId t, VertexId v) {
-    const int iv = mesh.local_index(t, v);
-    for (int f = 0; f < 4; ++f)
-        if (f != iv && mesh.is_surface_face(t, f)) return true;
-    return false;
-}
 
 // The search's own walk, charged to the sink (core/work_units.h: walk_work()) before it is
 // done, so that a capped solve's counted work bounds its real work: the units of every tet
@@ -73,10 +24,11 @@ class WalkMeter {
     explicit WalkMeter(CandidateSink& sink) : sink_(sink) {}
     bool walk(std::size_t tets) {
         walked_ += tets;
+        if (walked_ <= covered_) return true;  // walk_work(walked_) is what is charged
         const std::size_t due = walk_work(walked_);
-        if (due == charged_) return true;
         if (!sink_.charge(due - charged_)) return false;
         charged_ = due;
+        covered_ = due * kWalkTetsPerUnit;
         return true;
     }
 
@@ -84,6 +36,7 @@ class WalkMeter {
     CandidateSink& sink_;
     std::size_t walked_ = 0;
     std::size_t charged_ = 0;
+    std::size_t covered_ = 0;  // the tets the units charged cover: charged_ * kWalkTetsPerUnit
 };
 
 // The search's buffers, kept by the thread from one solve to the next: a solve allocates
@@ -95,8 +48,11 @@ struct Node {
 };
 struct SearchBuffers {
     std::vector<Node> nodes;
+    IdMarks<TetId> met;       // the tets the search has met
+    std::vector<TetId> walk;  // a path's tets, in id order as walked back to the target
     std::vector<VertexId> verts;
-    StarSplitter stars;  // reset at the start of each solve: the mesh may have changed
+    IdMarks<VertexId> listed;  // the vertices in verts
+    StarSplitter stars;        // reset at the start of each solve: the mesh may have changed
     StarComponents comps;
     TetSet path, extended;  // the candidates offered, built in place
     bool busy = false;
@@ -122,21 +78,36 @@ class BorrowedBuffers {
 
 // 3.4.2's additional heuristic: the path may split the star of one of the vertices it touches
 // into components; try the path extended with each component.
-void offer_extended_paths(const TetMesh& mesh, TetId target, const TetSet& path,
+void offer_extended_paths(const TetMesh& mesh, TetId target, VertexId v, const TetSet& path,
                           const SolverOptions& options, CandidateSink& sink, SearchBuffers& buf,
                           WalkMeter& meter) {
+    // The target's corners first, then each path tet's new corners, in the path's (id) order.
     std::vector<VertexId>& verts = buf.verts;
+    IdMarks<VertexId>& listed = buf.listed;
     verts.clear();
-    for (VertexId v : mesh.vertices(target)) verts.push_back(v);  // the target's first
+    listed.clear(mesh.num_vertices());
+    for (VertexId c : mesh.vertices(target)) {
+        verts.push_back(c);
+        listed.mark(c);
+    }
     for (TetId t : path)
-        for (VertexId v : mesh.vertices(t))
-            if (std::find(verts.begin(), verts.end(), v) == verts.end()) verts.push_back(v);
+        for (VertexId c : mesh.vertices(t))
+            if (!listed.marked(c)) {
+                listed.mark(c);
+                verts.push_back(c);
+            }
     StarComponents& comps = buf.comps;
     // 3.4's locality holds tet by tet, so the path and a component are judged apart: an
     // extension is local exactly when both are, and a component that is not is skipped before
-    // its extension is built (the same candidates are offered, in the same order).
-    const bool path_local = !options.restrict_to_target_vertices || is_local(mesh, target, path);
-    for (VertexId u : verts) {
+    // its extension is built (the same candidates are offered, in the same order). The search
+    // crosses faces at v only, so with v a corner of the target every path tet contains it (the
+    // path is local); every tet of a component of star(u) contains u (local when u is one of the
+    // target's corners, the first four of verts).
+    const bool path_local = !options.restrict_to_target_vertices || mesh.contains(target, v) ||
+                            is_local(mesh, target, path);
+    for (std::size_t k = 0; k < verts.size(); ++k) {
+        const VertexId u = verts[k];
+        const bool u_at_target = k < 4;
         // An extension adds a tet at least: once nothing that large can beat what the sink
         // holds, the sink would refuse every extension untested, so none is built.
         if (sink.settled_below(path.size() + 1)) return;
@@ -144,8 +115,7 @@ void offer_extended_paths(const TetMesh& mesh, TetId target, const TetSet& path,
         // put in components), whether the splitter reads the star now or read it for an earlier
         // path: the counted work does not depend on the cache.
         if (!meter.walk(path.size() + 2 * mesh.incident_tets(u).size())) return;
-        buf.stars.split(mesh, u, path.tets(), comps);
-        if (comps.size() < 2) continue;
+        if (!buf.stars.split_apart(mesh, u, path.tets(), comps)) continue;
         for (std::size_t c = 0; c < comps.size(); ++c) {
             const std::span<const TetId> comp = comps.component(c);
             if (sink.stopped()) return;
@@ -153,12 +123,12 @@ void offer_extended_paths(const TetMesh& mesh, TetId target, const TetSet& path,
             // one the sink would refuse untested is not built.
             if (sink.settled_below(path.size() + comp.size())) continue;
             if (options.restrict_to_target_vertices &&
-                (!path_local || !is_local(mesh, target, comp)))
+                (!path_local || !(u_at_target || is_local(mesh, target, comp))))
                 continue;
             if (!meter.walk(path.size() + comp.size())) return;
+            // Both lists are in id order and disjoint: one merge.
             TetSet& extended = buf.extended;
-            extended.assign(path);
-            extended.insert_all(comp);
+            extended.assign_union(path, comp);
             sink.consider(extended, Strategy::extended_path);
         }
     }
@@ -177,31 +147,52 @@ void solve_vertex_singularity(const TetMesh& mesh, TetId target, VertexId v,
     nodes.clear();
     buf.stars.reset(mesh);
     nodes.push_back({target, npos, 1});
-    MetTets met;
-    met.add(target);
+    IdMarks<TetId>& met = buf.met;
+    met.clear(mesh.num_tets());
+    met.mark(target);
     WalkMeter meter(sink);
     std::size_t head = 0;
     while (head < nodes.size() && !sink.stopped()) {
         if (!meter.walk(1)) return;
         const Node node = nodes[head];
         const std::size_t self = head++;
-        if (node.tet != target && touches_surface_at(mesh, node.tet, v)) {
+        // The alive tets across the node's faces at v, read once: a face without one is on the
+        // surface.
+        const int iv = mesh.local_index(node.tet, v);
+        std::array<TetId, 4> across{};
+        bool at_surface = false;
+        for (int f = 0; f < 4; ++f) {
+            if (f == iv) continue;
+            across[static_cast<std::size_t>(f)] = mesh.neighbor(node.tet, f);
+            at_surface = at_surface || !across[static_cast<std::size_t>(f)].valid();
+        }
+        if (node.tet != target && at_surface) {
             if (!meter.walk(static_cast<std::size_t>(node.depth))) return;
+            // The tree path back to the target, put in id order as it is walked (a handful of
+            // distinct tets: an insertion each).
+            std::vector<TetId>& walk = buf.walk;
+            walk.clear();
+            for (std::size_t i = self; i != npos; i = nodes[i].parent) {
+                const TetId t = nodes[i].tet;
+                walk.push_back(t);
+                std::size_t j = walk.size() - 1;
+                for (; j > 0 && t < walk[j - 1]; --j) walk[j] = walk[j - 1];
+                walk[j] = t;
+            }
             TetSet& path = buf.path;
-            path.clear();
-            for (std::size_t i = self; i != npos; i = nodes[i].parent) path.insert(nodes[i].tet);
+            path.assign_sorted(walk);
             // Paths come in non-decreasing size; extended ones are larger than their path.
             if (sink.settled_below(path.size())) return;
             if (!sink.consider(path, Strategy::simple_path) && options.extended_paths)
-                offer_extended_paths(mesh, target, path, options, sink, buf, meter);
+                offer_extended_paths(mesh, target, v, path, options, sink, buf, meter);
             continue;  // a path leaves the star here; do not search beyond the surface
         }
         if (node.depth >= options.max_path_depth) continue;
-        const int iv = mesh.local_index(node.tet, v);
         for (int f = 0; f < 4; ++f) {
             if (f == iv) continue;
-            const TetId n = mesh.neighbor(node.tet, f);
-            if (!n.valid() || !met.add(n)) continue;
+            const TetId n = across[static_cast<std::size_t>(f)];
+            if (!n.valid() || met.marked(n)) continue;
+            met.mark(n);
             nodes.push_back({n, self, node.depth + 1});
         }
     }

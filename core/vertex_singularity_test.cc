@@ -11,7 +11,12 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <random>
 #include <set>
+#include <span>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "core/classification.h"
 #include "core/solver.h"
@@ -446,6 +451,196 @@ TEST(VertexSingularity, TheWalkIsChargedAndACapStopsIt) {
             EXPECT_EQ(p.candidates_tested, 0u);
         }
     }
+}
+
+// The search as it was written before issue 12's rewrites of its own cost (main 9bb8786), with
+// the brute-force star split of the raw arrays in the splitter's place: the remedy must make the
+// same calls to its sink in the same order (candidates, settled_below and stopped questions,
+// charges), since the solver's plans, strategies and counted work follow from them.
+class ReferenceSearch {
+   public:
+    ReferenceSearch(const TetMesh& m, TetId target, VertexId v, const SolverOptions& o,
+                    CandidateSink& sink)
+        : m_(m), d_(m.to_data()), target_(target), v_(v), o_(o), sink_(sink) {}
+
+    void run() {
+        struct Node {
+            TetId tet;
+            std::size_t parent;
+            int depth;
+        };
+        constexpr std::size_t npos = static_cast<std::size_t>(-1);
+        std::vector<Node> nodes{{target_, npos, 1}};
+        std::set<TetId> met{target_};
+        for (std::size_t head = 0; head < nodes.size() && !sink_.stopped();) {
+            if (!walk(1)) return;
+            const Node node = nodes[head];
+            const std::size_t self = head++;
+            const int iv = m_.local_index(node.tet, v_);
+            bool surface = false;
+            for (int f = 0; f < 4; ++f)
+                if (f != iv && m_.is_surface_face(node.tet, f)) surface = true;
+            if (node.tet != target_ && surface) {
+                if (!walk(static_cast<std::size_t>(node.depth))) return;
+                std::vector<TetId> tets;
+                for (std::size_t i = self; i != npos; i = nodes[i].parent)
+                    tets.push_back(nodes[i].tet);
+                const TetSet path(tets);
+                if (sink_.settled_below(path.size())) return;
+                if (!sink_.consider(path, Strategy::simple_path) && o_.extended_paths)
+                    extensions(path);
+                continue;
+            }
+            if (node.depth >= o_.max_path_depth) continue;
+            for (int f = 0; f < 4; ++f) {
+                if (f == iv) continue;
+                const TetId n = m_.neighbor(node.tet, f);
+                if (!n.valid() || !met.insert(n).second) continue;
+                nodes.push_back({n, self, node.depth + 1});
+            }
+        }
+    }
+
+   private:
+    bool walk(std::size_t tets) {
+        walked_ += tets;
+        const std::size_t due = walk_work(walked_);
+        if (due == charged_) return true;
+        if (!sink_.charge(due - charged_)) return false;
+        charged_ = due;
+        return true;
+    }
+    bool local(std::span<const TetId> tets) const {
+        const auto tv = m_.vertices(target_);
+        return std::all_of(tets.begin(), tets.end(), [&](TetId t) {
+            return std::any_of(tv.begin(), tv.end(), [&](VertexId c) { return m_.contains(t, c); });
+        });
+    }
+    void extensions(const TetSet& path) {
+        std::vector<VertexId> verts;
+        for (VertexId c : m_.vertices(target_)) verts.push_back(c);
+        for (TetId t : path)
+            for (VertexId c : m_.vertices(t))
+                if (std::find(verts.begin(), verts.end(), c) == verts.end()) verts.push_back(c);
+        std::set<std::uint32_t> without;
+        for (TetId t : path) without.insert(t.value());
+        const bool path_local = !o_.restrict_to_target_vertices || local(path.tets());
+        for (VertexId u : verts) {
+            if (sink_.settled_below(path.size() + 1)) return;
+            if (!walk(path.size() + 2 * m_.incident_tets(u).size())) return;
+            const auto comps = testkit::raw_star_components(d_, u.value(), without);
+            if (comps.size() < 2) continue;
+            for (const auto& ids : comps) {
+                std::vector<TetId> comp;
+                for (std::uint32_t t : ids) comp.push_back(TetId(t));
+                if (sink_.stopped()) return;
+                if (sink_.settled_below(path.size() + comp.size())) continue;
+                if (o_.restrict_to_target_vertices && (!path_local || !local(comp))) continue;
+                if (!walk(path.size() + comp.size())) return;
+                std::vector<TetId> all(path.begin(), path.end());
+                all.insert(all.end(), comp.begin(), comp.end());
+                sink_.consider(TetSet(all), Strategy::extended_path);
+            }
+        }
+    }
+
+    const TetMesh& m_;
+    const MeshData d_;
+    TetId target_;
+    VertexId v_;
+    SolverOptions o_;
+    CandidateSink& sink_;
+    std::size_t walked_ = 0, charged_ = 0;
+};
+
+// Writes down every call a remedy makes and answers from a script drawn from a seed and the
+// calls so far, as the solver would: it keeps some candidates (then settles at the kept size),
+// refuses the rest, takes charges up to a cap and may stop. Two remedies that make the same
+// calls get the same answers, so their logs agree exactly when their calls do.
+class ScriptedSink final : public CandidateSink {
+   public:
+    ScriptedSink(unsigned seed, std::size_t cap) : rng_(seed), cap_(cap) {}
+    bool consider(const TetSet& s, Strategy strategy) override {
+        std::ostringstream e;
+        e << (strategy == Strategy::simple_path ? "path" : "extension");
+        for (TetId t : s) e << ' ' << t.value();
+        const bool keep = (kept_ == 0 || s.size() < kept_) && rng_() % 5 == 0;
+        if (keep) kept_ = s.size();
+        e << (keep ? " kept" : " refused");
+        log.push_back(e.str());
+        if (rng_() % 23 == 0) stopped_ = true;
+        return keep;
+    }
+    [[nodiscard]] bool settled_below(std::size_t size) const override {
+        const bool settled = kept_ > 0 && size >= kept_;
+        std::ostringstream e;
+        e << "settled_below " << size << (settled ? " yes" : " no");
+        log.push_back(e.str());
+        return settled;
+    }
+    [[nodiscard]] bool stopped() const override {
+        log.push_back(stopped_ ? "stopped yes" : "stopped no");
+        return stopped_;
+    }
+    bool charge(std::size_t units) override {
+        const bool taken = !stopped_ && (cap_ == 0 || charged_ + units <= cap_);
+        if (taken)
+            charged_ += units;
+        else
+            stopped_ = true;
+        std::ostringstream e;
+        e << "charge " << units << (taken ? " taken" : " refused");
+        log.push_back(e.str());
+        return taken;
+    }
+    mutable std::vector<std::string> log;
+
+   private:
+    std::mt19937 rng_;
+    std::size_t cap_, charged_ = 0, kept_ = 0;
+    bool stopped_ = false;
+};
+
+// Compares the remedy's calls with the reference's under a few scripts and options; returns
+// how many extensions the uncapped script was offered (so the test knows it reached them).
+std::size_t check_same_calls(const TetMesh& m, TetId t, VertexId v) {
+    std::size_t extensions = 0;
+    for (int variant = 0; variant < 3; ++variant) {
+        SolverOptions o;
+        if (variant == 1) o.restrict_to_target_vertices = false;
+        if (variant == 2) o.max_path_depth = 3;
+        for (unsigned seed = 1; seed <= 4; ++seed) {
+            for (const std::size_t cap : {std::size_t{0}, std::size_t{3}, std::size_t{12}}) {
+                std::ostringstream trace;
+                trace << "variant " << variant << ", seed " << seed << ", cap " << cap;
+                SCOPED_TRACE(trace.str());
+                ScriptedSink want(seed, cap), got(seed, cap);
+                ReferenceSearch(m, t, v, o, want).run();
+                solve_vertex_singularity(m, t, v, o, got);
+                EXPECT_EQ(got.log, want.log);
+                if (cap == 0)
+                    for (const std::string& e : got.log)
+                        extensions += e.starts_with("extension") ? 1 : 0;
+            }
+        }
+    }
+    return extensions;
+}
+
+TEST(VertexSingularity, TheSameCallsAsTheSearchWrittenOut) {
+    std::size_t targets = 0, extensions = 0;
+    for_each_vertex_target([&](const TetMesh& m, TetId t, VertexId v) {
+        SCOPED_TRACE("target " + std::to_string(t.value()));
+        extensions += check_same_calls(m, t, v);
+        ++targets;
+    });
+    for (const std::uint32_t n : {40u, 70u}) {
+        SCOPED_TRACE("ring of " + std::to_string(n));
+        const GappedCone cone = gapped_cone(n);
+        check_same_calls(cone.mesh, cone.target, cone.centre);
+    }
+    EXPECT_GT(targets, 20u);
+    EXPECT_GT(extensions, 100u);
 }
 
 }  // namespace

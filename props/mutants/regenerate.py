@@ -37,8 +37,8 @@ MUTANTS = [
      "if (node.depth > options.max_path_depth) continue;",
      "3.4.2: the breadth-first search goes one tet deeper than max_path_depth"),
     ("05-extended-path-wrong-component", "core/vertex_singularity.cc",
-     "            extended.insert_all(comp);",
-     "            extended.insert_all(comps.front());",
+     "            extended.assign_union(path, comp);",
+     "            extended.assign_union(path, comps.front());",
      "3.4.2 extended paths: always adds the first component of the split star"),
     ("06-edge-fan-split-at-wrong-tet", "core/edge_singularity.cc",
      [("        side.push_back(cur);\n        TetId next = kNoTet;", "        TetId next = kNoTet;"),
@@ -94,8 +94,8 @@ MUTANTS = [
      "                                ? left.size() >= right.size()",
      "3.4.3: the larger side of the fan is tried first"),
     ("17-vertex-search-leaves-the-star", "core/vertex_singularity.cc",
-     "        for (int f = 0; f < 4; ++f) {\n            if (f == iv) continue;\n            const TetId n = mesh.neighbor(node.tet, f);\n            if (!n.valid() || !met.add(n)) continue;",
-     "        for (int f = 0; f < 4; ++f) {\n            const TetId n = mesh.neighbor(node.tet, f);\n            if (!n.valid() || !met.add(n)) continue;",
+     "            if (f == iv) continue;\n            const TetId n = across[static_cast<std::size_t>(f)];\n            if (!n.valid() || met.marked(n)) continue;",
+     "            const TetId n = mesh.neighbor(node.tet, f);\n            if (!n.valid() || met.marked(n)) continue;",
      "3.4.2: the search crosses faces that do not contain the singular vertex"),
     ("18-vtu-reader-offset-off-by-one", "io/vtu.cc",
      "const std::uint64_t begin = i == 0 ? 0 : off[i - 1];",
@@ -224,8 +224,8 @@ MUTANTS = [
      "ExactSearch resumed after the mesh changed: a set with a tet that died since is tested "
      "and extended as if alive"),
     ("43-extension-locality-and-for-or", "core/vertex_singularity.cc",
-     "(!path_local || !is_local(mesh, target, comp))",
-     "(!path_local && !is_local(mesh, target, comp))",
+     "(!path_local || !(u_at_target || is_local(mesh, target, comp)))",
+     "(!path_local && !(u_at_target || is_local(mesh, target, comp)))",
      "3.4.2 locality pre-check: an extension is skipped only when both the path and the "
      "component are not local (and for or): non-local extensions are offered"),
     ("44-star-components-dead-seeds", "core/star_split.cc",
@@ -606,6 +606,18 @@ MUTANTS = [
      "3.3.2 edge test: a walk out of the set across what stays that comes back to the tet it "
      "left (the set's run is that one tet) is not seen as back in the set: a cycle is taken "
      "for a chain"),
+    # Mutants 142 on (2026-12-25, core): issue 12's rewrite of the 3.4.2 search's own cost.
+    ("142-star-read-surface-face-adds-a-bit", "core/star_split.cc",
+     "            mask |= std::uint64_t{built} << small_local_[built ? across.value() : 0];",
+     "            mask |= std::uint64_t{1} << small_local_[built ? across.value() : 0];",
+     "3.4.2 star components: the branchless read of a small star lets a face on the surface as "
+     "built add a bit (of whatever local number tet 0 was last given), so a tet at the surface "
+     "joins an unrelated tet of the star and pieces are merged"),
+    ("143-extension-locality-skipped-at-a-fifth-vertex", "core/vertex_singularity.cc",
+     "        const bool u_at_target = k < 4;",
+     "        const bool u_at_target = k <= 4;",
+     "3.4.2 extended paths: the first vertex after the target's four is taken for one of them, "
+     "so its components skip the locality check and non-local extensions are offered"),
     # Mutants 144 on (2026-12-25 morning, lead): what a solve remembers of its refusals
     # (core/split_fans.cc, core/cut_links.cc): a wrong memo refuses candidates the set test
     # would keep, so plans change while every removal stays manifold.
@@ -717,6 +729,8 @@ JUDGES = {
     "112-validator-region-beyond-from-the-smallest": ["core_tests"],
     "120-star-split-position-at-the-wrong-corner": ["core_tests"],
     "122-budget-retry-resolved-counted-unresolved-too": ["sim_tests"],
+    "142-star-read-surface-face-adds-a-bit": ["core_tests"],
+    "143-extension-locality-skipped-at-a-fifth-vertex": ["core_tests"],
     "144-split-fans-cycle-ends-not-joined": ["core_tests"],
     "145-split-fans-second-way-in-walk-order": ["core_tests"],
     "146-cut-links-surface-faces-of-the-set-kept": ["core_tests"],
