@@ -607,12 +607,12 @@ MUTANTS = [
      "left (the set's run is that one tet) is not seen as back in the set: a cycle is taken "
      "for a chain"),
     # Mutants 142 on (2026-12-25, core): issue 12's rewrite of the 3.4.2 search's own cost.
-    ("142-star-read-surface-face-adds-a-bit", "core/star_split.cc",
-     "            mask |= std::uint64_t{built} << small_local_[built ? across.value() : 0];",
-     "            mask |= std::uint64_t{1} << small_local_[built ? across.value() : 0];",
-     "3.4.2 star components: the branchless read of a small star lets a face on the surface as "
-     "built add a bit (of whatever local number tet 0 was last given), so a tet at the surface "
-     "joins an unrelated tet of the star and pieces are merged"),
+    ("142-star-split-apart-first-piece-taken-for-all", "core/star_split.cc",
+     "        if (apart_only && left == 0 && o == first) {",
+     "        if (apart_only && o == first) {",
+     "3.4.2 star components: split_apart() takes the first piece of a star for all of it (and "
+     "remembers the set as one piece), so a star that falls apart is reported whole and the "
+     "search offers no extension through it"),
     ("143-extension-locality-skipped-at-a-fifth-vertex", "core/vertex_singularity.cc",
      "        const bool u_at_target = k < 4;",
      "        const bool u_at_target = k <= 4;",
@@ -729,7 +729,7 @@ JUDGES = {
     "112-validator-region-beyond-from-the-smallest": ["core_tests"],
     "120-star-split-position-at-the-wrong-corner": ["core_tests"],
     "122-budget-retry-resolved-counted-unresolved-too": ["sim_tests"],
-    "142-star-read-surface-face-adds-a-bit": ["core_tests"],
+    "142-star-split-apart-first-piece-taken-for-all": ["core_tests"],
     "143-extension-locality-skipped-at-a-fifth-vertex": ["core_tests"],
     "144-split-fans-cycle-ends-not-joined": ["core_tests"],
     "145-split-fans-second-way-in-walk-order": ["core_tests"],
