@@ -61,21 +61,6 @@ bool validator_rejects_vertex(const TetMesh& m, VertexId v, const std::vector<Te
                        [&](const VertexProblem& p) { return p.vertex == v.value(); });
 }
 
-std::vector<TetId> random_set(const TetMesh& m, std::mt19937& rng) {
-    std::vector<TetId> set;
-    const std::size_t want = 1 + rng() % 8;
-    const bool scattered = rng() % 4 == 0;
-    for (int guard = 0; guard < 200 && set.size() < want; ++guard) {
-        TetId t(static_cast<std::uint32_t>(rng() % m.num_tets()));
-        if (!set.empty() && !scattered)
-            t = m.neighbor(set[rng() % set.size()], static_cast<int>(rng() % 4));
-        if (t.valid() && m.alive(t) && std::find(set.begin(), set.end(), t) == set.end())
-            set.push_back(t);
-    }
-    std::sort(set.begin(), set.end());
-    return set;
-}
-
 std::vector<TetMesh> meshes() {
     std::vector<TetMesh> out;
     out.push_back(TetMesh::build(testkit::grid_mesh(3, 3, 2)));
@@ -92,7 +77,7 @@ TEST(CutLinks, OneVertexAtATimeAgreesWithTheRawArrays) {
     for (std::size_t k = 0; k < all.size(); ++k) {
         const TetMesh& m = all[k];
         for (int trial = 0; trial < 60; ++trial) {
-            const std::vector<TetId> set = random_set(m, rng);
+            const std::vector<TetId> set = testkit::random_tet_set(m, rng);
             if (set.empty()) continue;
             std::set<VertexId> near;
             for (TetId t : set)
@@ -133,7 +118,7 @@ TEST(CutLinks, TheSetTestsVertexFailuresAreCuts) {
     const std::vector<TetMesh> all = meshes();
     for (int trial = 0; trial < 2000; ++trial) {
         const TetMesh& m = all[static_cast<std::size_t>(trial) % all.size()];
-        const std::vector<TetId> set = random_set(m, rng);
+        const std::vector<TetId> set = testkit::random_tet_set(m, rng);
         if (set.empty()) continue;
         SetTestFailure failure;
         if (is_removable_set(m, set, failure) || failure.edge.a.valid()) continue;

@@ -38,23 +38,6 @@ std::set<Edge> split_by_validator(const TetMesh& m, std::span<const TetId> set) 
     return out;
 }
 
-// A random set: face-connected (grown from a tet through its faces) or, one time in four,
-// scattered; sorted, as the solver's candidates are.
-std::vector<TetId> random_set(const TetMesh& m, std::mt19937& rng) {
-    std::vector<TetId> set;
-    const std::size_t want = 1 + rng() % 8;
-    const bool scattered = rng() % 4 == 0;
-    for (int guard = 0; guard < 200 && set.size() < want; ++guard) {
-        TetId t(static_cast<std::uint32_t>(rng() % m.num_tets()));
-        if (!set.empty() && !scattered)
-            t = m.neighbor(set[rng() % set.size()], static_cast<int>(rng() % 4));
-        if (t.valid() && m.alive(t) && std::find(set.begin(), set.end(), t) == set.end())
-            set.push_back(t);
-    }
-    std::sort(set.begin(), set.end());
-    return set;
-}
-
 TEST(SplitFans, OneEdgeAtATimeAgreesWithTheValidator) {
     const unsigned seed = 20261225;
     SCOPED_TRACE("seed " + std::to_string(seed));
@@ -66,7 +49,7 @@ TEST(SplitFans, OneEdgeAtATimeAgreesWithTheValidator) {
     for (std::size_t k = 0; k < meshes.size(); ++k) {
         const TetMesh& m = meshes[k];
         for (int trial = 0; trial < 120; ++trial) {
-            const std::vector<TetId> set = random_set(m, rng);
+            const std::vector<TetId> set = testkit::random_tet_set(m, rng);
             if (set.empty()) continue;
             const std::set<Edge> brute = split_by_validator(m, set);
             // The set's edges (only they can be split) and the edges of tets beside it.
@@ -99,7 +82,7 @@ TEST(SplitFans, ManyEdgesSplitWhenOneDoes) {
     int split = 0, whole = 0;
     for (int trial = 0; trial < 300; ++trial) {
         // Up to kMaxFans edges of a random set, then another random set judged against all.
-        std::vector<Edge> edges = edges_of(m, random_set(m, rng));
+        std::vector<Edge> edges = edges_of(m, testkit::random_tet_set(m, rng));
         std::shuffle(edges.begin(), edges.end(), rng);
         SplitFans fans;
         std::set<Edge> kept;
@@ -107,7 +90,7 @@ TEST(SplitFans, ManyEdgesSplitWhenOneDoes) {
             if (fans.add(m, e)) kept.insert(e);
         ASSERT_EQ(kept.size(), std::min(edges.size(), SplitFans::kMaxFans));
         ASSERT_EQ(fans.size(), kept.size());
-        const std::vector<TetId> set = random_set(m, rng);
+        const std::vector<TetId> set = testkit::random_tet_set(m, rng);
         if (set.empty()) continue;
         bool want = false;
         for (const Edge& e : split_by_validator(m, set)) want = want || kept.count(e) > 0;
@@ -174,7 +157,7 @@ TEST(SplitFans, TheSetTestNamesTheEdgeItFailsAt) {
     for (unsigned s = 1; s <= 3; ++s) {
         const TetMesh m = testkit::carved_grid(3, 3, 3, s, 20);
         for (int trial = 0; trial < 150; ++trial) {
-            const std::vector<TetId> set = random_set(m, rng);
+            const std::vector<TetId> set = testkit::random_tet_set(m, rng);
             if (set.empty()) continue;
             SetTestFailure failure{Edge(VertexId(7), VertexId(9)), VertexId(3)};
             const bool removable = is_removable_set(m, set, failure);

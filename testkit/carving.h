@@ -1,13 +1,17 @@
 // Test helpers over the fast mesh: a Kuhn tet picked by its cell and axis order, a Kuhn grid
-// carved by a seeded sequence of solver removals (singular targets of every kind appear), and
-// the independent validator's verdict on removing a set. Header-only, for the unit tests of core/.
+// carved by a seeded sequence of solver removals (singular targets of every kind appear), the
+// independent validator's verdict on removing a set, and a random candidate-like set.
+// Header-only, for the unit tests of core/.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <random>
 #include <span>
+#include <vector>
 
 #include "core/manifold_validator.h"
 #include "core/plan.h"
@@ -55,6 +59,23 @@ inline TetMesh carved_grid(int nx, int ny, int nz, unsigned seed, int steps,
         if (apply_plan(m, solve(m, t, options), s) && on_applied) on_applied(m);
     }
     return m;
+}
+
+//! \brief A random candidate-like set of up to 8 alive tets of `m`: face-connected (grown from a
+//! tet through its faces) or, one time in four, scattered; sorted, as the solver's candidates are.
+inline std::vector<TetId> random_tet_set(const TetMesh& m, std::mt19937& rng) {
+    std::vector<TetId> set;
+    const std::size_t want = 1 + rng() % 8;
+    const bool scattered = rng() % 4 == 0;
+    for (int guard = 0; guard < 200 && set.size() < want; ++guard) {
+        TetId t(static_cast<std::uint32_t>(rng() % m.num_tets()));
+        if (!set.empty() && !scattered)
+            t = m.neighbor(set[rng() % set.size()], static_cast<int>(rng() % 4));
+        if (t.valid() && m.alive(t) && std::find(set.begin(), set.end(), t) == set.end())
+            set.push_back(t);
+    }
+    std::sort(set.begin(), set.end());
+    return set;
 }
 
 }  // namespace cautery::testkit
