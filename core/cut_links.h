@@ -27,7 +27,6 @@ class CutLinks {
     static constexpr std::size_t kMaxLinkVertices = 64;
     static constexpr std::size_t kMaxVertices = 8;
 
-    void clear() { links_ = 0; }
     //! \brief Keeps the star of v; false when it is not kept (kept already, empty, too large,
     //! or no room left).
     bool add(const TetMesh& mesh, VertexId v);

@@ -24,10 +24,6 @@ class SplitFans {
     static constexpr std::size_t kMaxFanTets = 64;
     static constexpr std::size_t kMaxFans = 16;
 
-    void clear() {
-        fans_ = 0;
-        entries_ = 0;
-    }
     //! \brief Keeps the fan of `e`, which an alive tet at both its ends has; false when it is not
     //! kept (already kept, too large, no room left, or not as a manifold mesh has it).
     bool add(const TetMesh& mesh, Edge e);
